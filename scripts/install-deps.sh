@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Installs the Debian packages pidail needs, and only those that are missing.
+# Safe to run again: a second run with everything present installs nothing and
+# does not touch the network.
+#
+#   scripts/install-deps.sh            build + test dependencies
+#   scripts/install-deps.sh --extras   also the Python stacks the comparison
+#                                      scripts and plots use (scikit-learn,
+#                                      fastcluster, PyTorch, matplotlib)
+set -euo pipefail
+
+build_and_test=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev liblapacke-dev libopenblas-dev
+  libbox2d-dev libode-dev
+  libhdf5-dev libzip-dev zlib1g-dev
+  nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev
+  python3 python3-numpy python3-h5py
+  doxygen binutils
+)
+extras=(python3-sklearn python3-fastcluster python3-torch python3-matplotlib)
+
+wanted=("${build_and_test[@]}")
+for arg in "$@"; do
+  case "$arg" in
+    --extras) wanted+=("${extras[@]}") ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    *) echo "install-deps.sh: unknown argument '$arg' (expected --extras)" >&2; exit 2 ;;
+  esac
+done
+
+missing=()
+for pkg in "${wanted[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$pkg")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps.sh: all ${#wanted[@]} packages already installed"
+  exit 0
+fi
+
+echo "install-deps.sh: installing ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

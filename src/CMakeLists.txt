@@ -1,0 +1,59 @@
+# pidail_internal: every stage's C++ code as one static library. Unit tests
+# and the shared library link it; it is built position-independent and with
+# hidden visibility, so nothing in it leaks out of libpidail.so.
+add_library(pidail_internal STATIC
+  core/atomic_file.cpp
+  core/system_memory.cpp
+  data/dataset.cpp
+  data/hdf5_import.cpp
+  data/load.cpp
+  data/load_options.cpp
+  data/npy.cpp
+  data/npz.cpp
+)
+target_include_directories(pidail_internal PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(pidail_internal
+  PUBLIC Threads::Threads
+  PRIVATE pidail_warnings PkgConfig::PIDAIL_ZIP PkgConfig::PIDAIL_HDF5)
+target_compile_definitions(pidail_internal PUBLIC PIDAIL_BUILDING_LIBRARY)
+
+# The shared library: the C shims over pidail_internal. Only pidail_* is
+# exported (hidden visibility plus a version script), and the SONAME carries
+# the minor version while the major is 0, because 0.x minors may break the ABI.
+add_library(pidail SHARED
+  capi/barrier.cpp
+  capi/base_api.cpp
+  capi/dataset_api.cpp
+)
+add_library(pidail::pidail ALIAS pidail)
+target_link_libraries(pidail PRIVATE pidail_internal pidail_warnings)
+target_include_directories(pidail PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(PIDAIL_SOVERSION 0.${PROJECT_VERSION_MINOR})
+else()
+  set(PIDAIL_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+set_target_properties(pidail PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PIDAIL_SOVERSION}
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map)
+target_link_options(pidail PRIVATE
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map
+  -Wl,--no-undefined)
+set(PIDAIL_SOVERSION ${PIDAIL_SOVERSION} PARENT_SCOPE)
+
+# The command-line program, a client of the public C API like any other host.
+add_executable(pidail_cli
+  cli/main.cpp
+  cli/dataset_command.cpp
+  cli/demo_command.cpp
+)
+set_target_properties(pidail_cli PROPERTIES
+  OUTPUT_NAME pidail
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(pidail_cli PRIVATE pidail pidail_warnings)
+target_include_directories(pidail_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

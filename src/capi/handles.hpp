@@ -1,0 +1,12 @@
+// The C handle types: thin structs owning the C++ objects behind them.
+#pragma once
+
+#include <utility>
+
+#include "data/dataset.hpp"
+#include "pidail/dataset.h"
+
+struct pidail_dataset {
+    explicit pidail_dataset(pidail::Dataset d) : value(std::move(d)) {}
+    pidail::Dataset value;
+};
