@@ -1,1 +1,2 @@
-# tests/data
+# GoogleTest unit tests of src/data: one executable per *_test.cpp.
+pidail_add_gtests_in_directory()
