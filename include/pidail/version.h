@@ -12,9 +12,13 @@
 
 #include "pidail/base.h"
 
+/** Major version of these headers. */
 #define PIDAIL_VERSION_MAJOR 0
+/** Minor version of these headers. */
 #define PIDAIL_VERSION_MINOR 1
+/** Patch version of these headers. */
 #define PIDAIL_VERSION_PATCH 0
+/** The version of these headers as "MAJOR.MINOR.PATCH". */
 #define PIDAIL_VERSION_STRING "0.1.0"
 
 /** MAJOR * 10000 + MINOR * 100 + PATCH, e.g. 100 for 0.1.0. */

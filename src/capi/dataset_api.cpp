@@ -48,6 +48,14 @@ LoadOptions to_options(const pidail_dataset_load_def& d) {
     return o;
 }
 
+// Shared by pidail_dataset_load and _load_ex, so each reports its own name.
+void load_into(const char* path, const pidail_dataset_load_def* def, pidail_dataset** out) {
+    const std::string p = require_path(path, "path");
+    require_non_null(out, "out");
+    const LoadOptions options = to_options(read_def(def));
+    *out = new pidail_dataset(load_dataset(p, options));
+}
+
 }  // namespace
 }  // namespace pidail::capi
 
@@ -171,16 +179,11 @@ PIDAIL_API pidail_status pidail_dataset_save(const pidail_dataset* ds, const cha
 
 PIDAIL_API pidail_status pidail_dataset_load_ex(const char* path, const pidail_dataset_load_def* def,
                                                 pidail_dataset** out) {
-    return guarded(__func__, [&] {
-        const std::string p = pidail::capi::require_path(path, "path");
-        require_non_null(out, "out");
-        const pidail::LoadOptions options = pidail::capi::to_options(pidail::capi::read_def(def));
-        *out = new pidail_dataset(pidail::load_dataset(p, options));
-    });
+    return guarded(__func__, [&] { pidail::capi::load_into(path, def, out); });
 }
 
 PIDAIL_API pidail_status pidail_dataset_load(const char* path, pidail_dataset** out) {
-    return pidail_dataset_load_ex(path, nullptr, out);
+    return guarded(__func__, [&] { pidail::capi::load_into(path, nullptr, out); });
 }
 
 PIDAIL_API void pidail_dataset_free(pidail_dataset* ds) { delete ds; }
