@@ -38,6 +38,11 @@ include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
 include(cmake/Dependencies.cmake)
 
+# Before any add_test: the examples register tests too.
+if(PIDAIL_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(src)
 
 if(PIDAIL_BUILD_EXAMPLES)
@@ -45,7 +50,6 @@ if(PIDAIL_BUILD_EXAMPLES)
 endif()
 
 if(PIDAIL_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 
