@@ -3,20 +3,27 @@
 # hidden visibility, so nothing in it leaks out of libpidail.so.
 add_library(pidail_internal STATIC
   core/atomic_file.cpp
+  core/file_status.cpp
+  core/huge_pages.cpp
   core/system_memory.cpp
+  data/d4rl_import.cpp
   data/dataset.cpp
-  data/hdf5_import.cpp
+  data/hdf5_checks.cpp
+  data/hdf5_file.cpp
   data/load.cpp
   data/load_options.cpp
+  data/minari_import.cpp
+  data/minari_metadata.cpp
   data/npy.cpp
   data/npz.cpp
+  data/python_json.cpp
 )
 target_include_directories(pidail_internal PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pidail_internal
   PUBLIC Threads::Threads
-  PRIVATE pidail_warnings PkgConfig::PIDAIL_ZIP PkgConfig::PIDAIL_HDF5)
+  PRIVATE pidail_warnings PkgConfig::PIDAIL_ZIP PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
 target_compile_definitions(pidail_internal PUBLIC PIDAIL_BUILDING_LIBRARY)
 
 # The shared library: the C shims over pidail_internal. Only pidail_* is

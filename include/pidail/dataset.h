@@ -104,8 +104,9 @@ typedef struct pidail_dataset_view {
 
 /**
  * Fill `out` with borrowed pointers into `ds`. Set `out->struct_size` to
- * `sizeof *out` first; a view from an older header (smaller struct_size) is
- * filled up to its size. Read-only.
+ * `sizeof *out` first: any size from the first released layout (this one, in
+ * 0.1) up to the library's own is accepted, and only that many bytes are
+ * written; other sizes are ::PIDAIL_EDEF. Read-only.
  */
 PIDAIL_API pidail_status pidail_dataset_view_get(const pidail_dataset* ds,
                                                  pidail_dataset_view* out);

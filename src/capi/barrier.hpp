@@ -7,8 +7,11 @@
 // The message is prefixed with the C function's name.
 #pragma once
 
+#include <cstdint>
+#include <cstring>
 #include <new>
 #include <string>
+#include <type_traits>
 
 #include "capi/last_error.hpp"
 #include "core/error.hpp"
@@ -42,6 +45,19 @@ pidail_status guarded(const char* function, Body&& body) noexcept {
 template <class T>
 void require_non_null(const T* pointer, const char* name) {
     if (pointer == nullptr) fail(ErrorKind::invalid_argument, name, " is NULL");
+}
+
+// An enum argument or def field as the integer the C caller passed. C may
+// pass any value of the enum's integer type, but in C++ loading a value
+// outside the enumerators' range as the enum type is undefined behaviour
+// (UBSan's -fsanitize=enum stops there), so shims copy the bytes out and
+// range-check the integer instead of comparing the enum itself.
+template <class Enum>
+int32_t enum_value(const Enum& value) noexcept {
+    static_assert(std::is_enum_v<Enum> && sizeof(Enum) == sizeof(int32_t), "C API enums are 32-bit");
+    int32_t raw = 0;
+    std::memcpy(&raw, &value, sizeof raw);
+    return raw;
 }
 
 // A path argument: neither NULL nor empty.

@@ -31,13 +31,14 @@ namespace {
 
 LoadOptions to_options(const pidail_dataset_load_def& d) {
     LoadOptions o;
-    switch (d.format) {
+    const int32_t format = enum_value(d.format);
+    switch (format) {
         case PIDAIL_FORMAT_AUTO: o.format = FileFormat::automatic; break;
         case PIDAIL_FORMAT_NPZ: o.format = FileFormat::npz; break;
         case PIDAIL_FORMAT_MINARI: o.format = FileFormat::minari; break;
         case PIDAIL_FORMAT_D4RL: o.format = FileFormat::d4rl; break;
         default:
-            fail(ErrorKind::invalid_argument, "def->format is ", static_cast<int>(d.format),
+            fail(ErrorKind::invalid_argument, "def->format is ", format,
                  "; expected PIDAIL_FORMAT_AUTO, _NPZ, _MINARI or _D4RL (0..3)");
     }
     if (d.max_episode_steps < 0) {
@@ -74,14 +75,15 @@ PIDAIL_API pidail_status pidail_dataset_create(pidail_dataset** out, int32_t obs
         require_non_null(out, "out");
         pidail::DatasetShape shape;
         shape.obs_dim = obs_dim;
-        if (kind == PIDAIL_ACTION_DISCRETE) {
+        const int32_t kind_value = pidail::capi::enum_value(kind);
+        if (kind_value == PIDAIL_ACTION_DISCRETE) {
             shape.kind = pidail::ActionKind::discrete;
             shape.action_count = action_dim_or_count;
-        } else if (kind == PIDAIL_ACTION_CONTINUOUS) {
+        } else if (kind_value == PIDAIL_ACTION_CONTINUOUS) {
             shape.kind = pidail::ActionKind::continuous;
             shape.action_dim = action_dim_or_count;
         } else {
-            fail(ErrorKind::invalid_argument, "kind is ", static_cast<int>(kind),
+            fail(ErrorKind::invalid_argument, "kind is ", kind_value,
                  "; expected PIDAIL_ACTION_DISCRETE (0) or PIDAIL_ACTION_CONTINUOUS (1)");
         }
         if (obs_dim < 1 || obs_dim > (1 << 20)) {

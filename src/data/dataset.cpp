@@ -5,6 +5,7 @@
 #include <new>
 
 #include "core/checked_math.hpp"
+#include "core/huge_pages.hpp"
 
 namespace pidail {
 namespace {
@@ -19,7 +20,12 @@ void grow(std::vector<T>& v, size_t extra) {
     if (needed <= v.capacity()) return;
     // Geometric growth: reserving exactly `needed` on every episode would
     // copy the whole column each time.
-    v.reserve(std::max(needed, v.capacity() + v.capacity() / 2));
+    const size_t capacity = std::max(needed, v.capacity() + v.capacity() / 2);
+    std::vector<T> bigger;
+    bigger.reserve(capacity);
+    prefer_huge_pages(bigger.data(), capacity * sizeof(T));
+    bigger.assign(v.begin(), v.end());
+    v.swap(bigger);
 }
 
 const char* describe(float v) { return std::isnan(v) ? "NaN" : (v > 0 ? "+Inf" : "-Inf"); }
@@ -165,7 +171,12 @@ Dataset::Dataset(const DatasetShape& shape, DatasetColumns columns, bool has_dev
 }
 
 int64_t Dataset::next_episode_id() const {
-    return columns_.episode.empty() ? 0 : columns_.episode.back() + 1;
+    if (columns_.episode.empty()) return 0;
+    const int64_t last = columns_.episode.back();
+    if (last == std::numeric_limits<int64_t>::max()) {
+        fail(ErrorKind::invalid_argument, "the last episode id is ", last, "; no id is left for another episode");
+    }
+    return last + 1;
 }
 
 void Dataset::recount_episodes() {
@@ -227,12 +238,13 @@ void Dataset::add_episode(const EpisodeInput& ep, ErrorKind bad) {
     check_finite(ep.rewards, t, 1, "rewards", bad);
     if (flagged) check_flags(ep.deviated, t, "deviated", bad);
 
+    const int64_t id = next_episode_id();  // may throw: before anything changes
+
     // Every allocation happens here, before the first element is written:
     // if one throws, the dataset still holds exactly what it held.
     reserve_more(t, flagged);
     has_deviated_ = flagged;  // an empty dataset takes the first episode's choice
 
-    const int64_t id = next_episode_id();
     auto& c = columns_;
     c.obs.insert(c.obs.end(), ep.obs, ep.obs + t * d);
     c.next_obs.insert(c.next_obs.end(), ep.obs + d, ep.obs + (t + 1) * d);

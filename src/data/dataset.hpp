@@ -96,6 +96,8 @@ public:
     // failure this dataset is unchanged.
     void append(const Dataset& other);
 
+    // The id the next added episode gets: one past the last id, 0 when
+    // empty. Throws Error(invalid_argument) when the last id is INT64_MAX.
     int64_t next_episode_id() const;
 
     // Reserves room for `extra` more transitions in every column (deviated

@@ -1,24 +1,18 @@
 #include "data/load.hpp"
 
-#include <sys/stat.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 
 #include "core/error.hpp"
+#include "core/file_status.hpp"
 #include "data/hdf5_import.hpp"
 #include "data/npz.hpp"
 
 namespace pidail {
 
 FileFormat detect_format(const std::string& path) {
-    struct stat info {};
-    if (stat(path.c_str(), &info) != 0) {
-        if (errno == ENOENT || errno == ENOTDIR) fail(ErrorKind::not_found, "no file '", path, "'");
-        fail(ErrorKind::io, "cannot read '", path, "': ", std::strerror(errno));
-    }
-    if (S_ISDIR(info.st_mode)) return FileFormat::minari;
+    if (existing_path_kind(path) == PathKind::directory) return FileFormat::minari;
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (f == nullptr) fail(ErrorKind::io, "cannot read '", path, "': ", std::strerror(errno));
     unsigned char magic[4] = {0, 0, 0, 0};

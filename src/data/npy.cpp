@@ -293,12 +293,17 @@ std::string make_npy_header(const NpyDType& dtype, const std::vector<uint64_t>& 
     }
     if (shape.size() == 1) dict += ",";
     dict += "), }";
-    // Pad with spaces and end with a newline so that magic (6) + version (2)
-    // + length (2) + text is a multiple of 64, as numpy does.
-    size_t text = dict.size() + 1;
-    text += (64 - (10 + text) % 64) % 64;
-    dict.append(text - 1 - dict.size(), ' ');
+    // As numpy does (checked against numpy 1.24.2): leave room for the first
+    // dimension to grow to 21 digits in place, then pad with spaces and end
+    // with a newline so that magic (6) + version (2) + length (2) + text is a
+    // multiple of 64, padding a full 64 when it already is one.
+    if (!shape.empty()) {
+        const size_t digits = std::to_string(shape[0]).size();
+        if (digits < 21) dict.append(21 - digits, ' ');
+    }
+    dict.append(64 - (10 + dict.size() + 1) % 64, ' ');
     dict.push_back('\n');
+    const size_t text = dict.size();
 
     std::string out(reinterpret_cast<const char*>(kMagic), sizeof kMagic);
     out.push_back('\x01');

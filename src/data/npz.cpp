@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/file_status.hpp"
 #include "data/npy.hpp"
 
 namespace pidail {
@@ -18,9 +19,12 @@ namespace {
 // before anything is allocated for it.
 constexpr uint64_t kMaxDeflateRatio = 1032;
 
-// Fixed modification time (1980-01-01, the earliest a ZIP entry can hold) so
-// the same dataset always gives the same bytes.
-constexpr time_t kMemberTime = 315532800;
+// Fixed modification time (1980-01-01 00:00, the earliest a ZIP entry can
+// hold) so the same dataset always gives the same bytes. It is set as MS-DOS
+// date and time fields: libzip turns a time_t into them through localtime(),
+// which would make the bytes depend on the time zone.
+constexpr zip_uint16_t kMemberDosTime = 0;
+constexpr zip_uint16_t kMemberDosDate = (0 << 9) | (1 << 5) | 1;  // years since 1980, month, day
 
 struct ArchiveCloser {
     void operator()(zip_t* z) const { zip_discard(z); }
@@ -73,8 +77,7 @@ zip_int64_t member_callback(void* user, void* out, zip_uint64_t len, zip_source_
             auto* st = static_cast<zip_stat_t*>(out);
             zip_stat_init(st);
             st->size = m->header.size() + m->data_bytes;
-            st->mtime = kMemberTime;
-            st->valid |= ZIP_STAT_SIZE | ZIP_STAT_MTIME;
+            st->valid |= ZIP_STAT_SIZE;
             return sizeof(*st);
         }
         case ZIP_SOURCE_ERROR: return zip_error_to_data(&m->error, out, len);
@@ -145,6 +148,9 @@ void write_archive(const std::string& tmp, std::vector<PlannedMember>& plan) {
         // Stored, not deflated: np.savez does the same, and float columns
         // barely compress while loading stays a plain copy.
         zip_set_file_compression(za.get(), static_cast<zip_uint64_t>(index), ZIP_CM_STORE, 0);
+        if (zip_file_set_dostime(za.get(), static_cast<zip_uint64_t>(index), kMemberDosTime, kMemberDosDate, 0) != 0) {
+            fail(ErrorKind::io, "cannot set the time of '", entry, "' in '", tmp, "': ", zip_strerror(za.get()));
+        }
         sources.push_back(std::move(src));
     }
     if (zip_close(za.get()) != 0) {
@@ -206,6 +212,11 @@ public:
         read_exact(file->get(), buffer, first, entry);
         const size_t total = npy_header_total_bytes(buffer, first, entry);
         if (total > st.size) fail(ErrorKind::format, "'", source_, "': member '", entry, "' is truncated");
+        // A version 1.0 header with 0 or 1 bytes of text ends inside the bytes
+        // already read (and total - first would wrap around).
+        if (total < first) {
+            fail(ErrorKind::format, "'", source_, "': member '", entry, "' has a .npy header too short to describe an array");
+        }
         read_exact(file->get(), buffer + first, total - first, entry);
         NpyHeader header = parse_npy_header(buffer, total, entry);
         if (header.data_bytes != st.size - total) {
@@ -245,6 +256,7 @@ public:
                 done += n;
             }
         }
+        expect_end(f.get(), entry);
         if (h.fortran_order && h.shape.size() == 2 && h.shape[0] > 1 && h.shape[1] > 1) {
             std::vector<T> c_order(out->size());
             const uint64_t rows = h.shape[0], cols = h.shape[1];
@@ -289,6 +301,20 @@ private:
             }
             p += got;
             n -= static_cast<uint64_t>(got);
+        }
+    }
+
+    // Reads once more at the end of a member's data: libzip compares the
+    // member's CRC-32 only when a read reaches the end, so without this a
+    // corrupted member would load.
+    void expect_end(zip_file_t* f, const std::string& entry) const {
+        uint8_t extra = 0;
+        const zip_int64_t got = zip_fread(f, &extra, 1);
+        if (got < 0) {
+            fail(ErrorKind::format, "'", source_, "': member '", entry, "' is corrupt: ", zip_file_strerror(f));
+        }
+        if (got > 0) {
+            fail(ErrorKind::format, "'", source_, "': member '", entry, "' holds more bytes than its size in the archive");
         }
     }
 
@@ -425,6 +451,11 @@ void save_npz(const Dataset& ds, const std::string& path) {
 }
 
 Dataset load_npz(const std::string& path, const LoadOptions& options) {
+    // libzip reports a path through a regular file (ENOTDIR) as a read
+    // error; check first so every loader names a missing file the same way.
+    if (existing_path_kind(path) == PathKind::directory) {
+        fail(ErrorKind::format, "'", path, "' is a folder, not an .npz file");
+    }
     int code = 0;
     Archive za(zip_open(path.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &code));
     if (!za) fail_open(path, code);

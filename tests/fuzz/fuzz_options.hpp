@@ -1,0 +1,21 @@
+// The load options the .npz fuzz target and its corpus checks share.
+#pragma once
+
+#include <cstdint>
+
+#include "data/load_options.hpp"
+
+namespace pidail {
+
+// 64 MiB: far above any committed seed, and low enough that the fuzzer does
+// not spend its time (and its RSS limit) on large but legal datasets.
+constexpr uint64_t kFuzzMemoryLimit = uint64_t{64} << 20;
+
+inline LoadOptions fuzz_load_options() {
+    LoadOptions options;
+    options.format = FileFormat::npz;
+    options.memory_limit = kFuzzMemoryLimit;
+    return options;
+}
+
+}  // namespace pidail
