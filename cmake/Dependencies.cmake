@@ -12,6 +12,7 @@ pkg_check_modules(PIDAIL_ODE REQUIRED IMPORTED_TARGET ode)      # libode-dev
 pkg_check_modules(PIDAIL_HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)  # libhdf5-dev
 # libzip-dev: its CMake config also demands the zipcmp tools, so use pkg-config.
 pkg_check_modules(PIDAIL_ZIP REQUIRED IMPORTED_TARGET libzip)
+find_package(ZLIB REQUIRED)                                     # zlib1g-dev (CRC-32 of .npz members)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)                # nlohmann-json3-dev
 
 if(PIDAIL_BUILD_TESTS)

@@ -1,6 +1,5 @@
 #include "data/hdf5_file.hpp"
 
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>

@@ -1,6 +1,7 @@
 #include "data/npz.hpp"
 
 #include <zip.h>
+#include <zlib.h>
 
 #include <cstring>
 #include <memory>
@@ -9,6 +10,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/file_status.hpp"
+#include "core/huge_pages.hpp"
 #include "data/npy.hpp"
 
 namespace pidail {
@@ -34,7 +36,18 @@ using Archive = std::unique_ptr<zip_t, ArchiveCloser>;
 struct FileCloser {
     void operator()(zip_file_t* f) const { zip_fclose(f); }
 };
-using MemberFile = std::unique_ptr<zip_file_t, FileCloser>;
+
+// An open member being read. Stored members are read raw (ZIP_FL_COMPRESSED,
+// which for them is the data itself) and their CRC-32 is checked here with
+// zlib: libzip's own checking layer copies the data once more and made
+// loading several times slower.
+struct Member {
+    std::unique_ptr<zip_file_t, FileCloser> file;
+    std::string entry;
+    bool check_crc_here = false;
+    uint32_t expected_crc = 0;
+    uLong crc = 0;
+};
 
 // ---- writing --------------------------------------------------------------
 
@@ -172,8 +185,9 @@ public:
 
     // Opens a member, checks its declared sizes against the archive and
     // returns its parsed header; the member is left positioned at the data.
-    NpyHeader open(const std::string& key, MemberFile* file) const {
+    NpyHeader open(const std::string& key, Member* member) const {
         const std::string entry = key + ".npy";
+        member->entry = entry;
         const zip_int64_t index = zip_name_locate(za_.get(), entry.c_str(), 0);
         if (index < 0) fail(ErrorKind::format, "'", source_, "' has no member '", entry, "'");
         zip_stat_t st;
@@ -203,13 +217,20 @@ public:
             fail(ErrorKind::format, "'", source_, "': member '", entry, "' uses compression method ",
                  st.comp_method, "; only stored and deflated members are read");
         }
-        file->reset(zip_fopen_index(za_.get(), static_cast<zip_uint64_t>(index), 0));
-        if (!*file) {
+        zip_flags_t open_flags = 0;
+        if (st.comp_method == ZIP_CM_STORE && (st.valid & ZIP_STAT_CRC)) {
+            open_flags = ZIP_FL_COMPRESSED;
+            member->check_crc_here = true;
+            member->expected_crc = st.crc;
+            member->crc = crc32_z(0, nullptr, 0);
+        }
+        member->file.reset(zip_fopen_index(za_.get(), static_cast<zip_uint64_t>(index), open_flags));
+        if (!member->file) {
             fail(ErrorKind::format, "'", source_, "': cannot open member '", entry, "': ", zip_strerror(za_.get()));
         }
         uint8_t buffer[kNpyPreambleBytes + kMaxNpyHeaderText];
         const uint64_t first = std::min<uint64_t>(kNpyPreambleBytes, st.size);
-        read_exact(file->get(), buffer, first, entry);
+        read_exact(*member, buffer, first);
         const size_t total = npy_header_total_bytes(buffer, first, entry);
         if (total > st.size) fail(ErrorKind::format, "'", source_, "': member '", entry, "' is truncated");
         // A version 1.0 header with 0 or 1 bytes of text ends inside the bytes
@@ -217,7 +238,7 @@ public:
         if (total < first) {
             fail(ErrorKind::format, "'", source_, "': member '", entry, "' has a .npy header too short to describe an array");
         }
-        read_exact(file->get(), buffer + first, total - first, entry);
+        read_exact(*member, buffer + first, total - first);
         NpyHeader header = parse_npy_header(buffer, total, entry);
         if (header.data_bytes != st.size - total) {
             fail(ErrorKind::format, "'", source_, "': member '", entry, "' holds ", st.size - total,
@@ -227,23 +248,22 @@ public:
     }
 
     NpyHeader header_of(const std::string& key) const {
-        MemberFile f;
-        return open(key, &f);
+        Member m;
+        return open(key, &m);
     }
 
     // Reads a whole member into `out` as `target`, in C order.
     template <class T>
     void read(const std::string& key, NpyTarget target, std::vector<T>* out) const {
-        MemberFile f;
-        const NpyHeader h = open(key, &f);
-        const std::string entry = key + ".npy";
+        Member m;
+        const NpyHeader h = open(key, &m);
         if (!npy_dtype_converts_to(h.dtype, target)) {
             fail(ErrorKind::format, "'", source_, "': '", key, "' has dtype '", h.dtype.descr(),
                  "', which cannot hold ", target == NpyTarget::flag ? "flags" : "integers");
         }
-        out->resize(h.element_count);
+        resize_with_huge_pages(*out, h.element_count);
         if (npy_dtype_is_native(h.dtype, target)) {
-            read_exact(f.get(), out->data(), h.data_bytes, entry);
+            read_exact(m, out->data(), h.data_bytes);
         } else {
             // Convert in bounded chunks so a wide dtype never needs a second
             // copy of the whole column.
@@ -251,14 +271,15 @@ public:
             std::vector<uint8_t> raw(kChunk * static_cast<uint64_t>(h.dtype.size));
             for (uint64_t done = 0; done < h.element_count;) {
                 const uint64_t n = std::min(kChunk, h.element_count - done);
-                read_exact(f.get(), raw.data(), n * static_cast<uint64_t>(h.dtype.size), entry);
+                read_exact(m, raw.data(), n * static_cast<uint64_t>(h.dtype.size));
                 convert_npy_elements(raw.data(), n, h.dtype, target, out->data() + done, done, key);
                 done += n;
             }
         }
-        expect_end(f.get(), entry);
+        expect_end(m);
         if (h.fortran_order && h.shape.size() == 2 && h.shape[0] > 1 && h.shape[1] > 1) {
-            std::vector<T> c_order(out->size());
+            std::vector<T> c_order;
+            resize_with_huge_pages(c_order, out->size());
             const uint64_t rows = h.shape[0], cols = h.shape[1];
             for (uint64_t c = 0; c < cols; ++c) {
                 for (uint64_t r = 0; r < rows; ++r) c_order[r * cols + c] = (*out)[c * rows + r];
@@ -291,30 +312,36 @@ public:
     }
 
 private:
-    void read_exact(zip_file_t* f, void* dst, uint64_t n, const std::string& entry) const {
+    void read_exact(Member& m, void* dst, uint64_t n) const {
         auto* p = static_cast<uint8_t*>(dst);
         while (n > 0) {
-            const zip_int64_t got = zip_fread(f, p, n);
+            const zip_int64_t got = zip_fread(m.file.get(), p, n);
             if (got <= 0) {
-                fail(ErrorKind::format, "'", source_, "': member '", entry, "' is truncated or corrupt",
-                     got < 0 ? std::string(": ") + zip_file_strerror(f) : std::string());
+                fail(ErrorKind::format, "'", source_, "': member '", m.entry, "' is truncated or corrupt",
+                     got < 0 ? std::string(": ") + zip_file_strerror(m.file.get()) : std::string());
             }
+            if (m.check_crc_here) m.crc = crc32_z(m.crc, p, static_cast<z_size_t>(got));
             p += got;
             n -= static_cast<uint64_t>(got);
         }
     }
 
-    // Reads once more at the end of a member's data: libzip compares the
-    // member's CRC-32 only when a read reaches the end, so without this a
-    // corrupted member would load.
-    void expect_end(zip_file_t* f, const std::string& entry) const {
+    // Reads once more at the end of a member's data, which must find nothing,
+    // and checks the member's CRC-32: libzip compares it only when a read
+    // reaches the end, so without this a corrupted member would load.
+    void expect_end(Member& m) const {
         uint8_t extra = 0;
-        const zip_int64_t got = zip_fread(f, &extra, 1);
+        const zip_int64_t got = zip_fread(m.file.get(), &extra, 1);
         if (got < 0) {
-            fail(ErrorKind::format, "'", source_, "': member '", entry, "' is corrupt: ", zip_file_strerror(f));
+            fail(ErrorKind::format, "'", source_, "': member '", m.entry, "' is corrupt: ",
+                 zip_file_strerror(m.file.get()));
         }
         if (got > 0) {
-            fail(ErrorKind::format, "'", source_, "': member '", entry, "' holds more bytes than its size in the archive");
+            fail(ErrorKind::format, "'", source_, "': member '", m.entry,
+                 "' holds more bytes than its size in the archive");
+        }
+        if (m.check_crc_here && m.crc != m.expected_crc) {
+            fail(ErrorKind::format, "'", source_, "': member '", m.entry, "' is corrupt: CRC error");
         }
     }
 

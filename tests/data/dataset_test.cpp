@@ -29,6 +29,12 @@ namespace {
 std::atomic<long> g_allocations_before_failure{-1};  // -1: never fail
 }  // namespace
 
+// GCC 12 cannot see that the replaced new and delete below form a
+// malloc/free pair and warns at every inlined delete; they do match.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 void* operator new(std::size_t size) {
     long left = g_allocations_before_failure.load();
     while (left >= 0) {
