@@ -16,6 +16,7 @@ add_library(pidail_internal STATIC
   data/minari_metadata.cpp
   data/npy.cpp
   data/npz.cpp
+  data/zip_fd_sink.cpp
   data/python_json.cpp
 )
 target_include_directories(pidail_internal PUBLIC

@@ -1,7 +1,11 @@
 #include "data/npz.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
 #include <zip.h>
 #include <zlib.h>
+
+#include <cerrno>
 
 #include <cstring>
 #include <memory>
@@ -12,6 +16,7 @@
 #include "core/file_status.hpp"
 #include "core/huge_pages.hpp"
 #include "data/npy.hpp"
+#include "data/zip_fd_sink.hpp"
 
 namespace pidail {
 namespace {
@@ -130,16 +135,18 @@ PlannedMember column(const char* name, const std::vector<T>& v, std::vector<uint
     return PlannedMember{name, dtype_of<T>(), std::move(shape), v.data()};
 }
 
-void write_archive(const std::string& tmp, std::vector<PlannedMember>& plan) {
-    int code = 0;
-    Archive za(zip_open(tmp.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code));
-    if (!za) {
-        zip_error_t e;
-        zip_error_init_with_code(&e, code);
-        const std::string why = zip_error_strerror(&e);
-        zip_error_fini(&e);
-        fail(ErrorKind::io, "cannot create '", tmp, "': ", why);
+// Closes a file descriptor when the scope ends, whatever happens.
+struct FdCloser {
+    int fd;
+    ~FdCloser() {
+        if (fd >= 0) ::close(fd);
     }
+};
+
+void write_archive(const std::string& tmp, std::vector<PlannedMember>& plan) {
+    FdCloser out{::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC)};
+    if (out.fd < 0) fail(ErrorKind::io, "cannot open '", tmp, "' for writing: ", std::strerror(errno));
+    Archive za(open_zip_writing_to_fd(out.fd, tmp));
     // Sources must outlive zip_close, which is when libzip reads them.
     std::vector<std::unique_ptr<MemberSource>> sources;
     for (const PlannedMember& m : plan) {
