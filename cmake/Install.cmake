@@ -20,5 +20,6 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/pidailConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/pidailConfig.cmake ${PROJECT_BINARY_DIR}/pidailConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pidail)
 
+file(RELATIVE_PATH PIDAIL_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 configure_file(cmake/pidail.pc.in ${PROJECT_BINARY_DIR}/pidail.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/pidail.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
