@@ -86,12 +86,12 @@ PIDAIL_API pidail_status pidail_dataset_create(pidail_dataset** out, int32_t obs
             fail(ErrorKind::invalid_argument, "kind is ", kind_value,
                  "; expected PIDAIL_ACTION_DISCRETE (0) or PIDAIL_ACTION_CONTINUOUS (1)");
         }
-        if (obs_dim < 1 || obs_dim > (1 << 20)) {
-            fail(ErrorKind::invalid_argument, "obs_dim is ", obs_dim, "; it must lie in [1, 1048576]");
+        if (obs_dim < 1 || obs_dim > pidail::kMaxDatasetDim) {
+            fail(ErrorKind::invalid_argument, "obs_dim is ", obs_dim, "; it must lie in [1, ", pidail::kMaxDatasetDim, "]");
         }
-        if (action_dim_or_count < 1 || action_dim_or_count > (1 << 20)) {
+        if (action_dim_or_count < 1 || action_dim_or_count > pidail::kMaxDatasetDim) {
             fail(ErrorKind::invalid_argument, "action_dim_or_count is ", action_dim_or_count,
-                 "; it must lie in [1, 1048576]");
+                 "; it must lie in [1, ", pidail::kMaxDatasetDim, "]");
         }
         *out = new pidail_dataset(pidail::Dataset(shape));
     });
@@ -124,7 +124,8 @@ PIDAIL_API pidail_status pidail_dataset_view_get(const pidail_dataset* ds, pidai
         require_non_null(out, "out");
         // The view is an output struct, so its size comes from the caller; the
         // first release's layout is the smallest accepted.
-        if (out->struct_size < sizeof(pidail_dataset_view) || out->struct_size > sizeof(pidail_dataset_view)) {
+        // Only one layout has been released so far, so only its size is valid.
+        if (out->struct_size != sizeof(pidail_dataset_view)) {
             fail(ErrorKind::bad_def, "out->struct_size is ", out->struct_size, "; set it to sizeof(pidail_dataset_view) (",
                  sizeof(pidail_dataset_view), ")");
         }

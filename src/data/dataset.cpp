@@ -10,10 +10,6 @@
 namespace pidail {
 namespace {
 
-// Vectors and counts far above this are certainly mistakes (an uninitialised
-// int), and keeping dimensions small keeps every size product in range.
-constexpr int32_t kMaxDim = 1 << 20;
-
 template <class T>
 void grow(std::vector<T>& v, size_t extra) {
     const size_t needed = v.size() + extra;
@@ -79,17 +75,17 @@ uint64_t DatasetShape::bytes_per_transition() const {
 }
 
 void validate_shape(const DatasetShape& shape, ErrorKind kind) {
-    if (shape.obs_dim < 1 || shape.obs_dim > kMaxDim) {
-        fail(kind, "obs_dim is ", shape.obs_dim, "; it must lie in [1, ", kMaxDim, "]");
+    if (shape.obs_dim < 1 || shape.obs_dim > kMaxDatasetDim) {
+        fail(kind, "obs_dim is ", shape.obs_dim, "; it must lie in [1, ", kMaxDatasetDim, "]");
     }
     if (shape.kind == ActionKind::discrete) {
-        if (shape.action_count < 1 || shape.action_count > kMaxDim) {
-            fail(kind, "action count is ", shape.action_count, "; it must lie in [1, ", kMaxDim, "]");
+        if (shape.action_count < 1 || shape.action_count > kMaxDatasetDim) {
+            fail(kind, "action count is ", shape.action_count, "; it must lie in [1, ", kMaxDatasetDim, "]");
         }
         if (shape.action_dim != 1) fail(ErrorKind::internal, "discrete shape with action_dim ", shape.action_dim);
     } else {
-        if (shape.action_dim < 1 || shape.action_dim > kMaxDim) {
-            fail(kind, "action dimension is ", shape.action_dim, "; it must lie in [1, ", kMaxDim, "]");
+        if (shape.action_dim < 1 || shape.action_dim > kMaxDatasetDim) {
+            fail(kind, "action dimension is ", shape.action_dim, "; it must lie in [1, ", kMaxDatasetDim, "]");
         }
         if (shape.action_count != 0) fail(ErrorKind::internal, "continuous shape with action_count ", shape.action_count);
     }

@@ -14,6 +14,11 @@ namespace pidail {
 
 enum class ActionKind { discrete, continuous };
 
+// The largest observation length, action length or action count a dataset
+// accepts. Values far above it are certainly mistakes (an uninitialised int),
+// and keeping dimensions this small keeps every size product in range.
+constexpr int32_t kMaxDatasetDim = 1 << 20;
+
 struct DatasetShape {
     int32_t obs_dim = 0;
     ActionKind kind = ActionKind::discrete;

@@ -45,9 +45,24 @@ bool read_text(const std::string& path, std::string* text) {
     return true;
 }
 
+// Real metadata nests a few levels (a Box over images: a list per axis).
+// The parse itself keeps its own stack, but copying, printing and comparing
+// a json value recurse once per level, so deeper input could overflow the
+// caller's stack.
+constexpr int kMaxMetadataDepth = 256;
+
 json parse(const std::string& text, const std::string& path, const char* what) {
+    // `depth` is the number of containers around the one being opened.
+    const json::parser_callback_t limit_depth = [&](int depth, json::parse_event_t event, json&) {
+        if ((event == json::parse_event_t::object_start || event == json::parse_event_t::array_start) &&
+            depth >= kMaxMetadataDepth) {
+            fail(ErrorKind::format, "'", path, "': ", what, " nests lists and objects more than ", kMaxMetadataDepth,
+                 " levels deep");
+        }
+        return true;
+    };
     try {
-        return json::parse(python_json_to_rfc8259(text));
+        return json::parse(python_json_to_rfc8259(text), limit_depth);
     } catch (const json::exception& e) {
         fail(ErrorKind::format, "'", path, "': ", what, " is not valid JSON: ", e.what());
     }
@@ -102,10 +117,18 @@ MinariSpace parse_space(const json& root, const char* key, const std::string& pa
 }  // namespace
 
 MinariMetadata read_minari_metadata(const std::string& path) {
+    std::string text;
+    if (!read_text(path, &text)) {
+        MinariMetadata absent;
+        absent.path = path;
+        return absent;
+    }
+    return parse_minari_metadata(text, path);
+}
+
+MinariMetadata parse_minari_metadata(const std::string& text, const std::string& path) {
     MinariMetadata meta;
     meta.path = path;
-    std::string text;
-    if (!read_text(path, &text)) return meta;
     meta.present = true;
     const json root = parse(text, path, "the file");
     if (!root.is_object()) fail(ErrorKind::format, "'", path, "' holds ", root.type_name(), ", not a JSON object");

@@ -32,4 +32,9 @@ struct MinariMetadata {
 // malformed one Error(format) naming the file and the key.
 MinariMetadata read_minari_metadata(const std::string& path);
 
+// Parses `text`, the contents of a metadata.json; `path` names it in the
+// result and in messages. Malformed text is Error(format), never anything
+// else (read_minari_metadata's parser, also the fuzz target's entry point).
+MinariMetadata parse_minari_metadata(const std::string& text, const std::string& path);
+
 }  // namespace pidail

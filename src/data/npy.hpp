@@ -48,8 +48,10 @@ NpyHeader parse_npy_header(const uint8_t* bytes, size_t size, const std::string&
 // so the data starts at a multiple of 64 bytes).
 std::string make_npy_header(const NpyDType& dtype, const std::vector<uint64_t>& shape);
 
-// What a raw element becomes. Conversions are exact or fail: integers must fit
-// their target, flags must be 0 or 1, doubles must fit a float.
+// What a raw element becomes. Integer targets are exact or fail (values must
+// fit, flags must be 0 or 1); float32 targets round like numpy's astype
+// (float64 and integers above 2^24 lose precision) but fail on a finite value
+// outside the float32 range.
 enum class NpyTarget { float32, int32, int64, flag };
 
 // Converts `count` elements of `dtype` starting at `src` into `dst` (an array

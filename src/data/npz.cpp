@@ -144,11 +144,15 @@ struct FdCloser {
 };
 
 void write_archive(const std::string& tmp, std::vector<PlannedMember>& plan) {
+    // Declaration order is destruction order reversed: the archive goes
+    // first, so libzip never calls back into a freed member source or
+    // writes to a closed fd. Sources must outlive zip_close, which is when
+    // libzip reads them.
     FdCloser out{::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC)};
     if (out.fd < 0) fail(ErrorKind::io, "cannot open '", tmp, "' for writing: ", std::strerror(errno));
-    Archive za(open_zip_writing_to_fd(out.fd, tmp));
-    // Sources must outlive zip_close, which is when libzip reads them.
     std::vector<std::unique_ptr<MemberSource>> sources;
+    sources.reserve(plan.size());
+    Archive za(open_zip_writing_to_fd(out.fd, tmp));
     for (const PlannedMember& m : plan) {
         auto src = std::make_unique<MemberSource>();
         zip_error_init(&src->error);
@@ -167,7 +171,9 @@ void write_archive(const std::string& tmp, std::vector<PlannedMember>& plan) {
         }
         // Stored, not deflated: np.savez does the same, and float columns
         // barely compress while loading stays a plain copy.
-        zip_set_file_compression(za.get(), static_cast<zip_uint64_t>(index), ZIP_CM_STORE, 0);
+        if (zip_set_file_compression(za.get(), static_cast<zip_uint64_t>(index), ZIP_CM_STORE, 0) != 0) {
+            fail(ErrorKind::io, "cannot store '", entry, "' in '", tmp, "': ", zip_strerror(za.get()));
+        }
         if (zip_file_set_dostime(za.get(), static_cast<zip_uint64_t>(index), kMemberDosTime, kMemberDosDate, 0) != 0) {
             fail(ErrorKind::io, "cannot set the time of '", entry, "' in '", tmp, "': ", zip_strerror(za.get()));
         }
@@ -372,9 +378,9 @@ Dataset read_dataset(const NpzReader& r) {
              "; this pidail reads version ", kNpzFormatVersion);
     }
     const int64_t action_count = r.scalar("action_count");
-    if (action_count < 0 || action_count > (1 << 20)) {
+    if (action_count < 0 || action_count > kMaxDatasetDim) {
         fail(ErrorKind::format, "'", r.source(), "': action_count is ", action_count,
-             "; it must be 0 (continuous actions) or a number of discrete actions up to 1048576");
+             "; it must be 0 (continuous actions) or a number of discrete actions up to ", kMaxDatasetDim);
     }
 
     const NpyHeader obs = r.header_of("obs");
@@ -384,8 +390,8 @@ Dataset read_dataset(const NpzReader& r) {
     }
     const uint64_t n = obs.shape[0];
     DatasetShape shape;
-    if (obs.shape[1] < 1 || obs.shape[1] > (1u << 20)) {
-        fail(ErrorKind::format, "'", r.source(), "': 'obs' has ", obs.shape[1], " columns; obs_dim must lie in [1, 1048576]");
+    if (obs.shape[1] < 1 || obs.shape[1] > static_cast<uint64_t>(kMaxDatasetDim)) {
+        fail(ErrorKind::format, "'", r.source(), "': 'obs' has ", obs.shape[1], " columns; obs_dim must lie in [1, ", kMaxDatasetDim, "]");
     }
     shape.obs_dim = static_cast<int32_t>(obs.shape[1]);
     const NpyHeader actions = r.header_of("actions");
@@ -398,7 +404,7 @@ Dataset read_dataset(const NpzReader& r) {
         shape.kind = ActionKind::continuous;
         shape.action_count = 0;
         if (actions.shape.size() != 2 || actions.shape[0] != n || actions.shape[1] < 1 ||
-            actions.shape[1] > (1u << 20)) {
+            actions.shape[1] > static_cast<uint64_t>(kMaxDatasetDim)) {
             fail(ErrorKind::format, "'", r.source(), "': 'actions' has shape ",
                  NpzReader::describe_shape(actions.shape), "; continuous actions (action_count 0) need (",
                  n, ", action_dim)");

@@ -18,31 +18,36 @@ struct FdSink {
     std::vector<uint8_t> buffer;  // bytes not yet written, belonging at the current offset
     zip_error_t error{};
 
-    // Writes out the buffer; false (with error set) when the system refuses.
-    bool flush() {
-        const uint8_t* p = buffer.data();
-        size_t left = buffer.size();
-        while (left > 0) {
-            const ssize_t n = ::write(fd, p, left);
+    // Writes all of [p, p+len) to the fd; false (with error set) when refused.
+    bool write_through(const uint8_t* p, size_t len) {
+        while (len > 0) {
+            const ssize_t n = ::write(fd, p, len);
             if (n < 0 && errno == EINTR) continue;
             if (n <= 0) {
                 zip_error_set(&error, ZIP_ER_WRITE, n < 0 ? errno : ENOSPC);
                 return false;
             }
             p += n;
-            left -= static_cast<size_t>(n);
+            len -= static_cast<size_t>(n);
         }
+        return true;
+    }
+
+    bool flush() {
+        if (!write_through(buffer.data(), buffer.size())) return false;
         buffer.clear();
         return true;
     }
 
+    // The buffer's capacity is reserved up front (BEGIN_WRITE), so appending
+    // never allocates and nothing here can throw into libzip's C frames.
     zip_int64_t write(const void* data, zip_uint64_t len) {
-        if (buffer.size() + len > kBufferBytes && !flush()) return -1;
-        if (len >= kBufferBytes) {
-            buffer.assign(static_cast<const uint8_t*>(data), static_cast<const uint8_t*>(data) + len);
-            if (!flush()) return -1;
+        const auto* p = static_cast<const uint8_t*>(data);
+        if (buffer.size() + len > buffer.capacity() && !flush()) return -1;
+        if (len > buffer.capacity()) {
+            if (!write_through(p, static_cast<size_t>(len))) return -1;
         } else {
-            buffer.insert(buffer.end(), static_cast<const uint8_t*>(data), static_cast<const uint8_t*>(data) + len);
+            buffer.insert(buffer.end(), p, p + len);
         }
         return static_cast<zip_int64_t>(len);
     }
@@ -86,7 +91,6 @@ zip_int64_t sink_callback(void* user, void* data, zip_uint64_t len, zip_source_c
         }
         case ZIP_SOURCE_BEGIN_WRITE:
             sink->buffer.clear();
-            sink->buffer.reserve(kBufferBytes);
             if (ftruncate(sink->fd, 0) != 0 || lseek(sink->fd, 0, SEEK_SET) != 0) {
                 zip_error_set(&sink->error, ZIP_ER_WRITE, errno);
                 return -1;
@@ -101,8 +105,9 @@ zip_int64_t sink_callback(void* user, void* data, zip_uint64_t len, zip_source_c
         case ZIP_SOURCE_TELL_WRITE: return sink->tell();
         case ZIP_SOURCE_COMMIT_WRITE: return sink->flush() ? 0 : -1;
         case ZIP_SOURCE_ROLLBACK_WRITE: sink->buffer.clear(); return 0;
-        // An archive left without members is still written as an empty
-        // archive: replace_file_atomically owns the file, not libzip.
+        // libzip asks to remove the output when the archive has no members;
+        // the file belongs to replace_file_atomically, which keeps or removes
+        // it, so there is nothing to do here.
         case ZIP_SOURCE_REMOVE: return 0;
         case ZIP_SOURCE_ERROR: return zip_error_to_data(&sink->error, data, len);
         case ZIP_SOURCE_FREE:
@@ -126,6 +131,12 @@ zip_int64_t sink_callback(void* user, void* data, zip_uint64_t len, zip_source_c
 zip_t* open_zip_writing_to_fd(int fd, const std::string& name) {
     auto* sink = new FdSink;
     sink->fd = fd;
+    try {
+        sink->buffer.reserve(kBufferBytes);
+    } catch (...) {
+        delete sink;
+        throw;
+    }
     zip_error_init(&sink->error);
     zip_error_t error;
     zip_error_init(&error);

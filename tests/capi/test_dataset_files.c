@@ -9,7 +9,9 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <signal.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -515,6 +517,45 @@ static void test_save_replaces_existing_file(void) {
     pidail_dataset_free(a);
 }
 
+/* A save that the system refuses halfway through writing (the file-size
+ * limit is lowered below the new file's size, so write() fails with EFBIG)
+ * returns PIDAIL_EIO and leaves the existing file byte for byte as it was,
+ * with no temporary file left beside it. */
+static void test_failed_save_keeps_existing_file(void) {
+    static const int64_t small[] = {2};
+    static const int64_t big[] = {400, 400, 400};
+    static const char* const names[] = {"data.npz"};
+    pidail_dataset* a = dataset_make(3, PIDAIL_ACTION_DISCRETE, 4, small, 1, true, 2);
+    pidail_dataset* b = dataset_make(16, PIDAIL_ACTION_CONTINUOUS, 4, big, 3, true, 9);
+    char dir[256], path[512];
+    size_t before_size = 0, after_size = 0;
+    unsigned char *before, *after;
+    struct rlimit old_limit, low_limit;
+    int stray = 0;
+    fresh_dir(dir, sizeof dir, "refused");
+    path_in(path, sizeof path, dir, "data.npz");
+    REQUIRE_STATUS(pidail_dataset_save(a, path), PIDAIL_OK);
+    before = read_bytes(path, &before_size);
+
+    REQUIRE(getrlimit(RLIMIT_FSIZE, &old_limit) == 0);
+    low_limit = old_limit;
+    low_limit.rlim_cur = 16384; /* the new file needs about 100 KB */
+    signal(SIGXFSZ, SIG_IGN);   /* get EFBIG from write() instead of the signal */
+    REQUIRE(setrlimit(RLIMIT_FSIZE, &low_limit) == 0);
+    CHECK_STATUS(pidail_dataset_save(b, path), PIDAIL_EIO);
+    REQUIRE(setrlimit(RLIMIT_FSIZE, &old_limit) == 0);
+    signal(SIGXFSZ, SIG_DFL);
+    CHECK_MESSAGE_HAS("data.npz");
+
+    after = read_bytes(path, &after_size);
+    CHECK(after_size == before_size && memcmp(before, after, before_size) == 0);
+    CHECK(list_directory(dir, names, 1, &stray) == 1 && stray == 0);
+    free(before);
+    free(after);
+    pidail_dataset_free(b);
+    pidail_dataset_free(a);
+}
+
 /* ---- pidail_dataset_load_def ---------------------------------------------- */
 
 typedef struct padded_def {
@@ -669,6 +710,7 @@ int main(void) {
     RUN(test_save_into_missing_directory);
     RUN(test_save_onto_a_directory);
     RUN(test_save_replaces_existing_file);
+    RUN(test_failed_save_keeps_existing_file);
     RUN(test_def_init);
     RUN(test_load_ex_defs);
     pidail_dataset_free(NULL); /* a no-op */

@@ -4,7 +4,6 @@ if(TARGET dataset_roundtrip)
     add_test(NAME interop.numpy_roundtrip
       COMMAND ${PIDAIL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/numpy_roundtrip.py
               --example $<TARGET_FILE:dataset_roundtrip> --workdir ${CMAKE_CURRENT_BINARY_DIR}/numpy)
-    set_tests_properties(interop.numpy_roundtrip PROPERTIES SKIP_RETURN_CODE 77)
   else()
     # No Python on this machine: report the test as skipped rather than hide it.
     add_test(NAME interop.numpy_roundtrip COMMAND ${CMAKE_COMMAND} -E echo "python3 not found: skipped")

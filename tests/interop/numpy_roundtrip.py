@@ -8,7 +8,9 @@
    no demonstrator column) and writes one from scratch; pidail must load each
    back to exactly the same contents.
 
-Exit status 77 tells ctest the test was skipped: only when numpy is missing.
+CMake registers this test only when Python is found (elsewhere it is reported
+as skipped); with Python present, a missing numpy is a failure, because
+scripts/install-deps.sh installs it.
 """
 import argparse
 import os
@@ -18,8 +20,7 @@ import sys
 try:
     import numpy as np
 except ImportError:
-    print("numpy is not installed: skipped")
-    sys.exit(77)
+    sys.exit("numpy is not installed for this Python: run scripts/install-deps.sh")
 
 EPISODES, OBS_DIM, ACTION_DIM, ACTION_COUNT = 5, 3, 2, 3
 
