@@ -40,12 +40,16 @@ bool file_has_signature(std::FILE* f) {
 // HDF5 first noticed the problem, e.g. "truncated file: eof = ..."), which
 // is then cleared.
 std::string hdf5_reason() {
-    std::string reason;
+    // The callback runs inside HDF5's C code (holding its global lock), so it
+    // only records a pointer; the string is built after H5Ewalk2 returns and
+    // before the stack is cleared, while the description is still alive.
+    const char* innermost = nullptr;
     auto walk = [](unsigned n, const H5E_error2_t* err, void* data) -> herr_t {
-        if (n == 0 && err->desc != nullptr) *static_cast<std::string*>(data) = err->desc;
+        if (n == 0) *static_cast<const char**>(data) = err->desc;
         return 0;
     };
-    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, walk, &reason);
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, walk, &innermost);
+    std::string reason = innermost != nullptr ? innermost : "";
     H5Eclear2(H5E_DEFAULT);
     return reason.empty() ? "unknown HDF5 error" : reason;
 }

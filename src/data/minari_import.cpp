@@ -290,13 +290,16 @@ std::vector<int32_t> read_discrete_actions(const Hdf5File& file, const EpisodeLa
     const int64_t count = plan.shape.action_count;
     file.visit_integers(e.actions, [&](const int64_t* values, uint64_t first, uint64_t n) {
         for (uint64_t i = 0; i < n; ++i) {
-            // Compare before subtracting, so that no value can overflow.
-            if (values[i] < plan.start || values[i] - plan.start >= count) {
+            // The offset from start, computed in unsigned arithmetic: any
+            // start and value from the file give a defined result, and a
+            // value below start wraps to a huge offset that fails the test.
+            const uint64_t offset = static_cast<uint64_t>(values[i]) - static_cast<uint64_t>(plan.start);
+            if (offset >= static_cast<uint64_t>(count)) {
                 fail(ErrorKind::format, file.where(), Hdf5File::element_name(e.actions, first + i), " is ", values[i],
-                     "; the action space Discrete(n=", count, ", start=", plan.start, ") holds ", plan.start, " to ",
-                     plan.start + count - 1);
+                     "; the action space Discrete(n=", count, ", start=", plan.start, ") holds the ", count,
+                     " values from ", plan.start);
             }
-            actions[first + i] = static_cast<int32_t>(values[i] - plan.start);
+            actions[first + i] = static_cast<int32_t>(offset);
         }
     });
     return actions;

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -272,6 +274,30 @@ TEST(hdf5Minari, NonFiniteObservationsAreRejected) {
 TEST(hdf5Minari, ActionsOutsideTheDiscreteSpaceAreRejected) {
     expect_failure("minari_action_out_of_range", ErrorKind::format,
                    {"episode_0/actions[3] is 2", "Discrete(n=2, start=0)"});
+}
+
+// A Discrete start at the edge of int64 must not make "action - start"
+// overflow (it used to wrap, accepting every action as 0): the offset is
+// computed without overflow and the stored 0/1 actions lie outside the space.
+TEST(hdf5Minari, ExtremeDiscreteStartsRejectTheActionsWithoutOverflow) {
+    namespace fs = std::filesystem;
+    for (const char* start : {"-9223372036854775808", "9223372036854775807"}) {
+        const fs::path dir = fs::temp_directory_path() / ("pidail-minari-start-" + std::to_string(getpid()));
+        fs::remove_all(dir);
+        fs::create_directories(dir / "data");
+        fs::copy_file(fixture("minari_cartpole/data/main_data.hdf5"), dir / "data" / "main_data.hdf5");
+        std::ofstream(dir / "data" / "metadata.json")
+            << R"({"data_format": "hdf5", "action_space": "{\"type\": \"Discrete\", \"n\": 2, \"start\": )"
+            << start << R"(}"})";
+        try {
+            (void)load_minari(dir.string(), LoadOptions{});
+            ADD_FAILURE() << "start " << start << ": the actions 0 and 1 loaded";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.kind(), ErrorKind::format) << e.what();
+            EXPECT_NE(std::string(e.what()).find(std::string("start=") + start), std::string::npos) << e.what();
+        }
+        fs::remove_all(dir);
+    }
 }
 
 TEST(hdf5Minari, TruncatedFilesAreFormatErrors) {
