@@ -10,16 +10,10 @@
 #include <cstring>
 
 #include "core/error.hpp"
+#include "core/file_status.hpp"
 
 namespace pidail {
 namespace {
-
-std::string directory_of(const std::string& path) {
-    const auto slash = path.find_last_of('/');
-    if (slash == std::string::npos) return ".";
-    if (slash == 0) return "/";
-    return path.substr(0, slash);
-}
 
 // Creates an empty temporary file beside `path` with O_EXCL (never reusing a
 // name another writer holds) and returns its name and the permission bits
@@ -27,7 +21,7 @@ std::string directory_of(const std::string& path) {
 std::string create_temporary(const std::string& path, mode_t* mode_out) {
     static std::atomic<unsigned> counter{0};
     for (int attempt = 0; attempt < 100; ++attempt) {
-        const std::string tmp = path + ".tmp-" + std::to_string(getpid()) + "-" +
+        std::string tmp = path + ".tmp-" + std::to_string(getpid()) + "-" +
                                 std::to_string(counter.fetch_add(1));
         const int fd = open(tmp.c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, 0666);
         if (fd < 0 && errno == EEXIST) continue;
@@ -66,8 +60,7 @@ void flush_to_disk(const std::string& file) {
 
 void replace_file_atomically(const std::string& path,
                              const std::function<void(const std::string& tmp_path)>& write) {
-    struct stat target {};
-    if (stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode)) {
+    if (is_directory(path)) {
         fail(ErrorKind::invalid_argument, "path '", path, "' is a directory, not a file");
     }
     mode_t mode = 0644;
@@ -87,7 +80,7 @@ void replace_file_atomically(const std::string& path,
     }
     // The rename is done; flushing the directory makes it survive a power
     // cut. If that fails the new file is still in place, so it is not an error.
-    const int dir = open(directory_of(path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    const int dir = open(parent_directory(path).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dir >= 0) {
         fsync(dir);
         close(dir);

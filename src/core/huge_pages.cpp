@@ -8,14 +8,16 @@ namespace pidail {
 
 void prefer_huge_pages(void* data, size_t bytes) noexcept {
     constexpr size_t kMinBytes = size_t{4} << 20;
-    constexpr uintptr_t kPage = 4096;
+    constexpr size_t kPage = 4096;
     if (data == nullptr || bytes < kMinBytes) return;
-    const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kPage - 1) & ~(kPage - 1);
-    const uintptr_t end = reinterpret_cast<uintptr_t>(data) + bytes;
-    if (end <= begin) return;
+    // madvise needs a page-aligned start: skip to the first page boundary.
+    auto* first = static_cast<char*>(data);
+    const size_t misalignment = reinterpret_cast<uintptr_t>(first) % kPage;
+    const size_t skip = misalignment == 0 ? 0 : kPage - misalignment;
+    if (skip >= bytes) return;
 #ifdef MADV_HUGEPAGE
     // Advice only: failure (no THP support, odd mapping) changes nothing.
-    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    madvise(first + skip, bytes - skip, MADV_HUGEPAGE);
 #endif
 }
 

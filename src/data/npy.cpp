@@ -167,10 +167,11 @@ void store(Src v, NpyTarget target, void* dst, uint64_t i, uint64_t index, const
                     fail(ErrorKind::format, "'", key, "'[", index, "] is ", +v, ", outside the ",
                          to32 ? "int32" : "int64", " range");
                 }
+                // int8 elements are numbers, not characters: sign-extend them.
                 if (to32) {
-                    static_cast<int32_t*>(dst)[i] = static_cast<int32_t>(v);
+                    static_cast<int32_t*>(dst)[i] = static_cast<int32_t>(v);  // NOLINT(bugprone-signed-char-misuse)
                 } else {
-                    static_cast<int64_t*>(dst)[i] = static_cast<int64_t>(v);
+                    static_cast<int64_t*>(dst)[i] = static_cast<int64_t>(v);  // NOLINT(bugprone-signed-char-misuse)
                 }
                 return;
             }
@@ -285,14 +286,15 @@ NpyHeader parse_npy_header(const uint8_t* bytes, size_t size, const std::string&
     return out;
 }
 
+std::string describe_shape(const std::vector<uint64_t>& shape) {
+    std::string s = "(";
+    for (size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
+    return s + (shape.size() == 1 ? ",)" : ")");
+}
+
 std::string make_npy_header(const NpyDType& dtype, const std::vector<uint64_t>& shape) {
-    std::string dict = "{'descr': '" + dtype.descr() + "', 'fortran_order': False, 'shape': (";
-    for (size_t i = 0; i < shape.size(); ++i) {
-        if (i > 0) dict += ", ";
-        dict += std::to_string(shape[i]);
-    }
-    if (shape.size() == 1) dict += ",";
-    dict += "), }";
+    std::string dict =
+        "{'descr': '" + dtype.descr() + "', 'fortran_order': False, 'shape': " + describe_shape(shape) + ", }";
     // As numpy does (checked against numpy 1.24.2): leave room for the first
     // dimension to grow to 21 digits in place, then pad with spaces and end
     // with a newline so that magic (6) + version (2) + length (2) + text is a

@@ -77,7 +77,7 @@ zip_int64_t member_callback(void* user, void* out, zip_uint64_t len, zip_source_
             while (n < len && m->offset < total) {
                 if (m->offset < m->header.size()) {
                     const uint64_t k = std::min<uint64_t>(len - n, m->header.size() - m->offset);
-                    std::memcpy(dst + n, m->header.data() + m->offset, k);
+                    std::memcpy(dst + n, m->header.data() + m->offset, k);  // NOLINT(bugprone-not-null-terminated-result): bytes, not a C string
                     n += k;
                     m->offset += k;
                 } else {
@@ -182,7 +182,7 @@ void write_archive(const std::string& tmp, std::vector<PlannedMember>& plan) {
     if (zip_close(za.get()) != 0) {
         fail(ErrorKind::io, "cannot write '", tmp, "': ", zip_strerror(za.get()));
     }
-    za.release();  // zip_close freed it
+    static_cast<void>(za.release());  // zip_close freed it
 }
 
 // ---- reading --------------------------------------------------------------
@@ -318,12 +318,6 @@ public:
     const std::string& source() const { return source_; }
     const LoadOptions& options() const { return options_; }
 
-    static std::string describe_shape(const std::vector<uint64_t>& shape) {
-        std::string s = "(";
-        for (size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
-        return s + (shape.size() == 1 ? ",)" : ")");
-    }
-
 private:
     void read_exact(Member& m, void* dst, uint64_t n) const {
         auto* p = static_cast<uint8_t*>(dst);
@@ -367,7 +361,7 @@ void expect_shape(const NpzReader& r, const std::string& key, const NpyHeader& h
                   const std::vector<uint64_t>& want) {
     if (h.shape != want) {
         fail(ErrorKind::format, "'", r.source(), "': '", key, "' has shape ",
-             NpzReader::describe_shape(h.shape), "; expected ", NpzReader::describe_shape(want));
+             describe_shape(h.shape), "; expected ", describe_shape(want));
     }
 }
 
@@ -385,7 +379,7 @@ Dataset read_dataset(const NpzReader& r) {
 
     const NpyHeader obs = r.header_of("obs");
     if (obs.shape.size() != 2) {
-        fail(ErrorKind::format, "'", r.source(), "': 'obs' has shape ", NpzReader::describe_shape(obs.shape),
+        fail(ErrorKind::format, "'", r.source(), "': 'obs' has shape ", describe_shape(obs.shape),
              "; expected (transitions, obs_dim)");
     }
     const uint64_t n = obs.shape[0];
@@ -406,7 +400,7 @@ Dataset read_dataset(const NpzReader& r) {
         if (actions.shape.size() != 2 || actions.shape[0] != n || actions.shape[1] < 1 ||
             actions.shape[1] > static_cast<uint64_t>(kMaxDatasetDim)) {
             fail(ErrorKind::format, "'", r.source(), "': 'actions' has shape ",
-                 NpzReader::describe_shape(actions.shape), "; continuous actions (action_count 0) need (",
+                 describe_shape(actions.shape), "; continuous actions (action_count 0) need (",
                  n, ", action_dim)");
         }
         shape.action_dim = static_cast<int32_t>(actions.shape[1]);

@@ -78,8 +78,8 @@ zip_int64_t sink_callback(void* user, void* data, zip_uint64_t len, zip_source_c
     switch (cmd) {
         // The archive starts empty: reading it yields nothing.
         case ZIP_SOURCE_OPEN:
-        case ZIP_SOURCE_CLOSE: return 0;
-        case ZIP_SOURCE_READ: return 0;
+        case ZIP_SOURCE_CLOSE:
+        case ZIP_SOURCE_READ:
         case ZIP_SOURCE_SEEK:
         case ZIP_SOURCE_TELL: return 0;
         case ZIP_SOURCE_STAT: {
