@@ -2,19 +2,19 @@
 // per step at the root, cut into episodes by terminals, timeouts or a step
 // limit. docs/formats.md, "D4RL HDF5", lists every rule applied here.
 #include <algorithm>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/error.hpp"
 #include "data/hdf5_checks.hpp"
 #include "data/hdf5_file.hpp"
 #include "data/hdf5_import.hpp"
+#include "data/npy.hpp"
 
 namespace pidail {
 namespace {
-
-// Dataset's own bound on the number of discrete actions.
-constexpr int64_t kMaxActionCount = int64_t{1} << 20;
 
 // How a run of rows ends.
 enum class RunEnd { terminal, timeout, partial };
@@ -34,34 +34,28 @@ struct D4rlLayout {
 
 // The dataset `key`, or false when it is absent and optional.
 bool root_array(const Hdf5File& file, const char* key, bool required, bool space_value, Hdf5ArrayInfo* out) {
-    switch (file.kind_of(key)) {
-        case Hdf5NodeKind::dataset: *out = file.array_info(key); return true;
-        case Hdf5NodeKind::missing:
-            if (!required) return false;
-            fail(ErrorKind::format, file.where(), "there is no dataset '", key,
-                 "'; a D4RL file needs observations, actions, rewards and terminals at the root");
-        case Hdf5NodeKind::group:
-            if (space_value) fail_composite_space(file, key);
-            fail(ErrorKind::format, file.where(), key, " is a group; expected a dataset");
-        case Hdf5NodeKind::other: break;
+    std::optional<Hdf5ArrayInfo> info = find_array(file, key, space_value);
+    if (info) {
+        *out = std::move(*info);
+        return true;
     }
-    fail(ErrorKind::format, file.where(), key, " is neither a dataset nor a group");
+    if (!required) return false;
+    fail(ErrorKind::format, file.where(), "there is no dataset '", key,
+         "'; a D4RL file needs observations, actions, rewards and terminals at the root");
 }
 
-void expect_rows(const Hdf5File& file, const Hdf5ArrayInfo& info, uint64_t rows) {
-    const uint64_t got = info.dims.empty() ? 0 : info.dims[0];
-    if (info.dims.empty() || got != rows) {
-        fail(ErrorKind::format, file.where(), info.name, " has ",
-             info.dims.empty() ? std::string("no rows (a scalar)") : std::to_string(got) + " rows", " but observations has ",
-             rows, "; every D4RL array must have the same number of rows");
-    }
+// Every array has as many rows as observations.
+void expect_observation_rows(const Hdf5File& file, const Hdf5ArrayInfo& info, uint64_t rows) {
+    expect_rows(file, info, rows,
+                " but observations has " + std::to_string(rows) +
+                    "; every D4RL array must have the same number of rows");
 }
 
 // (N,) or (N, 1), which D4RL's get_dataset squeezes to (N,).
 void expect_column(const Hdf5File& file, const Hdf5ArrayInfo& info, uint64_t rows) {
-    expect_rows(file, info, rows);
+    expect_observation_rows(file, info, rows);
     if (info.dims.size() > 2 || (info.dims.size() == 2 && info.dims[1] != 1)) {
-        fail(ErrorKind::format, file.where(), info.name, " has shape ", info.describe_dims(), "; expected (", rows,
+        fail(ErrorKind::format, file.where(), info.name, " has shape ", describe_shape(info.dims), "; expected (", rows,
              ",) or (", rows, ", 1)");
     }
 }
@@ -79,19 +73,16 @@ D4rlLayout describe(const Hdf5File& file) {
     }
     d.rows = d.observations.dims[0];
     if (d.rows == 0) fail(ErrorKind::format, file.where(), "observations has no rows; the file holds no steps");
-    expect_rows(file, d.actions, d.rows);
+    expect_observation_rows(file, d.actions, d.rows);
     expect_column(file, d.rewards, d.rows);
     expect_column(file, d.terminals, d.rows);
     if (d.has_timeouts) expect_column(file, d.timeouts, d.rows);
     if (d.has_next_observations && d.next_observations.dims != d.observations.dims) {
-        fail(ErrorKind::format, file.where(), "next_observations has shape ", d.next_observations.describe_dims(),
-             " but observations has ", d.observations.describe_dims());
+        fail(ErrorKind::format, file.where(), "next_observations has shape ", describe_shape(d.next_observations.dims),
+             " but observations has ", describe_shape(d.observations.dims));
     }
-    for (const Hdf5ArrayInfo* info : {&d.observations, &d.actions, &d.rewards}) {
-        if (info->value_class == Hdf5ValueClass::other) {
-            fail(ErrorKind::format, file.where(), info->name, " has dtype ", info->dtype, "; expected numbers");
-        }
-    }
+    require_numeric(file, {&d.observations, &d.actions, &d.rewards});
+    if (d.has_next_observations) require_numeric(file, {&d.next_observations});
     return d;
 }
 
@@ -141,19 +132,8 @@ void read_actions(const Hdf5File& file, const Hdf5ArrayInfo& info, DatasetShape*
         return;
     }
     c->discrete_actions.resize(info.elements);
-    int64_t largest = 0;
-    file.visit_integers(info, [&](const int64_t* values, uint64_t first, uint64_t n) {
-        for (uint64_t i = 0; i < n; ++i) {
-            if (values[i] < 0 || values[i] >= kMaxActionCount) {
-                fail(ErrorKind::format, file.where(), Hdf5File::element_name(info, first + i), " is ", values[i],
-                     "; discrete actions must lie in [0, ", kMaxActionCount, ")");
-            }
-            largest = std::max(largest, values[i]);
-            c->discrete_actions[first + i] = static_cast<int32_t>(values[i]);
-        }
-    });
     // Integer actions are Discrete with as many actions as the file uses.
-    shape->action_count = static_cast<int32_t>(largest + 1);
+    shape->action_count = read_uncounted_actions(file, info, "", c->discrete_actions.data());
 }
 
 }  // namespace
@@ -259,12 +239,7 @@ Dataset load_d4rl(const std::string& path, const LoadOptions& options) {
         c.continuous_actions.resize(transitions * action_dim);
     }
     c.rewards.resize(transitions);
-    try {
-        return Dataset(shape, std::move(c), false, ErrorKind::format);
-    } catch (const Error& err) {
-        if (err.kind() != ErrorKind::format) throw;
-        fail(ErrorKind::format, file.where(), err.what());
-    }
+    return with_file_context(file, "", [&] { return Dataset(shape, std::move(c), false, ErrorKind::format); });
 }
 
 }  // namespace pidail

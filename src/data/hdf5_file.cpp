@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/file_status.hpp"
 #include "data/hdf5_import.hpp"
+#include "data/npy.hpp"
 
 namespace pidail {
 namespace {
@@ -114,10 +115,29 @@ uint64_t Hdf5ArrayInfo::row_elements() const {
     return n;
 }
 
-std::string Hdf5ArrayInfo::describe_dims() const {
-    std::string s = "(";
-    for (size_t i = 0; i < dims.size(); ++i) s += (i ? ", " : "") + std::to_string(dims[i]);
-    return s + (dims.size() == 1 ? ",)" : ")");
+Hdf5ErrorPrintingOff::Hdf5ErrorPrintingOff() {
+    // As HDF5's own H5E_BEGIN_TRY does: ask which form of handler is set,
+    // since each form can only be read back by its own getter.
+    if (H5Eauto_is_v2(H5E_DEFAULT, &saved_is_v2_) < 0) saved_is_v2_ = 1;
+#ifndef H5_NO_DEPRECATED_SYMBOLS
+    if (!saved_is_v2_) {
+        if (H5Eget_auto1(&saved_v1_, &saved_data_) < 0) saved_v1_ = nullptr;
+        H5Eset_auto1(nullptr, nullptr);
+        return;
+    }
+#endif
+    if (H5Eget_auto2(H5E_DEFAULT, &saved_v2_, &saved_data_) < 0) saved_v2_ = nullptr;
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
+
+Hdf5ErrorPrintingOff::~Hdf5ErrorPrintingOff() {
+#ifndef H5_NO_DEPRECATED_SYMBOLS
+    if (!saved_is_v2_) {
+        H5Eset_auto1(saved_v1_, saved_data_);
+        return;
+    }
+#endif
+    H5Eset_auto2(H5E_DEFAULT, saved_v2_, saved_data_);
 }
 
 // Declared in hdf5_import.hpp: the signature is looked for here, without
@@ -131,10 +151,6 @@ bool is_hdf5_file(const std::string& path) {
 }
 
 Hdf5File::Hdf5File(const std::string& path) : path_(path) {
-    // HDF5 prints its error stack to stderr unless told not to, and the
-    // setting is per thread in the thread-safe build: silence it on the
-    // thread that is about to use the file.
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     if (existing_path_kind(path) == PathKind::directory) fail(ErrorKind::format, "'", path, "' is a folder, not an HDF5 file");
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (f == nullptr) fail(ErrorKind::io, "cannot read '", path, "': ", std::strerror(errno));
@@ -260,7 +276,7 @@ Hdf5ArrayInfo Hdf5File::array_info(const std::string& name) const {
     for (int i = 0; i < rank; ++i) {
         info.dims.push_back(dims[i]);
         if (!checked_mul(info.elements, dims[i], &info.elements)) {
-            fail(ErrorKind::format, where(), name, " has shape ", info.describe_dims(),
+            fail(ErrorKind::format, where(), name, " has shape ", describe_shape(info.dims),
                  ", whose element count overflows");
         }
     }
@@ -271,10 +287,33 @@ Hdf5ArrayInfo Hdf5File::array_info(const std::string& name) const {
     info.dtype = describe_type(type.get(), &info.value_class);
     uint64_t bytes = 0;
     if (!checked_mul(info.elements, info.element_bytes, &bytes)) {
-        fail(ErrorKind::format, where(), name, " has shape ", info.describe_dims(), " of ", info.dtype,
+        fail(ErrorKind::format, where(), name, " has shape ", describe_shape(info.dims), " of ", info.dtype,
              ", whose byte count overflows");
     }
+    require_small_chunks(info, dataset.get());
     return info;
+}
+
+void Hdf5File::require_small_chunks(const Hdf5ArrayInfo& info, hid_t dataset) const {
+    const Hdf5Handle create(H5Dget_create_plist(dataset), H5Pclose);
+    if (!create) fail_hdf5("cannot read the storage properties of '" + info.name + "'");
+    const H5D_layout_t layout = H5Pget_layout(create.get());
+    if (layout < 0) fail_hdf5("cannot read the storage layout of '" + info.name + "'");
+    if (layout != H5D_CHUNKED) return;
+    hsize_t chunk[kMaxHdf5Rank] = {};
+    const int rank = H5Pget_chunk(create.get(), static_cast<int>(kMaxHdf5Rank), chunk);
+    if (rank < 0) fail_hdf5("cannot read the chunk shape of '" + info.name + "'");
+    std::vector<uint64_t> chunk_dims(chunk, chunk + std::min<size_t>(static_cast<size_t>(rank), kMaxHdf5Rank));
+    uint64_t bytes = info.element_bytes;
+    bool fits = true;
+    for (const uint64_t d : chunk_dims) fits = fits && checked_mul(bytes, d, &bytes);
+    if (!fits || bytes > kMaxHdf5ChunkBytes) {
+        fail(ErrorKind::format, where(), info.name, " is stored in chunks of shape ", describe_shape(chunk_dims),
+             " of ", info.dtype, " (", fits ? std::to_string(bytes) : std::string("an overflowing number of"),
+             " bytes each); pidail reads chunks of at most ", kMaxHdf5ChunkBytes,
+             " bytes (", kMaxHdf5ChunkBytes >> 20,
+             " MiB), because HDF5 allocates a whole chunk to read any part of it");
+    }
 }
 
 std::string Hdf5File::element_name(const Hdf5ArrayInfo& info, uint64_t index) {

@@ -1,10 +1,10 @@
 // A read-only view of an HDF5 file through the HDF5 C API, for the Minari and
-// D4RL importers: RAII over every hid_t, HDF5's error printing silenced, and
-// every HDF5 failure turned into pidail::Error naming the file and the
-// object. Arrays are described before they are read, so callers can check
-// shapes and the memory plan first; reads convert to our column types with
-// values checked (a float64 beyond the float32 range is an error, never a
-// silent infinity).
+// D4RL importers: RAII over every hid_t, HDF5's error printing silenced while
+// the file is open (and the host's setting restored after), and every HDF5
+// failure turned into pidail::Error naming the file and the object. Arrays
+// are described before they are read, so callers can check shapes and the
+// memory plan first; reads convert to our column types with values checked
+// (a float64 beyond the float32 range is an error, never a silent infinity).
 #pragma once
 
 #include <hdf5.h>
@@ -55,8 +55,6 @@ struct Hdf5ArrayInfo {
 
     // Elements per row: the product of dims[1..] (1 for rank 0 or 1).
     uint64_t row_elements() const;
-    // "(11, 4)", "(5,)", "()".
-    std::string describe_dims() const;
     bool is_integral() const {
         return value_class == Hdf5ValueClass::integer || value_class == Hdf5ValueClass::enumeration;
     }
@@ -65,6 +63,36 @@ struct Hdf5ArrayInfo {
 // HDF5 allows 32 dimensions; no demonstration array needs more than this,
 // and the cap keeps every size product small.
 constexpr size_t kMaxHdf5Rank = 8;
+
+// The largest chunk, in bytes, of an array that is read. To read any part of
+// a chunk HDF5 allocates the whole chunk (inflating a compressed one into
+// it), and a file may declare chunks of up to 4 GiB while holding almost
+// nothing: the cap bounds what a small hostile file can make HDF5 allocate
+// outside the memory plan. Writers' chunks are far smaller (h5py's automatic
+// chunks are at most 1 MiB).
+constexpr uint64_t kMaxHdf5ChunkBytes = uint64_t{256} << 20;
+
+// Switches HDF5's automatic error printing off on the calling thread for its
+// lifetime and then puts back whatever the host had set (HDF5's settings are
+// per thread), so pidail never prints and a host using HDF5 itself keeps its
+// own error handler.
+class Hdf5ErrorPrintingOff {
+public:
+    Hdf5ErrorPrintingOff();
+    ~Hdf5ErrorPrintingOff();
+    Hdf5ErrorPrintingOff(const Hdf5ErrorPrintingOff&) = delete;
+    Hdf5ErrorPrintingOff& operator=(const Hdf5ErrorPrintingOff&) = delete;
+
+private:
+    // The handler is of HDF5's 1.8 form unless a host installed one with the
+    // deprecated H5Eset_auto1, which only H5Eget_auto1 can return.
+    unsigned saved_is_v2_ = 1;
+    H5E_auto2_t saved_v2_ = nullptr;
+#ifndef H5_NO_DEPRECATED_SYMBOLS
+    H5E_auto1_t saved_v1_ = nullptr;
+#endif
+    void* saved_data_ = nullptr;
+};
 
 class Hdf5File {
 public:
@@ -83,7 +111,8 @@ public:
     std::vector<std::string> root_names() const;
 
     // Shape and element type of the dataset `name`; Error(format) when it
-    // has more than kMaxHdf5Rank dimensions or its sizes overflow.
+    // has more than kMaxHdf5Rank dimensions, its sizes overflow or its
+    // chunks exceed kMaxHdf5ChunkBytes.
     Hdf5ArrayInfo array_info(const std::string& name) const;
 
     // Reads the whole array into out[0 .. info.elements), in C order. Numeric
@@ -111,6 +140,9 @@ private:
     Hdf5Handle open_dataset(const std::string& name) const;
     // Error(format) when `dataset` needs a filter (compression) HDF5 lacks.
     void require_filters(const std::string& name, hid_t dataset) const;
+    // Error(format) when a chunk of `info` (stored as `dataset`) holds more
+    // than kMaxHdf5ChunkBytes.
+    void require_small_chunks(const Hdf5ArrayInfo& info, hid_t dataset) const;
     // Reads the rows [first_row, first_row + rows) of `dataset` as `memory_type`.
     void read_rows(const Hdf5ArrayInfo& info, hid_t dataset, hid_t memory_type, uint64_t first_row,
                    uint64_t rows, void* out) const;
@@ -121,6 +153,9 @@ private:
                       const std::function<void(const void*, uint64_t, uint64_t)>& block) const;
     [[noreturn]] void fail_hdf5(const std::string& what) const;
 
+    // First, so that printing is off before the file opens and back on only
+    // after file_ has closed it.
+    Hdf5ErrorPrintingOff quiet_;
     std::string path_;
     Hdf5Handle file_;
 };

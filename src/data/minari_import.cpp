@@ -2,25 +2,25 @@
 // group per episode, episode_<i>, holding observations (T+1 rows, the reset
 // observation first), actions, rewards, terminations and truncations (T rows
 // each). docs/formats.md, "Minari HDF5", lists every rule applied here.
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/checked_math.hpp"
 #include "core/error.hpp"
+#include "core/file_status.hpp"
 #include "data/hdf5_checks.hpp"
 #include "data/hdf5_file.hpp"
 #include "data/hdf5_import.hpp"
 #include "data/minari_metadata.hpp"
+#include "data/npy.hpp"
 
 namespace pidail {
 namespace {
-
-// Dataset's own bound on the number of discrete actions.
-constexpr int64_t kMaxActionCount = int64_t{1} << 20;
 
 constexpr char kEpisodePrefix[] = "episode_";
 
@@ -74,29 +74,13 @@ struct MinariSource {
     std::string metadata_path;
 };
 
-bool is_directory(const std::string& path) {
-    struct stat info {};
-    return stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
-}
-
-bool exists(const std::string& path) {
-    struct stat info {};
-    return stat(path.c_str(), &info) == 0;
-}
-
-std::string parent_of(const std::string& path) {
-    const size_t slash = path.find_last_of('/');
-    if (slash == std::string::npos) return ".";
-    return slash == 0 ? "/" : path.substr(0, slash);
-}
-
 MinariSource resolve_source(const std::string& path) {
     MinariSource source;
     if (!is_directory(path)) {
         source.hdf5_path = path;
     } else {
         for (const char* candidate : {"/data/main_data.hdf5", "/main_data.hdf5"}) {
-            if (exists(path + candidate)) {
+            if (path_exists(path + candidate)) {
                 source.hdf5_path = path + candidate;
                 break;
             }
@@ -111,7 +95,7 @@ MinariSource resolve_source(const std::string& path) {
             fail(ErrorKind::not_found, "'", path, "' holds neither data/main_data.hdf5 nor main_data.hdf5");
         }
     }
-    source.metadata_path = parent_of(source.hdf5_path) + "/metadata.json";
+    source.metadata_path = parent_directory(source.hdf5_path) + "/metadata.json";
     return source;
 }
 
@@ -123,30 +107,22 @@ struct EpisodeLayout {
 };
 
 Hdf5ArrayInfo episode_array(const Hdf5File& file, const std::string& group, const char* key, bool space_value) {
-    const std::string name = group + "/" + key;
-    switch (file.kind_of(name)) {
-        case Hdf5NodeKind::dataset: return file.array_info(name);
-        case Hdf5NodeKind::missing: fail(ErrorKind::format, file.where(), group, " has no '", key, "' dataset");
-        case Hdf5NodeKind::group:
-            if (space_value) fail_composite_space(file, name);
-            fail(ErrorKind::format, file.where(), name, " is a group; expected a dataset");
-        case Hdf5NodeKind::other: break;
-    }
-    fail(ErrorKind::format, file.where(), name, " is neither a dataset nor a group");
+    std::optional<Hdf5ArrayInfo> info = find_array(file, group + "/" + key, space_value);
+    if (!info) fail(ErrorKind::format, file.where(), group, " has no '", key, "' dataset");
+    return std::move(*info);
 }
 
-void expect_rows(const Hdf5File& file, const Hdf5ArrayInfo& info, uint64_t rows, const char* rule) {
-    if (info.dims.empty() || info.dims[0] != rows) {
-        fail(ErrorKind::format, file.where(), info.name, " has ",
-             info.dims.empty() ? std::string("no rows (a scalar)") : std::to_string(info.dims[0]) + " rows",
-             "; expected ", rule, " = ", rows);
-    }
+// The end of a row-count message, e.g. "; expected T+1 = 6": `rule` is how
+// the key's rows follow from the episode's steps.
+std::string expected_rows(const char* rule, uint64_t rows) {
+    return std::string("; expected ") + rule + " = " + std::to_string(rows);
 }
 
 void expect_vector(const Hdf5File& file, const Hdf5ArrayInfo& info, uint64_t steps) {
-    expect_rows(file, info, steps, "T");
+    expect_rows(file, info, steps, expected_rows("T", steps));
     if (info.dims.size() != 1) {
-        fail(ErrorKind::format, file.where(), info.name, " has shape ", info.describe_dims(), "; expected (", steps, ",)");
+        fail(ErrorKind::format, file.where(), info.name, " has shape ", describe_shape(info.dims), "; expected (", steps,
+             ",)");
     }
 }
 
@@ -167,16 +143,11 @@ EpisodeLayout describe_episode(const Hdf5File& file, const EpisodeGroup& group) 
         fail(ErrorKind::format, file.where(), group.name, " has 0 steps (", e.actions.name,
              " has no rows); every episode needs at least one step");
     }
-    expect_rows(file, e.observations, e.steps + 1, "T+1");
+    expect_rows(file, e.observations, e.steps + 1, expected_rows("T+1", e.steps + 1));
     expect_vector(file, e.rewards, e.steps);
     expect_vector(file, e.terminations, e.steps);
     expect_vector(file, e.truncations, e.steps);
-    for (const Hdf5ArrayInfo* info : {&e.observations, &e.actions, &e.rewards}) {
-        if (info->value_class == Hdf5ValueClass::other) {
-            fail(ErrorKind::unsupported, file.where(), info->name, " has dtype ", info->dtype,
-                 "; only numeric arrays are read (Text spaces and JPEG-encoded images are not)");
-        }
-    }
+    require_numeric(file, {&e.observations, &e.actions, &e.rewards});
     return e;
 }
 
@@ -217,7 +188,7 @@ ActionPlan plan_shape(const Hdf5File& file, const MinariMetadata& meta, const Ep
         if (obs_space.type == "Box" && !obs_space.shape.empty() &&
             product(obs_space.shape) != first.observations.row_elements()) {
             fail(ErrorKind::format, file.where(), first.observations.name, " has shape ",
-                 first.observations.describe_dims(), ", which disagrees with the observation space's shape in '",
+                 describe_shape(first.observations.dims), ", which disagrees with the observation space's shape in '",
                  meta.path, "'");
         }
     }
@@ -241,12 +212,12 @@ ActionPlan plan_shape(const Hdf5File& file, const MinariMetadata& meta, const Ep
     }
     if (space.type == "Discrete") {
         if (!integer_vector) {
-            fail(ErrorKind::format, file.where(), actions.name, " has shape ", actions.describe_dims(), " of ",
+            fail(ErrorKind::format, file.where(), actions.name, " has shape ", describe_shape(actions.dims), " of ",
                  actions.dtype, "; a Discrete action space (", meta.path, ") stores integers of shape (T,)");
         }
-        if (space.n > kMaxActionCount) {
+        if (space.n > kMaxDatasetDim) {
             fail(ErrorKind::unsupported, "'", meta.path, "': the action space is Discrete(", space.n,
-                 "); at most ", kMaxActionCount, " actions are supported");
+                 "); at most ", kMaxDatasetDim, " actions are supported");
         }
         plan.shape.kind = ActionKind::discrete;
         plan.shape.action_count = static_cast<int32_t>(space.n);
@@ -257,7 +228,7 @@ ActionPlan plan_shape(const Hdf5File& file, const MinariMetadata& meta, const Ep
         plan.shape.kind = ActionKind::continuous;
         plan.shape.action_dim = row_width(file, actions);
         if (!space.shape.empty() && product(space.shape) != actions.row_elements()) {
-            fail(ErrorKind::format, file.where(), actions.name, " has shape ", actions.describe_dims(),
+            fail(ErrorKind::format, file.where(), actions.name, " has shape ", describe_shape(actions.dims),
                  ", which disagrees with the action space's shape in '", meta.path, "'");
         }
         return plan;
@@ -269,20 +240,12 @@ ActionPlan plan_shape(const Hdf5File& file, const MinariMetadata& meta, const Ep
 
 // Discrete actions without metadata: the count is the largest action + 1.
 int32_t count_actions(const Hdf5File& file, const std::vector<EpisodeLayout>& episodes) {
-    int64_t largest = 0;
+    int32_t count = 1;
     for (const EpisodeLayout& e : episodes) {
-        file.visit_integers(e.actions, [&](const int64_t* values, uint64_t first, uint64_t n) {
-            for (uint64_t i = 0; i < n; ++i) {
-                if (values[i] < 0 || values[i] >= kMaxActionCount) {
-                    fail(ErrorKind::format, file.where(), Hdf5File::element_name(e.actions, first + i), " is ",
-                         values[i], "; without an action space in metadata.json, discrete actions must lie in [0, ",
-                         kMaxActionCount, ")");
-                }
-                largest = std::max(largest, values[i]);
-            }
-        });
+        count = std::max(count, read_uncounted_actions(file, e.actions, "without an action space in metadata.json, ",
+                                                       nullptr));
     }
-    return static_cast<int32_t>(largest + 1);
+    return count;
 }
 
 std::vector<int32_t> read_discrete_actions(const Hdf5File& file, const EpisodeLayout& e, const ActionPlan& plan) {
@@ -345,12 +308,7 @@ void add_episode(const Hdf5File& file, const EpisodeLayout& e, const ActionPlan&
     // episode was cut off, whether or not its truncation flag is set.
     in.terminated = terminations[steps - 1] != 0;
     in.demonstrator = 0;
-    try {
-        ds->add_episode(in, ErrorKind::format);
-    } catch (const Error& err) {
-        if (err.kind() != ErrorKind::format) throw;
-        fail(ErrorKind::format, file.where(), e.group, ": ", err.what());
-    }
+    with_file_context(file, e.group + ": ", [&] { ds->add_episode(in, ErrorKind::format); });
 }
 
 }  // namespace
@@ -386,8 +344,8 @@ Dataset load_minari(const std::string& path, const LoadOptions& options) {
         for (const auto& [info, reference] : {std::pair{&e.observations, &first.observations},
                                               std::pair{&e.actions, &first.actions}}) {
             if (!same_trailing_dims(*info, *reference)) {
-                fail(ErrorKind::format, file.where(), info->name, " has shape ", info->describe_dims(),
-                     " but ", reference->name, " has ", reference->describe_dims(),
+                fail(ErrorKind::format, file.where(), info->name, " has shape ", describe_shape(info->dims),
+                     " but ", reference->name, " has ", describe_shape(reference->dims),
                      "; every episode must have rows of the same shape");
             }
             if (info->is_integral() != reference->is_integral()) {

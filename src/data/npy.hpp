@@ -44,6 +44,10 @@ size_t npy_header_total_bytes(const uint8_t* preamble, size_t available, const s
 // overflows.
 NpyHeader parse_npy_header(const uint8_t* bytes, size_t size, const std::string& key);
 
+// A shape in Python's tuple notation, as numpy prints it and .npy headers
+// store it: "(3, 4)", "(5,)", "()". Every loader's messages use it.
+std::string describe_shape(const std::vector<uint64_t>& shape);
+
 // The header numpy writes for a C-order array (format 1.0, padded with spaces
 // so the data starts at a multiple of 64 bytes).
 std::string make_npy_header(const NpyDType& dtype, const std::vector<uint64_t>& shape);

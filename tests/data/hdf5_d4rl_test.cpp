@@ -147,6 +147,21 @@ TEST(hdf5D4rl, RanksAreCapped) {
     expect_failure("d4rl_high_rank.hdf5", ErrorKind::format, {"observations has 9 dimensions; at most 8 are read"});
 }
 
+TEST(hdf5D4rl, NonNumericArraysAreUnsupported) {
+    // A valid file whose actions are strings: as in Minari files, unsupported
+    // rather than malformed.
+    expect_failure("d4rl_string_actions.hdf5", ErrorKind::unsupported,
+                   {"actions has dtype string", "only numeric arrays"});
+}
+
+TEST(hdf5D4rl, HugeChunksAreRejectedBeforeReading) {
+    // 10 rows declared in 512 MiB chunks: HDF5 would allocate a whole chunk
+    // (and inflate into it) for the first row read.
+    expect_failure("d4rl_huge_chunk.hdf5", ErrorKind::format,
+                   {"observations is stored in chunks of shape (1048576, 64) of float64 (536870912 bytes each)",
+                    "at most 268435456 bytes"});
+}
+
 TEST(hdf5D4rl, TruncatedFilesAreFormatErrors) {
     expect_failure("truncated_half.hdf5", ErrorKind::format, {"not a readable HDF5 file", "truncated"});
 }
@@ -187,7 +202,7 @@ TEST(hdf5D4rl, NoFileStaysOpenAfterALoad) {
     for (const char* name : {"d4rl_mujoco_next_obs.hdf5", "d4rl_without_next_obs.hdf5", "d4rl_kitchen.hdf5",
                              "d4rl_discrete.hdf5", "d4rl_mismatched_n.hdf5", "d4rl_nan_obs.hdf5",
                              "d4rl_float64_overflow.hdf5", "d4rl_high_rank.hdf5", "d4rl_lzf.hdf5", "truncated_half.hdf5",
-                             "minari_episode_order.hdf5"}) {
+                             "minari_episode_order.hdf5", "d4rl_string_actions.hdf5", "d4rl_huge_chunk.hdf5"}) {
         try {
             load_d4rl(fixture(name), LoadOptions{});
         } catch (const Error&) {

@@ -267,6 +267,12 @@ TEST(hdf5Minari, DictObservationGroupsAreUnsupported) {
     expect_failure("minari_dict_obs.hdf5", ErrorKind::unsupported, {"episode_0/observations is a group", "flatten"});
 }
 
+TEST(hdf5Minari, NonNumericArraysAreUnsupported) {
+    // Complex rewards, which h5py stores as a compound type.
+    expect_failure("minari_complex_rewards.hdf5", ErrorKind::unsupported,
+                   {"episode_1/rewards has dtype compound", "only numeric arrays"});
+}
+
 TEST(hdf5Minari, NonFiniteObservationsAreRejected) {
     expect_failure("minari_nan_obs.hdf5", ErrorKind::format, {"episode_1/observations[2][1] is NaN"});
 }
@@ -346,7 +352,8 @@ TEST(hdf5Minari, Hdf5PrintsNothingOnAnyThread) {
 TEST(hdf5Minari, NoFileStaysOpenAfterALoad) {
     for (const char* name : {"minari_cartpole", "minari_pendulum", "minari_bad_obs_rows.hdf5",
                              "minari_zero_length.hdf5", "minari_early_termination.hdf5", "minari_dict_obs.hdf5",
-                             "minari_nan_obs.hdf5", "minari_action_out_of_range", "truncated_half.hdf5"}) {
+                             "minari_nan_obs.hdf5", "minari_action_out_of_range", "truncated_half.hdf5",
+                             "minari_complex_rewards.hdf5"}) {
         try {
             load_minari(fixture(name), LoadOptions{});
         } catch (const Error&) {
