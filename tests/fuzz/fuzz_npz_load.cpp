@@ -7,19 +7,26 @@
 //
 // Built with -fsanitize=fuzzer by tests/fuzz/CMakeLists.txt when PIDAIL_FUZZ
 // is ON (clang); in every build the same entry point also runs the committed
-// corpus through replay_npz_corpus (replay_main.cpp).
+// corpus through replay_npz_load (replay_main.cpp).
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "core/error.hpp"
 #include "data/npz.hpp"
 #include "fuzz_options.hpp"
+#include "fuzz_target.hpp"
+
+std::string pidail::fuzz::run_input(const uint8_t* data, size_t size) {
+    const Dataset ds = load_npz_from_memory(data, size, fuzz_load_options(FileFormat::npz));
+    return std::to_string(ds.size()) + " transitions, " + std::to_string(ds.episode_count()) + " episodes";
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
-        const pidail::Dataset ds = pidail::load_npz_from_memory(data, size, pidail::fuzz_load_options());
-        // Touch the result so a loaded dataset is really walked once.
-        volatile int64_t sink = ds.size() + ds.episode_count();
+        // The description walks the loaded dataset's shape once.
+        const std::string accepted = pidail::fuzz::run_input(data, size);
+        volatile size_t sink = accepted.size();
         (void)sink;
     } catch (const pidail::Error&) {
         // A clean rejection.

@@ -1,4 +1,4 @@
-// The load options the .npz fuzz target and its corpus checks share.
+// The load options the dataset fuzz targets and their corpus checks share.
 #pragma once
 
 #include <cstdint>
@@ -11,9 +11,9 @@ namespace pidail {
 // not spend its time (and its RSS limit) on large but legal datasets.
 constexpr uint64_t kFuzzMemoryLimit = uint64_t{64} << 20;
 
-inline LoadOptions fuzz_load_options() {
+inline LoadOptions fuzz_load_options(FileFormat format) {
     LoadOptions options;
-    options.format = FileFormat::npz;
+    options.format = format;
     options.memory_limit = kFuzzMemoryLimit;
     return options;
 }

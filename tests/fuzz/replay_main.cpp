@@ -1,7 +1,9 @@
-// replay_npz_corpus: runs files through the .npz fuzz entry point without
-// libFuzzer (any compiler), and checks what the committed corpus promises.
+// replay_<target>: runs files through a fuzz target's entry point without
+// libFuzzer (any compiler), and checks what a committed corpus promises.
+// tests/fuzz/CMakeLists.txt compiles this file once per target, with that
+// target's fuzz_<target>.cpp (see fuzz_target.hpp).
 //
-//   replay_npz_corpus [--expect=MODE] [--prefix=P] [--reasons=TSV] PATH...
+//   replay_<target> [--expect=MODE] [--prefix=P] [--reasons=TSV] PATH...
 //
 // PATH is a file or a directory (its regular files, sorted by name; names
 // starting with '.' are skipped). Options apply to the PATHs after them:
@@ -9,7 +11,7 @@
 //                      only a crash or an escaping exception fails
 //   --expect=rejected  each file must be rejected with pidail::Error of kind
 //                      format or out_of_memory
-//   --expect=loaded    each file must load
+//   --expect=loaded    each file must be accepted
 //   --prefix=P         directories contribute only files whose names start with P
 //   --reasons=TSV      lines "file<TAB>kind<TAB>fragment": every rejected file
 //                      must be listed, fail with that kind and a message
@@ -32,10 +34,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "data/npz.hpp"
-#include "fuzz_options.hpp"
-
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
+#include "fuzz_target.hpp"
 
 namespace {
 
@@ -164,17 +163,16 @@ private:
             return;
         }
         try {
-            const pidail::Dataset ds =
-                pidail::load_npz_from_memory(bytes.data(), bytes.size(), pidail::fuzz_load_options());
+            const std::string accepted = pidail::fuzz::run_input(bytes.data(), bytes.size());
             if (expect == Expect::rejected) {
-                failure(path.string(), "loaded (" + std::to_string(ds.size()) + " transitions) but must be rejected");
+                failure(path.string(), "accepted (" + accepted + ") but must be rejected");
             } else {
-                std::cout << "loaded " << path.string() << ": " << ds.size() << " transitions\n";
+                std::cout << "accepted " << path.string() << ": " << accepted << "\n";
             }
         } catch (const pidail::Error& e) {
             const std::string kind = kind_name(e.kind());
             if (expect == Expect::loaded) {
-                failure(path.string(), "must load but was rejected (" + kind + "): " + e.what());
+                failure(path.string(), "must be accepted but was rejected (" + kind + "): " + e.what());
                 return;
             }
             if (e.kind() != pidail::ErrorKind::format && e.kind() != pidail::ErrorKind::out_of_memory) {
