@@ -285,6 +285,13 @@ Hdf5ArrayInfo Hdf5File::array_info(const std::string& name) const {
     if (!type) fail_hdf5("cannot read the element type of '" + name + "'");
     info.element_bytes = H5Tget_size(type.get());
     info.dtype = describe_type(type.get(), &info.value_class);
+    // A corrupt type message can claim numbers hundreds of kilobytes wide;
+    // libhdf5 then overruns its buffers while converting them (found by
+    // fuzzing), so such types are refused before any read.
+    if (info.value_class != Hdf5ValueClass::other && (info.element_bytes == 0 || info.element_bytes > 8)) {
+        fail(ErrorKind::format, where(), name, " has ", info.element_bytes, "-byte ", info.dtype,
+             " elements; numbers of 1 to 8 bytes are read");
+    }
     uint64_t bytes = 0;
     if (!checked_mul(info.elements, info.element_bytes, &bytes)) {
         fail(ErrorKind::format, where(), name, " has shape ", describe_shape(info.dims), " of ", info.dtype,
@@ -303,6 +310,11 @@ void Hdf5File::require_small_chunks(const Hdf5ArrayInfo& info, hid_t dataset) co
     hsize_t chunk[kMaxHdf5Rank] = {};
     const int rank = H5Pget_chunk(create.get(), static_cast<int>(kMaxHdf5Rank), chunk);
     if (rank < 0) fail_hdf5("cannot read the chunk shape of '" + info.name + "'");
+    // A chunk rank that disagrees with the dataspace makes libhdf5 allocate
+    // without bound while reading (found by fuzzing): refuse it first.
+    if (static_cast<size_t>(rank) != info.dims.size()) {
+        fail(ErrorKind::format, where(), info.name, " has ", info.dims.size(), " dimensions but chunks of ", rank);
+    }
     std::vector<uint64_t> chunk_dims(chunk, chunk + std::min<size_t>(static_cast<size_t>(rank), kMaxHdf5Rank));
     uint64_t bytes = info.element_bytes;
     bool fits = true;
@@ -391,7 +403,7 @@ void Hdf5File::read_floats(const Hdf5ArrayInfo& info, float* out) const {
             const auto* values = static_cast<const double*>(raw);
             for (uint64_t i = 0; i < n; ++i) {
                 const double v = values[i];
-                if (std::isfinite(v) && std::fabs(v) > double{std::numeric_limits<float>::max()}) {
+                if (std::isfinite(v) && std::fabs(v) > static_cast<double>(std::numeric_limits<float>::max())) {
                     fail(ErrorKind::format, where(), element_name(info, first + i), " is ", v,
                          ", outside the float32 range");
                 }
