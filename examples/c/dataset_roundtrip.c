@@ -21,15 +21,18 @@
  * All of these are exact in float32, so "equal" means bit-identical.
  */
 #include <pidail/pidail.h>
-
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 enum { EPISODES = 5, OBS_DIM = 3, ACTION_DIM = 2, ACTION_COUNT = 3, MAX_T = 3 + EPISODES };
 
-static float obs_value(int e, int t, int j) { return (float)e + 0.25f * (float)t + 0.125f * (float)j; }
-static float continuous_action(int e, int t, int j) { return j == 0 ? 0.5f * (float)t - (float)e : 0.25f * (float)t; }
+static float obs_value(int e, int t, int j) {
+    return (float)e + 0.25f * (float)t + 0.125f * (float)j;
+}
+static float continuous_action(int e, int t, int j) {
+    return j == 0 ? 0.5f * (float)t - (float)e : 0.25f * (float)t;
+}
 
 static int fail(const char* what, pidail_status s) {
     fprintf(stderr, "dataset_roundtrip: %s failed: %s (%s)\n", what, pidail_last_error_message(),
@@ -39,8 +42,9 @@ static int fail(const char* what, pidail_status s) {
 
 static pidail_status build(int continuous, pidail_dataset** out) {
     pidail_dataset* ds = NULL;
-    pidail_status s = pidail_dataset_create(&ds, OBS_DIM, continuous ? PIDAIL_ACTION_CONTINUOUS : PIDAIL_ACTION_DISCRETE,
-                                            continuous ? ACTION_DIM : ACTION_COUNT);
+    pidail_status s =
+        pidail_dataset_create(&ds, OBS_DIM, continuous ? PIDAIL_ACTION_CONTINUOUS : PIDAIL_ACTION_DISCRETE,
+                              continuous ? ACTION_DIM : ACTION_COUNT);
     if (s != PIDAIL_OK) return s;
     for (int e = 0; e < EPISODES && s == PIDAIL_OK; ++e) {
         const int steps = 3 + e;
@@ -98,7 +102,9 @@ static int matches(const pidail_dataset* got, int continuous) {
             ok = ok && v.rewards[i] == 1.0f - 0.5f * (float)t && v.episode[i] == e && v.step[i] == t &&
                  v.demonstrator[i] == e % 2 && v.deviated[i] == ((7 * e + t) % 4 == 0) &&
                  v.terminated[i] == (last && e % 2 == 0) && v.truncated[i] == (last && e % 2 == 1);
-            if (!ok) fprintf(stderr, "dataset_roundtrip: transition %lld (episode %d, step %d) differs\n", (long long)i, e, t);
+            if (!ok)
+                fprintf(stderr, "dataset_roundtrip: transition %lld (episode %d, step %d) differs\n", (long long)i, e,
+                        t);
         }
     }
     return ok && i == v.size;

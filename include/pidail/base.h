@@ -34,23 +34,23 @@
 
 /** @cond PIDAIL_INTERNAL_MACROS */
 #if defined(_WIN32) && !defined(PIDAIL_STATIC)
-#  if defined(PIDAIL_BUILDING_LIBRARY)
-#    define PIDAIL_API __declspec(dllexport)
-#  else
-#    define PIDAIL_API __declspec(dllimport)
-#  endif
-#elif defined(__GNUC__)
-#  define PIDAIL_API __attribute__((visibility("default")))
+#if defined(PIDAIL_BUILDING_LIBRARY)
+#define PIDAIL_API __declspec(dllexport)
 #else
-#  define PIDAIL_API
+#define PIDAIL_API __declspec(dllimport)
+#endif
+#elif defined(__GNUC__)
+#define PIDAIL_API __attribute__((visibility("default")))
+#else
+#define PIDAIL_API
 #endif
 
 #ifdef __cplusplus
-#  define PIDAIL_EXTERN_C_BEGIN extern "C" {
-#  define PIDAIL_EXTERN_C_END }
+#define PIDAIL_EXTERN_C_BEGIN extern "C" {
+#define PIDAIL_EXTERN_C_END }
 #else
-#  define PIDAIL_EXTERN_C_BEGIN
-#  define PIDAIL_EXTERN_C_END
+#define PIDAIL_EXTERN_C_BEGIN
+#define PIDAIL_EXTERN_C_END
 #endif
 /** @endcond */
 
@@ -65,13 +65,13 @@ typedef int32_t pidail_status;
  * The struct and the arrays it points to are valid only during the callback.
  */
 typedef struct pidail_progress {
-    uint32_t struct_size;              /**< sizeof(pidail_progress) as the library was built */
-    const char* stage;                 /**< "kmeans", "bc", "dqfd", "collect", ... */
-    int64_t done;                      /**< units finished: iterations, epochs, steps */
-    int64_t total;                     /**< units planned; 0 when unknown */
-    int32_t n_metrics;                 /**< number of entries in the two arrays below */
-    const char* const* metric_names;   /**< e.g. "loss", "eval_return" */
-    const double* metric_values;       /**< one value per name */
+    uint32_t struct_size;            /**< sizeof(pidail_progress) as the library was built */
+    const char* stage;               /**< "kmeans", "bc", "dqfd", "collect", ... */
+    int64_t done;                    /**< units finished: iterations, epochs, steps */
+    int64_t total;                   /**< units planned; 0 when unknown */
+    int32_t n_metrics;               /**< number of entries in the two arrays below */
+    const char* const* metric_names; /**< e.g. "loss", "eval_return" */
+    const double* metric_values;     /**< one value per name */
 } pidail_progress;
 
 /**

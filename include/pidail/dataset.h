@@ -30,8 +30,8 @@ typedef struct pidail_dataset pidail_dataset;
 
 /** Whether actions are indices into a finite set or real vectors. */
 typedef enum pidail_action_kind {
-    PIDAIL_ACTION_DISCRETE = 0,   /**< one int32 index per step, in [0, action_count) */
-    PIDAIL_ACTION_CONTINUOUS = 1  /**< action_dim floats per step */
+    PIDAIL_ACTION_DISCRETE = 0,  /**< one int32 index per step, in [0, action_count) */
+    PIDAIL_ACTION_CONTINUOUS = 1 /**< action_dim floats per step */
 } pidail_action_kind;
 
 /**
@@ -44,8 +44,7 @@ typedef enum pidail_action_kind {
  *                            continuous action vector; 1 .. 1048576
  * @return ::PIDAIL_OK, or ::PIDAIL_EINVAL naming the bad argument
  */
-PIDAIL_API pidail_status pidail_dataset_create(pidail_dataset** out, int32_t obs_dim,
-                                               pidail_action_kind kind,
+PIDAIL_API pidail_status pidail_dataset_create(pidail_dataset** out, int32_t obs_dim, pidail_action_kind kind,
                                                int32_t action_dim_or_count);
 
 /**
@@ -69,11 +68,9 @@ PIDAIL_API pidail_status pidail_dataset_create(pidail_dataset** out, int32_t obs
  * other than 0 or 1 fails with ::PIDAIL_EINVAL naming the row and column, and
  * the dataset is unchanged.
  */
-PIDAIL_API pidail_status pidail_dataset_add_episode(pidail_dataset* ds, int64_t steps,
-                                                    const float* obs, const void* actions,
-                                                    const float* rewards, bool terminated,
-                                                    int32_t demonstrator_id,
-                                                    const uint8_t* deviated);
+PIDAIL_API pidail_status pidail_dataset_add_episode(pidail_dataset* ds, int64_t steps, const float* obs,
+                                                    const void* actions, const float* rewards, bool terminated,
+                                                    int32_t demonstrator_id, const uint8_t* deviated);
 
 /**
  * Borrowed, read-only columns of a dataset. Every pointer stays valid until the
@@ -82,24 +79,24 @@ PIDAIL_API pidail_status pidail_dataset_add_episode(pidail_dataset* ds, int64_t 
  * size is 0.
  */
 typedef struct pidail_dataset_view {
-    uint32_t struct_size;             /**< set by the caller: sizeof(pidail_dataset_view) */
-    int64_t size;                     /**< number of transitions */
-    int32_t obs_dim;                  /**< observation length */
-    int32_t action_dim;               /**< 1 for discrete actions, else the vector length */
-    int32_t action_count;             /**< number of discrete actions; 0 for continuous */
-    pidail_action_kind kind;          /**< discrete or continuous */
-    const float* obs;                 /**< size x obs_dim: s_t */
-    const float* next_obs;            /**< size x obs_dim: s_{t+1} */
-    const int32_t* discrete_actions;  /**< size indices; NULL for continuous datasets */
-    const float* continuous_actions;  /**< size x action_dim; NULL for discrete datasets */
-    const float* rewards;             /**< size rewards */
-    const uint8_t* terminated;        /**< 1 where s_{t+1} is terminal */
-    const uint8_t* truncated;         /**< 1 where the episode was cut after this step */
-    const int64_t* episode;           /**< episode id of each transition */
-    const int64_t* step;              /**< t, the time step within the episode */
-    const int32_t* demonstrator;      /**< demonstrator id of each transition */
-    const uint8_t* deviated;          /**< ground-truth flags, NULL when unknown */
-    int64_t episode_count;            /**< number of distinct episodes */
+    uint32_t struct_size;            /**< set by the caller: sizeof(pidail_dataset_view) */
+    int64_t size;                    /**< number of transitions */
+    int32_t obs_dim;                 /**< observation length */
+    int32_t action_dim;              /**< 1 for discrete actions, else the vector length */
+    int32_t action_count;            /**< number of discrete actions; 0 for continuous */
+    pidail_action_kind kind;         /**< discrete or continuous */
+    const float* obs;                /**< size x obs_dim: s_t */
+    const float* next_obs;           /**< size x obs_dim: s_{t+1} */
+    const int32_t* discrete_actions; /**< size indices; NULL for continuous datasets */
+    const float* continuous_actions; /**< size x action_dim; NULL for discrete datasets */
+    const float* rewards;            /**< size rewards */
+    const uint8_t* terminated;       /**< 1 where s_{t+1} is terminal */
+    const uint8_t* truncated;        /**< 1 where the episode was cut after this step */
+    const int64_t* episode;          /**< episode id of each transition */
+    const int64_t* step;             /**< t, the time step within the episode */
+    const int32_t* demonstrator;     /**< demonstrator id of each transition */
+    const uint8_t* deviated;         /**< ground-truth flags, NULL when unknown */
+    int64_t episode_count;           /**< number of distinct episodes */
 } pidail_dataset_view;
 
 /**
@@ -108,8 +105,7 @@ typedef struct pidail_dataset_view {
  * 0.1) up to the library's own is accepted, and only that many bytes are
  * written; other sizes are ::PIDAIL_EDEF. Read-only.
  */
-PIDAIL_API pidail_status pidail_dataset_view_get(const pidail_dataset* ds,
-                                                 pidail_dataset_view* out);
+PIDAIL_API pidail_status pidail_dataset_view_get(const pidail_dataset* ds, pidail_dataset_view* out);
 
 /**
  * A new dataset holding the transitions whose `keep` flag is non-zero, in
@@ -117,8 +113,8 @@ PIDAIL_API pidail_status pidail_dataset_view_get(const pidail_dataset* ds,
  * they were, so later learners see where pruning left gaps; the ground-truth
  * flags and demonstrator ids go along. Keeping nothing gives an empty dataset.
  */
-PIDAIL_API pidail_status pidail_dataset_select(const pidail_dataset* ds, const uint8_t* keep,
-                                               size_t n, pidail_dataset** out);
+PIDAIL_API pidail_status pidail_dataset_select(const pidail_dataset* ds, const uint8_t* keep, size_t n,
+                                               pidail_dataset** out);
 
 /**
  * Append every transition of `src` to `dst`. Both must have the same
@@ -139,20 +135,20 @@ PIDAIL_API pidail_status pidail_dataset_save(const pidail_dataset* ds, const cha
 
 /** File formats pidail_dataset_load_ex() reads. */
 typedef enum pidail_file_format {
-    PIDAIL_FORMAT_AUTO = 0,    /**< decide from the file's first bytes and structure */
-    PIDAIL_FORMAT_NPZ = 1,     /**< pidail's `.npz` layout (docs/formats.md) */
-    PIDAIL_FORMAT_MINARI = 2,  /**< a Minari HDF5 dataset: main_data.hdf5 or its dataset folder */
-    PIDAIL_FORMAT_D4RL = 3     /**< a flat D4RL HDF5 file */
+    PIDAIL_FORMAT_AUTO = 0,   /**< decide from the file's first bytes and structure */
+    PIDAIL_FORMAT_NPZ = 1,    /**< pidail's `.npz` layout (docs/formats.md) */
+    PIDAIL_FORMAT_MINARI = 2, /**< a Minari HDF5 dataset: main_data.hdf5 or its dataset folder */
+    PIDAIL_FORMAT_D4RL = 3    /**< a flat D4RL HDF5 file */
 } pidail_file_format;
 
 /** Options of pidail_dataset_load_ex(). */
 typedef struct pidail_dataset_load_def {
-    uint32_t struct_size;        /**< set by pidail_dataset_load_def_init() */
-    pidail_file_format format;   /**< default ::PIDAIL_FORMAT_AUTO */
-    uint64_t memory_limit;       /**< most bytes the loaded arrays may take; 0 (default):
-                                      half of the machine's physical memory */
-    int64_t max_episode_steps;   /**< D4RL files without `timeouts`: also end an episode
-                                      after this many steps; 0 (default): only at terminals */
+    uint32_t struct_size;      /**< set by pidail_dataset_load_def_init() */
+    pidail_file_format format; /**< default ::PIDAIL_FORMAT_AUTO */
+    uint64_t memory_limit;     /**< most bytes the loaded arrays may take; 0 (default):
+                                    half of the machine's physical memory */
+    int64_t max_episode_steps; /**< D4RL files without `timeouts`: also end an episode
+                                    after this many steps; 0 (default): only at terminals */
 } pidail_dataset_load_def;
 
 /**
@@ -173,8 +169,7 @@ PIDAIL_API pidail_status pidail_dataset_load_def_init(pidail_dataset_load_def* d
  * beyond the memory limit ::PIDAIL_ENOMEM; every value is checked as
  * pidail_dataset_add_episode() checks it.
  */
-PIDAIL_API pidail_status pidail_dataset_load_ex(const char* path,
-                                                const pidail_dataset_load_def* def,
+PIDAIL_API pidail_status pidail_dataset_load_ex(const char* path, const pidail_dataset_load_def* def,
                                                 pidail_dataset** out);
 
 /** pidail_dataset_load_ex() with all defaults. */

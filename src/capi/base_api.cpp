@@ -12,15 +12,21 @@ thread_local std::string last_error;
 
 }  // namespace
 
-void set_last_error(std::string message) noexcept { last_error.swap(message); }
+void set_last_error(std::string message) noexcept {
+    last_error.swap(message);
+}
 
 }  // namespace pidail::capi
 
 extern "C" {
 
-PIDAIL_API const char* pidail_last_error_message(void) { return pidail::capi::last_error.c_str(); }
+PIDAIL_API const char* pidail_last_error_message(void) {
+    return pidail::capi::last_error.c_str();
+}
 
-PIDAIL_API void pidail_clear_error(void) { pidail::capi::last_error.clear(); }
+PIDAIL_API void pidail_clear_error(void) {
+    pidail::capi::last_error.clear();
+}
 
 PIDAIL_API const char* pidail_status_string(pidail_status status) {
     switch (status) {
@@ -42,10 +48,16 @@ PIDAIL_API const char* pidail_status_string(pidail_status status) {
     }
 }
 
-PIDAIL_API uint32_t pidail_version_number(void) { return PIDAIL_VERSION_NUMBER; }
+PIDAIL_API uint32_t pidail_version_number(void) {
+    return PIDAIL_VERSION_NUMBER;
+}
 
-PIDAIL_API const char* pidail_version_string(void) { return PIDAIL_VERSION_STRING; }
+PIDAIL_API const char* pidail_version_string(void) {
+    return PIDAIL_VERSION_STRING;
+}
 
-PIDAIL_API uint32_t pidail_abi_version(void) { return PIDAIL_ABI_VERSION; }
+PIDAIL_API uint32_t pidail_abi_version(void) {
+    return PIDAIL_ABI_VERSION;
+}
 
 }  // extern "C"

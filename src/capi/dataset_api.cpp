@@ -87,11 +87,12 @@ PIDAIL_API pidail_status pidail_dataset_create(pidail_dataset** out, int32_t obs
                  "; expected PIDAIL_ACTION_DISCRETE (0) or PIDAIL_ACTION_CONTINUOUS (1)");
         }
         if (obs_dim < 1 || obs_dim > pidail::kMaxDatasetDim) {
-            fail(ErrorKind::invalid_argument, "obs_dim is ", obs_dim, "; it must lie in [1, ", pidail::kMaxDatasetDim, "]");
+            fail(ErrorKind::invalid_argument, "obs_dim is ", obs_dim, "; it must lie in [1, ", pidail::kMaxDatasetDim,
+                 "]");
         }
         if (action_dim_or_count < 1 || action_dim_or_count > pidail::kMaxDatasetDim) {
-            fail(ErrorKind::invalid_argument, "action_dim_or_count is ", action_dim_or_count,
-                 "; it must lie in [1, ", pidail::kMaxDatasetDim, "]");
+            fail(ErrorKind::invalid_argument, "action_dim_or_count is ", action_dim_or_count, "; it must lie in [1, ",
+                 pidail::kMaxDatasetDim, "]");
         }
         *out = new pidail_dataset(pidail::Dataset(shape));
     });
@@ -126,8 +127,8 @@ PIDAIL_API pidail_status pidail_dataset_view_get(const pidail_dataset* ds, pidai
         // first release's layout is the smallest accepted.
         // Only one layout has been released so far, so only its size is valid.
         if (out->struct_size != sizeof(pidail_dataset_view)) {
-            fail(ErrorKind::bad_def, "out->struct_size is ", out->struct_size, "; set it to sizeof(pidail_dataset_view) (",
-                 sizeof(pidail_dataset_view), ")");
+            fail(ErrorKind::bad_def, "out->struct_size is ", out->struct_size,
+                 "; set it to sizeof(pidail_dataset_view) (", sizeof(pidail_dataset_view), ")");
         }
         const pidail::Dataset& d = ds->value;
         const auto& c = d.columns();
@@ -189,6 +190,8 @@ PIDAIL_API pidail_status pidail_dataset_load(const char* path, pidail_dataset** 
     return guarded(__func__, [&] { pidail::capi::load_into(path, nullptr, out); });
 }
 
-PIDAIL_API void pidail_dataset_free(pidail_dataset* ds) { delete ds; }
+PIDAIL_API void pidail_dataset_free(pidail_dataset* ds) {
+    delete ds;
+}
 
 }  // extern "C"

@@ -35,7 +35,8 @@ void describe(const char* path, const pidail_dataset_view& v) {
     }
     if (v.deviated) {
         std::printf("deviated       %lld of %lld (%.1f%%), ground truth known\n", static_cast<long long>(deviated),
-                    static_cast<long long>(v.size), v.size ? 100.0 * static_cast<double>(deviated) / static_cast<double>(v.size) : 0.0);
+                    static_cast<long long>(v.size),
+                    v.size ? 100.0 * static_cast<double>(deviated) / static_cast<double>(v.size) : 0.0);
     } else {
         std::printf("deviated       unknown (no ground truth)\n");
     }

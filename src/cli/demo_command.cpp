@@ -6,13 +6,14 @@
 // checked column by column; and the transitions the ground truth marks as
 // deviated are removed with pidail_dataset_select, the step the pruners will
 // take without ground truth.
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 #include "cli/commands.hpp"
@@ -47,7 +48,9 @@ constexpr int kMaxSteps = 60;
 constexpr float kIndecisiveFrom = 0.4f;
 constexpr double kIndecisiveRandomProbability = 0.5;
 
-int32_t expert_action(float x) { return x > 0 ? 0 : 1; }
+int32_t expert_action(float x) {
+    return x > 0 ? 0 : 1;
+}
 
 struct Recorded {
     std::vector<float> obs;

@@ -21,13 +21,11 @@ namespace {
 std::string create_temporary(const std::string& path, mode_t* mode_out) {
     static std::atomic<unsigned> counter{0};
     for (int attempt = 0; attempt < 100; ++attempt) {
-        std::string tmp = path + ".tmp-" + std::to_string(getpid()) + "-" +
-                                std::to_string(counter.fetch_add(1));
+        std::string tmp = path + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(counter.fetch_add(1));
         const int fd = open(tmp.c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, 0666);
         if (fd < 0 && errno == EEXIST) continue;
         if (fd < 0) {
-            fail(ErrorKind::io, "cannot create a temporary file beside '", path,
-                 "': ", std::strerror(errno));
+            fail(ErrorKind::io, "cannot create a temporary file beside '", path, "': ", std::strerror(errno));
         }
         struct stat info {};
         struct stat existing {};
@@ -43,8 +41,7 @@ std::string create_temporary(const std::string& path, mode_t* mode_out) {
         close(fd);
         return tmp;
     }
-    fail(ErrorKind::io, "cannot create a temporary file beside '", path,
-         "': 100 candidate names are taken");
+    fail(ErrorKind::io, "cannot create a temporary file beside '", path, "': 100 candidate names are taken");
 }
 
 void flush_to_disk(const std::string& file) {
@@ -58,8 +55,7 @@ void flush_to_disk(const std::string& file) {
 
 }  // namespace
 
-void replace_file_atomically(const std::string& path,
-                             const std::function<void(const std::string& tmp_path)>& write) {
+void replace_file_atomically(const std::string& path, const std::function<void(const std::string& tmp_path)>& write) {
     if (is_directory(path)) {
         fail(ErrorKind::invalid_argument, "path '", path, "' is a directory, not a file");
     }

@@ -15,7 +15,6 @@ namespace pidail {
 // path and the system's reason). The new file gets the permissions a newly
 // created file would get (0666 minus the umask), or those of the file it
 // replaces.
-void replace_file_atomically(const std::string& path,
-                             const std::function<void(const std::string& tmp_path)>& write);
+void replace_file_atomically(const std::string& path, const std::function<void(const std::string& tmp_path)>& write);
 
 }  // namespace pidail

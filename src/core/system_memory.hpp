@@ -11,6 +11,8 @@ uint64_t physical_memory_bytes();
 // The default limit for a single large allocation plan (loaded datasets,
 // distance matrices): half the physical memory, so that a mistaken request
 // fails with a message instead of the process being killed.
-inline uint64_t default_memory_limit() { return physical_memory_bytes() / 2; }
+inline uint64_t default_memory_limit() {
+    return physical_memory_bytes() / 2;
+}
 
 }  // namespace pidail

@@ -46,9 +46,9 @@ bool root_array(const Hdf5File& file, const char* key, bool required, bool space
 
 // Every array has as many rows as observations.
 void expect_observation_rows(const Hdf5File& file, const Hdf5ArrayInfo& info, uint64_t rows) {
-    expect_rows(file, info, rows,
-                " but observations has " + std::to_string(rows) +
-                    "; every D4RL array must have the same number of rows");
+    expect_rows(
+        file, info, rows,
+        " but observations has " + std::to_string(rows) + "; every D4RL array must have the same number of rows");
 }
 
 // (N,) or (N, 1), which D4RL's get_dataset squeezes to (N,).
@@ -170,8 +170,9 @@ Dataset load_d4rl(const std::string& path, const LoadOptions& options) {
     uint64_t transitions = 0;
     for (const Run& run : runs) transitions += kept_rows(run, d.has_next_observations);
     if (transitions == 0) {
-        fail(ErrorKind::format, file.where(), "no transition remains: every episode is a single row without a "
-                                              "successor observation");
+        fail(ErrorKind::format, file.where(),
+             "no transition remains: every episode is a single row without a "
+             "successor observation");
     }
 
     const uint64_t dim = static_cast<uint64_t>(shape.obs_dim);

@@ -24,10 +24,11 @@ void grow(std::vector<T>& v, size_t extra) {
     v.swap(bigger);
 }
 
-const char* describe(float v) { return std::isnan(v) ? "NaN" : (v > 0 ? "+Inf" : "-Inf"); }
+const char* describe(float v) {
+    return std::isnan(v) ? "NaN" : (v > 0 ? "+Inf" : "-Inf");
+}
 
-void check_finite(const float* values, uint64_t rows, uint64_t cols, const char* name,
-                  ErrorKind kind) {
+void check_finite(const float* values, uint64_t rows, uint64_t cols, const char* name, ErrorKind kind) {
     for (uint64_t r = 0; r < rows; ++r) {
         for (uint64_t c = 0; c < cols; ++c) {
             const float v = values[r * cols + c];
@@ -45,12 +46,10 @@ void check_flags(const uint8_t* flags, uint64_t n, const char* name, ErrorKind k
     }
 }
 
-void check_actions(const DatasetShape& shape, const int32_t* actions, uint64_t n,
-                   const char* name, ErrorKind kind) {
+void check_actions(const DatasetShape& shape, const int32_t* actions, uint64_t n, const char* name, ErrorKind kind) {
     for (uint64_t i = 0; i < n; ++i) {
         if (actions[i] < 0 || actions[i] >= shape.action_count) {
-            fail(kind, name, "[", i, "] is ", actions[i], "; discrete actions lie in [0, ",
-                 shape.action_count, ")");
+            fail(kind, name, "[", i, "] is ", actions[i], "; discrete actions lie in [0, ", shape.action_count, ")");
         }
     }
 }
@@ -66,9 +65,8 @@ void check_length(const std::vector<T>& v, uint64_t expected, const char* name, 
 
 uint64_t DatasetShape::bytes_per_transition() const {
     const uint64_t obs_bytes = 2 * sizeof(float) * static_cast<uint64_t>(obs_dim);
-    const uint64_t action_bytes = kind == ActionKind::discrete
-                                      ? sizeof(int32_t)
-                                      : sizeof(float) * static_cast<uint64_t>(action_dim);
+    const uint64_t action_bytes =
+        kind == ActionKind::discrete ? sizeof(int32_t) : sizeof(float) * static_cast<uint64_t>(action_dim);
     // rewards, terminated, truncated, episode, step, demonstrator, deviated
     const uint64_t scalar_bytes = sizeof(float) + 3 + 2 * sizeof(int64_t) + sizeof(int32_t);
     return obs_bytes + action_bytes + scalar_bytes;
@@ -87,12 +85,12 @@ void validate_shape(const DatasetShape& shape, ErrorKind kind) {
         if (shape.action_dim < 1 || shape.action_dim > kMaxDatasetDim) {
             fail(kind, "action dimension is ", shape.action_dim, "; it must lie in [1, ", kMaxDatasetDim, "]");
         }
-        if (shape.action_count != 0) fail(ErrorKind::internal, "continuous shape with action_count ", shape.action_count);
+        if (shape.action_count != 0)
+            fail(ErrorKind::internal, "continuous shape with action_count ", shape.action_count);
     }
 }
 
-void validate_columns(const DatasetShape& shape, const DatasetColumns& c, bool has_deviated,
-                      ErrorKind kind) {
+void validate_columns(const DatasetShape& shape, const DatasetColumns& c, bool has_deviated, ErrorKind kind) {
     validate_shape(shape, kind);
     const uint64_t n = c.rewards.size();
     const uint64_t d = static_cast<uint64_t>(shape.obs_dim);
@@ -138,8 +136,7 @@ void validate_columns(const DatasetShape& shape, const DatasetColumns& c, bool h
         const bool last_of_episode = i + 1 == n || c.episode[i + 1] != c.episode[i];
         if (!last_of_episode && (c.terminated[i] || c.truncated[i])) {
             fail(kind, "transition ", i, " of episode ", c.episode[i], " is marked ",
-                 c.terminated[i] ? "terminated" : "truncated",
-                 " but the episode continues at step ", c.step[i + 1]);
+                 c.terminated[i] ? "terminated" : "truncated", " but the episode continues at step ", c.step[i + 1]);
         }
         if (i + 1 < n) {
             if (c.episode[i + 1] < c.episode[i]) {
@@ -147,8 +144,8 @@ void validate_columns(const DatasetShape& shape, const DatasetColumns& c, bool h
                      "; episode ids must not decrease");
             }
             if (c.episode[i + 1] == c.episode[i] && c.step[i + 1] <= c.step[i]) {
-                fail(kind, "step[", i + 1, "] is ", c.step[i + 1], " after ", c.step[i],
-                     " in episode ", c.episode[i], "; steps must increase");
+                fail(kind, "step[", i + 1, "] is ", c.step[i + 1], " after ", c.step[i], " in episode ", c.episode[i],
+                     "; steps must increase");
             }
         }
     }
@@ -158,8 +155,7 @@ Dataset::Dataset(const DatasetShape& shape) : shape_(shape) {
     validate_shape(shape_, ErrorKind::invalid_argument);
 }
 
-Dataset::Dataset(const DatasetShape& shape, DatasetColumns columns, bool has_deviated, ErrorKind kind)
-    : shape_(shape) {
+Dataset::Dataset(const DatasetShape& shape, DatasetColumns columns, bool has_deviated, ErrorKind kind) : shape_(shape) {
     validate_columns(shape, columns, has_deviated, kind);
     columns_ = std::move(columns);
     has_deviated_ = has_deviated;
@@ -205,24 +201,22 @@ void Dataset::add_episode(const EpisodeInput& ep, ErrorKind bad) {
     const bool discrete = shape_.kind == ActionKind::discrete;
     if (ep.steps < 1) fail(bad, "steps is ", ep.steps, "; an episode has at least one step");
     if (ep.obs == nullptr) fail(bad, "obs is NULL");
-    if ((discrete ? static_cast<const void*>(ep.discrete_actions)
-                  : static_cast<const void*>(ep.continuous_actions)) == nullptr) {
+    if ((discrete ? static_cast<const void*>(ep.discrete_actions) : static_cast<const void*>(ep.continuous_actions)) ==
+        nullptr) {
         fail(bad, "actions is NULL");
     }
     if (ep.rewards == nullptr) fail(bad, "rewards is NULL");
     if (ep.demonstrator < 0) fail(bad, "demonstrator_id is ", ep.demonstrator, "; ids must be >= 0");
     const bool flagged = ep.deviated != nullptr;
     if (size() > 0 && flagged != has_deviated_) {
-        fail(bad, "deviated is ", flagged ? "given" : "NULL", " but the dataset's ", size(),
-             " transitions ", has_deviated_ ? "carry" : "lack",
-             " ground-truth flags; a dataset has them for every episode or for none");
+        fail(bad, "deviated is ", flagged ? "given" : "NULL", " but the dataset's ", size(), " transitions ",
+             has_deviated_ ? "carry" : "lack", " ground-truth flags; a dataset has them for every episode or for none");
     }
 
     const uint64_t t = static_cast<uint64_t>(ep.steps);
     const uint64_t d = static_cast<uint64_t>(shape_.obs_dim);
     uint64_t bytes = 0;
-    if (!checked_mul(t + 1, shape_.bytes_per_transition(), &bytes) ||
-        bytes > std::numeric_limits<size_t>::max() / 4) {
+    if (!checked_mul(t + 1, shape_.bytes_per_transition(), &bytes) || bytes > std::numeric_limits<size_t>::max() / 4) {
         fail(ErrorKind::out_of_memory, "steps is ", ep.steps, "; the episode would not fit in memory");
     }
     check_finite(ep.obs, t + 1, d, "obs", bad);
@@ -248,8 +242,7 @@ void Dataset::add_episode(const EpisodeInput& ep, ErrorKind bad) {
         c.discrete_actions.insert(c.discrete_actions.end(), ep.discrete_actions, ep.discrete_actions + t);
     } else {
         const uint64_t a = static_cast<uint64_t>(shape_.action_dim);
-        c.continuous_actions.insert(c.continuous_actions.end(), ep.continuous_actions,
-                                    ep.continuous_actions + t * a);
+        c.continuous_actions.insert(c.continuous_actions.end(), ep.continuous_actions, ep.continuous_actions + t * a);
     }
     c.rewards.insert(c.rewards.end(), ep.rewards, ep.rewards + t);
     c.terminated.insert(c.terminated.end(), t, 0);
@@ -307,9 +300,9 @@ void Dataset::append(const Dataset& other) {
         fail(ErrorKind::shape, "src has obs_dim ", s.obs_dim, ", ",
              s.kind == ActionKind::discrete ? "discrete" : "continuous", " actions of ",
              s.kind == ActionKind::discrete ? "count " : "dimension ",
-             s.kind == ActionKind::discrete ? s.action_count : s.action_dim, "; dst has obs_dim ",
-             shape_.obs_dim, ", ", shape_.kind == ActionKind::discrete ? "discrete" : "continuous",
-             " actions of ", shape_.kind == ActionKind::discrete ? "count " : "dimension ",
+             s.kind == ActionKind::discrete ? s.action_count : s.action_dim, "; dst has obs_dim ", shape_.obs_dim, ", ",
+             shape_.kind == ActionKind::discrete ? "discrete" : "continuous", " actions of ",
+             shape_.kind == ActionKind::discrete ? "count " : "dimension ",
              shape_.kind == ActionKind::discrete ? shape_.action_count : shape_.action_dim);
     }
     if (other.size() == 0) return;
@@ -331,8 +324,7 @@ void Dataset::append(const Dataset& other) {
     c.obs.insert(c.obs.end(), o.obs.begin(), o.obs.end());
     c.next_obs.insert(c.next_obs.end(), o.next_obs.begin(), o.next_obs.end());
     c.discrete_actions.insert(c.discrete_actions.end(), o.discrete_actions.begin(), o.discrete_actions.end());
-    c.continuous_actions.insert(c.continuous_actions.end(), o.continuous_actions.begin(),
-                                o.continuous_actions.end());
+    c.continuous_actions.insert(c.continuous_actions.end(), o.continuous_actions.begin(), o.continuous_actions.end());
     c.rewards.insert(c.rewards.end(), o.rewards.begin(), o.rewards.end());
     c.terminated.insert(c.terminated.end(), o.terminated.begin(), o.terminated.end());
     c.truncated.insert(c.truncated.end(), o.truncated.begin(), o.truncated.end());

@@ -63,7 +63,7 @@ struct EpisodeInput {
     const float* rewards = nullptr;             // T
     bool terminated = false;                    // else truncated
     int32_t demonstrator = 0;
-    const uint8_t* deviated = nullptr;          // T flags or nullptr
+    const uint8_t* deviated = nullptr;  // T flags or nullptr
 };
 
 // Checks the shape values themselves (positive, not absurdly large).
@@ -71,8 +71,7 @@ void validate_shape(const DatasetShape& shape, ErrorKind kind);
 
 // Checks every invariant above; throws Error(kind) naming the column, the
 // row and the bad value.
-void validate_columns(const DatasetShape& shape, const DatasetColumns& columns, bool has_deviated,
-                      ErrorKind kind);
+void validate_columns(const DatasetShape& shape, const DatasetColumns& columns, bool has_deviated, ErrorKind kind);
 
 class Dataset {
 public:

@@ -24,8 +24,7 @@ std::optional<Hdf5ArrayInfo> find_array(const Hdf5File& file, const std::string&
 void expect_rows(const Hdf5File& file, const Hdf5ArrayInfo& info, uint64_t rows, const std::string& expected) {
     if (info.dims.empty() || info.dims[0] != rows) {
         fail(ErrorKind::format, file.where(), info.name, " has ",
-             info.dims.empty() ? std::string("no rows (a scalar)") : std::to_string(info.dims[0]) + " rows",
-             expected);
+             info.dims.empty() ? std::string("no rows (a scalar)") : std::to_string(info.dims[0]) + " rows", expected);
     }
 }
 
@@ -56,8 +55,8 @@ int32_t read_uncounted_actions(const Hdf5File& file, const Hdf5ArrayInfo& info, 
     file.visit_integers(info, [&](const int64_t* values, uint64_t first, uint64_t n) {
         for (uint64_t i = 0; i < n; ++i) {
             if (values[i] < 0 || values[i] >= kMaxDatasetDim) {
-                fail(ErrorKind::format, file.where(), Hdf5File::element_name(info, first + i), " is ", values[i],
-                     "; ", missing_space, "discrete actions must lie in [0, ", kMaxDatasetDim, ")");
+                fail(ErrorKind::format, file.where(), Hdf5File::element_name(info, first + i), " is ", values[i], "; ",
+                     missing_space, "discrete actions must lie in [0, ", kMaxDatasetDim, ")");
             }
             largest = std::max(largest, values[i]);
             if (out != nullptr) out[first + i] = static_cast<int32_t>(values[i]);

@@ -151,14 +151,14 @@ bool is_hdf5_file(const std::string& path) {
 }
 
 Hdf5File::Hdf5File(const std::string& path) : path_(path) {
-    if (existing_path_kind(path) == PathKind::directory) fail(ErrorKind::format, "'", path, "' is a folder, not an HDF5 file");
+    if (existing_path_kind(path) == PathKind::directory)
+        fail(ErrorKind::format, "'", path, "' is a folder, not an HDF5 file");
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (f == nullptr) fail(ErrorKind::io, "cannot read '", path, "': ", std::strerror(errno));
     const bool signed_file = file_has_signature(f);
     std::fclose(f);
     if (!signed_file) {
-        fail(ErrorKind::format, "'", path,
-             "' is not an HDF5 file (no HDF5 signature at offset 0, 512, 1024, ...)");
+        fail(ErrorKind::format, "'", path, "' is not an HDF5 file (no HDF5 signature at offset 0, 512, 1024, ...)");
     }
     file_ = Hdf5Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!file_) {
@@ -166,7 +166,9 @@ Hdf5File::Hdf5File(const std::string& path) : path_(path) {
     }
 }
 
-std::string Hdf5File::where() const { return "'" + path_ + "': "; }
+std::string Hdf5File::where() const {
+    return "'" + path_ + "': ";
+}
 
 void Hdf5File::fail_hdf5(const std::string& what) const {
     fail(ErrorKind::format, where(), what, ": ", hdf5_reason());
@@ -175,7 +177,7 @@ void Hdf5File::fail_hdf5(const std::string& what) const {
 Hdf5NodeKind Hdf5File::kind_of(const std::string& name) const {
     // H5Lexists fails, rather than answering no, when an intermediate group
     // is missing, so each prefix of the path is asked in turn.
-    for (size_t slash = name.find('/'); ; slash = name.find('/', slash + 1)) {
+    for (size_t slash = name.find('/');; slash = name.find('/', slash + 1)) {
         const std::string prefix = name.substr(0, slash);
         const htri_t exists = H5Lexists(file_.get(), prefix.c_str(), H5P_DEFAULT);
         if (exists < 0) fail_hdf5("cannot look up '" + prefix + "'");
@@ -322,8 +324,7 @@ void Hdf5File::require_small_chunks(const Hdf5ArrayInfo& info, hid_t dataset) co
     if (!fits || bytes > kMaxHdf5ChunkBytes) {
         fail(ErrorKind::format, where(), info.name, " is stored in chunks of shape ", describe_shape(chunk_dims),
              " of ", info.dtype, " (", fits ? std::to_string(bytes) : std::string("an overflowing number of"),
-             " bytes each); pidail reads chunks of at most ", kMaxHdf5ChunkBytes,
-             " bytes (", kMaxHdf5ChunkBytes >> 20,
+             " bytes each); pidail reads chunks of at most ", kMaxHdf5ChunkBytes, " bytes (", kMaxHdf5ChunkBytes >> 20,
              " MiB), because HDF5 allocates a whole chunk to read any part of it");
     }
 }
@@ -338,8 +339,8 @@ std::string Hdf5File::element_name(const Hdf5ArrayInfo& info, uint64_t index) {
     return info.name + indices;
 }
 
-void Hdf5File::read_rows(const Hdf5ArrayInfo& info, hid_t dataset, hid_t memory_type, uint64_t first_row,
-                         uint64_t rows, void* out) const {
+void Hdf5File::read_rows(const Hdf5ArrayInfo& info, hid_t dataset, hid_t memory_type, uint64_t first_row, uint64_t rows,
+                         void* out) const {
     if (info.dims.empty()) {
         if (H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) {
             fail_hdf5("cannot read '" + info.name + "'");
@@ -353,8 +354,7 @@ void Hdf5File::read_rows(const Hdf5ArrayInfo& info, hid_t dataset, hid_t memory_
     count[0] = rows;
     for (int i = 1; i < rank; ++i) count[i] = info.dims[static_cast<size_t>(i)];
     const Hdf5Handle file_space(H5Dget_space(dataset), H5Sclose);
-    if (!file_space ||
-        H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0) {
+    if (!file_space || H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0) {
         fail_hdf5("cannot select rows of '" + info.name + "'");
     }
     const Hdf5Handle memory_space(H5Screate_simple(rank, count, nullptr), H5Sclose);

@@ -46,12 +46,12 @@ enum class Hdf5NodeKind { missing, group, dataset, other };
 enum class Hdf5ValueClass { integer, floating, enumeration, other };
 
 struct Hdf5ArrayInfo {
-    std::string name;               // path inside the file, for messages
-    std::vector<uint64_t> dims;     // empty for a scalar
+    std::string name;            // path inside the file, for messages
+    std::vector<uint64_t> dims;  // empty for a scalar
     Hdf5ValueClass value_class = Hdf5ValueClass::other;
-    size_t element_bytes = 0;       // size of one element in the file
-    std::string dtype;              // e.g. "float64", "int8", "bool", "string"
-    uint64_t elements = 0;          // product of dims (1 for a scalar)
+    size_t element_bytes = 0;  // size of one element in the file
+    std::string dtype;         // e.g. "float64", "int8", "bool", "string"
+    uint64_t elements = 0;     // product of dims (1 for a scalar)
 
     // Elements per row: the product of dims[1..] (1 for rank 0 or 1).
     uint64_t row_elements() const;
@@ -144,8 +144,8 @@ private:
     // than kMaxHdf5ChunkBytes.
     void require_small_chunks(const Hdf5ArrayInfo& info, hid_t dataset) const;
     // Reads the rows [first_row, first_row + rows) of `dataset` as `memory_type`.
-    void read_rows(const Hdf5ArrayInfo& info, hid_t dataset, hid_t memory_type, uint64_t first_row,
-                   uint64_t rows, void* out) const;
+    void read_rows(const Hdf5ArrayInfo& info, hid_t dataset, hid_t memory_type, uint64_t first_row, uint64_t rows,
+                   void* out) const;
     // Calls block(values, first element, count) over the array read as
     // `memory_type` (elements of `element_bytes`), in row blocks aligned to
     // the dataset's chunks so that no compressed chunk is inflated twice.

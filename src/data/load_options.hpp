@@ -22,7 +22,6 @@ struct DatasetShape;
 
 // Throws Error(out_of_memory) when `transitions` transitions of `shape` would
 // take more than the limit; `source` names the file for the message.
-void check_memory_plan(const LoadOptions& options, const DatasetShape& shape, uint64_t transitions,
-                       const char* source);
+void check_memory_plan(const LoadOptions& options, const DatasetShape& shape, uint64_t transitions, const char* source);
 
 }  // namespace pidail

@@ -89,8 +89,8 @@ MinariSource resolve_source(const std::string& path) {
             // A Minari folder of another storage format says so in its metadata.
             const MinariMetadata meta = read_minari_metadata(path + "/data/metadata.json");
             if (meta.present && !meta.data_format.empty() && meta.data_format != "hdf5") {
-                fail(ErrorKind::unsupported, "'", path, "' stores its episodes as ", meta.data_format,
-                     " (", meta.path, "); pidail reads only Minari's hdf5 storage");
+                fail(ErrorKind::unsupported, "'", path, "' stores its episodes as ", meta.data_format, " (", meta.path,
+                     "); pidail reads only Minari's hdf5 storage");
             }
             fail(ErrorKind::not_found, "'", path, "' holds neither data/main_data.hdf5 nor main_data.hdf5");
         }
@@ -121,8 +121,8 @@ std::string expected_rows(const char* rule, uint64_t rows) {
 void expect_vector(const Hdf5File& file, const Hdf5ArrayInfo& info, uint64_t steps) {
     expect_rows(file, info, steps, expected_rows("T", steps));
     if (info.dims.size() != 1) {
-        fail(ErrorKind::format, file.where(), info.name, " has shape ", describe_shape(info.dims), "; expected (", steps,
-             ",)");
+        fail(ErrorKind::format, file.where(), info.name, " has shape ", describe_shape(info.dims), "; expected (",
+             steps, ",)");
     }
 }
 
@@ -183,7 +183,8 @@ ActionPlan plan_shape(const Hdf5File& file, const MinariMetadata& meta, const Ep
                  "gymnasium.wrappers.FlattenObservation) and save the dataset again");
         }
         if (obs_space.type == "Text") {
-            fail(ErrorKind::unsupported, "'", meta.path, "': the observation space is Text; only numeric spaces are read");
+            fail(ErrorKind::unsupported, "'", meta.path,
+                 "': the observation space is Text; only numeric spaces are read");
         }
         if (obs_space.type == "Box" && !obs_space.shape.empty() &&
             product(obs_space.shape) != first.observations.row_elements()) {
@@ -216,8 +217,8 @@ ActionPlan plan_shape(const Hdf5File& file, const MinariMetadata& meta, const Ep
                  actions.dtype, "; a Discrete action space (", meta.path, ") stores integers of shape (T,)");
         }
         if (space.n > kMaxDatasetDim) {
-            fail(ErrorKind::unsupported, "'", meta.path, "': the action space is Discrete(", space.n,
-                 "); at most ", kMaxDatasetDim, " actions are supported");
+            fail(ErrorKind::unsupported, "'", meta.path, "': the action space is Discrete(", space.n, "); at most ",
+                 kMaxDatasetDim, " actions are supported");
         }
         plan.shape.kind = ActionKind::discrete;
         plan.shape.action_count = static_cast<int32_t>(space.n);
@@ -242,8 +243,8 @@ ActionPlan plan_shape(const Hdf5File& file, const MinariMetadata& meta, const Ep
 int32_t count_actions(const Hdf5File& file, const std::vector<EpisodeLayout>& episodes) {
     int32_t count = 1;
     for (const EpisodeLayout& e : episodes) {
-        count = std::max(count, read_uncounted_actions(file, e.actions, "without an action space in metadata.json, ",
-                                                       nullptr));
+        count = std::max(
+            count, read_uncounted_actions(file, e.actions, "without an action space in metadata.json, ", nullptr));
     }
     return count;
 }
@@ -299,8 +300,8 @@ void add_episode(const Hdf5File& file, const EpisodeLayout& e, const ActionPlan&
     for (uint64_t s = 0; s + 1 < steps; ++s) {
         if (terminations[s] || truncations[s]) {
             fail(ErrorKind::format, file.where(), e.group, " ends at step ", s, " (",
-                 terminations[s] ? e.terminations.name : e.truncations.name, "[", s,
-                 "] is set) but has ", steps, " steps; an episode may end only at its last step, ", steps - 1);
+                 terminations[s] ? e.terminations.name : e.truncations.name, "[", s, "] is set) but has ", steps,
+                 " steps; an episode may end only at its last step, ", steps - 1);
         }
     }
     // Terminated when the last step says so (also when both flags are set:
@@ -329,7 +330,8 @@ Dataset load_minari(const std::string& path, const LoadOptions& options) {
     const MinariMetadata metadata = read_minari_metadata(source.metadata_path);
     const std::vector<EpisodeGroup> groups = episode_groups(file);
     if (groups.empty()) {
-        fail(ErrorKind::format, file.where(), "no root group is named episode_<i>; this is not a Minari main_data.hdf5");
+        fail(ErrorKind::format, file.where(),
+             "no root group is named episode_<i>; this is not a Minari main_data.hdf5");
     }
 
     // Describe every episode before reading any of them, so that the memory
@@ -341,16 +343,16 @@ Dataset load_minari(const std::string& path, const LoadOptions& options) {
         episodes.push_back(describe_episode(file, g));
         const EpisodeLayout& e = episodes.back();
         const EpisodeLayout& first = episodes.front();
-        for (const auto& [info, reference] : {std::pair{&e.observations, &first.observations},
-                                              std::pair{&e.actions, &first.actions}}) {
+        for (const auto& [info, reference] :
+             {std::pair{&e.observations, &first.observations}, std::pair{&e.actions, &first.actions}}) {
             if (!same_trailing_dims(*info, *reference)) {
-                fail(ErrorKind::format, file.where(), info->name, " has shape ", describe_shape(info->dims),
-                     " but ", reference->name, " has ", describe_shape(reference->dims),
+                fail(ErrorKind::format, file.where(), info->name, " has shape ", describe_shape(info->dims), " but ",
+                     reference->name, " has ", describe_shape(reference->dims),
                      "; every episode must have rows of the same shape");
             }
             if (info->is_integral() != reference->is_integral()) {
-                fail(ErrorKind::format, file.where(), info->name, " has dtype ", info->dtype, " but ",
-                     reference->name, " has ", reference->dtype, "; every episode must store the same kind of values");
+                fail(ErrorKind::format, file.where(), info->name, " has dtype ", info->dtype, " but ", reference->name,
+                     " has ", reference->dtype, "; every episode must store the same kind of values");
             }
         }
         if (!checked_add(transitions, e.steps, &transitions)) {

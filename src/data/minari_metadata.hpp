@@ -15,14 +15,14 @@ struct MinariSpace {
     // name ("Box", "Discrete", "Dict", "Tuple", "MultiDiscrete", ...).
     bool absent = true;
     std::string type;
-    int64_t n = 0;                // Discrete
-    int64_t start = 0;            // Discrete
-    std::vector<int64_t> shape;   // Box
+    int64_t n = 0;               // Discrete
+    int64_t start = 0;           // Discrete
+    std::vector<int64_t> shape;  // Box
 };
 
 struct MinariMetadata {
-    bool present = false;   // whether metadata.json exists
-    std::string path;       // where it was looked for
+    bool present = false;     // whether metadata.json exists
+    std::string path;         // where it was looked for
     std::string data_format;  // "hdf5", "arrow", "parquet"; empty when not given
     MinariSpace observation_space;
     MinariSpace action_space;

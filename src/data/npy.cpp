@@ -143,7 +143,8 @@ void store(Src v, NpyTarget target, void* dst, uint64_t i, uint64_t index, const
     switch (target) {
         case NpyTarget::float32: {
             if constexpr (std::is_floating_point_v<Src>) {
-                if (std::isfinite(v) && std::fabs(static_cast<double>(v)) > static_cast<double>(std::numeric_limits<float>::max())) {
+                if (std::isfinite(v) &&
+                    std::fabs(static_cast<double>(v)) > static_cast<double>(std::numeric_limits<float>::max())) {
                     fail(ErrorKind::format, "'", key, "'[", index, "] is ", static_cast<double>(v),
                          ", outside the float32 range");
                 }
@@ -192,8 +193,8 @@ void store(Src v, NpyTarget target, void* dst, uint64_t i, uint64_t index, const
 }
 
 template <class Src>
-void convert_all(const uint8_t* src, uint64_t count, bool swap, NpyTarget target, void* dst,
-                 uint64_t first_index, const std::string& key) {
+void convert_all(const uint8_t* src, uint64_t count, bool swap, NpyTarget target, void* dst, uint64_t first_index,
+                 const std::string& key) {
     for (uint64_t i = 0; i < count; ++i) {
         store(load<Src>(src + i * sizeof(Src), swap), target, dst, i, first_index + i, key);
     }
@@ -338,8 +339,8 @@ bool npy_dtype_is_native(const NpyDType& dtype, NpyTarget target) {
     return false;
 }
 
-void convert_npy_elements(const uint8_t* src, uint64_t count, const NpyDType& dt, NpyTarget target,
-                          void* dst, uint64_t first_index, const std::string& key) {
+void convert_npy_elements(const uint8_t* src, uint64_t count, const NpyDType& dt, NpyTarget target, void* dst,
+                          uint64_t first_index, const std::string& key) {
     if (!npy_dtype_converts_to(dt, target)) {
         fail(ErrorKind::format, "'", key, "' has dtype '", dt.descr(), "', which cannot hold ",
              target == NpyTarget::flag ? "flags" : "integers");

@@ -12,8 +12,8 @@ namespace pidail {
 
 // The element type of an array: numpy's kind letter and item size.
 struct NpyDType {
-    char kind = 'f';        // 'b' bool, 'i' signed, 'u' unsigned, 'f' float
-    int size = 4;           // bytes per element
+    char kind = 'f';  // 'b' bool, 'i' signed, 'u' unsigned, 'f' float
+    int size = 4;     // bytes per element
     bool big_endian = false;
 
     std::string descr() const;  // e.g. "<f4", "|b1"
@@ -61,8 +61,8 @@ enum class NpyTarget { float32, int32, int64, flag };
 // Converts `count` elements of `dtype` starting at `src` into `dst` (an array
 // of float, int32_t, int64_t or uint8_t as `target` says). `first_index` is the
 // position of src[0] in the whole array, for error messages naming `key`.
-void convert_npy_elements(const uint8_t* src, uint64_t count, const NpyDType& dtype, NpyTarget target,
-                          void* dst, uint64_t first_index, const std::string& key);
+void convert_npy_elements(const uint8_t* src, uint64_t count, const NpyDType& dtype, NpyTarget target, void* dst,
+                          uint64_t first_index, const std::string& key);
 
 // Whether `dtype` can be read into `target` at all (e.g. floats never become
 // integer actions).

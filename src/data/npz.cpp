@@ -6,7 +6,6 @@
 #include <zlib.h>
 
 #include <cerrno>
-
 #include <cstring>
 #include <memory>
 #include <vector>
@@ -77,7 +76,8 @@ zip_int64_t member_callback(void* user, void* out, zip_uint64_t len, zip_source_
             while (n < len && m->offset < total) {
                 if (m->offset < m->header.size()) {
                     const uint64_t k = std::min<uint64_t>(len - n, m->header.size() - m->offset);
-                    std::memcpy(dst + n, m->header.data() + m->offset, k);  // NOLINT(bugprone-not-null-terminated-result): bytes, not a C string
+                    std::memcpy(dst + n, m->header.data() + m->offset,
+                                k);  // NOLINT(bugprone-not-null-terminated-result): bytes, not a C string
                     n += k;
                     m->offset += k;
                 } else {
@@ -101,11 +101,9 @@ zip_int64_t member_callback(void* user, void* out, zip_uint64_t len, zip_source_
         case ZIP_SOURCE_ERROR: return zip_error_to_data(&m->error, out, len);
         case ZIP_SOURCE_FREE: return 0;
         case ZIP_SOURCE_SUPPORTS:
-            return zip_source_make_command_bitmap(ZIP_SOURCE_OPEN, ZIP_SOURCE_READ, ZIP_SOURCE_CLOSE,
-                                                  ZIP_SOURCE_STAT, ZIP_SOURCE_ERROR, ZIP_SOURCE_FREE, -1);
-        default:
-            zip_error_set(&m->error, ZIP_ER_OPNOTSUPP, 0);
-            return -1;
+            return zip_source_make_command_bitmap(ZIP_SOURCE_OPEN, ZIP_SOURCE_READ, ZIP_SOURCE_CLOSE, ZIP_SOURCE_STAT,
+                                                  ZIP_SOURCE_ERROR, ZIP_SOURCE_FREE, -1);
+        default: zip_error_set(&m->error, ZIP_ER_OPNOTSUPP, 0); return -1;
     }
 }
 
@@ -192,9 +190,7 @@ public:
     NpzReader(Archive archive, std::string source, const LoadOptions& options)
         : za_(std::move(archive)), source_(std::move(source)), options_(options) {}
 
-    bool has(const std::string& key) const {
-        return zip_name_locate(za_.get(), (key + ".npy").c_str(), 0) >= 0;
-    }
+    bool has(const std::string& key) const { return zip_name_locate(za_.get(), (key + ".npy").c_str(), 0) >= 0; }
 
     // Opens a member, checks its declared sizes against the archive and
     // returns its parsed header; the member is left positioned at the data.
@@ -206,14 +202,13 @@ public:
         zip_stat_t st;
         zip_stat_init(&st);
         if (zip_stat_index(za_.get(), static_cast<zip_uint64_t>(index), 0, &st) != 0) {
-            fail(ErrorKind::format, "'", source_, "': cannot read the entry of '", entry, "': ",
-                 zip_strerror(za_.get()));
+            fail(ErrorKind::format, "'", source_, "': cannot read the entry of '", entry,
+                 "': ", zip_strerror(za_.get()));
         }
         if ((st.valid & ZIP_STAT_ENCRYPTION_METHOD) && st.encryption_method != ZIP_EM_NONE) {
             fail(ErrorKind::format, "'", source_, "': member '", entry, "' is encrypted");
         }
-        if (!(st.valid & ZIP_STAT_SIZE) || !(st.valid & ZIP_STAT_COMP_SIZE) ||
-            !(st.valid & ZIP_STAT_COMP_METHOD)) {
+        if (!(st.valid & ZIP_STAT_SIZE) || !(st.valid & ZIP_STAT_COMP_SIZE) || !(st.valid & ZIP_STAT_COMP_METHOD)) {
             fail(ErrorKind::format, "'", source_, "': member '", entry, "' has no size information");
         }
         if (st.comp_method == ZIP_CM_STORE) {
@@ -223,12 +218,12 @@ public:
             }
         } else if (st.comp_method == ZIP_CM_DEFLATE) {
             if (st.size / kMaxDeflateRatio > st.comp_size + 1) {
-                fail(ErrorKind::format, "'", source_, "': member '", entry, "' claims ", st.size,
-                     " bytes from ", st.comp_size, " compressed, beyond what deflate can produce");
+                fail(ErrorKind::format, "'", source_, "': member '", entry, "' claims ", st.size, " bytes from ",
+                     st.comp_size, " compressed, beyond what deflate can produce");
             }
         } else {
-            fail(ErrorKind::format, "'", source_, "': member '", entry, "' uses compression method ",
-                 st.comp_method, "; only stored and deflated members are read");
+            fail(ErrorKind::format, "'", source_, "': member '", entry, "' uses compression method ", st.comp_method,
+                 "; only stored and deflated members are read");
         }
         zip_flags_t open_flags = 0;
         if (st.comp_method == ZIP_CM_STORE && (st.valid & ZIP_STAT_CRC)) {
@@ -249,7 +244,8 @@ public:
         // A version 1.0 header with 0 or 1 bytes of text ends inside the bytes
         // already read (and total - first would wrap around).
         if (total < first) {
-            fail(ErrorKind::format, "'", source_, "': member '", entry, "' has a .npy header too short to describe an array");
+            fail(ErrorKind::format, "'", source_, "': member '", entry,
+                 "' has a .npy header too short to describe an array");
         }
         read_exact(*member, buffer + first, total - first);
         NpyHeader header = parse_npy_header(buffer, total, entry);
@@ -299,8 +295,8 @@ public:
             }
             out->swap(c_order);
         } else if (h.fortran_order && h.shape.size() > 2) {
-            fail(ErrorKind::format, "'", source_, "': '", key, "' is a Fortran-order array of ",
-                 h.shape.size(), " dimensions; only 1 and 2 are read");
+            fail(ErrorKind::format, "'", source_, "': '", key, "' is a Fortran-order array of ", h.shape.size(),
+                 " dimensions; only 1 and 2 are read");
         }
     }
 
@@ -340,8 +336,8 @@ private:
         uint8_t extra = 0;
         const zip_int64_t got = zip_fread(m.file.get(), &extra, 1);
         if (got < 0) {
-            fail(ErrorKind::format, "'", source_, "': member '", m.entry, "' is corrupt: ",
-                 zip_file_strerror(m.file.get()));
+            fail(ErrorKind::format, "'", source_, "': member '", m.entry,
+                 "' is corrupt: ", zip_file_strerror(m.file.get()));
         }
         if (got > 0) {
             fail(ErrorKind::format, "'", source_, "': member '", m.entry,
@@ -357,19 +353,18 @@ private:
     LoadOptions options_;
 };
 
-void expect_shape(const NpzReader& r, const std::string& key, const NpyHeader& h,
-                  const std::vector<uint64_t>& want) {
+void expect_shape(const NpzReader& r, const std::string& key, const NpyHeader& h, const std::vector<uint64_t>& want) {
     if (h.shape != want) {
-        fail(ErrorKind::format, "'", r.source(), "': '", key, "' has shape ",
-             describe_shape(h.shape), "; expected ", describe_shape(want));
+        fail(ErrorKind::format, "'", r.source(), "': '", key, "' has shape ", describe_shape(h.shape), "; expected ",
+             describe_shape(want));
     }
 }
 
 Dataset read_dataset(const NpzReader& r) {
     const int64_t version = r.scalar("format_version");
     if (version != kNpzFormatVersion) {
-        fail(ErrorKind::format, "'", r.source(), "': format_version is ", version,
-             "; this pidail reads version ", kNpzFormatVersion);
+        fail(ErrorKind::format, "'", r.source(), "': format_version is ", version, "; this pidail reads version ",
+             kNpzFormatVersion);
     }
     const int64_t action_count = r.scalar("action_count");
     if (action_count < 0 || action_count > kMaxDatasetDim) {
@@ -385,7 +380,8 @@ Dataset read_dataset(const NpzReader& r) {
     const uint64_t n = obs.shape[0];
     DatasetShape shape;
     if (obs.shape[1] < 1 || obs.shape[1] > static_cast<uint64_t>(kMaxDatasetDim)) {
-        fail(ErrorKind::format, "'", r.source(), "': 'obs' has ", obs.shape[1], " columns; obs_dim must lie in [1, ", kMaxDatasetDim, "]");
+        fail(ErrorKind::format, "'", r.source(), "': 'obs' has ", obs.shape[1], " columns; obs_dim must lie in [1, ",
+             kMaxDatasetDim, "]");
     }
     shape.obs_dim = static_cast<int32_t>(obs.shape[1]);
     const NpyHeader actions = r.header_of("actions");
@@ -399,9 +395,8 @@ Dataset read_dataset(const NpzReader& r) {
         shape.action_count = 0;
         if (actions.shape.size() != 2 || actions.shape[0] != n || actions.shape[1] < 1 ||
             actions.shape[1] > static_cast<uint64_t>(kMaxDatasetDim)) {
-            fail(ErrorKind::format, "'", r.source(), "': 'actions' has shape ",
-                 describe_shape(actions.shape), "; continuous actions (action_count 0) need (",
-                 n, ", action_dim)");
+            fail(ErrorKind::format, "'", r.source(), "': 'actions' has shape ", describe_shape(actions.shape),
+                 "; continuous actions (action_count 0) need (", n, ", action_dim)");
         }
         shape.action_dim = static_cast<int32_t>(actions.shape[1]);
     }

@@ -8,7 +8,9 @@ namespace {
 
 // A token only counts when it stands alone: "NaNa" or "xInfinity" are left
 // for the JSON parser to reject.
-bool is_word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
+bool is_word_char(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+}
 
 bool token_at(const std::string& text, size_t at, const char* token) {
     const size_t n = std::strlen(token);

@@ -13,7 +13,7 @@
 
 namespace {
 
-constexpr int32_t kObsDim = 8;      // LunarLander-sized observations
+constexpr int32_t kObsDim = 8;  // LunarLander-sized observations
 constexpr int64_t kEpisodeSteps = 500;
 
 // A discrete dataset of `transitions` transitions in 500-step episodes, with

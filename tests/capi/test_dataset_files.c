@@ -6,10 +6,10 @@
 #include <dirent.h>
 #include <errno.h>
 #include <pidail/pidail.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <signal.h>
 #include <string.h>
 #include <sys/resource.h>
 #include <sys/stat.h>

@@ -41,14 +41,17 @@ std::vector<std::pair<int, int>> episode_ends(const Dataset& ds) {
     const auto& c = ds.columns();
     std::vector<std::pair<int, int>> ends;
     for (size_t i = 0; i < c.rewards.size(); ++i) {
-        if (i + 1 == c.rewards.size() || c.episode[i + 1] != c.episode[i]) ends.emplace_back(c.terminated[i], c.truncated[i]);
+        if (i + 1 == c.rewards.size() || c.episode[i + 1] != c.episode[i])
+            ends.emplace_back(c.terminated[i], c.truncated[i]);
     }
     return ends;
 }
 
 // ---- good files ----------------------------------------------------------------
 
-TEST(hdf5D4rl, StoredNextObservationsMatchPythonFacts) { expect_fixture("d4rl_mujoco_next_obs"); }
+TEST(hdf5D4rl, StoredNextObservationsMatchPythonFacts) {
+    expect_fixture("d4rl_mujoco_next_obs");
+}
 
 TEST(hdf5D4rl, WithStoredNextObservationsEveryRowIsATransition) {
     // terminals at 4, timeouts at 9 and 14, rows 15..17 unflagged.
@@ -57,7 +60,9 @@ TEST(hdf5D4rl, WithStoredNextObservationsEveryRowIsATransition) {
     EXPECT_EQ(episode_ends(ds), (std::vector<std::pair<int, int>>{{1, 0}, {0, 1}, {0, 1}, {0, 1}}));
 }
 
-TEST(hdf5D4rl, WithoutNextObservationsMatchesPythonFacts) { expect_fixture("d4rl_without_next_obs"); }
+TEST(hdf5D4rl, WithoutNextObservationsMatchesPythonFacts) {
+    expect_fixture("d4rl_without_next_obs");
+}
 
 TEST(hdf5D4rl, WithoutNextObservationsSuccessorsComeFromTheNextRow) {
     // terminals at 3 and 11 (11 also a timeout: terminated), timeouts at 8
@@ -78,7 +83,9 @@ TEST(hdf5D4rl, WithoutNextObservationsSuccessorsComeFromTheNextRow) {
     }
 }
 
-TEST(hdf5D4rl, KitchenFloatTerminalsAndTheStepLimit) { expect_fixture("d4rl_kitchen"); }
+TEST(hdf5D4rl, KitchenFloatTerminalsAndTheStepLimit) {
+    expect_fixture("d4rl_kitchen");
+}
 
 TEST(hdf5D4rl, StepLimitAppliesOnlyWithoutTimeouts) {
     // d4rl_mujoco_next_obs has timeouts: a limit of 2 changes nothing.
@@ -170,7 +177,9 @@ TEST(hdf5D4rl, NonHdf5FilesAreFormatErrors) {
     expect_failure("not_hdf5.hdf5", ErrorKind::format, {"not an HDF5 file"});
 }
 
-TEST(hdf5D4rl, MissingFilesAreNotFound) { expect_failure("no_such_file.hdf5", ErrorKind::not_found, {}); }
+TEST(hdf5D4rl, MissingFilesAreNotFound) {
+    expect_failure("no_such_file.hdf5", ErrorKind::not_found, {});
+}
 
 TEST(hdf5D4rl, RequiredKeysMustExist) {
     expect_failure("minari_episode_order.hdf5", ErrorKind::format, {"no dataset 'observations'"});
@@ -183,8 +192,8 @@ TEST(hdf5D4rl, NegativeStepLimitIsAnInvalidArgument) {
 TEST(hdf5D4rl, TheMemoryLimitIsCheckedBeforeReading) {
     LoadOptions tiny;
     tiny.memory_limit = 100;
-    expect_failure("d4rl_mujoco_next_obs.hdf5", ErrorKind::out_of_memory, {"18 transitions", "memory limit of 100 bytes"},
-                   tiny);
+    expect_failure("d4rl_mujoco_next_obs.hdf5", ErrorKind::out_of_memory,
+                   {"18 transitions", "memory limit of 100 bytes"}, tiny);
     LoadOptions enough;
     enough.memory_limit = 1 << 20;
     EXPECT_EQ(load_d4rl(fixture("d4rl_mujoco_next_obs.hdf5"), enough).size(), 18);
@@ -199,10 +208,11 @@ TEST(hdf5D4rl, Hdf5PrintsNothingOnAnyThread) {
 }
 
 TEST(hdf5D4rl, NoFileStaysOpenAfterALoad) {
-    for (const char* name : {"d4rl_mujoco_next_obs.hdf5", "d4rl_without_next_obs.hdf5", "d4rl_kitchen.hdf5",
-                             "d4rl_discrete.hdf5", "d4rl_mismatched_n.hdf5", "d4rl_nan_obs.hdf5",
-                             "d4rl_float64_overflow.hdf5", "d4rl_high_rank.hdf5", "d4rl_lzf.hdf5", "truncated_half.hdf5",
-                             "minari_episode_order.hdf5", "d4rl_string_actions.hdf5", "d4rl_huge_chunk.hdf5"}) {
+    for (const char* name :
+         {"d4rl_mujoco_next_obs.hdf5", "d4rl_without_next_obs.hdf5", "d4rl_kitchen.hdf5", "d4rl_discrete.hdf5",
+          "d4rl_mismatched_n.hdf5", "d4rl_nan_obs.hdf5", "d4rl_float64_overflow.hdf5", "d4rl_high_rank.hdf5",
+          "d4rl_lzf.hdf5", "truncated_half.hdf5", "minari_episode_order.hdf5", "d4rl_string_actions.hdf5",
+          "d4rl_huge_chunk.hdf5"}) {
         try {
             load_d4rl(fixture(name), LoadOptions{});
         } catch (const Error&) {

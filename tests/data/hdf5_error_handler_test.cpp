@@ -3,7 +3,6 @@
 // test installs handlers through HDF5's C API, which is why it alone links
 // HDF5 directly (tests/data/CMakeLists.txt).
 #include <gtest/gtest.h>
-
 #include <hdf5.h>
 
 #include <string>

@@ -4,13 +4,13 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
@@ -20,7 +20,9 @@
 
 namespace pidail::hdf5_test {
 
-inline std::string fixture(const std::string& name) { return std::string(PIDAIL_FIXTURES_DIR) + "/hdf5/" + name; }
+inline std::string fixture(const std::string& name) {
+    return std::string(PIDAIL_FIXTURES_DIR) + "/hdf5/" + name;
+}
 
 // The "cases" list of <name>.expected.json.
 inline nlohmann::json expected_cases(const std::string& name) {

@@ -3,7 +3,6 @@
 // computed in Python.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -49,7 +48,9 @@ void write_text(const fs::path& path, const std::string& text) {
 
 // ---- good files ----------------------------------------------------------------
 
-TEST(hdf5Minari, DiscreteFolderMatchesPythonFacts) { expect_fixture("minari_cartpole", "minari_cartpole"); }
+TEST(hdf5Minari, DiscreteFolderMatchesPythonFacts) {
+    expect_fixture("minari_cartpole", "minari_cartpole");
+}
 
 TEST(hdf5Minari, MainDataFileReadsTheMetadataBesideIt) {
     expect_fixture("minari_cartpole/data/main_data.hdf5", "minari_cartpole");
@@ -81,7 +82,9 @@ TEST(hdf5Minari, NextObservationIsTheFollowingRow) {
     }
 }
 
-TEST(hdf5Minari, BoxActionsAreContinuous) { expect_fixture("minari_pendulum", "minari_pendulum"); }
+TEST(hdf5Minari, BoxActionsAreContinuous) {
+    expect_fixture("minari_pendulum", "minari_pendulum");
+}
 
 TEST(hdf5Minari, DiscreteStartIsSubtractedAndIntegerRewardsLoad) {
     expect_fixture("minari_discrete_start", "minari_discrete_start");
@@ -133,8 +136,7 @@ TEST(hdf5Minari, LoadDatasetReadsFoldersAndFiles) {
     expect_facts(load_dataset(fixture("minari_cartpole/data/main_data.hdf5"), LoadOptions{}), cases[0]);
     LoadOptions forced;
     forced.format = FileFormat::minari;
-    expect_facts(load_dataset(fixture("minari_episode_order.hdf5"), forced),
-                 expected_cases("minari_episode_order")[0]);
+    expect_facts(load_dataset(fixture("minari_episode_order.hdf5"), forced), expected_cases("minari_episode_order")[0]);
 }
 
 TEST(hdf5Minari, LayoutAndSignatureChecks) {
@@ -293,8 +295,8 @@ TEST(hdf5Minari, ExtremeDiscreteStartsRejectTheActionsWithoutOverflow) {
         fs::create_directories(dir / "data");
         fs::copy_file(fixture("minari_cartpole/data/main_data.hdf5"), dir / "data" / "main_data.hdf5");
         std::ofstream(dir / "data" / "metadata.json")
-            << R"({"data_format": "hdf5", "action_space": "{\"type\": \"Discrete\", \"n\": 2, \"start\": )"
-            << start << R"(}"})";
+            << R"({"data_format": "hdf5", "action_space": "{\"type\": \"Discrete\", \"n\": 2, \"start\": )" << start
+            << R"(}"})";
         try {
             (void)load_minari(dir.string(), LoadOptions{});
             ADD_FAILURE() << "start " << start << ": the actions 0 and 1 loaded";
@@ -341,8 +343,8 @@ TEST(hdf5Minari, TheMemoryLimitIsCheckedBeforeReading) {
 
 TEST(hdf5Minari, Hdf5PrintsNothingOnAnyThread) {
     // HDF5's error printing is per thread; a fresh thread starts with it on.
-    for (const char* name : {"truncated_half.hdf5", "not_hdf5.hdf5", "minari_dict_obs.hdf5",
-                             "minari_zero_length.hdf5", "d4rl_discrete.hdf5"}) {
+    for (const char* name : {"truncated_half.hdf5", "not_hdf5.hdf5", "minari_dict_obs.hdf5", "minari_zero_length.hdf5",
+                             "d4rl_discrete.hdf5"}) {
         const std::string printed = hdf5_test::stderr_of_thread([&] { load_minari(fixture(name), LoadOptions{}); });
         EXPECT_EQ(printed, "") << name;
         EXPECT_EQ(hdf5_test::stderr_of_thread([&] { detect_format(fixture(name)); }), "") << name;
@@ -350,10 +352,10 @@ TEST(hdf5Minari, Hdf5PrintsNothingOnAnyThread) {
 }
 
 TEST(hdf5Minari, NoFileStaysOpenAfterALoad) {
-    for (const char* name : {"minari_cartpole", "minari_pendulum", "minari_bad_obs_rows.hdf5",
-                             "minari_zero_length.hdf5", "minari_early_termination.hdf5", "minari_dict_obs.hdf5",
-                             "minari_nan_obs.hdf5", "minari_action_out_of_range", "truncated_half.hdf5",
-                             "minari_complex_rewards.hdf5"}) {
+    for (const char* name :
+         {"minari_cartpole", "minari_pendulum", "minari_bad_obs_rows.hdf5", "minari_zero_length.hdf5",
+          "minari_early_termination.hdf5", "minari_dict_obs.hdf5", "minari_nan_obs.hdf5", "minari_action_out_of_range",
+          "truncated_half.hdf5", "minari_complex_rewards.hdf5"}) {
         try {
             load_minari(fixture(name), LoadOptions{});
         } catch (const Error&) {

@@ -37,8 +37,8 @@ std::string describe(const pidail::MinariSpace& space) {
 std::string pidail::fuzz::run_input(const uint8_t* data, size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
     const MinariMetadata meta = parse_minari_metadata(text, "metadata.json");
-    return "data_format '" + meta.data_format + "', observations " + describe(meta.observation_space) +
-           ", actions " + describe(meta.action_space);
+    return "data_format '" + meta.data_format + "', observations " + describe(meta.observation_space) + ", actions " +
+           describe(meta.action_space);
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -1,7 +1,6 @@
 /* Links against an installed libpidail and checks that the header it was
    compiled with and the library it loaded agree. */
 #include <pidail/pidail.h>
-
 #include <stdio.h>
 
 int main(void) {
