@@ -22,25 +22,13 @@
 
 #include "core/checked_math.hpp"
 #include "core/error.hpp"
+#include "expect_pidail_error.hpp"
 
 namespace pidail {
 namespace {
 
 using ::testing::HasSubstr;
 using json = nlohmann::json;
-
-// Runs `statement`, which must throw pidail::Error of `kind` whose message
-// contains `fragment`.
-#define EXPECT_PIDAIL_ERROR(KIND, FRAGMENT, STATEMENT)                                            \
-    do {                                                                                          \
-        try {                                                                                     \
-            STATEMENT;                                                                            \
-            ADD_FAILURE() << "no error thrown; expected one containing \"" << (FRAGMENT) << "\""; \
-        } catch (const ::pidail::Error& e_) {                                                     \
-            EXPECT_EQ(e_.kind(), (KIND)) << e_.what();                                            \
-            EXPECT_THAT(e_.what(), HasSubstr(FRAGMENT));                                          \
-        }                                                                                         \
-    } while (false)
 
 bool host_is_big_endian() {
     const uint16_t probe = 1;

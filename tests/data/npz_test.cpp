@@ -32,6 +32,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "data/npy.hpp"
+#include "expect_pidail_error.hpp"
 
 namespace pidail {
 namespace {
@@ -39,17 +40,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using json = nlohmann::json;
-
-#define EXPECT_PIDAIL_ERROR(KIND, FRAGMENT, STATEMENT)                                            \
-    do {                                                                                          \
-        try {                                                                                     \
-            STATEMENT;                                                                            \
-            ADD_FAILURE() << "no error thrown; expected one containing \"" << (FRAGMENT) << "\""; \
-        } catch (const ::pidail::Error& e_) {                                                     \
-            EXPECT_EQ(e_.kind(), (KIND)) << e_.what();                                            \
-            EXPECT_THAT(e_.what(), HasSubstr(FRAGMENT));                                          \
-        }                                                                                         \
-    } while (false)
 
 const std::string kCorpus = PIDAIL_FIXTURES_DIR "/../fuzz/corpus/npz";
 const std::string kBad = PIDAIL_FIXTURES_DIR "/../fuzz/bad/npz";

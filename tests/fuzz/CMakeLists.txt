@@ -90,7 +90,7 @@ endif()
 # fuzz_<name> (libFuzzer, when enabled) and replay_<name> (always) from
 # fuzz_<name>.cpp; extra arguments are further libraries both link.
 function(pidail_add_fuzz_target name)
-  set(_source fuzz_${name}.cpp)
+  set(_source fuzz_${name}.cpp fuzz_entry.cpp)
   add_executable(replay_${name} replay_main.cpp ${_source})
   target_link_libraries(replay_${name} PRIVATE ${_replay_library} pidail_warnings ${ARGN})
   if(_pidail_fuzzer)

@@ -40,14 +40,3 @@ std::string pidail::fuzz::run_input(const uint8_t* data, size_t size) {
     return "data_format '" + meta.data_format + "', observations " + describe(meta.observation_space) + ", actions " +
            describe(meta.action_space);
 }
-
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    try {
-        const std::string accepted = pidail::fuzz::run_input(data, size);
-        volatile size_t sink = accepted.size();
-        (void)sink;
-    } catch (const pidail::Error&) {
-        // A clean rejection.
-    }
-    return 0;
-}

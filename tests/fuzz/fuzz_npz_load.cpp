@@ -21,15 +21,3 @@ std::string pidail::fuzz::run_input(const uint8_t* data, size_t size) {
     const Dataset ds = load_npz_from_memory(data, size, fuzz_load_options(FileFormat::npz));
     return std::to_string(ds.size()) + " transitions, " + std::to_string(ds.episode_count()) + " episodes";
 }
-
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    try {
-        // The description walks the loaded dataset's shape once.
-        const std::string accepted = pidail::fuzz::run_input(data, size);
-        volatile size_t sink = accepted.size();
-        (void)sink;
-    } catch (const pidail::Error&) {
-        // A clean rejection.
-    }
-    return 0;
-}

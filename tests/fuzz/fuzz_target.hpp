@@ -1,7 +1,7 @@
 // What every fuzz target in this folder provides. Each fuzz_<name>.cpp
-// defines both functions; libFuzzer drives LLVMFuzzerTestOneInput, and
-// replay_main.cpp (compiled once per target, as replay_<name>) drives both
-// over committed files in every build.
+// defines run_input; fuzz_entry.cpp wraps it in LLVMFuzzerTestOneInput for
+// every target. libFuzzer drives that, and replay_main.cpp (compiled once per
+// target, as replay_<name>) drives both over committed files in every build.
 #pragma once
 
 #include <cstddef>
