@@ -208,18 +208,12 @@ TEST(hdf5D4rl, Hdf5PrintsNothingOnAnyThread) {
 }
 
 TEST(hdf5D4rl, NoFileStaysOpenAfterALoad) {
-    for (const char* name :
-         {"d4rl_mujoco_next_obs.hdf5", "d4rl_without_next_obs.hdf5", "d4rl_kitchen.hdf5", "d4rl_discrete.hdf5",
-          "d4rl_mismatched_n.hdf5", "d4rl_nan_obs.hdf5", "d4rl_float64_overflow.hdf5", "d4rl_high_rank.hdf5",
-          "d4rl_lzf.hdf5", "truncated_half.hdf5", "minari_episode_order.hdf5", "d4rl_string_actions.hdf5",
-          "d4rl_huge_chunk.hdf5"}) {
-        try {
-            load_d4rl(fixture(name), LoadOptions{});
-        } catch (const Error&) {
-            // malformed fixtures fail; what matters is what they leave open
-        }
-        EXPECT_EQ(hdf5_test::open_fixture_descriptors(), 0) << name;
-    }
+    hdf5_test::expect_nothing_left_open(
+        {"d4rl_mujoco_next_obs.hdf5", "d4rl_without_next_obs.hdf5", "d4rl_kitchen.hdf5", "d4rl_discrete.hdf5",
+         "d4rl_mismatched_n.hdf5", "d4rl_nan_obs.hdf5", "d4rl_float64_overflow.hdf5", "d4rl_high_rank.hdf5",
+         "d4rl_lzf.hdf5", "truncated_half.hdf5", "minari_episode_order.hdf5", "d4rl_string_actions.hdf5",
+         "d4rl_huge_chunk.hdf5"},
+        [](const std::string& path) { load_d4rl(path, LoadOptions{}); });
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <thread>
 #include <vector>
@@ -150,6 +151,20 @@ inline int open_fixture_descriptors() {
         if (!link_ec && target.string().find("/fixtures/hdf5/") != std::string::npos) ++count;
     }
     return count;
+}
+
+// Loads each fixture in `names` with `load` (malformed ones fail, which is
+// fine) and checks that no descriptor into the fixture folder stays open.
+template <class Load>
+void expect_nothing_left_open(std::initializer_list<const char*> names, const Load& load) {
+    for (const char* name : names) {
+        try {
+            load(fixture(name));
+        } catch (const Error&) {
+            // malformed fixtures fail; what matters is what they leave open
+        }
+        EXPECT_EQ(open_fixture_descriptors(), 0) << name;
+    }
 }
 
 }  // namespace pidail::hdf5_test

@@ -352,17 +352,11 @@ TEST(hdf5Minari, Hdf5PrintsNothingOnAnyThread) {
 }
 
 TEST(hdf5Minari, NoFileStaysOpenAfterALoad) {
-    for (const char* name :
-         {"minari_cartpole", "minari_pendulum", "minari_bad_obs_rows.hdf5", "minari_zero_length.hdf5",
-          "minari_early_termination.hdf5", "minari_dict_obs.hdf5", "minari_nan_obs.hdf5", "minari_action_out_of_range",
-          "truncated_half.hdf5", "minari_complex_rewards.hdf5"}) {
-        try {
-            load_minari(fixture(name), LoadOptions{});
-        } catch (const Error&) {
-            // malformed fixtures fail; what matters is what they leave open
-        }
-        EXPECT_EQ(hdf5_test::open_fixture_descriptors(), 0) << name;
-    }
+    hdf5_test::expect_nothing_left_open(
+        {"minari_cartpole", "minari_pendulum", "minari_bad_obs_rows.hdf5", "minari_zero_length.hdf5",
+         "minari_early_termination.hdf5", "minari_dict_obs.hdf5", "minari_nan_obs.hdf5", "minari_action_out_of_range",
+         "truncated_half.hdf5", "minari_complex_rewards.hdf5"},
+        [](const std::string& path) { load_minari(path, LoadOptions{}); });
 }
 
 }  // namespace
