@@ -15,17 +15,23 @@ namespace pidail {
 // ignores the advice. Never fails.
 void prefer_huge_pages(void* data, size_t bytes) noexcept;
 
-// Reserves capacity for `n` elements, advises huge pages for it, then resizes
-// (value-initialising) to `n`. Same effect as v.resize(n), faster for big n.
+// Same effect as v.reserve(capacity), but a new buffer is advised to use huge
+// pages before the old elements are copied in. On std::bad_alloc `v` is
+// unchanged.
+template <class T>
+void reserve_with_huge_pages(std::vector<T>& v, size_t capacity) {
+    if (capacity <= v.capacity()) return;
+    std::vector<T> fresh;
+    fresh.reserve(capacity);
+    prefer_huge_pages(fresh.data(), capacity * sizeof(T));
+    fresh.assign(v.begin(), v.end());
+    v.swap(fresh);
+}
+
+// Same effect as v.resize(n) (value-initialising), faster for big n.
 template <class T>
 void resize_with_huge_pages(std::vector<T>& v, size_t n) {
-    if (n > v.capacity()) {
-        std::vector<T> fresh;
-        fresh.reserve(n);
-        prefer_huge_pages(fresh.data(), n * sizeof(T));
-        fresh.assign(v.begin(), v.end());
-        v.swap(fresh);
-    }
+    reserve_with_huge_pages(v, n);
     v.resize(n);
 }
 

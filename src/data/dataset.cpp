@@ -16,12 +16,7 @@ void grow(std::vector<T>& v, size_t extra) {
     if (needed <= v.capacity()) return;
     // Geometric growth: reserving exactly `needed` on every episode would
     // copy the whole column each time.
-    const size_t capacity = std::max(needed, v.capacity() + v.capacity() / 2);
-    std::vector<T> bigger;
-    bigger.reserve(capacity);
-    prefer_huge_pages(bigger.data(), capacity * sizeof(T));
-    bigger.assign(v.begin(), v.end());
-    v.swap(bigger);
+    reserve_with_huge_pages(v, std::max(needed, v.capacity() + v.capacity() / 2));
 }
 
 const char* describe(float v) {
