@@ -2,10 +2,23 @@
 # and the shared library link it; it is built position-independent and with
 # hidden visibility, so nothing in it leaks out of libpidail.so.
 add_library(pidail_internal STATIC
+  cluster/agglomerative.cpp
+  cluster/center_panel.cpp
+  cluster/clustering.cpp
+  cluster/dendrogram.cpp
+  cluster/feature_scaling.cpp
+  cluster/kmeans.cpp
+  cluster/kmeans_plus_plus.cpp
+  cluster/matrix_linkage.cpp
+  cluster/points.cpp
+  cluster/single_linkage.cpp
+  cluster/ward_linkage.cpp
   core/atomic_file.cpp
   core/file_status.cpp
   core/huge_pages.cpp
+  core/random.cpp
   core/system_memory.cpp
+  core/thread_pool.cpp
   data/d4rl_import.cpp
   data/dataset.cpp
   data/hdf5_checks.cpp
@@ -33,6 +46,7 @@ target_compile_definitions(pidail_internal PUBLIC PIDAIL_BUILDING_LIBRARY)
 add_library(pidail SHARED
   capi/barrier.cpp
   capi/base_api.cpp
+  capi/cluster_api.cpp
   capi/dataset_api.cpp
 )
 add_library(pidail::pidail ALIAS pidail)

@@ -25,6 +25,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(data)
+add_subdirectory(cluster)
 add_subdirectory(capi)
 add_subdirectory(capi_cpp)
 add_subdirectory(fuzz)

@@ -10,6 +10,7 @@
 #define PIDAIL_PIDAIL_H
 
 #include "pidail/base.h"
+#include "pidail/cluster.h"
 #include "pidail/dataset.h"
 #include "pidail/errors.h"
 #include "pidail/version.h"

@@ -10,3 +10,11 @@ struct pidail_dataset {
     explicit pidail_dataset(pidail::Dataset d) : value(std::move(d)) {}
     pidail::Dataset value;
 };
+
+#include "cluster/clustering.hpp"
+#include "pidail/cluster.h"
+
+struct pidail_clustering {
+    explicit pidail_clustering(pidail::Clustering c) : value(std::move(c)) {}
+    pidail::Clustering value;
+};

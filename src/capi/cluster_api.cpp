@@ -1,0 +1,257 @@
+// C shims for pidail/cluster.h: read defs and views into the C++ option
+// types, run pidail::Clustering, copy results out. Nothing else lives here.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "capi/barrier.hpp"
+#include "capi/defs.hpp"
+#include "capi/handles.hpp"
+#include "capi/progress_adapter.hpp"
+#include "pidail/cluster.h"
+
+namespace pidail::capi {
+
+template <>
+struct DefTraits<pidail_kmeans_def> {
+    static constexpr const char* name = "pidail_kmeans_def";
+    static constexpr size_t min_size = sizeof(pidail_kmeans_def);  // layout of 0.1
+    static pidail_kmeans_def defaults() {
+        const KMeansOptions o;
+        pidail_kmeans_def d{};
+        d.struct_size = sizeof d;
+        d.k = o.k;
+        d.n_init = o.n_init;
+        d.max_iter = o.max_iter;
+        d.tol = o.tol;
+        d.seed = o.seed;
+        d.standardize = false;
+        d.threads = o.threads;
+        d.progress = nullptr;
+        d.user_data = nullptr;
+        d.algorithm = PIDAIL_KMEANS_AUTO;
+        d.init = nullptr;
+        return d;
+    }
+};
+
+template <>
+struct DefTraits<pidail_agglomerative_def> {
+    static constexpr const char* name = "pidail_agglomerative_def";
+    static constexpr size_t min_size = sizeof(pidail_agglomerative_def);  // layout of 0.1
+    static pidail_agglomerative_def defaults() {
+        const AgglomerativeOptions o;
+        const CutRequest cut;
+        pidail_agglomerative_def d{};
+        d.struct_size = sizeof d;
+        d.metric = PIDAIL_METRIC_L2;
+        d.linkage = PIDAIL_LINKAGE_WARD;
+        d.distance_threshold = cut.distance_threshold;
+        d.n_clusters = static_cast<int32_t>(cut.n_clusters);
+        d.standardize = false;
+        d.threads = o.threads;
+        d.progress = nullptr;
+        d.user_data = nullptr;
+        d.memory_limit = o.memory_limit;
+        return d;
+    }
+};
+
+namespace {
+
+StridedPoints points_from(const pidail_matrix_view* x, const char* name) {
+    require_non_null(x, name);
+    return StridedPoints{x->data, x->rows, x->cols, x->row_stride, x->col_stride};
+}
+
+KMeansOptions kmeans_options(const pidail_kmeans_def& d, int64_t cols) {
+    KMeansOptions o;
+    o.k = d.k;
+    o.n_init = d.n_init;
+    o.max_iter = d.max_iter;
+    o.tol = d.tol;
+    o.seed = d.seed;
+    o.threads = d.threads;
+    o.progress = progress_from(d.progress, d.user_data);
+    const int32_t algorithm = enum_value(d.algorithm);
+    switch (algorithm) {
+        case PIDAIL_KMEANS_AUTO: o.algorithm = KMeansAlgorithm::automatic; break;
+        case PIDAIL_KMEANS_LLOYD: o.algorithm = KMeansAlgorithm::lloyd; break;
+        case PIDAIL_KMEANS_HAMERLY: o.algorithm = KMeansAlgorithm::hamerly; break;
+        default:
+            fail(ErrorKind::invalid_argument, "def->algorithm is ", algorithm,
+                 "; expected PIDAIL_KMEANS_AUTO, _LLOYD or _HAMERLY (0..2)");
+    }
+    if (d.init != nullptr && d.k >= 1) o.init.assign(d.init, d.init + static_cast<int64_t>(d.k) * cols);
+    return o;
+}
+
+AgglomerativeOptions agglomerative_options(const pidail_agglomerative_def& d) {
+    AgglomerativeOptions o;
+    const int32_t metric = enum_value(d.metric);
+    switch (metric) {
+        case PIDAIL_METRIC_L2: o.metric = Metric::l2; break;
+        case PIDAIL_METRIC_L1: o.metric = Metric::l1; break;
+        case PIDAIL_METRIC_COSINE: o.metric = Metric::cosine; break;
+        default:
+            fail(ErrorKind::invalid_argument, "def->metric is ", metric,
+                 "; expected PIDAIL_METRIC_L2, _L1 or _COSINE (0..2)");
+    }
+    const int32_t linkage = enum_value(d.linkage);
+    switch (linkage) {
+        case PIDAIL_LINKAGE_SINGLE: o.linkage = Linkage::single; break;
+        case PIDAIL_LINKAGE_COMPLETE: o.linkage = Linkage::complete; break;
+        case PIDAIL_LINKAGE_AVERAGE: o.linkage = Linkage::average; break;
+        case PIDAIL_LINKAGE_WARD: o.linkage = Linkage::ward; break;
+        default:
+            fail(ErrorKind::invalid_argument, "def->linkage is ", linkage,
+                 "; expected PIDAIL_LINKAGE_SINGLE, _COMPLETE, _AVERAGE or _WARD (0..3)");
+    }
+    o.threads = d.threads;
+    o.memory_limit = d.memory_limit;
+    o.progress = progress_from(d.progress, d.user_data);
+    return o;
+}
+
+const Clustering& agglomerative(const pidail_clustering* c, const char* what) {
+    require_non_null(c, "c");
+    if (c->value.kind() != Clustering::Kind::agglomerative) {
+        fail(ErrorKind::unsupported, "c is a k-means clustering, which has no dendrogram to ", what);
+    }
+    return c->value;
+}
+
+void check_capacity(size_t capacity, uint64_t needed, const char* name, const char* what) {
+    if (capacity < needed) {
+        fail(ErrorKind::shape, "capacity is ", capacity, " but ", name, " needs ", needed, " ", what);
+    }
+}
+
+}  // namespace
+}  // namespace pidail::capi
+
+using pidail::Clustering;
+using pidail::ErrorKind;
+using pidail::fail;
+using pidail::capi::guarded;
+using pidail::capi::require_non_null;
+
+PIDAIL_DEFINE_DEF_INIT(kmeans)
+PIDAIL_DEFINE_DEF_INIT(agglomerative)
+
+extern "C" {
+
+PIDAIL_API pidail_status pidail_kmeans_fit(const pidail_matrix_view* x, const pidail_kmeans_def* def,
+                                           pidail_clustering** out) {
+    return guarded(__func__, [&] {
+        const pidail::StridedPoints points = pidail::capi::points_from(x, "x");
+        require_non_null(out, "out");
+        const pidail_kmeans_def d = pidail::capi::read_def(def);
+        pidail::check_strided_points(points, "x");
+        pidail::KMeansOptions o = pidail::capi::kmeans_options(d, points.cols);
+        *out = new pidail_clustering(Clustering::fit_kmeans(points, std::move(o), d.standardize, "def"));
+    });
+}
+
+PIDAIL_API pidail_status pidail_agglomerative_fit(const pidail_matrix_view* x, const pidail_agglomerative_def* def,
+                                                  pidail_clustering** out) {
+    return guarded(__func__, [&] {
+        const pidail::StridedPoints points = pidail::capi::points_from(x, "x");
+        require_non_null(out, "out");
+        const pidail_agglomerative_def d = pidail::capi::read_def(def);
+        const pidail::AgglomerativeOptions o = pidail::capi::agglomerative_options(d);
+        pidail::CutRequest cut;
+        cut.distance_threshold = d.distance_threshold;
+        cut.n_clusters = d.n_clusters;
+        *out = new pidail_clustering(Clustering::fit_agglomerative(points, o, d.standardize, cut, "def"));
+    });
+}
+
+PIDAIL_API int64_t pidail_clustering_size(const pidail_clustering* c) {
+    return c == nullptr ? 0 : c->value.size();
+}
+
+PIDAIL_API int32_t pidail_clustering_count(const pidail_clustering* c) {
+    return c == nullptr ? 0 : c->value.count();
+}
+
+PIDAIL_API const int32_t* pidail_clustering_labels(const pidail_clustering* c) {
+    return c == nullptr ? nullptr : c->value.labels().data();
+}
+
+PIDAIL_API double pidail_clustering_inertia(const pidail_clustering* c) {
+    return c == nullptr ? std::numeric_limits<double>::quiet_NaN() : c->value.inertia();
+}
+
+PIDAIL_API pidail_status pidail_clustering_centers(const pidail_clustering* c, float* out, size_t capacity) {
+    return guarded(__func__, [&] {
+        require_non_null(c, "c");
+        require_non_null(out, "out");
+        const std::vector<float> centers = c->value.centers();
+        pidail::capi::check_capacity(capacity, centers.size(), "the centres", "floats (count x cols)");
+        std::copy(centers.begin(), centers.end(), out);
+    });
+}
+
+PIDAIL_API pidail_status pidail_clustering_dendrogram(const pidail_clustering* c, double* z_out, size_t capacity) {
+    return guarded(__func__, [&] {
+        const Clustering& a = pidail::capi::agglomerative(c, "copy");
+        require_non_null(z_out, "z_out");
+        const auto& z = a.dendrogram();
+        pidail::capi::check_capacity(capacity, 4 * static_cast<uint64_t>(z.size()), "the dendrogram",
+                                     "doubles (4 x (size - 1))");
+        for (const pidail::Merge& m : z) {
+            *z_out++ = static_cast<double>(m.a);
+            *z_out++ = static_cast<double>(m.b);
+            *z_out++ = m.distance;
+            *z_out++ = static_cast<double>(m.size);
+        }
+    });
+}
+
+PIDAIL_API pidail_status pidail_clustering_cut(const pidail_clustering* c, double distance_threshold,
+                                               int32_t n_clusters, pidail_clustering** out) {
+    return guarded(__func__, [&] {
+        const Clustering& a = pidail::capi::agglomerative(c, "cut");
+        require_non_null(out, "out");
+        pidail::CutRequest request;
+        request.distance_threshold = distance_threshold;
+        request.n_clusters = n_clusters;
+        *out = new pidail_clustering(a.cut(request, "distance_threshold", "n_clusters"));
+    });
+}
+
+PIDAIL_API pidail_status pidail_clustering_predict(const pidail_clustering* c, const pidail_matrix_view* x,
+                                                   int32_t* labels_out, size_t capacity) {
+    return guarded(__func__, [&] {
+        require_non_null(c, "c");
+        const pidail::StridedPoints points = pidail::capi::points_from(x, "x");
+        require_non_null(labels_out, "labels_out");
+        pidail::check_strided_points(points, "x");
+        pidail::capi::check_capacity(capacity, static_cast<uint64_t>(points.rows), "x", "labels (x->rows)");
+        const std::vector<int32_t> labels = c->value.predict(points, "x");
+        std::copy(labels.begin(), labels.end(), labels_out);
+    });
+}
+
+PIDAIL_API void pidail_clustering_free(pidail_clustering* c) {
+    delete c;
+}
+
+PIDAIL_API pidail_status pidail_dataset_observations(const pidail_dataset* ds, pidail_matrix_view* out) {
+    return guarded(__func__, [&] {
+        require_non_null(ds, "ds");
+        require_non_null(out, "out");
+        const pidail::Dataset& d = ds->value;
+        pidail_matrix_view v{};
+        v.data = d.columns().obs.data();
+        v.rows = d.size();
+        v.cols = d.shape().obs_dim;
+        v.row_stride = d.shape().obs_dim;
+        v.col_stride = 1;
+        *out = v;
+    });
+}
+
+}  // extern "C"

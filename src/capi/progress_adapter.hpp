@@ -1,0 +1,26 @@
+// Turns a C progress callback (pidail_progress_fn + user_data) into the
+// library's Progress: each report becomes a pidail_progress struct, and a
+// non-zero return cancels the work.
+#pragma once
+
+#include "core/progress.hpp"
+#include "pidail/base.h"
+
+namespace pidail::capi {
+
+inline Progress progress_from(pidail_progress_fn fn, void* user_data) {
+    if (fn == nullptr) return Progress();
+    return Progress([fn, user_data](const ProgressReport& r) {
+        pidail_progress p{};
+        p.struct_size = sizeof p;
+        p.stage = r.stage;
+        p.done = r.done;
+        p.total = r.total;
+        p.n_metrics = r.n_metrics;
+        p.metric_names = r.metric_names;
+        p.metric_values = r.metric_values;
+        return fn(&p, user_data) == 0;
+    });
+}
+
+}  // namespace pidail::capi

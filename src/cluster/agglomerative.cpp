@@ -1,0 +1,92 @@
+#include "cluster/agglomerative.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "cluster/linkage_algorithms.hpp"
+#include "core/error.hpp"
+#include "core/system_memory.hpp"
+#include "core/thread_pool.hpp"
+
+namespace pidail {
+
+const char* metric_name(Metric m) {
+    switch (m) {
+        case Metric::l2: return "L2";
+        case Metric::l1: return "L1";
+        case Metric::cosine: return "cosine";
+    }
+    return "?";
+}
+
+const char* linkage_name(Linkage l) {
+    switch (l) {
+        case Linkage::single: return "single";
+        case Linkage::complete: return "complete";
+        case Linkage::average: return "average";
+        case Linkage::ward: return "Ward";
+    }
+    return "?";
+}
+
+uint64_t distance_matrix_bytes(int64_t n) {
+    if (n < 2) return 0;
+    const auto pairs = static_cast<unsigned __int128>(n) * static_cast<unsigned __int128>(n - 1) / 2;
+    const unsigned __int128 bytes = pairs * sizeof(float);
+    return bytes > std::numeric_limits<uint64_t>::max() ? std::numeric_limits<uint64_t>::max()
+                                                        : static_cast<uint64_t>(bytes);
+}
+
+namespace {
+
+std::string gigabytes(uint64_t bytes) {
+    return message(static_cast<double>(bytes) / 1e9, " GB");
+}
+
+void check_inputs(const PointMatrix& x, const AgglomerativeOptions& o, const char* name) {
+    if (o.linkage == Linkage::ward && o.metric != Metric::l2) {
+        fail(ErrorKind::invalid_argument, name, "->metric is ", metric_name(o.metric),
+             " but Ward linkage is defined for the L2 metric only; use PIDAIL_METRIC_L2 or another linkage");
+    }
+    if (o.threads < 0) fail(ErrorKind::invalid_argument, name, "->threads is ", o.threads, "; it must be >= 0");
+    if (o.metric == Metric::cosine) {
+        for (int64_t i = 0; i < x.rows; ++i) {
+            const float* row = x.row(i);
+            bool zero = true;
+            for (int32_t j = 0; j < x.cols && zero; ++j) zero = row[j] == 0.0f;
+            if (zero) {
+                fail(ErrorKind::invalid_argument, "point ", i,
+                     " is all zeros, which has no direction: the cosine metric cannot compare it");
+            }
+        }
+    }
+    if (o.linkage == Linkage::complete || o.linkage == Linkage::average) {
+        const uint64_t limit = o.memory_limit != 0 ? o.memory_limit : default_memory_limit();
+        const uint64_t need = distance_matrix_bytes(x.rows);
+        if (need > limit) {
+            fail(ErrorKind::out_of_memory, linkage_name(o.linkage), " linkage of ", x.rows,
+                 " points needs a distance matrix of ", gigabytes(need), " (n(n-1)/2 float32 values), above ", name,
+                 "->memory_limit of ", gigabytes(limit),
+                 "; use k-means (pidail_kmeans_fit) or single or Ward linkage, whose memory is linear in the "
+                 "number of points, or raise the limit");
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<Merge> build_dendrogram(const PointMatrix& x, const AgglomerativeOptions& o, const char* name) {
+    check_inputs(x, o, name);
+    ThreadPool pool(resolve_thread_count(o.threads));
+    const MergeProgress progress(o.progress, x.rows - 1);
+    std::vector<SlotMerge> merges;
+    switch (o.linkage) {
+        case Linkage::single: merges = single_linkage(x, o.metric, pool, progress); break;
+        case Linkage::complete:
+        case Linkage::average: merges = matrix_linkage(x, o.metric, o.linkage, pool, progress); break;
+        case Linkage::ward: merges = ward_linkage(x, progress); break;
+    }
+    return make_dendrogram(std::move(merges), x.rows);
+}
+
+}  // namespace pidail

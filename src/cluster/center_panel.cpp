@@ -1,0 +1,169 @@
+#include "cluster/center_panel.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+
+// The vector helpers below are inlined into the kernels; their by-value
+// vector arguments never cross a real call, so the ABI note GCC gives for
+// 32-byte vectors without AVX does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace pidail {
+namespace {
+
+// GCC/Clang vector extensions: portable SIMD that lowers to AVX2 in the
+// AVX2 clone of the kernels below and to pairs of SSE2 operations otherwise.
+using f8 = float __attribute__((vector_size(32)));
+using i8 = int32_t __attribute__((vector_size(32)));
+constexpr int kLanes = 8;
+constexpr int kRows = 4;  // points per kernel step
+
+inline f8 load8(const float* p) {
+    f8 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+inline void store8(float* p, f8 v) {
+    std::memcpy(p, &v, sizeof v);
+}
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+struct LaneBest {
+    f8 best;
+    f8 second;
+    i8 index;
+};
+
+// The four points' score vectors for centres c0 .. c0+7.
+inline void scores_4x8(const float* columns, const float* norms, int32_t padded, int32_t d, const float* const* x,
+                       int32_t c0, f8* acc) {
+    const f8 norm = load8(norms + c0);
+    for (int r = 0; r < kRows; ++r) acc[r] = norm;
+    for (int32_t j = 0; j < d; ++j) {
+        const f8 w = load8(columns + static_cast<int64_t>(j) * padded + c0);
+        for (int r = 0; r < kRows; ++r) acc[r] += w * (-2.0f * x[r][j]);
+    }
+}
+
+// The point rows of one kernel step; past the end, repeat the last point
+// (its results are simply not stored).
+inline void step_rows(const float* points, int64_t i, int64_t count, int32_t d, const float** x) {
+    for (int r = 0; r < kRows; ++r) {
+        const int64_t row = std::min<int64_t>(i + r, count - 1);
+        x[r] = points + row * d;
+    }
+}
+
+__attribute__((target_clones("avx2", "default"))) void nearest_two_kernel(const float* columns, const float* norms,
+                                                                          int32_t padded, int32_t d,
+                                                                          const float* points, int64_t count,
+                                                                          int32_t* best, float* best_score,
+                                                                          float* second_score) {
+    const i8 lane_offsets = {0, 1, 2, 3, 4, 5, 6, 7};
+    for (int64_t i = 0; i < count; i += kRows) {
+        const float* x[kRows];
+        step_rows(points, i, count, d, x);
+        LaneBest lanes[kRows];
+        for (auto& l : lanes) {
+            l.best = f8{} + kInf;
+            l.second = f8{} + kInf;
+            l.index = i8{};
+        }
+        for (int32_t c0 = 0; c0 < padded; c0 += kLanes) {
+            f8 acc[kRows];
+            scores_4x8(columns, norms, padded, d, x, c0, acc);
+            const i8 index = lane_offsets + c0;
+            for (int r = 0; r < kRows; ++r) {
+                LaneBest& l = lanes[r];
+                const i8 better = acc[r] < l.best;
+                // The displaced best becomes the second; otherwise the new
+                // score may still beat the second.
+                l.second = better ? l.best : (acc[r] < l.second ? acc[r] : l.second);
+                l.best = better ? acc[r] : l.best;
+                l.index = better ? index : l.index;
+            }
+        }
+        for (int r = 0; r < kRows && i + r < count; ++r) {
+            const LaneBest& l = lanes[r];
+            int win = 0;
+            for (int lane = 1; lane < kLanes; ++lane) {
+                if (l.best[lane] < l.best[win] || (l.best[lane] == l.best[win] && l.index[lane] < l.index[win])) {
+                    win = lane;
+                }
+            }
+            float second = l.second[win];
+            for (int lane = 0; lane < kLanes; ++lane) {
+                if (lane != win) second = std::min(second, l.best[lane]);
+            }
+            best[i + r] = l.index[win];
+            best_score[i + r] = l.best[win];
+            second_score[i + r] = second;
+        }
+    }
+}
+
+__attribute__((target_clones("avx2", "default"))) void all_scores_kernel(const float* columns, const float* norms,
+                                                                         int32_t padded, int32_t k, int32_t d,
+                                                                         const float* points, int64_t count,
+                                                                         float* out) {
+    float buffer[kLanes];
+    for (int64_t i = 0; i < count; i += kRows) {
+        const float* x[kRows];
+        step_rows(points, i, count, d, x);
+        for (int32_t c0 = 0; c0 < padded; c0 += kLanes) {
+            f8 acc[kRows];
+            scores_4x8(columns, norms, padded, d, x, c0, acc);
+            const int32_t width = std::min(kLanes, k - c0);
+            for (int r = 0; r < kRows && i + r < count; ++r) {
+                store8(buffer, acc[r]);
+                std::copy(buffer, buffer + width, out + (i + r) * k + c0);
+            }
+        }
+    }
+}
+
+}  // namespace
+
+void CenterPanel::load(const float* centers, int32_t k, int32_t d) {
+    k_ = k;
+    d_ = d;
+    padded_ = (k + kLanes - 1) / kLanes * kLanes;
+    columns_.assign(static_cast<size_t>(d) * static_cast<size_t>(padded_), 0.0f);
+    norms_.assign(static_cast<size_t>(padded_), kInf);
+    for (int32_t c = 0; c < k; ++c) {
+        const float* row = centers + static_cast<int64_t>(c) * d;
+        for (int32_t j = 0; j < d; ++j) columns_[static_cast<size_t>(j) * padded_ + c] = row[j];
+        norms_[static_cast<size_t>(c)] = squared_norm(row, d);
+    }
+}
+
+void CenterPanel::nearest_two(const float* points, int64_t count, int32_t* best, float* best_score,
+                              float* second_score) const {
+    if (count <= 0) return;
+    nearest_two_kernel(columns_.data(), norms_.data(), padded_, d_, points, count, best, best_score, second_score);
+}
+
+void CenterPanel::all_scores(const float* points, int64_t count, float* out) const {
+    if (count <= 0) return;
+    all_scores_kernel(columns_.data(), norms_.data(), padded_, k_, d_, points, count, out);
+}
+
+float squared_norm(const float* x, int32_t d) {
+    float s = 0.0f;
+    for (int32_t j = 0; j < d; ++j) s += x[j] * x[j];
+    return s;
+}
+
+double squared_distance(const float* a, const float* b, int32_t d) {
+    double s = 0.0;
+    for (int32_t j = 0; j < d; ++j) {
+        const double diff = static_cast<double>(a[j]) - static_cast<double>(b[j]);
+        s += diff * diff;
+    }
+    return s;
+}
+
+}  // namespace pidail

@@ -1,0 +1,127 @@
+// scikit-learn's greedy k-means++ (sklearn/cluster/_kmeans.py,
+// _kmeans_plusplus): the first centre uniformly at random; every later one
+// the best of 2 + floor(ln k) candidates drawn with probability proportional
+// to the squared distance from the nearest centre so far, "best" meaning
+// the one leaving the lowest potential (sum of those squared distances).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "cluster/center_panel.hpp"
+#include "cluster/kmeans.hpp"
+#include "core/random.hpp"
+#include "core/thread_pool.hpp"
+
+namespace pidail {
+namespace {
+
+constexpr int64_t kBlock = 2048;
+
+// numpy's searchsorted(cumsum(weights), target) (the first index whose
+// running sum reaches the target), clipped to the last index, over weights
+// summed block by block so that the sums do not depend on threads.
+int64_t draw_index(const std::vector<double>& weights, const std::vector<double>& block_sums, double target) {
+    const auto n = static_cast<int64_t>(weights.size());
+    double running = 0.0;
+    for (size_t b = 0; b < block_sums.size(); ++b) {
+        if (running + block_sums[b] >= target) {
+            const int64_t begin = static_cast<int64_t>(b) * kBlock;
+            const int64_t end = std::min(n, begin + kBlock);
+            for (int64_t i = begin; i < end; ++i) {
+                running += weights[static_cast<size_t>(i)];
+                if (running >= target) return i;
+            }
+            return end - 1;
+        }
+        running += block_sums[b];
+    }
+    return n - 1;
+}
+
+}  // namespace
+
+std::vector<float> kmeans_plus_plus(const PointMatrix& x, int32_t k, uint64_t seed, uint64_t stream, ThreadPool& pool) {
+    const int64_t n = x.rows;
+    const int32_t d = x.cols;
+    const int32_t trials = 2 + static_cast<int32_t>(std::log(static_cast<double>(k)));
+    const int64_t blocks = block_count(n, kBlock);
+    Rng rng(seed, stream);
+
+    std::vector<float> centers(static_cast<size_t>(k) * static_cast<size_t>(d));
+    std::vector<float> norms(static_cast<size_t>(n));
+    pool.run(blocks, [&](int64_t b) {
+        for (int64_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+            norms[static_cast<size_t>(i)] = squared_norm(x.row(i), d);
+        }
+    });
+
+    // Squared distance of every point to its nearest chosen centre, and the
+    // per-block sums that the potential and the draws are made of.
+    std::vector<double> closest(static_cast<size_t>(n));
+    std::vector<double> block_sums(static_cast<size_t>(blocks));
+    std::vector<float> candidate_sq(static_cast<size_t>(n) * static_cast<size_t>(trials));
+    std::vector<double> candidate_block_pot(static_cast<size_t>(blocks) * static_cast<size_t>(trials));
+    CenterPanel panel;
+
+    auto score_candidates = [&](const std::vector<int64_t>& ids) {
+        const auto t = static_cast<int32_t>(ids.size());
+        std::vector<float> rows(static_cast<size_t>(t) * static_cast<size_t>(d));
+        for (int32_t c = 0; c < t; ++c) std::copy_n(x.row(ids[static_cast<size_t>(c)]), d, rows.begin() + c * d);
+        panel.load(rows.data(), t, d);
+        pool.run(blocks, [&](int64_t b) {
+            const int64_t begin = b * kBlock;
+            const int64_t count = std::min(n, begin + kBlock) - begin;
+            float* sq = candidate_sq.data() + begin * t;
+            panel.all_scores(x.row(begin), count, sq);
+            double* pot = candidate_block_pot.data() + b * t;
+            std::fill(pot, pot + t, 0.0);
+            for (int64_t i = 0; i < count; ++i) {
+                const double near = closest[static_cast<size_t>(begin + i)];
+                for (int32_t c = 0; c < t; ++c) {
+                    float& v = sq[i * t + c];
+                    v = std::max(0.0f, v + norms[static_cast<size_t>(begin + i)]);
+                    pot[c] += std::min(near, static_cast<double>(v));
+                }
+            }
+        });
+    };
+    auto adopt_candidate = [&](int32_t c, int32_t t) {
+        pool.run(blocks, [&](int64_t b) {
+            const int64_t begin = b * kBlock;
+            const int64_t end = std::min(n, begin + kBlock);
+            double sum = 0.0;
+            for (int64_t i = begin; i < end; ++i) {
+                double& near = closest[static_cast<size_t>(i)];
+                near = std::min(near, static_cast<double>(candidate_sq[static_cast<size_t>(i * t + c)]));
+                sum += near;
+            }
+            block_sums[static_cast<size_t>(b)] = sum;
+        });
+    };
+
+    const auto first = static_cast<int64_t>(rng.below(static_cast<uint64_t>(n)));
+    std::copy_n(x.row(first), d, centers.begin());
+    std::fill(closest.begin(), closest.end(), std::numeric_limits<double>::infinity());
+    score_candidates({first});
+    adopt_candidate(0, 1);
+    double potential = 0.0;
+    for (double s : block_sums) potential += s;
+
+    std::vector<int64_t> ids(static_cast<size_t>(trials));
+    std::vector<double> pots(static_cast<size_t>(trials));
+    for (int32_t c = 1; c < k; ++c) {
+        for (int64_t& id : ids) id = draw_index(closest, block_sums, rng.uniform01() * potential);
+        score_candidates(ids);
+        std::fill(pots.begin(), pots.end(), 0.0);
+        for (int64_t b = 0; b < blocks; ++b) {
+            for (int32_t t = 0; t < trials; ++t) pots[static_cast<size_t>(t)] += candidate_block_pot[b * trials + t];
+        }
+        const auto best = static_cast<int32_t>(std::min_element(pots.begin(), pots.end()) - pots.begin());
+        adopt_candidate(best, trials);
+        potential = pots[static_cast<size_t>(best)];
+        std::copy_n(x.row(ids[static_cast<size_t>(best)]), d, centers.begin() + static_cast<int64_t>(c) * d);
+    }
+    return centers;
+}
+
+}  // namespace pidail
