@@ -12,8 +12,9 @@
 namespace pidail {
 namespace {
 
-// GCC/Clang vector extensions: portable SIMD that lowers to AVX2 in the
-// AVX2 clone of the kernels below and to pairs of SSE2 operations otherwise.
+// GCC/Clang vector extensions: portable SIMD that lowers to AVX2 and FMA in
+// the x86-64-v3 clone of the kernels below and to pairs of SSE2 operations
+// in the baseline one (the clone is chosen once, at load time, by CPU).
 using f8 = float __attribute__((vector_size(32)));
 using i8 = int32_t __attribute__((vector_size(32)));
 constexpr int kLanes = 8;
@@ -57,11 +58,9 @@ inline void step_rows(const float* points, int64_t i, int64_t count, int32_t d, 
     }
 }
 
-__attribute__((target_clones("avx2", "default"))) void nearest_two_kernel(const float* columns, const float* norms,
-                                                                          int32_t padded, int32_t d,
-                                                                          const float* points, int64_t count,
-                                                                          int32_t* best, float* best_score,
-                                                                          float* second_score) {
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void nearest_two_kernel(
+    const float* columns, const float* norms, int32_t padded, int32_t d, const float* points, int64_t count,
+    int32_t* best, float* best_score, float* second_score) {
     const i8 lane_offsets = {0, 1, 2, 3, 4, 5, 6, 7};
     for (int64_t i = 0; i < count; i += kRows) {
         const float* x[kRows];
@@ -105,10 +104,11 @@ __attribute__((target_clones("avx2", "default"))) void nearest_two_kernel(const 
     }
 }
 
-__attribute__((target_clones("avx2", "default"))) void all_scores_kernel(const float* columns, const float* norms,
-                                                                         int32_t padded, int32_t k, int32_t d,
-                                                                         const float* points, int64_t count,
-                                                                         float* out) {
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void all_scores_kernel(const float* columns,
+                                                                                   const float* norms, int32_t padded,
+                                                                                   int32_t k, int32_t d,
+                                                                                   const float* points, int64_t count,
+                                                                                   float* out) {
     float buffer[kLanes];
     for (int64_t i = 0; i < count; i += kRows) {
         const float* x[kRows];
@@ -121,6 +121,28 @@ __attribute__((target_clones("avx2", "default"))) void all_scores_kernel(const f
                 store8(buffer, acc[r]);
                 std::copy(buffer, buffer + width, out + (i + r) * k + c0);
             }
+        }
+    }
+}
+
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void potentials_kernel(
+    const float* columns, const float* norms, int32_t padded, int32_t d, const float* points, const float* point_norms,
+    const float* closest, int64_t count, float* sq, double* pot) {
+    for (int64_t i = 0; i < count; i += kRows) {
+        const float* x[kRows];
+        step_rows(points, i, count, d, x);
+        for (int32_t c0 = 0; c0 < padded; c0 += kLanes) {
+            f8 acc[kRows];
+            scores_4x8(columns, norms, padded, d, x, c0, acc);
+            f8 sum = f8{};
+            for (int r = 0; r < kRows && i + r < count; ++r) {
+                f8 d2 = acc[r] + point_norms[i + r];
+                d2 = d2 > 0.0f ? d2 : f8{};
+                store8(sq + (i + r) * padded + c0, d2);
+                const f8 near = f8{} + closest[i + r];
+                sum += d2 < near ? d2 : near;
+            }
+            for (int lane = 0; lane < kLanes; ++lane) pot[c0 + lane] += static_cast<double>(sum[lane]);
         }
     }
 }
@@ -149,6 +171,13 @@ void CenterPanel::nearest_two(const float* points, int64_t count, int32_t* best,
 void CenterPanel::all_scores(const float* points, int64_t count, float* out) const {
     if (count <= 0) return;
     all_scores_kernel(columns_.data(), norms_.data(), padded_, k_, d_, points, count, out);
+}
+
+void CenterPanel::potentials(const float* points, const float* point_norms, const float* closest, int64_t count,
+                             float* sq, double* pot) const {
+    std::fill(pot, pot + padded_, 0.0);
+    if (count <= 0) return;
+    potentials_kernel(columns_.data(), norms_.data(), padded_, d_, points, point_norms, closest, count, sq, pot);
 }
 
 float squared_norm(const float* x, int32_t d) {

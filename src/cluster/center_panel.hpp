@@ -28,6 +28,15 @@ public:
     // Scores against every centre: out[i * k + c] for point i.
     void all_scores(const float* points, int64_t count, float* out) const;
 
+    // For k-means++ candidates: the squared distances of `count` points to
+    // every centre, sq[i * padded() + c] (from the expansion, clamped at 0),
+    // and each centre's potential, pot[c] = sum over i of
+    // min(closest[i], sq[i][c]); pot holds padded() values.
+    void potentials(const float* points, const float* point_norms, const float* closest, int64_t count, float* sq,
+                    double* pot) const;
+
+    int32_t padded() const { return padded_; }
+
 private:
     int32_t k_ = 0;
     int32_t d_ = 0;

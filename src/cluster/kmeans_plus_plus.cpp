@@ -57,43 +57,42 @@ std::vector<float> kmeans_plus_plus(const PointMatrix& x, int32_t k, uint64_t se
 
     // Squared distance of every point to its nearest chosen centre, and the
     // per-block sums that the potential and the draws are made of.
-    std::vector<double> closest(static_cast<size_t>(n));
+    std::vector<float> closest(static_cast<size_t>(n), std::numeric_limits<float>::infinity());
+    std::vector<double> weights(static_cast<size_t>(n));
     std::vector<double> block_sums(static_cast<size_t>(blocks));
-    std::vector<float> candidate_sq(static_cast<size_t>(n) * static_cast<size_t>(trials));
-    std::vector<double> candidate_block_pot(static_cast<size_t>(blocks) * static_cast<size_t>(trials));
     CenterPanel panel;
+    std::vector<float> candidate_sq;
+    std::vector<double> block_pot;
 
+    // Loads the candidates into the panel and fills candidate_sq and the
+    // per-block potentials of each.
     auto score_candidates = [&](const std::vector<int64_t>& ids) {
         const auto t = static_cast<int32_t>(ids.size());
         std::vector<float> rows(static_cast<size_t>(t) * static_cast<size_t>(d));
         for (int32_t c = 0; c < t; ++c) std::copy_n(x.row(ids[static_cast<size_t>(c)]), d, rows.begin() + c * d);
         panel.load(rows.data(), t, d);
+        const auto padded = static_cast<size_t>(panel.padded());
+        candidate_sq.resize(static_cast<size_t>(n) * padded);
+        block_pot.resize(static_cast<size_t>(blocks) * padded);
         pool.run(blocks, [&](int64_t b) {
             const int64_t begin = b * kBlock;
             const int64_t count = std::min(n, begin + kBlock) - begin;
-            float* sq = candidate_sq.data() + begin * t;
-            panel.all_scores(x.row(begin), count, sq);
-            double* pot = candidate_block_pot.data() + b * t;
-            std::fill(pot, pot + t, 0.0);
-            for (int64_t i = 0; i < count; ++i) {
-                const double near = closest[static_cast<size_t>(begin + i)];
-                for (int32_t c = 0; c < t; ++c) {
-                    float& v = sq[i * t + c];
-                    v = std::max(0.0f, v + norms[static_cast<size_t>(begin + i)]);
-                    pot[c] += std::min(near, static_cast<double>(v));
-                }
-            }
+            panel.potentials(x.row(begin), norms.data() + begin, closest.data() + begin, count,
+                             candidate_sq.data() + static_cast<size_t>(begin) * padded,
+                             block_pot.data() + static_cast<size_t>(b) * padded);
         });
     };
-    auto adopt_candidate = [&](int32_t c, int32_t t) {
+    auto adopt_candidate = [&](int32_t c) {
+        const auto padded = static_cast<size_t>(panel.padded());
         pool.run(blocks, [&](int64_t b) {
             const int64_t begin = b * kBlock;
             const int64_t end = std::min(n, begin + kBlock);
             double sum = 0.0;
             for (int64_t i = begin; i < end; ++i) {
-                double& near = closest[static_cast<size_t>(i)];
-                near = std::min(near, static_cast<double>(candidate_sq[static_cast<size_t>(i * t + c)]));
-                sum += near;
+                float& near = closest[static_cast<size_t>(i)];
+                near = std::min(near, candidate_sq[static_cast<size_t>(i) * padded + static_cast<size_t>(c)]);
+                weights[static_cast<size_t>(i)] = static_cast<double>(near);
+                sum += static_cast<double>(near);
             }
             block_sums[static_cast<size_t>(b)] = sum;
         });
@@ -101,23 +100,25 @@ std::vector<float> kmeans_plus_plus(const PointMatrix& x, int32_t k, uint64_t se
 
     const auto first = static_cast<int64_t>(rng.below(static_cast<uint64_t>(n)));
     std::copy_n(x.row(first), d, centers.begin());
-    std::fill(closest.begin(), closest.end(), std::numeric_limits<double>::infinity());
     score_candidates({first});
-    adopt_candidate(0, 1);
+    adopt_candidate(0);
     double potential = 0.0;
     for (double s : block_sums) potential += s;
 
     std::vector<int64_t> ids(static_cast<size_t>(trials));
     std::vector<double> pots(static_cast<size_t>(trials));
     for (int32_t c = 1; c < k; ++c) {
-        for (int64_t& id : ids) id = draw_index(closest, block_sums, rng.uniform01() * potential);
+        for (int64_t& id : ids) id = draw_index(weights, block_sums, rng.uniform01() * potential);
         score_candidates(ids);
+        const auto padded = static_cast<size_t>(panel.padded());
         std::fill(pots.begin(), pots.end(), 0.0);
         for (int64_t b = 0; b < blocks; ++b) {
-            for (int32_t t = 0; t < trials; ++t) pots[static_cast<size_t>(t)] += candidate_block_pot[b * trials + t];
+            for (int32_t t = 0; t < trials; ++t) {
+                pots[static_cast<size_t>(t)] += block_pot[static_cast<size_t>(b) * padded + static_cast<size_t>(t)];
+            }
         }
         const auto best = static_cast<int32_t>(std::min_element(pots.begin(), pots.end()) - pots.begin());
-        adopt_candidate(best, trials);
+        adopt_candidate(best);
         potential = pots[static_cast<size_t>(best)];
         std::copy_n(x.row(ids[static_cast<size_t>(best)]), d, centers.begin() + static_cast<int64_t>(c) * d);
     }

@@ -22,10 +22,27 @@
 namespace pidail {
 namespace {
 
-// Row i of the condensed matrix starts at this offset minus (i + 1), so that
-// (i, j) for i < j is at row_base[i] + j.
+// The condensed matrix is stored in 4 x 4 tiles (16 floats: one cache line)
+// of the upper triangle, tile rows one after another. Reading a cluster's
+// distances means its row (j > i) and its column (j < i); in plain
+// row-major condensed order every column element is a cache line of its
+// own, in tiles four consecutive rows share one, which halves the memory
+// traffic of the nearest-neighbour scans that bound this algorithm.
+// Element (i, j), i < j, lives at row_base(n, i) + column_code(j).
+inline int64_t column_code(int64_t j) {
+    return 16 * (j >> 2) + (j & 3);
+}
+
 inline int64_t row_base(int64_t n, int64_t i) {
-    return i * (2 * n - i - 3) / 2 - 1;
+    const int64_t tiles = (n + 3) / 4;
+    const int64_t I = i >> 2;
+    const int64_t tiles_before = I * tiles - I * (I - 1) / 2;
+    return 16 * tiles_before - 16 * I + 4 * (i & 3);
+}
+
+inline size_t tiled_matrix_floats(int64_t n) {
+    const auto tiles = static_cast<size_t>((n + 3) / 4);
+    return tiles * (tiles + 1) / 2 * 16;
 }
 
 // The points by feature, in double, so that a row of distances is a loop
@@ -58,8 +75,8 @@ FeatureColumns feature_columns(const PointMatrix& x, Metric metric) {
 }
 
 // Distances from point i to points i+1 .. n-1 into out[0 .. n-i-2].
-__attribute__((target_clones("avx2", "default"))) void distance_row(const FeatureColumns& c, Metric metric, int64_t i,
-                                                                    double* acc, float* out) {
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void distance_row(const FeatureColumns& c, Metric metric,
+                                                                              int64_t i, double* acc, float* out) {
     const int64_t begin = i + 1;
     const int64_t count = c.n - begin;
     std::fill(acc, acc + count, 0.0);
@@ -96,53 +113,59 @@ __attribute__((target_clones("avx2", "default"))) void distance_row(const Featur
 
 std::unique_ptr<float[]> condensed_distances(const PointMatrix& x, Metric metric, ThreadPool& pool) {
     const int64_t n = x.rows;
-    const auto count = static_cast<size_t>(n) * static_cast<size_t>(n - 1) / 2;
+    const size_t count = tiled_matrix_floats(n);
     std::unique_ptr<float[]> d(new float[count]);
     prefer_huge_pages(d.get(), count * sizeof(float));
     const FeatureColumns columns = feature_columns(x, metric);
     // Rows get shorter towards the end; tasks of 64 rows taken in order
-    // balance well enough, and each task writes only its own rows.
+    // balance well enough, and each task writes only its own tile rows.
     constexpr int64_t kRowsPerTask = 64;
     pool.run(block_count(n, kRowsPerTask), [&](int64_t task) {
         std::vector<double> acc(static_cast<size_t>(n));
+        std::vector<float> row(static_cast<size_t>(n));
         const int64_t end = std::min(n, (task + 1) * kRowsPerTask);
         for (int64_t i = task * kRowsPerTask; i < end; ++i) {
-            if (i + 1 < n) distance_row(columns, metric, i, acc.data(), d.get() + row_base(n, i) + i + 1);
+            if (i + 1 >= n) continue;
+            distance_row(columns, metric, i, acc.data(), row.data());
+            float* out = d.get() + row_base(n, i);
+            for (int64_t j = i + 1; j < n; ++j) out[column_code(j)] = row[static_cast<size_t>(j - i - 1)];
         }
     });
     return d;
 }
 
-// Active clusters as a doubly linked list over slots 0 .. n-1 in increasing
-// order, so scans skip merged-away slots.
+// The active clusters' slots in increasing order, each with the offset of
+// its condensed row, packed in arrays: a scan reads them sequentially and
+// its matrix loads do not depend on one another (a linked list would chain
+// every load to the previous one). Removing a slot shifts the tail down,
+// O(n) per merge, O(n^2) bytes moved in all: little next to the scans.
 class ActiveSlots {
 public:
-    explicit ActiveSlots(int64_t n) : next_(static_cast<size_t>(n) + 1), prev_(static_cast<size_t>(n) + 1) {
-        for (int64_t i = 0; i <= n; ++i) {
-            next_[static_cast<size_t>(i)] = i + 1;
-            prev_[static_cast<size_t>(i)] = i - 1;
+    explicit ActiveSlots(int64_t n)
+        : slot_(static_cast<size_t>(n)), base_(static_cast<size_t>(n)), code_(static_cast<size_t>(n)) {
+        for (int64_t i = 0; i < n; ++i) {
+            slot_[static_cast<size_t>(i)] = i;
+            base_[static_cast<size_t>(i)] = row_base(n, i);
+            code_[static_cast<size_t>(i)] = column_code(i);
         }
-        first_ = 0;
-        end_ = n;
     }
-    int64_t first() const { return first_; }
-    int64_t end() const { return end_; }
-    int64_t next(int64_t i) const { return next_[static_cast<size_t>(i)]; }
-    void remove(int64_t i) {
-        const int64_t p = prev_[static_cast<size_t>(i)];
-        const int64_t q = next_[static_cast<size_t>(i)];
-        if (p >= 0)
-            next_[static_cast<size_t>(p)] = q;
-        else
-            first_ = q;
-        prev_[static_cast<size_t>(q)] = p;
+    int64_t size() const { return static_cast<int64_t>(slot_.size()); }
+    const int64_t* slots() const { return slot_.data(); }
+    const int64_t* bases() const { return base_.data(); }
+    const int64_t* codes() const { return code_.data(); }
+    // Index of `slot` in the packed arrays.
+    int64_t index_of(int64_t slot) const { return std::lower_bound(slot_.begin(), slot_.end(), slot) - slot_.begin(); }
+    void remove(int64_t slot) {
+        const auto at = static_cast<std::ptrdiff_t>(index_of(slot));
+        slot_.erase(slot_.begin() + at);
+        base_.erase(base_.begin() + at);
+        code_.erase(code_.begin() + at);
     }
 
 private:
-    std::vector<int64_t> next_;
-    std::vector<int64_t> prev_;
-    int64_t first_ = 0;
-    int64_t end_ = 0;
+    std::vector<int64_t> slot_;
+    std::vector<int64_t> base_;
+    std::vector<int64_t> code_;
 };
 
 }  // namespace
@@ -155,7 +178,9 @@ std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linka
     if (n < 2) return merges;
     std::unique_ptr<float[]> dist = condensed_distances(x, metric, pool);
     float* const D = dist.get();
-    auto at = [&](int64_t i, int64_t j) -> float& { return i < j ? D[row_base(n, i) + j] : D[row_base(n, j) + i]; };
+    auto at = [&](int64_t i, int64_t j) -> float& {
+        return i < j ? D[row_base(n, i) + column_code(j)] : D[row_base(n, j) + column_code(i)];
+    };
 
     std::vector<int64_t> size(static_cast<size_t>(n), 1);
     ActiveSlots active(n);
@@ -164,7 +189,7 @@ std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linka
     const bool average = linkage == Linkage::average;
 
     for (int64_t k = 0; k < n - 1; ++k) {
-        if (chain.empty()) chain.push_back(active.first());
+        if (chain.empty()) chain.push_back(active.slots()[0]);
         int64_t x_slot = 0;
         int64_t y_slot = 0;
         float best = 0.0f;
@@ -176,19 +201,31 @@ std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linka
                 y = chain[chain.size() - 2];
                 best = at(x_slot, y);
             }
-            // Below x the column of x: strided; above it the row: contiguous.
-            for (int64_t i = active.first(); i < x_slot; i = active.next(i)) {
-                const float v = D[row_base(n, i) + x_slot];
+            // Below x, the column of x (one load per row); above it, x's own
+            // row. Strict < keeps the previous chain element on ties, then
+            // the lowest slot.
+            const int64_t* slots = active.slots();
+            const int64_t* bases = active.bases();
+            const int64_t* codes = active.codes();
+            const int64_t split = active.index_of(x_slot);
+            const int64_t x_code = column_code(x_slot);
+            // The column's loads are a cache line each; asking for them a
+            // few rows ahead keeps several misses in flight.
+            constexpr int64_t kAhead = 24;
+            for (int64_t t = 0; t < split; ++t) {
+                if (t + kAhead < split) __builtin_prefetch(D + bases[t + kAhead] + x_code);
+                const float v = D[bases[t] + x_code];
                 if (v < best) {
                     best = v;
-                    y = i;
+                    y = slots[t];
                 }
             }
-            const float* row = D + row_base(n, x_slot);
-            for (int64_t i = active.next(x_slot); i < active.end(); i = active.next(i)) {
-                if (row[i] < best) {
-                    best = row[i];
-                    y = i;
+            const float* row = D + row_base(n, x_slot);  // + column_code(j)
+            for (int64_t t = split + 1; t < active.size(); ++t) {
+                const float v = row[codes[t]];
+                if (v < best) {
+                    best = v;
+                    y = slots[t];
                 }
             }
             if (chain.size() > 1 && y == chain[chain.size() - 2]) {
@@ -208,10 +245,24 @@ std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linka
         active.remove(x_slot);
         const auto fx = static_cast<double>(nx);
         const auto fy = static_cast<double>(ny);
-        for (int64_t i = active.first(); i < active.end(); i = active.next(i)) {
+        const int64_t* slots = active.slots();
+        const int64_t* bases = active.bases();
+        const int64_t* codes = active.codes();
+        const int64_t m = active.size();
+        const int64_t x_base = row_base(n, x_slot);
+        const int64_t y_base = row_base(n, y_slot);
+        const int64_t x_code = column_code(x_slot);
+        const int64_t y_code = column_code(y_slot);
+        for (int64_t t = 0; t < m; ++t) {
+            const int64_t i = slots[t];
+            if (t + 24 < m && slots[t + 24] < y_slot) {
+                __builtin_prefetch(D + bases[t + 24] + y_code, 1);
+                __builtin_prefetch(D + bases[t + 24] + x_code);
+            }
             if (i == y_slot) continue;
-            const float dx = at(i, x_slot);
-            float& dy = at(i, y_slot);
+            // (i, x) and (i, y) live in the row of the smaller slot.
+            const float dx = i < x_slot ? D[bases[t] + x_code] : D[x_base + codes[t]];
+            float& dy = i < y_slot ? D[bases[t] + y_code] : D[y_base + codes[t]];
             dy = average ? static_cast<float>((fx * static_cast<double>(dx) + fy * static_cast<double>(dy)) / (fx + fy))
                          : std::max(dx, dy);
         }

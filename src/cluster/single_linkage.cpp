@@ -55,9 +55,9 @@ inline bool closer(const Nearest& a, const Nearest& b) {
 
 // Lowers reach[begin, end) through the point `added` with coordinates `at`
 // and returns the nearest of them afterwards.
-__attribute__((target_clones("avx2", "default"))) Nearest relax(Outside& o, Metric metric, const double* at,
-                                                                int64_t added, int64_t begin, int64_t end,
-                                                                double* scratch) {
+__attribute__((target_clones("arch=x86-64-v3", "default"))) Nearest relax(Outside& o, Metric metric, const double* at,
+                                                                          int64_t added, int64_t begin, int64_t end,
+                                                                          double* scratch) {
     const int64_t count = end - begin;
     std::fill(scratch, scratch + count, 0.0);
     for (int32_t j = 0; j < o.d; ++j) {

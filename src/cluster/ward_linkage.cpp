@@ -5,34 +5,58 @@
 // reported distance is scipy's sqrt(2 * that).
 //
 // Active clusters are kept packed (a removed one is replaced by the last),
-// centroids stored by feature, so one nearest-neighbour query is a few
-// vectorised passes over contiguous arrays.
+// centroids stored by feature, so a nearest-neighbour query is one
+// vectorised pass over contiguous arrays. Centroids are kept in double; the
+// scans read a float32 mirror of them (twice the lanes per instruction), and
+// the cost of each merge made is recomputed in double for the dendrogram.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "cluster/linkage_algorithms.hpp"
 
+// The vector helpers below are inlined into the kernel; their by-value
+// vector arguments never cross a real call, so GCC's ABI note for 32-byte
+// vectors without AVX does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace pidail {
 namespace {
+
+using f8 = float __attribute__((vector_size(32)));
+using i8 = int32_t __attribute__((vector_size(32)));
+constexpr int kLanes = 8;
+
+template <class V, class T>
+inline V load(const T* p) {
+    V v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
 
 struct PackedClusters {
     int64_t count = 0;
     int32_t d = 0;
-    int64_t capacity = 0;
+    int64_t capacity = 0;           // a whole number of vectors
     std::vector<double> centroid;   // d x capacity, by feature
-    std::vector<double> size;       // capacity
-    std::vector<int64_t> slot;      // capacity: which slot sits at each position
+    std::vector<float> mirror;      // the same in float32, for the scans
+    std::vector<float> size;        // capacity (exact up to 2^24 points per cluster)
+    std::vector<int32_t> slot;      // capacity: which slot sits at each position
     std::vector<int64_t> position;  // n: where each slot sits, -1 once merged away
 
     double* feature(int32_t j) { return centroid.data() + static_cast<int64_t>(j) * capacity; }
-    const double* feature(int32_t j) const { return centroid.data() + static_cast<int64_t>(j) * capacity; }
+    float* scan_feature(int32_t j) { return mirror.data() + static_cast<int64_t>(j) * capacity; }
+    const float* scan_feature(int32_t j) const { return mirror.data() + static_cast<int64_t>(j) * capacity; }
 
     void remove(int64_t s) {
         const int64_t p = position[static_cast<size_t>(s)];
         const int64_t last = count - 1;
         if (p != last) {
-            for (int32_t j = 0; j < d; ++j) feature(j)[p] = feature(j)[last];
+            for (int32_t j = 0; j < d; ++j) {
+                feature(j)[p] = feature(j)[last];
+                scan_feature(j)[p] = scan_feature(j)[last];
+            }
             size[static_cast<size_t>(p)] = size[static_cast<size_t>(last)];
             slot[static_cast<size_t>(p)] = slot[static_cast<size_t>(last)];
             position[static_cast<size_t>(slot[static_cast<size_t>(p)])] = p;
@@ -42,23 +66,50 @@ struct PackedClusters {
     }
 };
 
-// The increase in the sum of squares from merging the cluster at position p
-// with every cluster, into cost[0 .. count); cost[p] becomes +inf.
-__attribute__((target_clones("avx2", "default"))) void ward_costs(const PackedClusters& c, int64_t p, double* cost) {
-    const int64_t m = c.count;
-    std::fill(cost, cost + m, 0.0);
-    for (int32_t j = 0; j < c.d; ++j) {
-        const double* f = c.feature(j);
-        const double own = f[p];
-        for (int64_t t = 0; t < m; ++t) {
-            const double diff = own - f[t];
-            cost[t] += diff * diff;
+struct WardNearest {
+    float cost = std::numeric_limits<float>::infinity();
+    int32_t slot = -1;
+    float previous_cost = std::numeric_limits<float>::infinity();
+};
+
+// The cluster whose merge with the one at position p costs least, ties to
+// the lower slot; also the cost towards position `previous` (or -1) as
+// computed in the same scan, so that the chain's tie rule compares
+// identical values.
+__attribute__((target_clones("arch=x86-64-v3", "default"))) WardNearest ward_nearest(const PackedClusters& c, int64_t p,
+                                                                                     int64_t previous) {
+    const float own_size = c.size[static_cast<size_t>(p)];
+    const i8 lane = {0, 1, 2, 3, 4, 5, 6, 7};
+    const auto count = static_cast<int32_t>(c.count);
+    const auto self = static_cast<int32_t>(p);
+    f8 best = f8{} + std::numeric_limits<float>::infinity();
+    i8 best_slot = i8{} + std::numeric_limits<int32_t>::max();
+    WardNearest out;
+    for (int32_t t = 0; t < count; t += kLanes) {
+        f8 acc = f8{};
+        for (int32_t j = 0; j < c.d; ++j) {
+            const float* f = c.scan_feature(j);
+            const f8 diff = f[p] - load<f8>(f + t);
+            acc += diff * diff;
+        }
+        const f8 sizes = load<f8>(c.size.data() + t);
+        f8 cost = acc * (own_size * sizes / (own_size + sizes));
+        const i8 position = lane + t;
+        // Padding past the packed end and the cluster itself never win.
+        cost = (position < count) & (position != self) ? cost : std::numeric_limits<float>::infinity();
+        const i8 slot = load<i8>(c.slot.data() + t);
+        const i8 better = (cost < best) | ((cost == best) & (slot < best_slot));
+        best = better ? cost : best;
+        best_slot = better ? slot : best_slot;
+        if (previous >= t && previous < t + kLanes) out.previous_cost = cost[previous - t];
+    }
+    for (int l = 0; l < kLanes; ++l) {
+        if (best[l] < out.cost || (best[l] == out.cost && best_slot[l] < out.slot)) {
+            out.cost = best[l];
+            out.slot = best_slot[l];
         }
     }
-    const double np = c.size[static_cast<size_t>(p)];
-    const double* sz = c.size.data();
-    for (int64_t t = 0; t < m; ++t) cost[t] *= np * sz[t] / (np + sz[t]);
-    cost[p] = std::numeric_limits<double>::infinity();
+    return out;
 }
 
 }  // namespace
@@ -71,66 +122,62 @@ std::vector<SlotMerge> ward_linkage(const PointMatrix& x, const MergeProgress& p
     PackedClusters c;
     c.count = n;
     c.d = x.cols;
-    c.capacity = n;
-    c.centroid.resize(static_cast<size_t>(n) * static_cast<size_t>(x.cols));
-    c.size.assign(static_cast<size_t>(n), 1.0);
-    c.slot.resize(static_cast<size_t>(n));
+    // Rounded up to whole vectors; the padding is masked out of every scan.
+    c.capacity = (n + kLanes - 1) / kLanes * kLanes;
+    const auto values = static_cast<size_t>(c.capacity) * static_cast<size_t>(x.cols);
+    c.centroid.assign(values, 0.0);
+    c.mirror.assign(values, 0.0f);
+    c.size.assign(static_cast<size_t>(c.capacity), 1.0f);
+    c.slot.assign(static_cast<size_t>(c.capacity), 0);
     c.position.resize(static_cast<size_t>(n));
     for (int64_t i = 0; i < n; ++i) {
-        for (int32_t j = 0; j < x.cols; ++j) c.feature(j)[i] = x.row(i)[j];
-        c.slot[static_cast<size_t>(i)] = i;
+        for (int32_t j = 0; j < x.cols; ++j) {
+            c.feature(j)[i] = static_cast<double>(x.row(i)[j]);
+            c.scan_feature(j)[i] = x.row(i)[j];
+        }
+        c.slot[static_cast<size_t>(i)] = static_cast<int32_t>(i);
         c.position[static_cast<size_t>(i)] = i;
     }
 
-    std::vector<double> cost(static_cast<size_t>(n));
     std::vector<int64_t> chain;
     chain.reserve(static_cast<size_t>(n));
     for (int64_t k = 0; k < n - 1; ++k) {
         if (chain.empty()) chain.push_back(c.slot[0]);
         int64_t a = 0;
         int64_t b = 0;
-        double best = 0.0;
         for (;;) {
             a = chain.back();
-            ward_costs(c, c.position[static_cast<size_t>(a)], cost.data());
-            // The previous chain element wins ties (no cycles); otherwise the
-            // lowest slot, so the result does not depend on packing order.
-            int64_t y = -1;
-            best = std::numeric_limits<double>::infinity();
-            if (chain.size() > 1) {
-                y = chain[chain.size() - 2];
-                best = cost[static_cast<size_t>(c.position[static_cast<size_t>(y)])];
-            }
-            const int64_t previous = y;
-            for (int64_t t = 0; t < c.count; ++t) {
-                const double v = cost[static_cast<size_t>(t)];
-                const int64_t s = c.slot[static_cast<size_t>(t)];
-                if (v < best || (v == best && s != previous && y != previous && s < y)) {
-                    best = v;
-                    y = s;
-                }
-            }
-            if (chain.size() > 1 && y == chain[chain.size() - 2]) {
-                b = y;
+            // The previous chain element wins ties (so the chain never
+            // cycles); otherwise the lowest slot, so the result does not
+            // depend on packing order.
+            const int64_t previous = chain.size() > 1 ? chain[chain.size() - 2] : -1;
+            const int64_t previous_at = previous >= 0 ? c.position[static_cast<size_t>(previous)] : -1;
+            const WardNearest near = ward_nearest(c, c.position[static_cast<size_t>(a)], previous_at);
+            if (previous >= 0 && near.previous_cost == near.cost) {
+                b = previous;
                 break;
             }
-            chain.push_back(y);
+            chain.push_back(near.slot);
         }
         chain.pop_back();
         chain.pop_back();
         if (a > b) std::swap(a, b);
-        merges.push_back(SlotMerge{a, b, std::sqrt(2.0 * best)});
 
-        // The merged cluster takes slot b.
+        // The merge's cost in double, then the merged cluster takes slot b.
         const int64_t pa = c.position[static_cast<size_t>(a)];
         const int64_t pb = c.position[static_cast<size_t>(b)];
-        const double na = c.size[static_cast<size_t>(pa)];
-        const double nb = c.size[static_cast<size_t>(pb)];
+        const auto na = static_cast<double>(c.size[static_cast<size_t>(pa)]);
+        const auto nb = static_cast<double>(c.size[static_cast<size_t>(pb)]);
+        double squared = 0.0;
         for (int32_t j = 0; j < c.d; ++j) {
             double* f = c.feature(j);
+            const double diff = f[pa] - f[pb];
+            squared += diff * diff;
             f[pb] = (na * f[pa] + nb * f[pb]) / (na + nb);
+            c.scan_feature(j)[pb] = static_cast<float>(f[pb]);
         }
-        c.size[static_cast<size_t>(pb)] = na + nb;
+        merges.push_back(SlotMerge{a, b, std::sqrt(2.0 * na * nb / (na + nb) * squared)});
+        c.size[static_cast<size_t>(pb)] = static_cast<float>(na + nb);
         c.remove(a);
         progress.merged(k + 1);
     }

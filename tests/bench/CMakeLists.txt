@@ -5,3 +5,10 @@ target_link_libraries(bench_dataset PRIVATE pidail_internal pidail_warnings benc
 # Built in every configuration so it keeps compiling; ctest only checks that
 # it starts and runs one quick case, not how fast.
 add_test(NAME bench.dataset_smoke COMMAND bench_dataset --benchmark_filter=BM_Select --benchmark_min_time=0.01)
+
+# Clustering through the public C API only, so it links the shared library.
+# The 1M-point k-means case is registered only with --large.
+add_executable(bench_cluster bench_cluster.cpp)
+target_link_libraries(bench_cluster PRIVATE pidail pidail_warnings benchmark::benchmark)
+add_test(NAME bench.cluster_smoke
+  COMMAND bench_cluster --benchmark_filter=^BM_Agglomerative/single/10000x8/ --benchmark_min_time=0.01)

@@ -1,0 +1,482 @@
+"""pidail's k-means and agglomerative clustering against scikit-learn and fastcluster.
+
+The anchors are what a Python user runs today: scikit-learn 1.2's KMeans
+(algorithm="lloyd", k-means++ seeding, its default tol and max_iter) and
+AgglomerativeClustering, fastcluster.linkage on the points, and
+fastcluster.linkage_vector (memory-saving, Ward and single linkage only).
+pidail runs through ctypes on the built libpidail.so with the defaults of
+pidail_kmeans_def_init / pidail_agglomerative_def_init, on the same float32
+arrays. Both use 2 threads (pidail: def.threads = 2; numpy, scikit-learn and
+their BLAS/OpenMP: OMP_NUM_THREADS=2 and threadpoolctl). fastcluster is
+single-threaded.
+
+Data: Gaussian blobs, 50 centres uniform in [-10, 10]^d, every point a random
+centre plus N(0, 1) noise, float32, from a fixed seed per shape. The parent
+generates each array once into a temporary directory (on /dev/shm when there
+is one); every measurement runs in its own child process that loads it, so
+the peak memory of one case cannot hide another's. "extra MB" is the child's
+peak resident memory during the timed calls minus its resident memory just
+before them (Linux: VmHWM reset through /proc/self/clear_refs; elsewhere
+ru_maxrss, which can over-count).
+
+Per case: the time of each anchor and of pidail (best of --repeats runs when a
+run is short), their ratio anchor/pidail, for k-means both inertias and their
+relative difference, for agglomerative clustering the adjusted Rand index of
+pidail's labels at the n_clusters cut against scikit-learn's (or, where
+scikit-learn is not run, fastcluster's tree cut with scipy's fcluster), and
+the largest relative difference of the sorted merge heights against
+fastcluster's dendrogram.
+
+usage: /usr/bin/python3 tests/bench/compare_cluster_sklearn.py build/release/src/libpidail.so
+           [--quick] [--large] [--skip-slow-sklearn] [--repeats N] [--only REGEX]
+       /usr/bin/python3 tests/bench/compare_cluster_sklearn.py --anchors-only [...]
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+THREADS = 2
+SEED = 20261214
+BLOB_CENTRES = 50
+N_CLUSTERS_CUT = 50  # agglomerative cut: one cluster per blob
+SHORT_RUN_S = 3.0    # runs shorter than this are repeated (best of --repeats)
+
+
+# ---------------------------------------------------------------------------
+# Cases
+# ---------------------------------------------------------------------------
+
+def kmeans_case(n, d, k, n_init, large=False, quick=False):
+    return {"kind": "kmeans", "name": f"kmeans {n // 1000}k x {d}, k={k}, n_init={n_init}",
+            "n": n, "d": d, "k": k, "n_init": n_init, "large": large, "quick": quick,
+            "anchors": ["sklearn"]}
+
+
+def agglo_case(n, d, linkage, anchors, quick=False, slow_sklearn=False):
+    return {"kind": "agglomerative", "name": f"agglomerative {linkage}, {n // 1000}k x {d}, L2",
+            "n": n, "d": d, "linkage": linkage, "n_clusters": N_CLUSTERS_CUT, "quick": quick,
+            "slow_sklearn": slow_sklearn, "anchors": anchors, "large": False}
+
+
+CASES = [
+    kmeans_case(100_000, 8, 50, 1, quick=True),
+    kmeans_case(100_000, 8, 50, 10),
+    kmeans_case(100_000, 27, 100, 1),
+    kmeans_case(1_000_000, 27, 100, 1, large=True),
+    agglo_case(10_000, 8, "average", ["sklearn", "fastcluster.linkage"], quick=True),
+    agglo_case(10_000, 8, "complete", ["sklearn", "fastcluster.linkage"]),
+    agglo_case(10_000, 8, "ward", ["sklearn", "fastcluster.linkage", "fastcluster.linkage_vector"],
+               quick=True),
+    agglo_case(10_000, 8, "single", ["sklearn", "fastcluster.linkage", "fastcluster.linkage_vector"],
+               quick=True),
+    agglo_case(20_000, 8, "average", ["sklearn", "fastcluster.linkage"], slow_sklearn=True),
+    agglo_case(100_000, 8, "single", ["fastcluster.linkage_vector"]),
+    agglo_case(100_000, 8, "ward", ["fastcluster.linkage_vector"]),
+]
+
+
+def blobs(n, d):
+    """The benchmark data: float32 Gaussian blobs, the same for every tool."""
+    import numpy as np
+    rng = np.random.default_rng([SEED, n, d])
+    centres = rng.uniform(-10.0, 10.0, size=(BLOB_CENTRES, d))
+    which = rng.integers(0, BLOB_CENTRES, size=n)
+    x = centres[which] + rng.standard_normal((n, d))
+    return np.ascontiguousarray(x, dtype=np.float32)
+
+
+# ---------------------------------------------------------------------------
+# Child side: one tool on one case, in a fresh process
+# ---------------------------------------------------------------------------
+
+def limit_threads_env():
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS"):
+        os.environ[var] = str(THREADS)
+
+
+def rss_bytes():
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) * 1024
+    return 0
+
+
+class PeakMemory:
+    """Peak resident memory of this process from now on, beyond what it holds now."""
+
+    def __init__(self):
+        self.reset_ok = False
+        try:
+            with open("/proc/self/clear_refs", "w") as f:
+                f.write("5")  # reset VmHWM to the current RSS (Linux >= 4.0)
+            self.reset_ok = True
+        except OSError:
+            pass
+        self.base = rss_bytes()
+
+    def extra_bytes(self):
+        peak = 0
+        if self.reset_ok:
+            with open("/proc/self/status") as f:
+                for line in f:
+                    if line.startswith("VmHWM:"):
+                        peak = int(line.split()[1]) * 1024
+        else:
+            import resource
+            peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+        return max(0, peak - self.base)
+
+
+def load_pidail(path):
+    """ctypes mirror of include/pidail/cluster.h (and the bits of base.h/errors.h it needs)."""
+    import ctypes as C
+
+    lib = C.CDLL(path)
+
+    class Progress(C.Structure):
+        _fields_ = [("struct_size", C.c_uint32), ("stage", C.c_char_p), ("done", C.c_int64),
+                    ("total", C.c_int64), ("n_metrics", C.c_int32),
+                    ("metric_names", C.POINTER(C.c_char_p)), ("metric_values", C.POINTER(C.c_double))]
+
+    ProgressFn = C.CFUNCTYPE(C.c_int32, C.POINTER(Progress), C.c_void_p)
+
+    class MatrixView(C.Structure):
+        _fields_ = [("data", C.POINTER(C.c_float)), ("rows", C.c_int64), ("cols", C.c_int64),
+                    ("row_stride", C.c_int64), ("col_stride", C.c_int64)]
+
+    class KMeansDef(C.Structure):
+        _fields_ = [("struct_size", C.c_uint32), ("k", C.c_int32), ("n_init", C.c_int32),
+                    ("max_iter", C.c_int32), ("tol", C.c_double), ("seed", C.c_uint64),
+                    ("standardize", C.c_bool), ("threads", C.c_int32), ("progress", ProgressFn),
+                    ("user_data", C.c_void_p), ("algorithm", C.c_int),  # pidail_kmeans_algorithm
+                    ("init", C.POINTER(C.c_float))]
+
+    class AgglomerativeDef(C.Structure):
+        _fields_ = [("struct_size", C.c_uint32), ("metric", C.c_int),  # pidail_metric
+                    ("linkage", C.c_int),  # pidail_linkage
+                    ("distance_threshold", C.c_double), ("n_clusters", C.c_int32),
+                    ("standardize", C.c_bool), ("threads", C.c_int32), ("progress", ProgressFn),
+                    ("user_data", C.c_void_p), ("memory_limit", C.c_uint64)]
+
+    Clustering = C.c_void_p
+    sigs = {
+        "pidail_kmeans_def_init": (C.c_int32, [C.POINTER(KMeansDef), C.c_size_t]),
+        "pidail_agglomerative_def_init": (C.c_int32, [C.POINTER(AgglomerativeDef), C.c_size_t]),
+        "pidail_kmeans_fit": (C.c_int32, [C.POINTER(MatrixView), C.POINTER(KMeansDef),
+                                          C.POINTER(Clustering)]),
+        "pidail_agglomerative_fit": (C.c_int32, [C.POINTER(MatrixView), C.POINTER(AgglomerativeDef),
+                                                 C.POINTER(Clustering)]),
+        "pidail_clustering_size": (C.c_int64, [Clustering]),
+        "pidail_clustering_count": (C.c_int32, [Clustering]),
+        "pidail_clustering_labels": (C.POINTER(C.c_int32), [Clustering]),
+        "pidail_clustering_inertia": (C.c_double, [Clustering]),
+        "pidail_clustering_dendrogram": (C.c_int32, [Clustering, C.POINTER(C.c_double), C.c_size_t]),
+        "pidail_clustering_free": (None, [Clustering]),
+        "pidail_last_error_message": (C.c_char_p, []),
+        "pidail_status_string": (C.c_char_p, [C.c_int32]),
+    }
+    for name, (res, args) in sigs.items():
+        fn = getattr(lib, name)  # AttributeError names a missing symbol
+        fn.restype, fn.argtypes = res, args
+    lib.types = {"MatrixView": MatrixView, "KMeansDef": KMeansDef,
+                 "AgglomerativeDef": AgglomerativeDef, "Clustering": Clustering}
+    return lib
+
+
+class PidailError(Exception):
+    pass
+
+
+def pidail_check(lib, status, call):
+    if status != 0:
+        raise PidailError(f"{call} returned {status} ({lib.pidail_status_string(status).decode()}): "
+                          f"{lib.pidail_last_error_message().decode()}")
+
+
+def pidail_runner(lib, case, x, kmeans_algorithm):
+    import ctypes as C
+    import numpy as np
+
+    T = lib.types
+    view = T["MatrixView"](x.ctypes.data_as(C.POINTER(C.c_float)), x.shape[0], x.shape[1], x.shape[1], 1)
+    if case["kind"] == "kmeans":
+        d = T["KMeansDef"]()
+        pidail_check(lib, lib.pidail_kmeans_def_init(C.byref(d), C.sizeof(d)), "pidail_kmeans_def_init")
+        # The documented defaults; a mismatch means the ctypes mirror is off.
+        if (d.k, d.n_init, d.max_iter, d.tol, d.seed, d.standardize, d.threads, d.algorithm) != \
+                (8, 10, 300, 1e-4, 0, False, 0, 0) or d.struct_size != C.sizeof(d):
+            raise PidailError(f"pidail_kmeans_def_init defaults not as documented (ctypes mirror wrong?): "
+                              f"struct_size={d.struct_size} sizeof={C.sizeof(d)} k={d.k} n_init={d.n_init} "
+                              f"max_iter={d.max_iter} tol={d.tol} threads={d.threads}")
+        d.k, d.n_init, d.threads = case["k"], case["n_init"], THREADS
+        d.algorithm = {"auto": 0, "lloyd": 1, "hamerly": 2}[kmeans_algorithm]
+        fit, fit_name = (lambda out: lib.pidail_kmeans_fit(C.byref(view), C.byref(d), C.byref(out))), \
+            "pidail_kmeans_fit"
+    else:
+        d = T["AgglomerativeDef"]()
+        pidail_check(lib, lib.pidail_agglomerative_def_init(C.byref(d), C.sizeof(d)),
+                     "pidail_agglomerative_def_init")
+        if (d.metric, d.linkage, d.distance_threshold, d.n_clusters, d.standardize, d.threads,
+                d.memory_limit) != (0, 3, 0.0, 2, False, 0, 0) or d.struct_size != C.sizeof(d):
+            raise PidailError(f"pidail_agglomerative_def_init defaults not as documented (ctypes mirror "
+                              f"wrong?): struct_size={d.struct_size} sizeof={C.sizeof(d)} metric={d.metric} "
+                              f"linkage={d.linkage} n_clusters={d.n_clusters} threads={d.threads}")
+        d.metric = 0  # L2
+        d.linkage = {"single": 0, "complete": 1, "average": 2, "ward": 3}[case["linkage"]]
+        d.n_clusters, d.threads = case["n_clusters"], THREADS
+        fit, fit_name = (lambda out: lib.pidail_agglomerative_fit(C.byref(view), C.byref(d), C.byref(out))), \
+            "pidail_agglomerative_fit"
+
+    def run():
+        out = T["Clustering"]()
+        start = time.perf_counter()
+        status = fit(out)
+        elapsed = time.perf_counter() - start
+        pidail_check(lib, status, fit_name)
+        return elapsed, out
+
+    def result(out):
+        n = lib.pidail_clustering_size(out)
+        if n != x.shape[0]:
+            raise PidailError(f"pidail_clustering_size returned {n}, expected {x.shape[0]}")
+        labels = np.ctypeslib.as_array(lib.pidail_clustering_labels(out), shape=(n,)).copy()
+        res = {"labels": labels, "clusters": int(lib.pidail_clustering_count(out)),
+               "inertia": float(lib.pidail_clustering_inertia(out))}
+        if case["kind"] == "agglomerative":
+            z = np.empty((n - 1, 4), dtype=np.float64)
+            pidail_check(lib, lib.pidail_clustering_dendrogram(
+                out, z.ctypes.data_as(C.POINTER(C.c_double)), z.size), "pidail_clustering_dendrogram")
+            res["heights"] = z[:, 2].copy()
+        lib.pidail_clustering_free(out)
+        return res
+
+    return run, result
+
+
+def anchor_runner(tool, case, x):
+    import numpy as np
+
+    if tool == "sklearn" and case["kind"] == "kmeans":
+        from sklearn.cluster import KMeans
+
+        def fit():
+            return KMeans(n_clusters=case["k"], n_init=case["n_init"], algorithm="lloyd",
+                          random_state=0).fit(x)
+
+        def result(m):
+            return {"labels": m.labels_, "clusters": int(len(np.unique(m.labels_))),
+                    "inertia": float(m.inertia_), "iterations": int(m.n_iter_)}
+    elif tool == "sklearn":
+        from sklearn.cluster import AgglomerativeClustering
+
+        def fit():
+            return AgglomerativeClustering(n_clusters=case["n_clusters"], linkage=case["linkage"]).fit(x)
+
+        def result(m):
+            return {"labels": m.labels_, "clusters": int(m.n_clusters_)}
+    elif tool in ("fastcluster.linkage", "fastcluster.linkage_vector"):
+        import fastcluster
+        fn = fastcluster.linkage if tool == "fastcluster.linkage" else fastcluster.linkage_vector
+
+        def fit():
+            return fn(x, method=case["linkage"], metric="euclidean")
+
+        def result(z):
+            from scipy.cluster.hierarchy import fcluster
+            labels = fcluster(z, case["n_clusters"], criterion="maxclust")
+            return {"labels": labels, "clusters": int(len(np.unique(labels))), "heights": z[:, 2].copy()}
+    else:
+        raise ValueError(tool)
+
+    def run():
+        start = time.perf_counter()
+        out = fit()
+        return time.perf_counter() - start, out
+
+    return run, result
+
+
+def child_main(spec):
+    limit_threads_env()
+    import numpy as np
+    from threadpoolctl import threadpool_limits
+
+    case, tool = spec["case"], spec["tool"]
+    reply = {"tool": tool}
+    try:
+        x = np.load(spec["data"])
+        if tool == "pidail":
+            lib = load_pidail(spec["lib"])
+            run, result = pidail_runner(lib, case, x, spec["kmeans_algorithm"])
+        else:
+            run, result = anchor_runner(tool, case, x)
+        with threadpool_limits(limits=THREADS):
+            mem = PeakMemory()
+            times, out = [], None
+            for _ in range(spec["repeats"]):
+                if out is not None and tool == "pidail":
+                    lib.pidail_clustering_free(out)
+                out = None
+                elapsed, out = run()
+                times.append(elapsed)
+                if elapsed > SHORT_RUN_S:
+                    break
+            reply["extra_bytes"] = mem.extra_bytes()
+            reply["memory_exact"] = mem.reset_ok
+        reply["times"] = times
+        res = result(out)
+        np.save(spec["labels_out"], res.pop("labels"))
+        if "heights" in res:
+            np.save(spec["heights_out"], res.pop("heights"))
+        reply.update(res)
+    except (PidailError, AttributeError, OSError) as e:
+        reply["error"] = f"{type(e).__name__}: {e}"
+    print(json.dumps(reply))
+
+
+# ---------------------------------------------------------------------------
+# Parent side
+# ---------------------------------------------------------------------------
+
+def run_child(spec):
+    proc = subprocess.run([sys.executable, os.path.abspath(__file__), "--child", json.dumps(spec)],
+                          capture_output=True, text=True)
+    if proc.returncode != 0:
+        how = f"killed by signal {-proc.returncode}" if proc.returncode < 0 else f"exit {proc.returncode}"
+        tail = proc.stderr.strip().splitlines()[-5:]
+        return {"tool": spec["tool"], "error": f"child {how}: " + " | ".join(tail)}
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def fmt_time(s):
+    return f"{s:8.3f} s" if s < 100 else f"{s:8.1f} s"
+
+
+def main():
+    if len(sys.argv) >= 3 and sys.argv[1] == "--child":
+        child_main(json.loads(sys.argv[2]))
+        return
+
+    ap = argparse.ArgumentParser(description="pidail clustering against scikit-learn and fastcluster",
+                                 usage=__doc__.split("usage: ")[1])
+    ap.add_argument("lib", nargs="?", help="path to libpidail.so (e.g. build/release/src/libpidail.so)")
+    ap.add_argument("--anchors-only", action="store_true", help="run scikit-learn and fastcluster only")
+    ap.add_argument("--quick", action="store_true",
+                    help="a short subset (k-means 100k x 8 n_init=1; agglomerative 10k average/ward/single), "
+                         "one run each")
+    ap.add_argument("--large", action="store_true", help="add k-means 1M x 27, k=100")
+    ap.add_argument("--skip-slow-sklearn", action="store_true",
+                    help="do not run scikit-learn on agglomerative n=20k (about 36 s)")
+    ap.add_argument("--repeats", type=int, default=None,
+                    help="best of N runs for runs under %.0f s (default 3, 1 with --quick)" % SHORT_RUN_S)
+    ap.add_argument("--only", metavar="REGEX", help="only cases whose name matches")
+    ap.add_argument("--kmeans-algorithm", choices=["auto", "lloyd", "hamerly"], default="auto",
+                    help="pidail's k-means iteration (default auto, the library default)")
+    ap.add_argument("--json", metavar="FILE", help="also write every raw result to FILE")
+    args = ap.parse_args()
+    if not args.anchors_only and not args.lib:
+        ap.error("give the path to libpidail.so, or --anchors-only")
+    repeats = args.repeats or (1 if args.quick else 3)
+
+    cases = [c for c in CASES if (not c["large"] or args.large) and (not args.quick or c["quick"])
+             and (not args.only or re.search(args.only, c["name"]))]
+
+    import numpy as np
+    from sklearn.metrics import adjusted_rand_score
+    import sklearn
+    import fastcluster
+
+    print(f"threads={THREADS}; scikit-learn {sklearn.__version__}, fastcluster {fastcluster.__version__}, "
+          f"numpy {np.__version__}; best of {repeats} for runs under {SHORT_RUN_S:.0f} s; "
+          f"memory = peak beyond the loaded data")
+    if not args.anchors_only:
+        print(f"pidail: {os.path.realpath(args.lib)} (k-means algorithm: {args.kmeans_algorithm})")
+
+    results = []
+    shm = "/dev/shm" if os.path.isdir("/dev/shm") else None
+    with tempfile.TemporaryDirectory(prefix="pidail-cluster-bench-", dir=shm) as tmp:
+        data_files = {}
+        for case in cases:
+            key = (case["n"], case["d"])
+            if key not in data_files:
+                data_files[key] = os.path.join(tmp, f"x_{key[0]}_{key[1]}.npy")
+                np.save(data_files[key], blobs(*key))
+            tools = [t for t in case["anchors"]
+                     if not (t == "sklearn" and case.get("slow_sklearn") and args.skip_slow_sklearn)]
+            if not args.anchors_only:
+                tools.append("pidail")
+            print(f"\n{case['name']}")
+            runs = {}
+            for tool in tools:
+                tag = f"{len(results)}_{tool}"
+                spec = {"case": case, "tool": tool, "data": data_files[key], "lib": args.lib,
+                        "repeats": repeats, "kmeans_algorithm": args.kmeans_algorithm,
+                        "labels_out": os.path.join(tmp, f"labels_{tag}.npy"),
+                        "heights_out": os.path.join(tmp, f"heights_{tag}.npy")}
+                r = run_child(spec)
+                if "error" not in r:
+                    r["best"] = min(r["times"])
+                    r["labels"] = np.load(spec["labels_out"])
+                    if os.path.exists(spec["heights_out"]):
+                        r["heights"] = np.load(spec["heights_out"])
+                runs[tool] = r
+                print_run(case, tool, r, runs, adjusted_rand_score)
+                sys.stdout.flush()
+            if "pidail" in runs and "error" not in runs["pidail"]:
+                best = runs["pidail"]["best"]
+                ratios = [f"{t} {r['best'] / best:.2f}" for t, r in runs.items()
+                          if t != "pidail" and "error" not in r]
+                if ratios:
+                    print(f"  {'anchor / pidail':<28}" + ", ".join(ratios))
+            results.append({"case": case["name"],
+                            "runs": {t: {k: v for k, v in r.items() if k not in ("labels", "heights")}
+                                     for t, r in runs.items()}})
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(results, f, indent=1)
+
+
+def print_run(case, tool, r, runs, ari):
+    import numpy as np
+
+    if "error" in r:
+        print(f"  {tool:<28}ERROR {r['error']}")
+        return
+    mem = r["extra_bytes"] / 2**20
+    line = f"  {tool:<28}{fmt_time(r['best'])}{mem:9.0f} MB{'' if r['memory_exact'] else '?'}"
+    if len(r["times"]) > 1:
+        line += f"  (of {len(r['times'])})"
+    if case["kind"] == "kmeans":
+        line += f"  inertia {r['inertia']:.6e}"
+        if "iterations" in r:
+            line += f"  ({r['iterations']} iterations)"
+        if tool == "pidail" and "sklearn" in runs and "error" not in runs["sklearn"]:
+            ref = runs["sklearn"]["inertia"]
+            line += f"  rel. diff vs sklearn {(r['inertia'] - ref) / ref:+.2e}"
+            line += f"  ARI vs sklearn {ari(runs['sklearn']['labels'], r['labels']):.4f}"
+    else:
+        line += f"  {r['clusters']} clusters"
+        if tool == "pidail":
+            for ref_tool in ("sklearn", "fastcluster.linkage_vector", "fastcluster.linkage"):
+                ref = runs.get(ref_tool)
+                if ref and "error" not in ref:
+                    line += f"  ARI vs {ref_tool} {ari(ref['labels'], r['labels']):.4f}"
+                    break
+            for ref_tool in ("fastcluster.linkage", "fastcluster.linkage_vector"):
+                ref = runs.get(ref_tool)
+                if ref and "error" not in ref and "heights" in r:
+                    a, b = np.sort(ref["heights"]), np.sort(r["heights"])
+                    rel = np.max(np.abs(a - b) / np.maximum(np.abs(a), 1e-12))
+                    line += f"  heights max rel. diff vs {ref_tool.split('.')[-1]} {rel:.1e}"
+                    break
+    print(line)
+
+
+if __name__ == "__main__":
+    main()
