@@ -49,6 +49,12 @@ void check_inputs(const PointMatrix& x, const AgglomerativeOptions& o, const cha
              " but Ward linkage is defined for the L2 metric only; use PIDAIL_METRIC_L2 or another linkage");
     }
     if (o.threads < 0) fail(ErrorKind::invalid_argument, name, "->threads is ", o.threads, "; it must be >= 0");
+    // Clusters are named by int32 slots in the scans (and O(n^2) time rules
+    // out anything near this size anyway).
+    if (x.rows > std::numeric_limits<int32_t>::max()) {
+        fail(ErrorKind::invalid_argument, "x->rows is ", x.rows, "; agglomerative clustering takes at most ",
+             std::numeric_limits<int32_t>::max(), " points");
+    }
     if (o.metric == Metric::cosine) {
         for (int64_t i = 0; i < x.rows; ++i) {
             const float* row = x.row(i);
@@ -84,7 +90,7 @@ std::vector<Merge> build_dendrogram(const PointMatrix& x, const AgglomerativeOpt
         case Linkage::single: merges = single_linkage(x, o.metric, pool, progress); break;
         case Linkage::complete:
         case Linkage::average: merges = matrix_linkage(x, o.metric, o.linkage, pool, progress); break;
-        case Linkage::ward: merges = ward_linkage(x, progress); break;
+        case Linkage::ward: merges = ward_linkage(x, pool, progress); break;
     }
     return make_dendrogram(std::move(merges), x.rows);
 }

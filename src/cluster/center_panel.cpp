@@ -49,6 +49,40 @@ inline void scores_4x8(const float* columns, const float* norms, int32_t padded,
     }
 }
 
+// The same for centres c0 .. c0+15: two centre vectors per load of the four
+// point values, which keeps the multiply-add units rather than the loads busy.
+inline void scores_4x16(const float* columns, const float* norms, int32_t padded, int32_t d, const float* const* x,
+                        int32_t c0, f8 (*acc)[2]) {
+    const f8 norm0 = load8(norms + c0);
+    const f8 norm1 = load8(norms + c0 + kLanes);
+    for (int r = 0; r < kRows; ++r) {
+        acc[r][0] = norm0;
+        acc[r][1] = norm1;
+    }
+    for (int32_t j = 0; j < d; ++j) {
+        const float* column = columns + static_cast<int64_t>(j) * padded + c0;
+        const f8 w0 = load8(column);
+        const f8 w1 = load8(column + kLanes);
+        for (int r = 0; r < kRows; ++r) {
+            const float m = -2.0f * x[r][j];
+            acc[r][0] += w0 * m;
+            acc[r][1] += w1 * m;
+        }
+    }
+}
+
+// Folds one vector of scores for centres index .. index+7 into a row's
+// per-lane best and second best; chunks arrive in increasing centre order,
+// so strict comparisons keep the lower index on ties.
+inline void fold(LaneBest& l, f8 score, i8 index) {
+    const i8 better = score < l.best;
+    // The displaced best becomes the second; otherwise the new score may
+    // still beat the second.
+    l.second = better ? l.best : (score < l.second ? score : l.second);
+    l.best = better ? score : l.best;
+    l.index = better ? index : l.index;
+}
+
 // The point rows of one kernel step; past the end, repeat the last point
 // (its results are simply not stored).
 inline void step_rows(const float* points, int64_t i, int64_t count, int32_t d, const float** x) {
@@ -71,19 +105,19 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void nearest_two_ker
             l.second = f8{} + kInf;
             l.index = i8{};
         }
-        for (int32_t c0 = 0; c0 < padded; c0 += kLanes) {
+        int32_t c0 = 0;
+        for (; c0 + 2 * kLanes <= padded; c0 += 2 * kLanes) {
+            f8 acc[kRows][2];
+            scores_4x16(columns, norms, padded, d, x, c0, acc);
+            for (int r = 0; r < kRows; ++r) {
+                fold(lanes[r], acc[r][0], lane_offsets + c0);
+                fold(lanes[r], acc[r][1], lane_offsets + (c0 + kLanes));
+            }
+        }
+        if (c0 < padded) {
             f8 acc[kRows];
             scores_4x8(columns, norms, padded, d, x, c0, acc);
-            const i8 index = lane_offsets + c0;
-            for (int r = 0; r < kRows; ++r) {
-                LaneBest& l = lanes[r];
-                const i8 better = acc[r] < l.best;
-                // The displaced best becomes the second; otherwise the new
-                // score may still beat the second.
-                l.second = better ? l.best : (acc[r] < l.second ? acc[r] : l.second);
-                l.best = better ? acc[r] : l.best;
-                l.index = better ? index : l.index;
-            }
+            for (int r = 0; r < kRows; ++r) fold(lanes[r], acc[r], lane_offsets + c0);
         }
         for (int r = 0; r < kRows && i + r < count; ++r) {
             const LaneBest& l = lanes[r];
@@ -100,27 +134,6 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void nearest_two_ker
             best[i + r] = l.index[win];
             best_score[i + r] = l.best[win];
             second_score[i + r] = second;
-        }
-    }
-}
-
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void all_scores_kernel(const float* columns,
-                                                                                   const float* norms, int32_t padded,
-                                                                                   int32_t k, int32_t d,
-                                                                                   const float* points, int64_t count,
-                                                                                   float* out) {
-    float buffer[kLanes];
-    for (int64_t i = 0; i < count; i += kRows) {
-        const float* x[kRows];
-        step_rows(points, i, count, d, x);
-        for (int32_t c0 = 0; c0 < padded; c0 += kLanes) {
-            f8 acc[kRows];
-            scores_4x8(columns, norms, padded, d, x, c0, acc);
-            const int32_t width = std::min(kLanes, k - c0);
-            for (int r = 0; r < kRows && i + r < count; ++r) {
-                store8(buffer, acc[r]);
-                std::copy(buffer, buffer + width, out + (i + r) * k + c0);
-            }
         }
     }
 }
@@ -168,11 +181,6 @@ void CenterPanel::nearest_two(const float* points, int64_t count, int32_t* best,
     nearest_two_kernel(columns_.data(), norms_.data(), padded_, d_, points, count, best, best_score, second_score);
 }
 
-void CenterPanel::all_scores(const float* points, int64_t count, float* out) const {
-    if (count <= 0) return;
-    all_scores_kernel(columns_.data(), norms_.data(), padded_, k_, d_, points, count, out);
-}
-
 void CenterPanel::potentials(const float* points, const float* point_norms, const float* closest, int64_t count,
                              float* sq, double* pot) const {
     std::fill(pot, pot + padded_, 0.0);
@@ -186,13 +194,23 @@ float squared_norm(const float* x, int32_t d) {
     return s;
 }
 
-double squared_distance(const float* a, const float* b, int32_t d) {
-    double s = 0.0;
-    for (int32_t j = 0; j < d; ++j) {
-        const double diff = static_cast<double>(a[j]) - static_cast<double>(b[j]);
-        s += diff * diff;
+// Four partial sums let the compiler keep four lanes busy (a single running
+// sum is one long dependency chain); the order is fixed, so the value is too.
+__attribute__((target_clones("arch=x86-64-v3", "default"))) double squared_distance(const float* a, const float* b,
+                                                                                    int32_t d) {
+    double part[4] = {0.0, 0.0, 0.0, 0.0};
+    int32_t j = 0;
+    for (; j + 4 <= d; j += 4) {
+        for (int l = 0; l < 4; ++l) {
+            const double diff = static_cast<double>(a[j + l]) - static_cast<double>(b[j + l]);
+            part[l] += diff * diff;
+        }
     }
-    return s;
+    for (; j < d; ++j) {
+        const double diff = static_cast<double>(a[j]) - static_cast<double>(b[j]);
+        part[0] += diff * diff;
+    }
+    return (part[0] + part[1]) + (part[2] + part[3]);
 }
 
 }  // namespace pidail

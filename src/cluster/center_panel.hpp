@@ -25,9 +25,6 @@ public:
     // lower centre index.
     void nearest_two(const float* points, int64_t count, int32_t* best, float* best_score, float* second_score) const;
 
-    // Scores against every centre: out[i * k + c] for point i.
-    void all_scores(const float* points, int64_t count, float* out) const;
-
     // For k-means++ candidates: the squared distances of `count` points to
     // every centre, sq[i * padded() + c] (from the expansion, clamped at 0),
     // and each centre's potential, pot[c] = sum over i of

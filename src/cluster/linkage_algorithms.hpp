@@ -38,7 +38,7 @@ std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linka
                                       const MergeProgress& progress);
 
 // Ward linkage on centroids.
-std::vector<SlotMerge> ward_linkage(const PointMatrix& x, const MergeProgress& progress);
+std::vector<SlotMerge> ward_linkage(const PointMatrix& x, ThreadPool& pool, const MergeProgress& progress);
 
 // Single linkage as a minimum spanning tree.
 std::vector<SlotMerge> single_linkage(const PointMatrix& x, Metric metric, ThreadPool& pool,

@@ -168,6 +168,44 @@ private:
     std::vector<int64_t> code_;
 };
 
+// Below this many slots the matrix fits in cache and compacting saves little.
+constexpr int64_t kCompactFrom = 256;
+
+// Renumbers the active slots 0 .. m-1 (in their order, so ties still go to
+// the lowest slot) and moves their distances into the front of the same
+// buffer as the matrix of m slots. Scans touch every tile row holding an
+// active cluster, so once half the clusters are gone a compact matrix means
+// fewer cache lines per scan, and soon one that fits in cache. Moving in
+// place is safe: walking the new layout in storage order, each element's old
+// offset is at or after its new one, which is at or after every element
+// already written.
+void compact(float* D, int64_t slots_n, ActiveSlots& active, std::vector<int64_t>& size, std::vector<int64_t>& point_of,
+             std::vector<int64_t>& chain) {
+    const int64_t m = active.size();
+    const std::vector<int64_t> old(active.slots(), active.slots() + m);
+    const int64_t tiles = (m + 3) / 4;
+    for (int64_t ti = 0; ti < tiles; ++ti) {
+        for (int64_t tj = ti; tj < tiles; ++tj) {
+            for (int64_t a = 4 * ti; a < std::min(m, 4 * ti + 4); ++a) {
+                const int64_t old_base = row_base(slots_n, old[static_cast<size_t>(a)]);
+                const int64_t new_base = row_base(m, a);
+                for (int64_t b = std::max(a + 1, 4 * tj); b < std::min(m, 4 * tj + 4); ++b) {
+                    D[new_base + column_code(b)] = D[old_base + column_code(old[static_cast<size_t>(b)])];
+                }
+            }
+        }
+    }
+    std::vector<int64_t> renumbered(static_cast<size_t>(slots_n), -1);
+    for (int64_t a = 0; a < m; ++a) {
+        const auto o = static_cast<size_t>(old[static_cast<size_t>(a)]);
+        renumbered[o] = a;
+        size[static_cast<size_t>(a)] = size[o];
+        point_of[static_cast<size_t>(a)] = point_of[o];
+    }
+    for (int64_t& c : chain) c = renumbered[static_cast<size_t>(c)];
+    active = ActiveSlots(m);
+}
+
 }  // namespace
 
 std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linkage linkage, ThreadPool& pool,
@@ -178,8 +216,13 @@ std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linka
     if (n < 2) return merges;
     std::unique_ptr<float[]> dist = condensed_distances(x, metric, pool);
     float* const D = dist.get();
+    // Slots are renumbered when the matrix is compacted; `slots_n` is their
+    // current count and point_of names a point of each slot's cluster.
+    int64_t slots_n = n;
+    std::vector<int64_t> point_of(static_cast<size_t>(n));
+    for (int64_t i = 0; i < n; ++i) point_of[static_cast<size_t>(i)] = i;
     auto at = [&](int64_t i, int64_t j) -> float& {
-        return i < j ? D[row_base(n, i) + column_code(j)] : D[row_base(n, j) + column_code(i)];
+        return i < j ? D[row_base(slots_n, i) + column_code(j)] : D[row_base(slots_n, j) + column_code(i)];
     };
 
     std::vector<int64_t> size(static_cast<size_t>(n), 1);
@@ -220,7 +263,7 @@ std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linka
                     y = slots[t];
                 }
             }
-            const float* row = D + row_base(n, x_slot);  // + column_code(j)
+            const float* row = D + row_base(slots_n, x_slot);  // + column_code(j)
             for (int64_t t = split + 1; t < active.size(); ++t) {
                 const float v = row[codes[t]];
                 if (v < best) {
@@ -237,7 +280,8 @@ std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linka
         chain.pop_back();
         chain.pop_back();
         if (x_slot > y_slot) std::swap(x_slot, y_slot);
-        merges.push_back(SlotMerge{x_slot, y_slot, static_cast<double>(best)});
+        merges.push_back(SlotMerge{point_of[static_cast<size_t>(x_slot)], point_of[static_cast<size_t>(y_slot)],
+                                   static_cast<double>(best)});
 
         // The merged cluster lives on in slot y; x leaves.
         const int64_t nx = size[static_cast<size_t>(x_slot)];
@@ -249,8 +293,8 @@ std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linka
         const int64_t* bases = active.bases();
         const int64_t* codes = active.codes();
         const int64_t m = active.size();
-        const int64_t x_base = row_base(n, x_slot);
-        const int64_t y_base = row_base(n, y_slot);
+        const int64_t x_base = row_base(slots_n, x_slot);
+        const int64_t y_base = row_base(slots_n, y_slot);
         const int64_t x_code = column_code(x_slot);
         const int64_t y_code = column_code(y_slot);
         for (int64_t t = 0; t < m; ++t) {
@@ -268,6 +312,10 @@ std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linka
         }
         size[static_cast<size_t>(y_slot)] = nx + ny;
         size[static_cast<size_t>(x_slot)] = 0;
+        if (active.size() * 2 <= slots_n && slots_n >= kCompactFrom) {
+            compact(D, slots_n, active, size, point_of, chain);
+            slots_n = active.size();
+        }
         progress.merged(k + 1);
     }
     return merges;

@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "cluster/linkage_algorithms.hpp"
+#include "core/thread_pool.hpp"
 
 // The vector helpers below are inlined into the kernel; their by-value
 // vector arguments never cross a real call, so GCC's ABI note for 32-byte
@@ -75,9 +76,10 @@ struct WardNearest {
 // The cluster whose merge with the one at position p costs least, ties to
 // the lower slot; also the cost towards position `previous` (or -1) as
 // computed in the same scan, so that the chain's tie rule compares
-// identical values.
-__attribute__((target_clones("arch=x86-64-v3", "default"))) WardNearest ward_nearest(const PackedClusters& c, int64_t p,
-                                                                                     int64_t previous) {
+// identical values. Scans positions [begin, end), begin a multiple of 8.
+__attribute__((target_clones("arch=x86-64-v3", "default"))) WardNearest ward_nearest_in(const PackedClusters& c,
+                                                                                        int64_t p, int64_t previous,
+                                                                                        int32_t begin, int32_t end) {
     const float own_size = c.size[static_cast<size_t>(p)];
     const i8 lane = {0, 1, 2, 3, 4, 5, 6, 7};
     const auto count = static_cast<int32_t>(c.count);
@@ -85,7 +87,7 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) WardNearest ward_nea
     f8 best = f8{} + std::numeric_limits<float>::infinity();
     i8 best_slot = i8{} + std::numeric_limits<int32_t>::max();
     WardNearest out;
-    for (int32_t t = 0; t < count; t += kLanes) {
+    for (int32_t t = begin; t < end; t += kLanes) {
         f8 acc = f8{};
         for (int32_t j = 0; j < c.d; ++j) {
             const float* f = c.scan_feature(j);
@@ -112,9 +114,41 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) WardNearest ward_nea
     return out;
 }
 
+inline bool cheaper(const WardNearest& a, const WardNearest& b) {
+    return a.cost < b.cost || (a.cost == b.cost && a.slot < b.slot);
+}
+
+// Above this many clusters a scan is split into chunks over the thread
+// pool (smaller scans take less time than handing them over).
+constexpr int32_t kChunk = 16384;
+
+// ward_nearest_in over all packed clusters. The chunks are combined by
+// (cost, slot), the same total order the lanes use, so the answer does not
+// depend on how the scan was split.
+WardNearest ward_nearest(const PackedClusters& c, int64_t p, int64_t previous, ThreadPool& pool,
+                         std::vector<WardNearest>& parts) {
+    const auto count = static_cast<int32_t>(c.count);
+    if (count <= kChunk || pool.size() == 1) return ward_nearest_in(c, p, previous, 0, count);
+    const int64_t chunks = block_count(count, kChunk);
+    parts.resize(static_cast<size_t>(chunks));
+    pool.run(chunks, [&](int64_t i) {
+        const auto begin = static_cast<int32_t>(i * kChunk);
+        parts[static_cast<size_t>(i)] = ward_nearest_in(c, p, previous, begin, std::min(count, begin + kChunk));
+    });
+    WardNearest out = parts[0];
+    for (const WardNearest& part : parts) {
+        if (cheaper(part, out)) {
+            out.cost = part.cost;
+            out.slot = part.slot;
+        }
+        out.previous_cost = std::min(out.previous_cost, part.previous_cost);
+    }
+    return out;
+}
+
 }  // namespace
 
-std::vector<SlotMerge> ward_linkage(const PointMatrix& x, const MergeProgress& progress) {
+std::vector<SlotMerge> ward_linkage(const PointMatrix& x, ThreadPool& pool, const MergeProgress& progress) {
     const int64_t n = x.rows;
     std::vector<SlotMerge> merges;
     merges.reserve(static_cast<size_t>(n > 0 ? n - 1 : 0));
@@ -141,6 +175,7 @@ std::vector<SlotMerge> ward_linkage(const PointMatrix& x, const MergeProgress& p
 
     std::vector<int64_t> chain;
     chain.reserve(static_cast<size_t>(n));
+    std::vector<WardNearest> parts;
     for (int64_t k = 0; k < n - 1; ++k) {
         if (chain.empty()) chain.push_back(c.slot[0]);
         int64_t a = 0;
@@ -152,7 +187,7 @@ std::vector<SlotMerge> ward_linkage(const PointMatrix& x, const MergeProgress& p
             // depend on packing order.
             const int64_t previous = chain.size() > 1 ? chain[chain.size() - 2] : -1;
             const int64_t previous_at = previous >= 0 ? c.position[static_cast<size_t>(previous)] : -1;
-            const WardNearest near = ward_nearest(c, c.position[static_cast<size_t>(a)], previous_at);
+            const WardNearest near = ward_nearest(c, c.position[static_cast<size_t>(a)], previous_at, pool, parts);
             if (previous >= 0 && near.previous_cost == near.cost) {
                 b = previous;
                 break;
