@@ -169,7 +169,7 @@ private:
 };
 
 // Below this many slots the matrix fits in cache and compacting saves little.
-constexpr int64_t kCompactFrom = 256;
+constexpr int64_t kCompactFrom = 64;
 
 // Renumbers the active slots 0 .. m-1 (in their order, so ties still go to
 // the lowest slot) and moves their distances into the front of the same
