@@ -8,7 +8,7 @@ add_test(NAME bench.dataset_smoke COMMAND bench_dataset --benchmark_filter=BM_Se
 
 # Clustering through the public C API only, so it links the shared library.
 # The 1M-point k-means case is registered only with --large.
-add_executable(bench_cluster bench_cluster.cpp)
+add_executable(bench_cluster cluster_bench.cpp)
 target_link_libraries(bench_cluster PRIVATE pidail pidail_warnings benchmark::benchmark)
 add_test(NAME bench.cluster_smoke
   COMMAND bench_cluster --benchmark_filter=^BM_Agglomerative/single/10000x8/ --benchmark_min_time=0.01)
