@@ -135,6 +135,9 @@ PIDAIL_API pidail_status pidail_kmeans_fit(const pidail_matrix_view* x, const pi
  * against `memory_limit` before it is allocated: ::PIDAIL_ENOMEM); Ward and
  * single linkage work on the points with memory linear in rows.
  *
+ * @param x   the points; finite values, at least one row and column
+ * @param def options, or NULL for defaults (Ward linkage, 2 clusters)
+ * @param out receives the clustering on success
  * @return ::PIDAIL_OK; ::PIDAIL_EINVAL for a bad option, Ward with a metric other
  *         than L2, NaN/Inf values or an all-zero point with the cosine metric;
  *         ::PIDAIL_ESHAPE for impossible strides; ::PIDAIL_ENOMEM when the matrix
@@ -167,6 +170,8 @@ PIDAIL_API double pidail_clustering_inertia(const pidail_clustering* c);
  * Copy the count x cols cluster centres, row-major, in the input's feature
  * space: the k-means centres, or the agglomerative cluster means.
  *
+ * @param c        the clustering
+ * @param out      receives count * cols floats
  * @param capacity floats `out` can hold; ::PIDAIL_ESHAPE when below count * cols
  */
 PIDAIL_API pidail_status pidail_clustering_centers(const pidail_clustering* c, float* out, size_t capacity);
@@ -177,6 +182,8 @@ PIDAIL_API pidail_status pidail_clustering_centers(const pidail_clustering* c, f
  * linkage distance, points in the merged cluster); clusters below `rows` are
  * points, row i creates cluster rows + i; rows sorted by distance.
  *
+ * @param c        an agglomerative clustering
+ * @param z_out    receives 4 * (rows - 1) doubles, row-major
  * @param capacity doubles `z_out` can hold; ::PIDAIL_ESHAPE when below 4 * (rows - 1)
  * @return ::PIDAIL_EUNSUPPORTED for a k-means clustering
  */
@@ -187,7 +194,12 @@ PIDAIL_API pidail_status pidail_clustering_dendrogram(const pidail_clustering* c
  * by `distance_threshold` (> 0, with `n_clusters` = 0) or by `n_clusters`
  * (1 .. rows, with `distance_threshold` = 0). Cost: linear in rows.
  *
- * @return ::PIDAIL_EUNSUPPORTED for a k-means clustering
+ * @param c                  an agglomerative clustering
+ * @param distance_threshold undo merges at or above this distance, or 0
+ * @param n_clusters         clusters to cut into, or 0
+ * @param out                receives the new clustering on success
+ * @return ::PIDAIL_EUNSUPPORTED for a k-means clustering; ::PIDAIL_EINVAL when
+ *         both or neither of the cut parameters are set
  */
 PIDAIL_API pidail_status pidail_clustering_cut(const pidail_clustering* c, double distance_threshold,
                                                int32_t n_clusters, pidail_clustering** out);
@@ -197,6 +209,7 @@ PIDAIL_API pidail_status pidail_clustering_cut(const pidail_clustering* c, doubl
  * clusterings the nearest cluster mean under the clustering's metric (after
  * the same standardisation as the fit).
  *
+ * @param c          the clustering
  * @param x          points with the clustering's number of columns (else ::PIDAIL_ESHAPE)
  * @param labels_out receives x->rows labels
  * @param capacity   int32 values `labels_out` can hold
