@@ -174,7 +174,7 @@ constexpr int64_t kCompactFrom = 64;
 // Renumbers the active slots 0 .. m-1 (in their order, so ties still go to
 // the lowest slot) and moves their distances into the front of the same
 // buffer as the matrix of m slots. Scans touch every tile row holding an
-// active cluster, so once half the clusters are gone a compact matrix means
+// active cluster, so once a quarter of the clusters are gone a compact matrix means
 // fewer cache lines per scan, and soon one that fits in cache. Moving in
 // place is safe: walking the new layout in storage order, each element's old
 // offset is at or after its new one, which is at or after every element
@@ -204,6 +204,78 @@ void compact(float* D, int64_t slots_n, ActiveSlots& active, std::vector<int64_t
     }
     for (int64_t& c : chain) c = renumbered[static_cast<size_t>(c)];
     active = ActiveSlots(m);
+}
+
+struct Nearest {
+    float distance = std::numeric_limits<float>::infinity();
+    int64_t slot = -1;
+};
+
+// The first active cluster at the smallest distance from x, skipping x
+// itself. (Splitting this scan over threads was tried: waking a worker for
+// each scan costs more than the scan's second stream of misses gains.) Below x the distances are x's
+// column (one load per row, prefetched a few rows ahead to keep several
+// misses in flight); above it, x's own row.
+Nearest nearest(const float* D, const ActiveSlots& active, int64_t slots_n, int64_t x) {
+    const int64_t begin = 0;
+    const int64_t end = active.size();
+    const int64_t* slots = active.slots();
+    const int64_t* bases = active.bases();
+    const int64_t* codes = active.codes();
+    const int64_t split = std::min(end, active.index_of(x));
+    const int64_t x_code = column_code(x);
+    constexpr int64_t kAhead = 24;
+    Nearest out;
+    int64_t t = begin;
+    for (; t < split; ++t) {
+        if (t + kAhead < split) __builtin_prefetch(D + bases[t + kAhead] + x_code);
+        const float v = D[bases[t] + x_code];
+        if (v < out.distance) {
+            out.distance = v;
+            out.slot = slots[t];
+        }
+    }
+    const float* row = D + row_base(slots_n, x);
+    for (t = std::max(t, begin); t < end; ++t) {
+        if (slots[t] == x) continue;
+        const float v = row[codes[t]];
+        if (v < out.distance) {
+            out.distance = v;
+            out.slot = slots[t];
+        }
+    }
+    return out;
+}
+
+// Lance-Williams: the distances from the cluster merged into slot y (from
+// x and y, of nx and ny points) to every other active cluster.
+void update_merged(float* D, const ActiveSlots& active, int64_t slots_n, int64_t x, int64_t y, bool average, double nx,
+                   double ny) {
+    const int64_t* slots = active.slots();
+    const int64_t* bases = active.bases();
+    const int64_t* codes = active.codes();
+    const int64_t m = active.size();
+    const int64_t x_base = row_base(slots_n, x);
+    const int64_t y_base = row_base(slots_n, y);
+    const int64_t x_code = column_code(x);
+    const int64_t y_code = column_code(y);
+    auto update = [&](int64_t begin, int64_t end) {
+        constexpr int64_t kAhead = 24;
+        for (int64_t t = begin; t < end; ++t) {
+            const int64_t i = slots[t];
+            if (t + kAhead < end && slots[t + kAhead] < y) {
+                __builtin_prefetch(D + bases[t + kAhead] + y_code, 1);
+                __builtin_prefetch(D + bases[t + kAhead] + x_code);
+            }
+            if (i == y) continue;
+            // (i, x) and (i, y) live in the row of the smaller slot.
+            const float dx = i < x ? D[bases[t] + x_code] : D[x_base + codes[t]];
+            float& dy = i < y ? D[bases[t] + y_code] : D[y_base + codes[t]];
+            dy = average ? static_cast<float>((nx * static_cast<double>(dx) + ny * static_cast<double>(dy)) / (nx + ny))
+                         : std::max(dx, dy);
+        }
+    };
+    update(0, m);
 }
 
 }  // namespace
@@ -244,32 +316,10 @@ std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linka
                 y = chain[chain.size() - 2];
                 best = at(x_slot, y);
             }
-            // Below x, the column of x (one load per row); above it, x's own
-            // row. Strict < keeps the previous chain element on ties, then
-            // the lowest slot.
-            const int64_t* slots = active.slots();
-            const int64_t* bases = active.bases();
-            const int64_t* codes = active.codes();
-            const int64_t split = active.index_of(x_slot);
-            const int64_t x_code = column_code(x_slot);
-            // The column's loads are a cache line each; asking for them a
-            // few rows ahead keeps several misses in flight.
-            constexpr int64_t kAhead = 24;
-            for (int64_t t = 0; t < split; ++t) {
-                if (t + kAhead < split) __builtin_prefetch(D + bases[t + kAhead] + x_code);
-                const float v = D[bases[t] + x_code];
-                if (v < best) {
-                    best = v;
-                    y = slots[t];
-                }
-            }
-            const float* row = D + row_base(slots_n, x_slot);  // + column_code(j)
-            for (int64_t t = split + 1; t < active.size(); ++t) {
-                const float v = row[codes[t]];
-                if (v < best) {
-                    best = v;
-                    y = slots[t];
-                }
+            const Nearest near = nearest(D, active, slots_n, x_slot);
+            if (near.distance < best) {
+                best = near.distance;
+                y = near.slot;
             }
             if (chain.size() > 1 && y == chain[chain.size() - 2]) {
                 y_slot = y;
@@ -287,32 +337,10 @@ std::vector<SlotMerge> matrix_linkage(const PointMatrix& x, Metric metric, Linka
         const int64_t nx = size[static_cast<size_t>(x_slot)];
         const int64_t ny = size[static_cast<size_t>(y_slot)];
         active.remove(x_slot);
-        const auto fx = static_cast<double>(nx);
-        const auto fy = static_cast<double>(ny);
-        const int64_t* slots = active.slots();
-        const int64_t* bases = active.bases();
-        const int64_t* codes = active.codes();
-        const int64_t m = active.size();
-        const int64_t x_base = row_base(slots_n, x_slot);
-        const int64_t y_base = row_base(slots_n, y_slot);
-        const int64_t x_code = column_code(x_slot);
-        const int64_t y_code = column_code(y_slot);
-        for (int64_t t = 0; t < m; ++t) {
-            const int64_t i = slots[t];
-            if (t + 24 < m && slots[t + 24] < y_slot) {
-                __builtin_prefetch(D + bases[t + 24] + y_code, 1);
-                __builtin_prefetch(D + bases[t + 24] + x_code);
-            }
-            if (i == y_slot) continue;
-            // (i, x) and (i, y) live in the row of the smaller slot.
-            const float dx = i < x_slot ? D[bases[t] + x_code] : D[x_base + codes[t]];
-            float& dy = i < y_slot ? D[bases[t] + y_code] : D[y_base + codes[t]];
-            dy = average ? static_cast<float>((fx * static_cast<double>(dx) + fy * static_cast<double>(dy)) / (fx + fy))
-                         : std::max(dx, dy);
-        }
+        update_merged(D, active, slots_n, x_slot, y_slot, average, static_cast<double>(nx), static_cast<double>(ny));
         size[static_cast<size_t>(y_slot)] = nx + ny;
         size[static_cast<size_t>(x_slot)] = 0;
-        if (active.size() * 2 <= slots_n && slots_n >= kCompactFrom) {
+        if (active.size() * 4 <= slots_n * 3 && slots_n >= kCompactFrom) {
             compact(D, slots_n, active, size, point_of, chain);
             slots_n = active.size();
         }

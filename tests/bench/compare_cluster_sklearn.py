@@ -21,7 +21,8 @@ ru_maxrss, which can over-count).
 
 Per case: the time of each anchor and of pidail (best of --repeats runs when a
 run is short), their ratio anchor/pidail, for k-means both inertias and their
-relative difference, for agglomerative clustering the adjusted Rand index of
+relative difference (also of the mean inertia over --inertia-seeds seeds, run
+untimed, since one seed's inertia is partly luck), for agglomerative clustering the adjusted Rand index of
 pidail's labels at the n_clusters cut against scikit-learn's (or, where
 scikit-learn is not run, fastcluster's tree cut with scipy's fcluster), and
 the largest relative difference of the sorted merge heights against
@@ -199,7 +200,7 @@ def pidail_check(lib, status, call):
                           f"{lib.pidail_last_error_message().decode()}")
 
 
-def pidail_runner(lib, case, x, kmeans_algorithm):
+def pidail_runner(lib, case, x, kmeans_algorithm, seed=0):
     import ctypes as C
     import numpy as np
 
@@ -214,7 +215,7 @@ def pidail_runner(lib, case, x, kmeans_algorithm):
             raise PidailError(f"pidail_kmeans_def_init defaults not as documented (ctypes mirror wrong?): "
                               f"struct_size={d.struct_size} sizeof={C.sizeof(d)} k={d.k} n_init={d.n_init} "
                               f"max_iter={d.max_iter} tol={d.tol} threads={d.threads}")
-        d.k, d.n_init, d.threads = case["k"], case["n_init"], THREADS
+        d.k, d.n_init, d.threads, d.seed = case["k"], case["n_init"], THREADS, seed
         d.algorithm = {"auto": 0, "lloyd": 1, "hamerly": 2}[kmeans_algorithm]
         fit, fit_name = (lambda out: lib.pidail_kmeans_fit(C.byref(view), C.byref(d), C.byref(out))), \
             "pidail_kmeans_fit"
@@ -259,7 +260,7 @@ def pidail_runner(lib, case, x, kmeans_algorithm):
     return run, result
 
 
-def anchor_runner(tool, case, x):
+def anchor_runner(tool, case, x, seed=0):
     import numpy as np
 
     if tool == "sklearn" and case["kind"] == "kmeans":
@@ -267,7 +268,7 @@ def anchor_runner(tool, case, x):
 
         def fit():
             return KMeans(n_clusters=case["k"], n_init=case["n_init"], algorithm="lloyd",
-                          random_state=0).fit(x)
+                          random_state=seed).fit(x)
 
         def result(m):
             return {"labels": m.labels_, "clusters": int(len(np.unique(m.labels_))),
@@ -331,6 +332,21 @@ def child_main(spec):
             reply["memory_exact"] = mem.reset_ok
         reply["times"] = times
         res = result(out)
+        # One seed's inertia is luck; the mean over several compares the
+        # algorithms (untimed runs, seeds 1 .. N-1 besides the timed seed 0).
+        seeds = spec.get("inertia_seeds", 1) if case["n"] <= 100_000 else min(3, spec.get("inertia_seeds", 1))
+        if case["kind"] == "kmeans" and seeds > 1:
+            inertias = [res["inertia"]]
+            for seed in range(1, seeds):
+                if tool == "pidail":
+                    run_s, result_s = pidail_runner(lib, case, x, spec["kmeans_algorithm"], seed)
+                else:
+                    run_s, result_s = anchor_runner(tool, case, x, seed)
+                with threadpool_limits(limits=THREADS):
+                    inertias.append(result_s(run_s()[1])["inertia"])
+            reply["mean_inertia"] = float(np.mean(inertias))
+            reply["inertia_sem"] = float(np.std(inertias, ddof=1) / np.sqrt(len(inertias)))
+            reply["inertia_seeds"] = len(inertias)
         np.save(spec["labels_out"], res.pop("labels"))
         if "heights" in res:
             np.save(spec["heights_out"], res.pop("heights"))
@@ -378,6 +394,9 @@ def main():
     ap.add_argument("--only", metavar="REGEX", help="only cases whose name matches")
     ap.add_argument("--kmeans-algorithm", choices=["auto", "lloyd", "hamerly"], default="auto",
                     help="pidail's k-means iteration (default auto, the library default)")
+    ap.add_argument("--inertia-seeds", type=int, default=20, metavar="N",
+                    help="k-means: also compare the mean inertia over seeds 0 .. N-1 (untimed; default 20, "
+                         "at most 3 above 100k points)")
     ap.add_argument("--json", metavar="FILE", help="also write every raw result to FILE")
     args = ap.parse_args()
     if not args.anchors_only and not args.lib:
@@ -417,6 +436,7 @@ def main():
                 tag = f"{len(results)}_{tool}"
                 spec = {"case": case, "tool": tool, "data": data_files[key], "lib": args.lib,
                         "repeats": repeats, "kmeans_algorithm": args.kmeans_algorithm,
+                        "inertia_seeds": args.inertia_seeds,
                         "labels_out": os.path.join(tmp, f"labels_{tag}.npy"),
                         "heights_out": os.path.join(tmp, f"heights_{tag}.npy")}
                 r = run_child(spec)
@@ -460,6 +480,12 @@ def print_run(case, tool, r, runs, ari):
             ref = runs["sklearn"]["inertia"]
             line += f"  rel. diff vs sklearn {(r['inertia'] - ref) / ref:+.2e}"
             line += f"  ARI vs sklearn {ari(runs['sklearn']['labels'], r['labels']):.4f}"
+            if "mean_inertia" in r and "mean_inertia" in runs["sklearn"]:
+                ref = runs["sklearn"]["mean_inertia"]
+                sem = runs["sklearn"]["inertia_sem"]
+                line += (f"\n  {'':<28}mean inertia over {r['inertia_seeds']} seeds {r['mean_inertia']:.6e}"
+                         f" (s.e. {r['inertia_sem']:.1e}) vs sklearn {ref:.6e} (s.e. {sem:.1e}):"
+                         f" rel. diff {(r['mean_inertia'] - ref) / ref:+.2e}")
     else:
         line += f"  {r['clusters']} clusters"
         if tool == "pidail":
