@@ -69,7 +69,7 @@ typedef struct pidail_kmeans_def {
     uint64_t seed;                     /**< every random choice comes from it; default 0 */
     bool standardize;                  /**< cluster z-scores of the features (constant features are only
                                             centred); predict applies the same scaling; default false */
-    int32_t threads;                   /**< 0 (default): one per core; results do not depend on it */
+    int32_t threads;                   /**< 0 (default): one per core; at most 256 are used; results do not depend on it */
     pidail_progress_fn progress;       /**< optional; stage "kmeans", one call per iteration */
     void* user_data;                   /**< passed to progress */
     pidail_kmeans_algorithm algorithm; /**< default ::PIDAIL_KMEANS_AUTO */
@@ -89,7 +89,7 @@ typedef struct pidail_agglomerative_def {
     int32_t n_clusters;          /**< clusters to cut into, 1 .. rows; default 2; 0 when
                                       cutting by distance_threshold */
     bool standardize;            /**< cluster z-scores of the features; default false */
-    int32_t threads;             /**< 0 (default): one per core; results do not depend on it */
+    int32_t threads;             /**< 0 (default): one per core; at most 256 are used; results do not depend on it */
     pidail_progress_fn progress; /**< optional; stage "agglomerative", done = merges */
     void* user_data;             /**< passed to progress */
     uint64_t memory_limit;       /**< most bytes the distance matrix of complete and average
@@ -131,7 +131,7 @@ PIDAIL_API pidail_status pidail_kmeans_fit(const pidail_matrix_view* x, const pi
 /**
  * Agglomerative (hierarchical) clustering: builds the whole dendrogram, then
  * cuts it by `distance_threshold` or `n_clusters`. Complete and average linkage
- * keep a float32 distance matrix of rows * (rows - 1) / 2 entries (checked
+ * keep a float32 distance matrix of about rows * rows / 2 entries (checked
  * against `memory_limit` before it is allocated: ::PIDAIL_ENOMEM); Ward and
  * single linkage work on the points with memory linear in rows.
  *

@@ -122,10 +122,13 @@ const Clustering& agglomerative(const pidail_clustering* c, const char* what) {
     return c->value;
 }
 
-void check_capacity(size_t capacity, uint64_t needed, const char* name, const char* what) {
-    if (capacity < needed) {
-        fail(ErrorKind::shape, "capacity is ", capacity, " but ", name, " needs ", needed, " ", what);
-    }
+void check_capacity(size_t capacity, uint64_t needed, const char* what) {
+    if (capacity < needed) fail(ErrorKind::shape, "capacity is ", capacity, " but ", what, " take ", needed);
+}
+
+// How messages name the options: a NULL def means every value is a default.
+const char* def_name(const void* def) {
+    return def == nullptr ? "def (NULL, so the default)" : "def";
 }
 
 }  // namespace
@@ -150,7 +153,8 @@ PIDAIL_API pidail_status pidail_kmeans_fit(const pidail_matrix_view* x, const pi
         const pidail_kmeans_def d = pidail::capi::read_def(def);
         pidail::check_strided_points(points, "x");
         pidail::KMeansOptions o = pidail::capi::kmeans_options(d, points.cols);
-        *out = new pidail_clustering(Clustering::fit_kmeans(points, std::move(o), d.standardize, "def"));
+        *out = new pidail_clustering(
+            Clustering::fit_kmeans(points, std::move(o), d.standardize, pidail::capi::def_name(def)));
     });
 }
 
@@ -164,7 +168,8 @@ PIDAIL_API pidail_status pidail_agglomerative_fit(const pidail_matrix_view* x, c
         pidail::CutRequest cut;
         cut.distance_threshold = d.distance_threshold;
         cut.n_clusters = d.n_clusters;
-        *out = new pidail_clustering(Clustering::fit_agglomerative(points, o, d.standardize, cut, "def"));
+        *out = new pidail_clustering(
+            Clustering::fit_agglomerative(points, o, d.standardize, cut, pidail::capi::def_name(def)));
     });
 }
 
@@ -189,7 +194,7 @@ PIDAIL_API pidail_status pidail_clustering_centers(const pidail_clustering* c, f
         require_non_null(c, "c");
         require_non_null(out, "out");
         const std::vector<float> centers = c->value.centers();
-        pidail::capi::check_capacity(capacity, centers.size(), "the centres", "floats (count x cols)");
+        pidail::capi::check_capacity(capacity, centers.size(), "the centres (count x cols floats)");
         std::copy(centers.begin(), centers.end(), out);
     });
 }
@@ -197,10 +202,11 @@ PIDAIL_API pidail_status pidail_clustering_centers(const pidail_clustering* c, f
 PIDAIL_API pidail_status pidail_clustering_dendrogram(const pidail_clustering* c, double* z_out, size_t capacity) {
     return guarded(__func__, [&] {
         const Clustering& a = pidail::capi::agglomerative(c, "copy");
-        require_non_null(z_out, "z_out");
         const auto& z = a.dendrogram();
-        pidail::capi::check_capacity(capacity, 4 * static_cast<uint64_t>(z.size()), "the dendrogram",
-                                     "doubles (4 x (size - 1))");
+        if (z.empty()) return;  // one point: nothing to copy, z_out may be NULL
+        require_non_null(z_out, "z_out");
+        pidail::capi::check_capacity(capacity, 4 * static_cast<uint64_t>(z.size()),
+                                     "the dendrogram (4 x (size - 1) doubles)");
         for (const pidail::Merge& m : z) {
             *z_out++ = static_cast<double>(m.a);
             *z_out++ = static_cast<double>(m.b);
@@ -229,7 +235,7 @@ PIDAIL_API pidail_status pidail_clustering_predict(const pidail_clustering* c, c
         const pidail::StridedPoints points = pidail::capi::points_from(x, "x");
         require_non_null(labels_out, "labels_out");
         pidail::check_strided_points(points, "x");
-        pidail::capi::check_capacity(capacity, static_cast<uint64_t>(points.rows), "x", "labels (x->rows)");
+        pidail::capi::check_capacity(capacity, static_cast<uint64_t>(points.rows), "the labels (x->rows values)");
         const std::vector<int32_t> labels = c->value.predict(points, "x");
         std::copy(labels.begin(), labels.end(), labels_out);
     });

@@ -29,18 +29,15 @@ const char* linkage_name(Linkage l) {
     return "?";
 }
 
-uint64_t distance_matrix_bytes(int64_t n) {
-    if (n < 2) return 0;
-    const auto pairs = static_cast<unsigned __int128>(n) * static_cast<unsigned __int128>(n - 1) / 2;
-    const unsigned __int128 bytes = pairs * sizeof(float);
-    return bytes > std::numeric_limits<uint64_t>::max() ? std::numeric_limits<uint64_t>::max()
-                                                        : static_cast<uint64_t>(bytes);
-}
-
 namespace {
 
-std::string gigabytes(uint64_t bytes) {
-    return message(static_cast<double>(bytes) / 1e9, " GB");
+// A byte count as people read it: "200 MB", "20 GB".
+std::string readable_bytes(uint64_t bytes) {
+    const auto b = static_cast<double>(bytes);
+    if (b >= 1e9) return message(b / 1e9, " GB");
+    if (b >= 1e6) return message(b / 1e6, " MB");
+    if (b >= 1e3) return message(b / 1e3, " kB");
+    return message(bytes, " bytes");
 }
 
 void check_inputs(const PointMatrix& x, const AgglomerativeOptions& o, const char* name) {
@@ -55,24 +52,14 @@ void check_inputs(const PointMatrix& x, const AgglomerativeOptions& o, const cha
         fail(ErrorKind::invalid_argument, "x->rows is ", x.rows, "; agglomerative clustering takes at most ",
              std::numeric_limits<int32_t>::max(), " points");
     }
-    if (o.metric == Metric::cosine) {
-        for (int64_t i = 0; i < x.rows; ++i) {
-            const float* row = x.row(i);
-            bool zero = true;
-            for (int32_t j = 0; j < x.cols && zero; ++j) zero = row[j] == 0.0f;
-            if (zero) {
-                fail(ErrorKind::invalid_argument, "point ", i,
-                     " is all zeros, which has no direction: the cosine metric cannot compare it");
-            }
-        }
-    }
+    if (o.metric == Metric::cosine) reject_zero_points(x, "x", false);
     if (o.linkage == Linkage::complete || o.linkage == Linkage::average) {
         const uint64_t limit = o.memory_limit != 0 ? o.memory_limit : default_memory_limit();
         const uint64_t need = distance_matrix_bytes(x.rows);
         if (need > limit) {
             fail(ErrorKind::out_of_memory, linkage_name(o.linkage), " linkage of ", x.rows,
-                 " points needs a distance matrix of ", gigabytes(need), " (n(n-1)/2 float32 values), above ", name,
-                 "->memory_limit of ", gigabytes(limit),
+                 " points needs a distance matrix of ", readable_bytes(need),
+                 " (about 2 n^2 bytes: float32 pairs), above ", name, "->memory_limit of ", readable_bytes(limit),
                  "; use k-means (pidail_kmeans_fit) or single or Ward linkage, whose memory is linear in the "
                  "number of points, or raise the limit");
         }

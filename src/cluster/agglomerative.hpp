@@ -29,7 +29,8 @@ struct AgglomerativeOptions {
     Progress progress;
 };
 
-// Bytes of the condensed float32 distance matrix of n points.
+// Bytes of the float32 distance matrix of n points as stored (the upper
+// triangle in whole 4 x 4 tiles: about 2 n^2).
 uint64_t distance_matrix_bytes(int64_t n);
 
 // Throws Error(invalid_argument) for Ward with another metric or an all-zero

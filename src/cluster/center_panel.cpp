@@ -4,9 +4,10 @@
 #include <cstring>
 #include <limits>
 
-// The vector helpers below are inlined into the kernels; their by-value
-// vector arguments never cross a real call, so the ABI note GCC gives for
-// 32-byte vectors without AVX does not apply.
+// The vector helpers below are forced inline into the kernels (at -O0 too):
+// their by-value vector arguments never cross a real call, where the AVX2
+// clone and a baseline helper would disagree on how vectors are passed, so
+// the ABI note GCC gives for 32-byte vectors without AVX does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace pidail {
@@ -20,13 +21,13 @@ using i8 = int32_t __attribute__((vector_size(32)));
 constexpr int kLanes = 8;
 constexpr int kRows = 4;  // points per kernel step
 
-inline f8 load8(const float* p) {
+inline __attribute__((always_inline)) f8 load8(const float* p) {
     f8 v;
     std::memcpy(&v, p, sizeof v);
     return v;
 }
 
-inline void store8(float* p, f8 v) {
+inline __attribute__((always_inline)) void store8(float* p, f8 v) {
     std::memcpy(p, &v, sizeof v);
 }
 
@@ -39,8 +40,8 @@ struct LaneBest {
 };
 
 // The four points' score vectors for centres c0 .. c0+7.
-inline void scores_4x8(const float* columns, const float* norms, int32_t padded, int32_t d, const float* const* x,
-                       int32_t c0, f8* acc) {
+inline __attribute__((always_inline)) void scores_4x8(const float* columns, const float* norms, int32_t padded,
+                                                      int32_t d, const float* const* x, int32_t c0, f8* acc) {
     const f8 norm = load8(norms + c0);
     for (int r = 0; r < kRows; ++r) acc[r] = norm;
     for (int32_t j = 0; j < d; ++j) {
@@ -51,8 +52,8 @@ inline void scores_4x8(const float* columns, const float* norms, int32_t padded,
 
 // The same for centres c0 .. c0+15: two centre vectors per load of the four
 // point values, which keeps the multiply-add units rather than the loads busy.
-inline void scores_4x16(const float* columns, const float* norms, int32_t padded, int32_t d, const float* const* x,
-                        int32_t c0, f8 (*acc)[2]) {
+inline __attribute__((always_inline)) void scores_4x16(const float* columns, const float* norms, int32_t padded,
+                                                       int32_t d, const float* const* x, int32_t c0, f8 (*acc)[2]) {
     const f8 norm0 = load8(norms + c0);
     const f8 norm1 = load8(norms + c0 + kLanes);
     for (int r = 0; r < kRows; ++r) {
@@ -74,7 +75,7 @@ inline void scores_4x16(const float* columns, const float* norms, int32_t padded
 // Folds one vector of scores for centres index .. index+7 into a row's
 // per-lane best and second best; chunks arrive in increasing centre order,
 // so strict comparisons keep the lower index on ties.
-inline void fold(LaneBest& l, f8 score, i8 index) {
+inline __attribute__((always_inline)) void fold(LaneBest& l, f8 score, i8 index) {
     const i8 better = score < l.best;
     // The displaced best becomes the second; otherwise the new score may
     // still beat the second.
@@ -85,7 +86,8 @@ inline void fold(LaneBest& l, f8 score, i8 index) {
 
 // The point rows of one kernel step; past the end, repeat the last point
 // (its results are simply not stored).
-inline void step_rows(const float* points, int64_t i, int64_t count, int32_t d, const float** x) {
+inline __attribute__((always_inline)) void step_rows(const float* points, int64_t i, int64_t count, int32_t d,
+                                                     const float** x) {
     for (int r = 0; r < kRows; ++r) {
         const int64_t row = std::min<int64_t>(i + r, count - 1);
         x[r] = points + row * d;

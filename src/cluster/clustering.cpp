@@ -40,6 +40,7 @@ PointMatrix scaled_copy(const StridedPoints& points, const FeatureScaling** scal
     PointMatrix x = copy_points(points, name);
     scaling = FeatureScaling::fit(x, center, standardize);
     scaling.apply(x);
+    check_point_magnitudes(x, name);
     *scaling_out = &scaling;
     return x;
 }
@@ -120,10 +121,9 @@ Clustering Clustering::fit_agglomerative(const StridedPoints& points, const Aggl
     tree->points = scaled_copy(points, &unused, scaling, false, standardize, "x");
     tree->metric = options.linkage == Linkage::ward ? Metric::l2 : options.metric;
     const int64_t n = tree->points.rows;
-    // Check the cut before the expensive part; its count needs the tree.
-    if (cut.distance_threshold == 0.0 && cut.n_clusters > n) {
-        resolve_cut(cut, {}, n, message(name, "->distance_threshold").c_str(), message(name, "->n_clusters").c_str());
-    }
+    if (tree->metric == Metric::cosine) reject_zero_points(tree->points, "x", standardize);
+    // Check the cut before the expensive part (the count for a threshold
+    // needs the tree, so it is resolved again after).
     const std::string threshold_name = message(name, "->distance_threshold");
     const std::string clusters_name = message(name, "->n_clusters");
     resolve_cut(cut, {}, n, threshold_name.c_str(), clusters_name.c_str());
@@ -166,7 +166,9 @@ std::vector<int32_t> Clustering::predict(const StridedPoints& points, const char
              " columns");
     }
     scaling_.apply(x);
+    check_point_magnitudes(x, name);
     const Metric metric = kind_ == Kind::kmeans ? Metric::l2 : tree_->metric;
+    if (metric == Metric::cosine) reject_zero_points(x, name, !scaling_.identity());
     if (metric == Metric::l2) return nearest_centers(x, centers_, count_, threads_);
     std::vector<int32_t> labels(static_cast<size_t>(x.rows));
     for (int64_t i = 0; i < x.rows; ++i) {

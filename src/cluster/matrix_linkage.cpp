@@ -15,6 +15,7 @@
 #include <limits>
 #include <memory>
 
+#include "cluster/agglomerative.hpp"
 #include "cluster/linkage_algorithms.hpp"
 #include "core/huge_pages.hpp"
 #include "core/thread_pool.hpp"
@@ -40,10 +41,18 @@ inline int64_t row_base(int64_t n, int64_t i) {
     return 16 * tiles_before - 16 * I + 4 * (i & 3);
 }
 
-inline size_t tiled_matrix_floats(int64_t n) {
-    const auto tiles = static_cast<size_t>((n + 3) / 4);
-    return tiles * (tiles + 1) / 2 * 16;
+}  // namespace
+
+uint64_t distance_matrix_bytes(int64_t n) {
+    if (n < 2) return 0;
+    // Whole tiles of the upper triangle, diagonal tiles included.
+    const auto tiles = static_cast<unsigned __int128>((n + 3) / 4);
+    const unsigned __int128 bytes = tiles * (tiles + 1) / 2 * 16 * sizeof(float);
+    return bytes > std::numeric_limits<uint64_t>::max() ? std::numeric_limits<uint64_t>::max()
+                                                        : static_cast<uint64_t>(bytes);
 }
+
+namespace {
 
 // The points by feature, in double, so that a row of distances is a loop
 // over contiguous memory that the compiler vectorises.
@@ -113,7 +122,7 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void distance_row(co
 
 std::unique_ptr<float[]> condensed_distances(const PointMatrix& x, Metric metric, ThreadPool& pool) {
     const int64_t n = x.rows;
-    const size_t count = tiled_matrix_floats(n);
+    const size_t count = distance_matrix_bytes(n) / sizeof(float);
     std::unique_ptr<float[]> d(new float[count]);
     prefer_huge_pages(d.get(), count * sizeof(float));
     const FeatureColumns columns = feature_columns(x, metric);

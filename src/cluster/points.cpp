@@ -21,9 +21,13 @@ void check_strided_points(const StridedPoints& x, const char* name) {
     // Rows may not share elements: either each row's elements lie within one
     // row_stride (row-major-like) or each column's within one col_stride
     // (column-major-like). A one-row or one-column view only needs the
-    // other stride to be positive.
-    const bool row_major_like = x.rows == 1 || x.row_stride >= (x.cols - 1) * x.col_stride + 1;
-    const bool col_major_like = x.cols == 1 || x.col_stride >= (x.rows - 1) * x.row_stride + 1;
+    // other stride to be positive. A span that overflows cannot fit.
+    auto span_fits = [](int64_t count, int64_t stride, int64_t limit) {
+        int64_t span = 0;
+        return !__builtin_mul_overflow(count - 1, stride, &span) && span < limit;
+    };
+    const bool row_major_like = x.rows == 1 || span_fits(x.cols, x.col_stride, x.row_stride);
+    const bool col_major_like = x.cols == 1 || span_fits(x.rows, x.row_stride, x.col_stride);
     if (!row_major_like && !col_major_like) {
         fail(ErrorKind::shape, name, " with ", x.rows, " rows, ", x.cols, " columns, row_stride ", x.row_stride,
              " and col_stride ", x.col_stride, " has overlapping rows; a row-major array has row_stride = cols and ",
@@ -65,6 +69,32 @@ PointMatrix copy_points(const StridedPoints& x, const char* name) {
         }
     }
     return m;
+}
+
+void check_point_magnitudes(const PointMatrix& x, const char* name) {
+    for (size_t i = 0; i < x.values.size(); ++i) {
+        const float v = x.values[i];
+        if (std::fabs(static_cast<double>(v)) > kMaxPointMagnitude) {
+            fail(ErrorKind::invalid_argument, name, " has ", v, " at row ", i / static_cast<size_t>(x.cols),
+                 ", column ", i % static_cast<size_t>(x.cols),
+                 " (after any centring or standardisation): distances are computed in ",
+                 "float32, which holds values up to ", kMaxPointMagnitude,
+                 " in magnitude; rescale the features or set standardize");
+        }
+    }
+}
+
+void reject_zero_points(const PointMatrix& x, const char* name, bool scaled) {
+    for (int64_t i = 0; i < x.rows; ++i) {
+        const float* row = x.row(i);
+        bool zero = true;
+        for (int32_t j = 0; j < x.cols && zero; ++j) zero = row[j] == 0.0f;
+        if (zero) {
+            fail(ErrorKind::invalid_argument, name, " row ", i, " is all zeros",
+                 scaled ? " after standardisation (it is the feature means)" : "",
+                 ", which has no direction: the cosine metric cannot compare it");
+        }
+    }
 }
 
 }  // namespace pidail

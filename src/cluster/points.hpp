@@ -38,4 +38,17 @@ void check_strided_points(const StridedPoints& x, const char* name);
 // row and column.
 PointMatrix copy_points(const StridedPoints& x, const char* name);
 
+// Distances are computed in float32, and a squared distance of values much
+// beyond this overflows it (sums of d squares, Ward's size weights).
+constexpr double kMaxPointMagnitude = 1e12;
+
+// Throws Error(invalid_argument) naming `name`, the value, its row and
+// column when a value of the (scaled) points exceeds kMaxPointMagnitude.
+void check_point_magnitudes(const PointMatrix& x, const char* name);
+
+// The cosine metric compares directions; an all-zero point has none.
+// Throws Error(invalid_argument) naming the first such row (`scaled`: the
+// point became zero through standardisation, which the message says).
+void reject_zero_points(const PointMatrix& x, const char* name, bool scaled);
+
 }  // namespace pidail

@@ -18,9 +18,10 @@
 #include "cluster/linkage_algorithms.hpp"
 #include "core/thread_pool.hpp"
 
-// The vector helpers below are inlined into the kernel; their by-value
-// vector arguments never cross a real call, so GCC's ABI note for 32-byte
-// vectors without AVX does not apply.
+// The vector helpers below are forced inline into the kernel (at -O0 too):
+// their by-value vector arguments never cross a real call, where the AVX2
+// clone and a baseline helper would disagree on how vectors are passed, so
+// GCC's ABI note for 32-byte vectors without AVX does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace pidail {
@@ -31,14 +32,14 @@ using i8 = int32_t __attribute__((vector_size(32)));
 constexpr int kLanes = 8;
 
 template <class V, class T>
-inline V load(const T* p) {
+inline __attribute__((always_inline)) V load(const T* p) {
     V v;
     std::memcpy(&v, p, sizeof v);
     return v;
 }
 
 template <class V, class T>
-inline void store(T* p, V v) {
+inline __attribute__((always_inline)) void store(T* p, V v) {
     std::memcpy(p, &v, sizeof v);
 }
 
@@ -71,7 +72,7 @@ struct Nearest {
     int32_t position = -1;
 };
 
-inline bool closer(const Nearest& a, const Nearest& b) {
+inline __attribute__((always_inline)) bool closer(const Nearest& a, const Nearest& b) {
     return a.reach < b.reach || (a.reach == b.reach && a.point < b.point);
 }
 
@@ -106,7 +107,8 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) Nearest relax(Outsid
         via = lower ? added : via;
         store(o.reach.data() + t, reach);
         store(o.via.data() + t, via);
-        const i8 point = load<i8>(o.point.data() + t);
+        // Padding never wins, not even a tie at +inf (it carries the largest index).
+        const i8 point = inside ? load<i8>(o.point.data() + t) : std::numeric_limits<int32_t>::max();
         const f8 candidate = inside ? reach : std::numeric_limits<float>::infinity();
         const i8 better = (candidate < best) | ((candidate == best) & (point < best_point));
         best = better ? candidate : best;

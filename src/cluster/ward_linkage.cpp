@@ -17,9 +17,10 @@
 #include "cluster/linkage_algorithms.hpp"
 #include "core/thread_pool.hpp"
 
-// The vector helpers below are inlined into the kernel; their by-value
-// vector arguments never cross a real call, so GCC's ABI note for 32-byte
-// vectors without AVX does not apply.
+// The vector helpers below are forced inline into the kernel (at -O0 too):
+// their by-value vector arguments never cross a real call, where the AVX2
+// clone and a baseline helper would disagree on how vectors are passed, so
+// GCC's ABI note for 32-byte vectors without AVX does not apply.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace pidail {
@@ -30,7 +31,7 @@ using i8 = int32_t __attribute__((vector_size(32)));
 constexpr int kLanes = 8;
 
 template <class V, class T>
-inline V load(const T* p) {
+inline __attribute__((always_inline)) V load(const T* p) {
     V v;
     std::memcpy(&v, p, sizeof v);
     return v;
@@ -69,7 +70,7 @@ struct PackedClusters {
 
 struct WardNearest {
     float cost = std::numeric_limits<float>::infinity();
-    int32_t slot = -1;
+    int32_t slot = std::numeric_limits<int32_t>::max();
     float previous_cost = std::numeric_limits<float>::infinity();
 };
 
@@ -97,9 +98,11 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) WardNearest ward_nea
         const f8 sizes = load<f8>(c.size.data() + t);
         f8 cost = acc * (own_size * sizes / (own_size + sizes));
         const i8 position = lane + t;
-        // Padding past the packed end and the cluster itself never win.
-        cost = (position < count) & (position != self) ? cost : std::numeric_limits<float>::infinity();
-        const i8 slot = load<i8>(c.slot.data() + t);
+        // Padding past the packed end and the cluster itself never win, not
+        // even a tie at +inf (they carry the largest slot).
+        const i8 valid = (position < count) & (position != self);
+        cost = valid ? cost : std::numeric_limits<float>::infinity();
+        const i8 slot = valid ? load<i8>(c.slot.data() + t) : std::numeric_limits<int32_t>::max();
         const i8 better = (cost < best) | ((cost == best) & (slot < best_slot));
         best = better ? cost : best;
         best_slot = better ? slot : best_slot;
@@ -114,7 +117,7 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) WardNearest ward_nea
     return out;
 }
 
-inline bool cheaper(const WardNearest& a, const WardNearest& b) {
+inline __attribute__((always_inline)) bool cheaper(const WardNearest& a, const WardNearest& b) {
     return a.cost < b.cost || (a.cost == b.cost && a.slot < b.slot);
 }
 

@@ -5,9 +5,9 @@
 namespace pidail {
 
 int resolve_thread_count(int32_t requested) {
-    if (requested > 0) return requested;
+    if (requested > 0) return std::min(requested, kMaxThreads);
     const unsigned cores = std::thread::hardware_concurrency();
-    return cores == 0 ? 1 : static_cast<int>(std::min(cores, 256u));
+    return cores == 0 ? 1 : static_cast<int>(std::min(cores, static_cast<unsigned>(kMaxThreads)));
 }
 
 ThreadPool::ThreadPool(int threads) {
@@ -56,7 +56,9 @@ void ThreadPool::work_on_current_job(std::unique_lock<std::mutex>& lock) {
 
 void ThreadPool::worker_loop() {
     std::unique_lock<std::mutex> lock(mutex_);
-    uint64_t seen = generation_;
+    // Generations start at 0 and a run makes them 1 or more: a worker that
+    // starts after the first run() began still joins that run.
+    uint64_t seen = 0;
     for (;;) {
         wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
         if (stopping_) return;

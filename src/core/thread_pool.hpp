@@ -15,7 +15,12 @@
 
 namespace pidail {
 
-// 0 means one thread per core; a positive count is used as given.
+// Most threads a pool starts; more would only add scheduling overhead (and
+// a mistaken 100000 must not try to start that many).
+constexpr int32_t kMaxThreads = 256;
+
+// 0 means one thread per core; a positive count is used as given, up to
+// kMaxThreads.
 int resolve_thread_count(int32_t requested);
 
 class ThreadPool {
