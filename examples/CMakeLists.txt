@@ -12,3 +12,13 @@ if(PIDAIL_BUILD_TESTS)
     set_tests_properties(examples.dataset_roundtrip_${_kind}_check PROPERTIES FIXTURES_REQUIRED roundtrip_${_kind})
   endforeach()
 endif()
+
+add_executable(cluster_states c/cluster_states.c)
+target_link_libraries(cluster_states PRIVATE pidail)
+target_compile_options(cluster_states PRIVATE -Wall -Wextra -pedantic -Werror)
+if(PIDAIL_BUILD_TESTS)
+  # Three well-separated groups of 396 states: both clusterers must find them.
+  add_test(NAME examples.cluster_states COMMAND cluster_states)
+  set_tests_properties(examples.cluster_states PROPERTIES PASS_REGULAR_EXPRESSION
+    "k-means, k = 3, standardised: +3 clusters, sizes 396 396 396.*re-cut into 3 clusters: +3 clusters, sizes 396 396 396")
+endif()
