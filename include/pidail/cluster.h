@@ -69,7 +69,7 @@ typedef struct pidail_kmeans_def {
     uint64_t seed;                     /**< every random choice comes from it; default 0 */
     bool standardize;                  /**< cluster z-scores of the features (constant features are only
                                             centred); predict applies the same scaling; default false */
-    int32_t threads;                   /**< 0 (default): one per core; at most 256 are used; results do not depend on it */
+    int32_t threads;                   /**< 0 (default): one per core, at most 256; results do not depend on it */
     pidail_progress_fn progress;       /**< optional; stage "kmeans", one call per iteration */
     void* user_data;                   /**< passed to progress */
     pidail_kmeans_algorithm algorithm; /**< default ::PIDAIL_KMEANS_AUTO */
@@ -89,7 +89,7 @@ typedef struct pidail_agglomerative_def {
     int32_t n_clusters;          /**< clusters to cut into, 1 .. rows; default 2; 0 when
                                       cutting by distance_threshold */
     bool standardize;            /**< cluster z-scores of the features; default false */
-    int32_t threads;             /**< 0 (default): one per core; at most 256 are used; results do not depend on it */
+    int32_t threads;             /**< 0 (default): one per core, at most 256; results do not depend on it */
     pidail_progress_fn progress; /**< optional; stage "agglomerative", done = merges */
     void* user_data;             /**< passed to progress */
     uint64_t memory_limit;       /**< most bytes the distance matrix of complete and average
