@@ -4,10 +4,11 @@
 #include <cstring>
 #include <limits>
 
-// The vector helpers below are forced inline into the kernels (at -O0 too):
-// their by-value vector arguments never cross a real call, where the AVX2
-// clone and a baseline helper would disagree on how vectors are passed, so
-// the ABI note GCC gives for 32-byte vectors without AVX does not apply.
+// Vectors pass between the kernels (each compiled as an x86-64-v3 and a
+// baseline clone) and the helpers below only by pointer or reference, and
+// the helpers are forced inline (at -O0 too): a by-value vector between an
+// AVX2 clone and a baseline helper would change the calling convention
+// (clang refuses it; GCC warns with -Wpsabi, which is therefore silenced).
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace pidail {
@@ -27,7 +28,7 @@ inline __attribute__((always_inline)) f8 load8(const float* p) {
     return v;
 }
 
-inline __attribute__((always_inline)) void store8(float* p, f8 v) {
+inline __attribute__((always_inline)) void store8(float* p, const f8& v) {
     std::memcpy(p, &v, sizeof v);
 }
 
@@ -75,7 +76,7 @@ inline __attribute__((always_inline)) void scores_4x16(const float* columns, con
 // Folds one vector of scores for centres index .. index+7 into a row's
 // per-lane best and second best; chunks arrive in increasing centre order,
 // so strict comparisons keep the lower index on ties.
-inline __attribute__((always_inline)) void fold(LaneBest& l, f8 score, i8 index) {
+inline __attribute__((always_inline)) void fold(LaneBest& l, const f8& score, const i8& index) {
     const i8 better = score < l.best;
     // The displaced best becomes the second; otherwise the new score may
     // still beat the second.

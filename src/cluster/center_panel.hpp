@@ -2,9 +2,10 @@
 // ||x - c||^2 = ||x||^2 - 2 x.c + ||c||^2: per point only ||c||^2 - 2 x.c
 // (the "score") varies between centres, and that is a matrix product. The
 // centres are stored transposed and padded to whole SIMD vectors, and the
-// kernel computes 4 points x 8 centres per step with the centre values loaded
-// once for the 4 points: a small matrix-product micro-kernel whose working
-// set (one panel) stays in the first-level cache.
+// kernel computes 4 points x 16 centres per step (x 8 for a last odd vector
+// and for k-means++ candidates), each point value loaded once for all the
+// centres of the step: a small matrix-product micro-kernel whose working set
+// (one panel) stays in the first-level cache.
 #pragma once
 
 #include <cstdint>

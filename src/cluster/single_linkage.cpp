@@ -18,10 +18,11 @@
 #include "cluster/linkage_algorithms.hpp"
 #include "core/thread_pool.hpp"
 
-// The vector helpers below are forced inline into the kernel (at -O0 too):
-// their by-value vector arguments never cross a real call, where the AVX2
-// clone and a baseline helper would disagree on how vectors are passed, so
-// GCC's ABI note for 32-byte vectors without AVX does not apply.
+// Vectors pass between the kernels (each compiled as an x86-64-v3 and a
+// baseline clone) and the helpers below only by pointer or reference, and
+// the helpers are forced inline (at -O0 too): a by-value vector between an
+// AVX2 clone and a baseline helper would change the calling convention
+// (clang refuses it; GCC warns with -Wpsabi, which is therefore silenced).
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace pidail {
@@ -32,14 +33,12 @@ using i8 = int32_t __attribute__((vector_size(32)));
 constexpr int kLanes = 8;
 
 template <class V, class T>
-inline __attribute__((always_inline)) V load(const T* p) {
-    V v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
+inline __attribute__((always_inline)) void load(V* v, const T* p) {
+    std::memcpy(v, p, sizeof *v);
 }
 
 template <class V, class T>
-inline __attribute__((always_inline)) void store(T* p, V v) {
+inline __attribute__((always_inline)) void store(T* p, const V& v) {
     std::memcpy(p, &v, sizeof v);
 }
 
@@ -87,11 +86,13 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) Nearest relax(Outsid
     for (int32_t t = begin; t < end; t += kLanes) {
         f8 acc = f8{};
         for (int32_t j = 0; j < o.d; ++j) {
-            const f8 diff = at[j] - load<f8>(o.feature(j) + t);
+            f8 values;
+            load(&values, o.feature(j) + t);
+            const f8 diff = at[j] - values;
             switch (metric) {
                 case Metric::l2: acc += diff * diff; break;
                 case Metric::l1: acc += diff < 0.0f ? -diff : diff; break;
-                case Metric::cosine: acc += at[j] * load<f8>(o.feature(j) + t); break;
+                case Metric::cosine: acc += at[j] * values; break;
             }
         }
         if (metric == Metric::cosine) {
@@ -100,15 +101,19 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) Nearest relax(Outsid
         }
         const i8 position = lane + t;
         const i8 inside = position < end;
-        f8 reach = load<f8>(o.reach.data() + t);
-        i8 via = load<i8>(o.via.data() + t);
+        f8 reach;
+        i8 via;
+        load(&reach, o.reach.data() + t);
+        load(&via, o.via.data() + t);
         const i8 lower = (acc < reach) & inside;
         reach = lower ? acc : reach;
         via = lower ? added : via;
         store(o.reach.data() + t, reach);
         store(o.via.data() + t, via);
         // Padding never wins, not even a tie at +inf (it carries the largest index).
-        const i8 point = inside ? load<i8>(o.point.data() + t) : std::numeric_limits<int32_t>::max();
+        i8 point;
+        load(&point, o.point.data() + t);
+        point = inside ? point : std::numeric_limits<int32_t>::max();
         const f8 candidate = inside ? reach : std::numeric_limits<float>::infinity();
         const i8 better = (candidate < best) | ((candidate == best) & (point < best_point));
         best = better ? candidate : best;

@@ -17,10 +17,11 @@
 #include "cluster/linkage_algorithms.hpp"
 #include "core/thread_pool.hpp"
 
-// The vector helpers below are forced inline into the kernel (at -O0 too):
-// their by-value vector arguments never cross a real call, where the AVX2
-// clone and a baseline helper would disagree on how vectors are passed, so
-// GCC's ABI note for 32-byte vectors without AVX does not apply.
+// Vectors pass between the kernels (each compiled as an x86-64-v3 and a
+// baseline clone) and the helpers below only by pointer or reference, and
+// the helpers are forced inline (at -O0 too): a by-value vector between an
+// AVX2 clone and a baseline helper would change the calling convention
+// (clang refuses it; GCC warns with -Wpsabi, which is therefore silenced).
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace pidail {
@@ -31,10 +32,8 @@ using i8 = int32_t __attribute__((vector_size(32)));
 constexpr int kLanes = 8;
 
 template <class V, class T>
-inline __attribute__((always_inline)) V load(const T* p) {
-    V v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
+inline __attribute__((always_inline)) void load(V* v, const T* p) {
+    std::memcpy(v, p, sizeof *v);
 }
 
 struct PackedClusters {
@@ -92,17 +91,22 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) WardNearest ward_nea
         f8 acc = f8{};
         for (int32_t j = 0; j < c.d; ++j) {
             const float* f = c.scan_feature(j);
-            const f8 diff = f[p] - load<f8>(f + t);
+            f8 values;
+            load(&values, f + t);
+            const f8 diff = f[p] - values;
             acc += diff * diff;
         }
-        const f8 sizes = load<f8>(c.size.data() + t);
+        f8 sizes;
+        load(&sizes, c.size.data() + t);
         f8 cost = acc * (own_size * sizes / (own_size + sizes));
         const i8 position = lane + t;
         // Padding past the packed end and the cluster itself never win, not
         // even a tie at +inf (they carry the largest slot).
         const i8 valid = (position < count) & (position != self);
         cost = valid ? cost : std::numeric_limits<float>::infinity();
-        const i8 slot = valid ? load<i8>(c.slot.data() + t) : std::numeric_limits<int32_t>::max();
+        i8 slot;
+        load(&slot, c.slot.data() + t);
+        slot = valid ? slot : std::numeric_limits<int32_t>::max();
         const i8 better = (cost < best) | ((cost == best) & (slot < best_slot));
         best = better ? cost : best;
         best_slot = better ? slot : best_slot;
