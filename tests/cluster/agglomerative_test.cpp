@@ -234,6 +234,28 @@ TEST(Agglomerative, MergeDistancesMatchANaiveReference) {
     }
 }
 
+// Complete and average linkage keep each cluster's nearest lower-slot
+// neighbour between merges and update or invalidate it as clusters merge;
+// 400 points in 2-D (hundreds of merges, three compactions) exercise every
+// path of that bookkeeping against the naive reference.
+TEST(Agglomerative, MatrixLinkagesMatchTheNaiveReferenceOverManyMerges) {
+    const int64_t n = 400;
+    const int32_t d = 2;
+    std::vector<float> x;
+    Rng rng(1234, 0);
+    for (int64_t i = 0; i < n * d; ++i) x.push_back(static_cast<float>(rng.uniform01() * 100.0));
+    for (const Combination& c : {Combination{Linkage::complete, Metric::l2}, Combination{Linkage::average, Metric::l2},
+                                 Combination{Linkage::average, Metric::l1}}) {
+        const Clustering fit = Clustering::fit_agglomerative(row_major(x, n, d), options(c), false, clusters(3));
+        const std::vector<double> want = naive_merge_distances(x, n, d, c);
+        const std::vector<Merge>& z = fit.dendrogram();
+        ASSERT_EQ(z.size(), want.size()) << describe(c);
+        for (size_t i = 0; i < z.size(); ++i) {
+            EXPECT_NEAR(z[i].distance, want[i], 2e-6 * std::max(1.0, want[i])) << describe(c) << " merge " << i;
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------
 // 1-D points 0, 1, 10, 11, 30: every linkage merges {0,1} and {10,11} at 1,
 // then the pairs, then 30.
