@@ -65,7 +65,7 @@ StridedPoints points_from(const pidail_matrix_view* x, const char* name) {
     return StridedPoints{x->data, x->rows, x->cols, x->row_stride, x->col_stride};
 }
 
-KMeansOptions kmeans_options(const pidail_kmeans_def& d, int64_t cols) {
+KMeansOptions kmeans_options(const pidail_kmeans_def& d, int64_t rows, int64_t cols) {
     KMeansOptions o;
     o.k = d.k;
     o.n_init = d.n_init;
@@ -83,7 +83,9 @@ KMeansOptions kmeans_options(const pidail_kmeans_def& d, int64_t cols) {
             fail(ErrorKind::invalid_argument, "def->algorithm is ", algorithm,
                  "; expected PIDAIL_KMEANS_AUTO, _LLOYD or _HAMERLY (0..2)");
     }
-    if (d.init != nullptr && d.k >= 1) o.init.assign(d.init, d.init + static_cast<int64_t>(d.k) * cols);
+    // The init centres are read only once k is known to be sane: a wrong k
+    // must be an error about k, not a read past the caller's array.
+    if (d.init != nullptr && d.k >= 1 && d.k <= rows) o.init.assign(d.init, d.init + static_cast<int64_t>(d.k) * cols);
     return o;
 }
 
@@ -152,7 +154,7 @@ PIDAIL_API pidail_status pidail_kmeans_fit(const pidail_matrix_view* x, const pi
         require_non_null(out, "out");
         const pidail_kmeans_def d = pidail::capi::read_def(def);
         pidail::check_strided_points(points, "x");
-        pidail::KMeansOptions o = pidail::capi::kmeans_options(d, points.cols);
+        pidail::KMeansOptions o = pidail::capi::kmeans_options(d, points.rows, points.cols);
         *out = new pidail_clustering(
             Clustering::fit_kmeans(points, std::move(o), d.standardize, pidail::capi::def_name(def)));
     });

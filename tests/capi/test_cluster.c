@@ -438,6 +438,12 @@ static void test_kmeans_rejected_options(void) {
     d = kmeans_def(2);
     d.init = init_nan;
     expect_kmeans_fails(&d, PIDAIL_EINVAL, "def->init");
+    /* A wrong k with init centres is an error about k: the library must not
+       read k rows from an array that holds two (ASan would see it). */
+    d = kmeans_def(2);
+    d.init = init_nan;
+    d.k = 1000000;
+    expect_kmeans_fails(&d, PIDAIL_EINVAL, "def->k is 1000000");
 }
 
 static void expect_agglomerative_fails(const pidail_matrix_view* x, const pidail_agglomerative_def* d,
