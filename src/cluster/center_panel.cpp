@@ -1,36 +1,19 @@
 #include "cluster/center_panel.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <limits>
 
-// Vectors pass between the kernels (each compiled as an x86-64-v3 and a
-// baseline clone) and the helpers below only by pointer or reference, and
-// the helpers are forced inline (at -O0 too): a by-value vector between an
-// AVX2 clone and a baseline helper would change the calling convention
-// (clang refuses it; GCC warns with -Wpsabi, which is therefore silenced).
-#pragma GCC diagnostic ignored "-Wpsabi"
+#include "cluster/simd.hpp"
 
 namespace pidail {
 namespace {
 
-// GCC/Clang vector extensions: portable SIMD that lowers to AVX2 and FMA in
-// the x86-64-v3 clone of the kernels below and to pairs of SSE2 operations
-// in the baseline one (the clone is chosen once, at load time, by CPU).
-using f8 = float __attribute__((vector_size(32)));
-using i8 = int32_t __attribute__((vector_size(32)));
-constexpr int kLanes = 8;
+using simd::f8;
+using simd::i8;
+using simd::kLanes;
+using simd::load;
+using simd::store;
 constexpr int kRows = 4;  // points per kernel step
-
-inline __attribute__((always_inline)) f8 load8(const float* p) {
-    f8 v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-
-inline __attribute__((always_inline)) void store8(float* p, const f8& v) {
-    std::memcpy(p, &v, sizeof v);
-}
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
@@ -43,10 +26,12 @@ struct LaneBest {
 // The four points' score vectors for centres c0 .. c0+7.
 inline __attribute__((always_inline)) void scores_4x8(const float* columns, const float* norms, int32_t padded,
                                                       int32_t d, const float* const* x, int32_t c0, f8* acc) {
-    const f8 norm = load8(norms + c0);
+    f8 norm;
+    load(&norm, norms + c0);
     for (int r = 0; r < kRows; ++r) acc[r] = norm;
     for (int32_t j = 0; j < d; ++j) {
-        const f8 w = load8(columns + static_cast<int64_t>(j) * padded + c0);
+        f8 w;
+        load(&w, columns + static_cast<int64_t>(j) * padded + c0);
         for (int r = 0; r < kRows; ++r) acc[r] += w * (-2.0f * x[r][j]);
     }
 }
@@ -55,16 +40,18 @@ inline __attribute__((always_inline)) void scores_4x8(const float* columns, cons
 // point values, which keeps the multiply-add units rather than the loads busy.
 inline __attribute__((always_inline)) void scores_4x16(const float* columns, const float* norms, int32_t padded,
                                                        int32_t d, const float* const* x, int32_t c0, f8 (*acc)[2]) {
-    const f8 norm0 = load8(norms + c0);
-    const f8 norm1 = load8(norms + c0 + kLanes);
+    f8 norm0, norm1;
+    load(&norm0, norms + c0);
+    load(&norm1, norms + c0 + kLanes);
     for (int r = 0; r < kRows; ++r) {
         acc[r][0] = norm0;
         acc[r][1] = norm1;
     }
     for (int32_t j = 0; j < d; ++j) {
         const float* column = columns + static_cast<int64_t>(j) * padded + c0;
-        const f8 w0 = load8(column);
-        const f8 w1 = load8(column + kLanes);
+        f8 w0, w1;
+        load(&w0, column);
+        load(&w1, column + kLanes);
         for (int r = 0; r < kRows; ++r) {
             const float m = -2.0f * x[r][j];
             acc[r][0] += w0 * m;
@@ -154,7 +141,7 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void potentials_kern
             for (int r = 0; r < kRows && i + r < count; ++r) {
                 f8 d2 = acc[r] + point_norms[i + r];
                 d2 = d2 > 0.0f ? d2 : f8{};
-                store8(sq + (i + r) * padded + c0, d2);
+                store(sq + (i + r) * padded + c0, d2);
                 const f8 near = f8{} + closest[i + r];
                 sum += d2 < near ? d2 : near;
             }

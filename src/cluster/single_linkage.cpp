@@ -12,35 +12,20 @@
 // point index, so the tree does not depend on how the work was split.
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "cluster/linkage_algorithms.hpp"
+#include "cluster/simd.hpp"
 #include "core/thread_pool.hpp"
-
-// Vectors pass between the kernels (each compiled as an x86-64-v3 and a
-// baseline clone) and the helpers below only by pointer or reference, and
-// the helpers are forced inline (at -O0 too): a by-value vector between an
-// AVX2 clone and a baseline helper would change the calling convention
-// (clang refuses it; GCC warns with -Wpsabi, which is therefore silenced).
-#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace pidail {
 namespace {
 
-using f8 = float __attribute__((vector_size(32)));
-using i8 = int32_t __attribute__((vector_size(32)));
-constexpr int kLanes = 8;
-
-template <class V, class T>
-inline __attribute__((always_inline)) void load(V* v, const T* p) {
-    std::memcpy(v, p, sizeof *v);
-}
-
-template <class V, class T>
-inline __attribute__((always_inline)) void store(T* p, const V& v) {
-    std::memcpy(p, &v, sizeof v);
-}
+using simd::f8;
+using simd::i8;
+using simd::kLanes;
+using simd::load;
+using simd::store;
 
 struct Outside {
     int32_t count = 0;
