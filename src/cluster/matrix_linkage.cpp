@@ -215,6 +215,13 @@ void compact(float* D, int64_t slots_n, ActiveSlots& active, std::vector<int64_t
     active = ActiveSlots(m);
 }
 
+// How many rows ahead the column loads are prefetched. Each load is a miss
+// to a different tile row; once the matrix outgrows the last-level cache
+// (20k points, 766 MB, here) a deep window keeps enough misses in flight:
+// 96 rows ran the 20k average linkage about 10% faster than 24, and made
+// no difference at 10k (2026-12-15, see docs/benchmarks.md).
+constexpr int64_t kPrefetchAhead = 96;
+
 struct Nearest {
     float distance = std::numeric_limits<float>::infinity();
     int64_t slot = -1;
@@ -233,11 +240,10 @@ Nearest nearest(const float* D, const ActiveSlots& active, int64_t slots_n, int6
     const int64_t* codes = active.codes();
     const int64_t split = std::min(end, active.index_of(x));
     const int64_t x_code = column_code(x);
-    constexpr int64_t kAhead = 24;
     Nearest out;
     int64_t t = begin;
     for (; t < split; ++t) {
-        if (t + kAhead < split) __builtin_prefetch(D + bases[t + kAhead] + x_code);
+        if (t + kPrefetchAhead < split) __builtin_prefetch(D + bases[t + kPrefetchAhead] + x_code);
         const float v = D[bases[t] + x_code];
         if (v < out.distance) {
             out.distance = v;
@@ -269,12 +275,11 @@ void update_merged(float* D, const ActiveSlots& active, int64_t slots_n, int64_t
     const int64_t x_code = column_code(x);
     const int64_t y_code = column_code(y);
     auto update = [&](int64_t begin, int64_t end) {
-        constexpr int64_t kAhead = 24;
         for (int64_t t = begin; t < end; ++t) {
             const int64_t i = slots[t];
-            if (t + kAhead < end && slots[t + kAhead] < y) {
-                __builtin_prefetch(D + bases[t + kAhead] + y_code, 1);
-                __builtin_prefetch(D + bases[t + kAhead] + x_code);
+            if (t + kPrefetchAhead < end && slots[t + kPrefetchAhead] < y) {
+                __builtin_prefetch(D + bases[t + kPrefetchAhead] + y_code, 1);
+                __builtin_prefetch(D + bases[t + kPrefetchAhead] + x_code);
             }
             if (i == y) continue;
             // (i, x) and (i, y) live in the row of the smaller slot.
