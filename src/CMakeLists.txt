@@ -31,13 +31,22 @@ add_library(pidail_internal STATIC
   data/npz.cpp
   data/zip_fd_sink.cpp
   data/python_json.cpp
+  prune/dispersion.cpp
+  prune/episode_values.cpp
+  prune/group_measures.cpp
+  prune/groups.cpp
+  prune/pipeline.cpp
+  prune/prune.cpp
+  prune/prune_quality.cpp
+  prune/thinning.cpp
+  prune/thresholds.cpp
 )
 target_include_directories(pidail_internal PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pidail_internal
   PUBLIC Threads::Threads
-  PRIVATE pidail_warnings PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
+  PRIVATE pidail_warnings PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
 target_compile_definitions(pidail_internal PUBLIC PIDAIL_BUILDING_LIBRARY)
 
 # The shared library: the C shims over pidail_internal. Only pidail_* is
@@ -47,6 +56,8 @@ add_library(pidail SHARED
   capi/barrier.cpp
   capi/base_api.cpp
   capi/cluster_api.cpp
+  capi/cluster_options.cpp
+  capi/prune_api.cpp
   capi/dataset_api.cpp
 )
 add_library(pidail::pidail ALIAS pidail)

@@ -13,6 +13,7 @@
 #include "pidail/cluster.h"
 #include "pidail/dataset.h"
 #include "pidail/errors.h"
+#include "pidail/prune.h"
 #include "pidail/version.h"
 
 #endif /* PIDAIL_PIDAIL_H */

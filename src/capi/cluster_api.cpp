@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "capi/barrier.hpp"
+#include "capi/cluster_options.hpp"
 #include "capi/defs.hpp"
 #include "capi/handles.hpp"
 #include "capi/progress_adapter.hpp"
@@ -13,107 +14,11 @@
 
 namespace pidail::capi {
 
-template <>
-struct DefTraits<pidail_kmeans_def> {
-    static constexpr const char* name = "pidail_kmeans_def";
-    static constexpr size_t min_size = sizeof(pidail_kmeans_def);  // layout of 0.1
-    static pidail_kmeans_def defaults() {
-        const KMeansOptions o;
-        pidail_kmeans_def d{};
-        d.struct_size = sizeof d;
-        d.k = o.k;
-        d.n_init = o.n_init;
-        d.max_iter = o.max_iter;
-        d.tol = o.tol;
-        d.seed = o.seed;
-        d.standardize = false;
-        d.threads = o.threads;
-        d.progress = nullptr;
-        d.user_data = nullptr;
-        d.algorithm = PIDAIL_KMEANS_AUTO;
-        d.init = nullptr;
-        return d;
-    }
-};
-
-template <>
-struct DefTraits<pidail_agglomerative_def> {
-    static constexpr const char* name = "pidail_agglomerative_def";
-    static constexpr size_t min_size = sizeof(pidail_agglomerative_def);  // layout of 0.1
-    static pidail_agglomerative_def defaults() {
-        const AgglomerativeOptions o;
-        const CutRequest cut;
-        pidail_agglomerative_def d{};
-        d.struct_size = sizeof d;
-        d.metric = PIDAIL_METRIC_L2;
-        d.linkage = PIDAIL_LINKAGE_WARD;
-        d.distance_threshold = cut.distance_threshold;
-        d.n_clusters = static_cast<int32_t>(cut.n_clusters);
-        d.standardize = false;
-        d.threads = o.threads;
-        d.progress = nullptr;
-        d.user_data = nullptr;
-        d.memory_limit = o.memory_limit;
-        return d;
-    }
-};
-
 namespace {
 
 StridedPoints points_from(const pidail_matrix_view* x, const char* name) {
     require_non_null(x, name);
     return StridedPoints{x->data, x->rows, x->cols, x->row_stride, x->col_stride};
-}
-
-KMeansOptions kmeans_options(const pidail_kmeans_def& d, int64_t rows, int64_t cols) {
-    KMeansOptions o;
-    o.k = d.k;
-    o.n_init = d.n_init;
-    o.max_iter = d.max_iter;
-    o.tol = d.tol;
-    o.seed = d.seed;
-    o.threads = d.threads;
-    o.progress = progress_from(d.progress, d.user_data);
-    const int32_t algorithm = enum_value(d.algorithm);
-    switch (algorithm) {
-        case PIDAIL_KMEANS_AUTO: o.algorithm = KMeansAlgorithm::automatic; break;
-        case PIDAIL_KMEANS_LLOYD: o.algorithm = KMeansAlgorithm::lloyd; break;
-        case PIDAIL_KMEANS_HAMERLY: o.algorithm = KMeansAlgorithm::hamerly; break;
-        default:
-            fail(ErrorKind::invalid_argument, "def->algorithm is ", algorithm,
-                 "; expected PIDAIL_KMEANS_AUTO, _LLOYD or _HAMERLY (0..2)");
-    }
-    // The init centres are read only once k is known to be sane: a wrong k
-    // must be an error about k, not a read past the caller's array.
-    if (d.init != nullptr && d.k >= 1 && d.k <= rows) o.init.assign(d.init, d.init + static_cast<int64_t>(d.k) * cols);
-    return o;
-}
-
-AgglomerativeOptions agglomerative_options(const pidail_agglomerative_def& d) {
-    AgglomerativeOptions o;
-    const int32_t metric = enum_value(d.metric);
-    switch (metric) {
-        case PIDAIL_METRIC_L2: o.metric = Metric::l2; break;
-        case PIDAIL_METRIC_L1: o.metric = Metric::l1; break;
-        case PIDAIL_METRIC_COSINE: o.metric = Metric::cosine; break;
-        default:
-            fail(ErrorKind::invalid_argument, "def->metric is ", metric,
-                 "; expected PIDAIL_METRIC_L2, _L1 or _COSINE (0..2)");
-    }
-    const int32_t linkage = enum_value(d.linkage);
-    switch (linkage) {
-        case PIDAIL_LINKAGE_SINGLE: o.linkage = Linkage::single; break;
-        case PIDAIL_LINKAGE_COMPLETE: o.linkage = Linkage::complete; break;
-        case PIDAIL_LINKAGE_AVERAGE: o.linkage = Linkage::average; break;
-        case PIDAIL_LINKAGE_WARD: o.linkage = Linkage::ward; break;
-        default:
-            fail(ErrorKind::invalid_argument, "def->linkage is ", linkage,
-                 "; expected PIDAIL_LINKAGE_SINGLE, _COMPLETE, _AVERAGE or _WARD (0..3)");
-    }
-    o.threads = d.threads;
-    o.memory_limit = d.memory_limit;
-    o.progress = progress_from(d.progress, d.user_data);
-    return o;
 }
 
 const Clustering& agglomerative(const pidail_clustering* c, const char* what) {

@@ -18,3 +18,11 @@ struct pidail_clustering {
     explicit pidail_clustering(pidail::Clustering c) : value(std::move(c)) {}
     pidail::Clustering value;
 };
+
+#include "pidail/prune.h"
+#include "prune/prune.hpp"
+
+struct pidail_prune_report {
+    explicit pidail_prune_report(pidail::PruneReport r) : value(std::move(r)) {}
+    pidail::PruneReport value;
+};

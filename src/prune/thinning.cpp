@@ -1,0 +1,158 @@
+#include "prune/thinning.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <optional>
+
+#include "prune/thresholds.hpp"
+
+namespace pidail {
+
+namespace {
+
+int32_t action_of(const Dataset& ds, int64_t m) {
+    return ds.columns().discrete_actions[static_cast<size_t>(m)];
+}
+
+// Keeps the members whose action is flagged in `wanted`.
+void keep_actions(const Dataset& ds, const int64_t* members, int64_t count, const std::vector<uint8_t>& wanted,
+                  uint8_t* keep) {
+    for (int64_t i = 0; i < count; ++i) {
+        if (wanted[static_cast<size_t>(action_of(ds, members[i]))] == 0) keep[members[i]] = 0;
+    }
+}
+
+double thin_discrete_by_value(const Dataset& ds, const int64_t* members, int64_t count, const std::vector<double>& q,
+                              uint8_t* keep) {
+    const auto actions = static_cast<size_t>(ds.shape().action_count);
+    std::vector<double> sum(actions, 0.0);
+    std::vector<int64_t> seen(actions, 0);
+    for (int64_t i = 0; i < count; ++i) {
+        const auto a = static_cast<size_t>(action_of(ds, members[i]));
+        sum[a] += q[static_cast<size_t>(members[i])];
+        ++seen[a];
+    }
+    double best = -std::numeric_limits<double>::infinity();
+    std::vector<double> mean(actions, 0.0);
+    for (size_t a = 0; a < actions; ++a) {
+        if (seen[a] == 0) continue;
+        mean[a] = sum[a] / static_cast<double>(seen[a]);
+        best = std::max(best, mean[a]);
+    }
+    std::vector<uint8_t> wanted(actions, 0);
+    for (size_t a = 0; a < actions; ++a) wanted[a] = seen[a] > 0 && mean[a] == best ? 1 : 0;
+    keep_actions(ds, members, count, wanted, keep);
+    return best;
+}
+
+double thin_continuous_by_value(const int64_t* members, int64_t count, const std::vector<double>& q,
+                                double percentile_kept, uint8_t* keep) {
+    std::vector<double> values(static_cast<size_t>(count));
+    for (int64_t i = 0; i < count; ++i) values[static_cast<size_t>(i)] = q[static_cast<size_t>(members[i])];
+    if (percentile_kept < 0.0) {
+        const std::optional<double> split = otsu_threshold(values);
+        if (!split) return std::numeric_limits<double>::quiet_NaN();
+        for (int64_t i = 0; i < count; ++i) {
+            if (values[static_cast<size_t>(i)] <= *split) keep[members[i]] = 0;
+        }
+        return *split;
+    }
+    const double cut = percentile(values, 100.0 - percentile_kept);
+    for (int64_t i = 0; i < count; ++i) {
+        if (values[static_cast<size_t>(i)] < cut) keep[members[i]] = 0;
+    }
+    return cut;
+}
+
+double thin_discrete_by_frequency(const Dataset& ds, const int64_t* members, int64_t count, double percentile_kept,
+                                  uint8_t* keep) {
+    const auto actions = static_cast<size_t>(ds.shape().action_count);
+    std::vector<int64_t> counts(actions, 0);
+    for (int64_t i = 0; i < count; ++i) ++counts[static_cast<size_t>(action_of(ds, members[i]))];
+    std::vector<uint8_t> wanted(actions, 0);
+    int64_t smallest_kept = 0;
+    if (percentile_kept < 0.0) {
+        std::vector<double> present;
+        for (const int64_t c : counts) {
+            if (c > 0) present.push_back(static_cast<double>(c));
+        }
+        const std::optional<double> split = otsu_threshold(present);
+        for (size_t a = 0; a < actions; ++a) {
+            const bool kept = counts[a] > 0 && (!split || static_cast<double>(counts[a]) > *split);
+            wanted[a] = kept ? 1 : 0;
+            if (kept && (smallest_kept == 0 || counts[a] < smallest_kept)) smallest_kept = counts[a];
+        }
+    } else {
+        // Actions by decreasing count; ties by index only to make the
+        // order definite, since tied actions are decided together.
+        std::vector<size_t> order(actions);
+        std::iota(order.begin(), order.end(), size_t{0});
+        std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return counts[a] > counts[b]; });
+        const double wanted_share = percentile_kept / 100.0;
+        int64_t taken = 0;
+        for (size_t at = 0; at < actions && counts[order[at]] > 0;) {
+            if (taken > 0 && static_cast<double>(taken) / static_cast<double>(count) >= wanted_share) break;
+            const int64_t c = counts[order[at]];
+            for (; at < actions && counts[order[at]] == c; ++at) {
+                wanted[order[at]] = 1;
+                taken += c;
+            }
+            smallest_kept = c;
+        }
+    }
+    keep_actions(ds, members, count, wanted, keep);
+    return static_cast<double>(smallest_kept);
+}
+
+double thin_continuous_by_frequency(const Dataset& ds, const int64_t* members, int64_t count, double percentile_kept,
+                                    uint8_t* keep) {
+    const int32_t dim = ds.shape().action_dim;
+    const float* actions = ds.columns().continuous_actions.data();
+    auto row = [&](int64_t i) { return actions + static_cast<size_t>(members[i]) * static_cast<size_t>(dim); };
+    std::vector<double> mean(static_cast<size_t>(dim), 0.0);
+    for (int64_t i = 0; i < count; ++i) {
+        for (int32_t j = 0; j < dim; ++j) mean[static_cast<size_t>(j)] += static_cast<double>(row(i)[j]);
+    }
+    for (double& m : mean) m /= static_cast<double>(count);
+    std::vector<double> distance(static_cast<size_t>(count));
+    for (int64_t i = 0; i < count; ++i) {
+        double s = 0.0;
+        for (int32_t j = 0; j < dim; ++j) {
+            const double e = static_cast<double>(row(i)[j]) - mean[static_cast<size_t>(j)];
+            s += e * e;
+        }
+        distance[static_cast<size_t>(i)] = std::sqrt(s);
+    }
+    double cut = 0.0;
+    if (percentile_kept < 0.0) {
+        const std::optional<double> split = otsu_threshold(distance);
+        if (!split) return *std::max_element(distance.begin(), distance.end());
+        cut = *split;
+    } else {
+        cut = percentile(distance, percentile_kept);
+    }
+    for (int64_t i = 0; i < count; ++i) {
+        if (distance[static_cast<size_t>(i)] > cut) keep[members[i]] = 0;
+    }
+    return cut;
+}
+
+}  // namespace
+
+double thin_by_value(const Dataset& ds, const int64_t* members, int64_t count, const std::vector<double>& q,
+                     double percentile_kept, uint8_t* keep) {
+    if (ds.shape().kind == ActionKind::discrete) return thin_discrete_by_value(ds, members, count, q, keep);
+    return thin_continuous_by_value(members, count, q, percentile_kept, keep);
+}
+
+double thin_by_frequency(const Dataset& ds, const int64_t* members, int64_t count, double percentile_kept,
+                         uint8_t* keep) {
+    if (ds.shape().kind == ActionKind::discrete) {
+        return thin_discrete_by_frequency(ds, members, count, percentile_kept, keep);
+    }
+    return thin_continuous_by_frequency(ds, members, count, percentile_kept, keep);
+}
+
+}  // namespace pidail
