@@ -22,3 +22,13 @@ if(PIDAIL_BUILD_TESTS)
   set_tests_properties(examples.cluster_states PROPERTIES PASS_REGULAR_EXPRESSION
     "k-means, k = 3, standardised: +3 clusters, sizes 396 396 396.*re-cut into 3 clusters: +3 clusters, sizes 396 396 396")
 endif()
+
+add_executable(prune_demonstrations c/prune_demonstrations.c)
+target_link_libraries(prune_demonstrations PRIVATE pidail m)
+target_compile_options(prune_demonstrations PRIVATE -Wall -Wextra -pedantic -Werror)
+if(PIDAIL_BUILD_TESTS)
+  # Every pruner reports a kept share and scores; the pipeline keeps some, not all.
+  add_test(NAME examples.prune_demonstrations COMMAND prune_demonstrations)
+  set_tests_properties(examples.prune_demonstrations PROPERTIES PASS_REGULAR_EXPRESSION
+    "8000 transitions, 64 k-means groups.*group dispersion +[1-9][0-9.]*% +0[.][0-9]+.*action frequency +[1-9][0-9.]*%.*pidail_prune_with_kmeans: [1-7][0-9][0-9][0-9] of 8000 transitions kept")
+endif()

@@ -2,18 +2,20 @@
 
 #include <lapacke.h>
 
+#include <Eigen/Core>
 #include <cmath>
 
 #include "core/error.hpp"
 
 namespace pidail {
 
-double categorical_dispersion(const std::vector<int64_t>& counts, Dispersion measure) {
+double categorical_dispersion(const int64_t* counts, int32_t actions, Dispersion measure) {
     int64_t total = 0;
-    for (const int64_t c : counts) total += c;
+    for (int32_t a = 0; a < actions; ++a) total += counts[a];
     if (total <= 1) return 0.0;
     double out = 0.0;
-    for (const int64_t c : counts) {
+    for (int32_t a = 0; a < actions; ++a) {
+        const int64_t c = counts[a];
         if (c == 0) continue;
         const double p = static_cast<double>(c) / static_cast<double>(total);
         out += measure == Dispersion::variance ? p * p : -p * std::log(p);
@@ -47,21 +49,21 @@ double mean_variance(const VectorGroup& g, const std::vector<double>& mean) {
     return sum / (static_cast<double>(g.count) * static_cast<double>(g.dim));
 }
 
-// Lower triangle of the covariance (column-major dim x dim), from centred rows.
+// The covariance (dim x dim, column-major, lower triangle filled) of the
+// centred rows, as one matrix product: Eigen's blocked kernel is several
+// times faster than a loop of rank-one updates at the dimensions of
+// observations (27 here).
 std::vector<double> covariance(const VectorGroup& g, const std::vector<double>& mean) {
-    const auto d = static_cast<size_t>(g.dim);
-    std::vector<double> cov(d * d, 0.0);
-    std::vector<double> e(d);
-    for (int64_t i = 0; i < g.count; ++i) {
+    const Eigen::Index m = g.count;
+    const Eigen::Index d = g.dim;
+    Eigen::MatrixXd centred(d, m);  // one sample per column: contiguous writes
+    for (Eigen::Index i = 0; i < m; ++i) {
         const float* row = g.rows[i];
-        for (size_t j = 0; j < d; ++j) e[j] = static_cast<double>(row[j]) - mean[j];
-        for (size_t c = 0; c < d; ++c) {
-            const double ec = e[c];
-            double* column = cov.data() + c * d;
-            for (size_t r = c; r < d; ++r) column[r] += e[r] * ec;
-        }
+        for (Eigen::Index j = 0; j < d; ++j) centred(j, i) = static_cast<double>(row[j]) - mean[static_cast<size_t>(j)];
     }
-    for (double& v : cov) v /= static_cast<double>(g.count);
+    std::vector<double> cov(static_cast<size_t>(d * d), 0.0);
+    Eigen::Map<Eigen::MatrixXd> s(cov.data(), d, d);
+    s.selfadjointView<Eigen::Lower>().rankUpdate(centred, 1.0 / static_cast<double>(m));
     return cov;
 }
 

@@ -14,7 +14,10 @@ enum class Dispersion { variance, entropy };
 // variance: the one-hot action vector's variance summed over actions, which
 //           is the Gini impurity 1 - sum p^2;
 // entropy:  -sum p ln p, in nats.
-double categorical_dispersion(const std::vector<int64_t>& counts, Dispersion measure);
+double categorical_dispersion(const int64_t* counts, int32_t actions, Dispersion measure);
+inline double categorical_dispersion(const std::vector<int64_t>& counts, Dispersion measure) {
+    return categorical_dispersion(counts.data(), static_cast<int32_t>(counts.size()), measure);
+}
 
 // The rows of a group of real vectors (actions or observations), each
 // `dim` floats long.

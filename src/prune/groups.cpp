@@ -6,7 +6,7 @@
 
 namespace pidail {
 
-GroupIndex::GroupIndex(const int32_t* labels, size_t n, const char* name) {
+GroupIndex::GroupIndex(const int32_t* labels, size_t n, const char* name, bool with_members) {
     int32_t largest = -1;
     for (size_t i = 0; i < n; ++i) {
         const int32_t label = labels[i];
@@ -20,6 +20,7 @@ GroupIndex::GroupIndex(const int32_t* labels, size_t n, const char* name) {
     offsets_.assign(static_cast<size_t>(largest) + 2, 0);
     for (size_t i = 0; i < n; ++i) ++offsets_[static_cast<size_t>(labels[i]) + 1];
     for (size_t g = 1; g < offsets_.size(); ++g) offsets_[g] += offsets_[g - 1];
+    if (!with_members) return;
     members_.resize(n);
     std::vector<int64_t> next(offsets_.begin(), offsets_.end() - 1);
     for (size_t i = 0; i < n; ++i)

@@ -77,20 +77,56 @@ void for_groups(ThreadPool& pool, const std::vector<int32_t>& groups, const Prog
 
 }  // namespace
 
+namespace {
+
+// The discrete pruners' view of the data: per group, the count of each
+// action and (for action value) the sum of its Q values, gathered in one
+// sequential pass.
+struct ActionTable {
+    int32_t actions = 0;
+    std::vector<int64_t> counts;  // groups x actions
+    std::vector<double> q_sums;   // groups x actions, action value only
+    const int64_t* counts_of(int32_t g) const { return counts.data() + static_cast<size_t>(g) * actions; }
+    const double* q_sums_of(int32_t g) const { return q_sums.data() + static_cast<size_t>(g) * actions; }
+};
+
+ActionTable action_table(const Dataset& ds, const int32_t* labels, int32_t groups, const std::vector<double>* q) {
+    ActionTable t;
+    t.actions = ds.shape().action_count;
+    const auto cells = static_cast<size_t>(groups) * static_cast<size_t>(t.actions);
+    t.counts.assign(cells, 0);
+    if (q != nullptr) t.q_sums.assign(cells, 0.0);
+    const int32_t* actions = ds.columns().discrete_actions.data();
+    const auto n = static_cast<size_t>(ds.size());
+    for (size_t i = 0; i < n; ++i) {
+        const size_t cell =
+            static_cast<size_t>(labels[i]) * static_cast<size_t>(t.actions) + static_cast<size_t>(actions[i]);
+        ++t.counts[cell];
+        if (q != nullptr) t.q_sums[cell] += (*q)[i];
+    }
+    return t;
+}
+
+}  // namespace
+
 PruneReport prune(const Dataset& ds, const int32_t* labels, size_t n, const PruneOptions& options, const char* name) {
     check_prune_options(options, name);
     if (n != static_cast<size_t>(ds.size())) {
         fail(ErrorKind::shape, "n is ", n, " but the dataset holds ", ds.size(), " transitions: one label each");
     }
     if (labels == nullptr && n > 0) fail(ErrorKind::invalid_argument, "labels is NULL");
-    const GroupIndex index(labels, n, "labels");
+    const bool discrete = ds.shape().kind == ActionKind::discrete;
+    const bool outcome = options.method == PruneMethod::outcome_dispersion;
+    // Only vector dispersions and continuous thinning read a group's rows.
+    const GroupIndex index(labels, n, "labels", !discrete || outcome);
+    const int32_t group_count = index.count();
 
     PruneReport report;
     report.method = options.method;
     report.keep.assign(n, 1);
-    report.groups.resize(static_cast<size_t>(index.count()));
+    report.groups.resize(static_cast<size_t>(group_count));
     std::vector<int32_t> scored;
-    for (int32_t g = 0; g < index.count(); ++g) {
+    for (int32_t g = 0; g < group_count; ++g) {
         GroupReport& r = report.groups[static_cast<size_t>(g)];
         r.size = index.size(g);
         if (r.size == 0) {
@@ -109,13 +145,23 @@ PruneReport prune(const Dataset& ds, const int32_t* labels, size_t n, const Prun
     const char* what = "pruning";
     options.progress.report(ProgressReport{"prune", 0, total, 0, nullptr, nullptr}, what);
 
+    std::vector<double> q;
+    if (options.method == PruneMethod::action_value) q = returns_to_go(ds, options.gamma);
+    ActionTable table;
+    if (discrete && !outcome) {
+        table = action_table(ds, labels, group_count, options.method == PruneMethod::action_value ? &q : nullptr);
+    }
     std::vector<const float*> outcomes;
-    if (options.method == PruneMethod::outcome_dispersion) outcomes = outcome_observations(ds, options.horizon);
+    if (outcome) outcomes = outcome_observations(ds, options.horizon);
     for_groups(pool, scored, options.progress, what, done, total, [&](int32_t g) {
         GroupReport& r = report.groups[static_cast<size_t>(g)];
-        r.score = options.method == PruneMethod::outcome_dispersion
-                      ? outcome_dispersion(ds, outcomes, index.members(g), r.size, options.measure)
-                      : action_dispersion(ds, index.members(g), r.size, options.measure);
+        if (outcome) {
+            r.score = outcome_dispersion(ds, outcomes, index.members(g), r.size, options.measure);
+        } else if (discrete) {
+            r.score = categorical_dispersion(table.counts_of(g), table.actions, options.measure);
+        } else {
+            r.score = action_dispersion(ds, index.members(g), r.size, options.measure);
+        }
     });
 
     std::vector<double> scores;
@@ -125,16 +171,17 @@ PruneReport prune(const Dataset& ds, const int32_t* labels, size_t n, const Prun
     if (whole) {
         const std::optional<double> threshold = threshold_of(scores, options.percentile);
         if (threshold) report.threshold = *threshold;
+        std::vector<uint8_t> removed(static_cast<size_t>(group_count), 0);
         for (const int32_t g : scored) {
             GroupReport& r = report.groups[static_cast<size_t>(g)];
             if (!threshold) continue;
             r.cut = *threshold;
             if (r.score > *threshold) {
                 r.decision = GroupDecision::removed;
-                const int64_t* members = index.members(g);
-                for (int64_t i = 0; i < r.size; ++i) report.keep[static_cast<size_t>(members[i])] = 0;
+                removed[static_cast<size_t>(g)] = 1;
             }
         }
+        for (size_t i = 0; i < n; ++i) report.keep[i] = removed[static_cast<size_t>(labels[i])] != 0 ? 0 : 1;
     } else {
         // The gate: which scored groups are thinned at all.
         std::vector<int32_t> thinned;
@@ -147,26 +194,38 @@ PruneReport prune(const Dataset& ds, const int32_t* labels, size_t n, const Prun
             thinned = scored;
         }
         done += static_cast<int64_t>(scored.size() - thinned.size());
-        std::vector<double> q;
-        if (options.method == PruneMethod::action_value) q = returns_to_go(ds, options.gamma);
-        uint8_t* keep = report.keep.data();
-        for_groups(pool, thinned, options.progress, what, done, total, [&](int32_t g) {
-            GroupReport& r = report.groups[static_cast<size_t>(g)];
-            const int64_t* members = index.members(g);
-            r.cut = options.method == PruneMethod::action_value
-                        ? thin_by_value(ds, members, r.size, q, options.percentile, keep)
-                        : thin_by_frequency(ds, members, r.size, options.percentile, keep);
-        });
+        const bool by_value = options.method == PruneMethod::action_value;
+        if (discrete) {
+            // Decide per (group, action), then apply in one sequential pass.
+            std::vector<uint8_t> wanted(table.counts.size(), 1);
+            for_groups(pool, thinned, options.progress, what, done, total, [&](int32_t g) {
+                uint8_t* row = wanted.data() + static_cast<size_t>(g) * static_cast<size_t>(table.actions);
+                report.groups[static_cast<size_t>(g)].cut =
+                    by_value ? wanted_by_value(table.counts_of(g), table.q_sums_of(g), table.actions, row)
+                             : wanted_by_frequency(table.counts_of(g), table.actions, options.percentile, row);
+            });
+            const int32_t* actions = ds.columns().discrete_actions.data();
+            for (size_t i = 0; i < n; ++i) {
+                report.keep[i] = wanted[static_cast<size_t>(labels[i]) * static_cast<size_t>(table.actions) +
+                                        static_cast<size_t>(actions[i])];
+            }
+        } else {
+            uint8_t* keep = report.keep.data();
+            for_groups(pool, thinned, options.progress, what, done, total, [&](int32_t g) {
+                GroupReport& r = report.groups[static_cast<size_t>(g)];
+                const int64_t* members = index.members(g);
+                r.cut = by_value ? thin_continuous_by_value(members, r.size, q, options.percentile, keep)
+                                 : thin_continuous_by_frequency(ds, members, r.size, options.percentile, keep);
+            });
+        }
     }
 
-    for (GroupReport& r : report.groups) r.kept = 0;
-    for (int32_t g = 0; g < index.count(); ++g) {
-        GroupReport& r = report.groups[static_cast<size_t>(g)];
-        const int64_t* members = index.members(g);
-        for (int64_t i = 0; i < r.size; ++i) r.kept += report.keep[static_cast<size_t>(members[i])];
+    // Kept counts in one sequential pass (the groups' counters stay in cache).
+    for (size_t i = 0; i < n; ++i) report.groups[static_cast<size_t>(labels[i])].kept += report.keep[i];
+    for (GroupReport& r : report.groups) {
+        report.kept += r.kept;
         if (!whole && r.decision == GroupDecision::kept && r.kept < r.size) r.decision = GroupDecision::thinned;
     }
-    for (const uint8_t k : report.keep) report.kept += k;
     return report;
 }
 

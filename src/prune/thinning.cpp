@@ -10,41 +10,52 @@
 
 namespace pidail {
 
-namespace {
-
-int32_t action_of(const Dataset& ds, int64_t m) {
-    return ds.columns().discrete_actions[static_cast<size_t>(m)];
-}
-
-// Keeps the members whose action is flagged in `wanted`.
-void keep_actions(const Dataset& ds, const int64_t* members, int64_t count, const std::vector<uint8_t>& wanted,
-                  uint8_t* keep) {
-    for (int64_t i = 0; i < count; ++i) {
-        if (wanted[static_cast<size_t>(action_of(ds, members[i]))] == 0) keep[members[i]] = 0;
-    }
-}
-
-double thin_discrete_by_value(const Dataset& ds, const int64_t* members, int64_t count, const std::vector<double>& q,
-                              uint8_t* keep) {
-    const auto actions = static_cast<size_t>(ds.shape().action_count);
-    std::vector<double> sum(actions, 0.0);
-    std::vector<int64_t> seen(actions, 0);
-    for (int64_t i = 0; i < count; ++i) {
-        const auto a = static_cast<size_t>(action_of(ds, members[i]));
-        sum[a] += q[static_cast<size_t>(members[i])];
-        ++seen[a];
-    }
+double wanted_by_value(const int64_t* counts, const double* q_sums, int32_t actions, uint8_t* wanted) {
     double best = -std::numeric_limits<double>::infinity();
-    std::vector<double> mean(actions, 0.0);
-    for (size_t a = 0; a < actions; ++a) {
-        if (seen[a] == 0) continue;
-        mean[a] = sum[a] / static_cast<double>(seen[a]);
-        best = std::max(best, mean[a]);
+    for (int32_t a = 0; a < actions; ++a) {
+        if (counts[a] > 0) best = std::max(best, q_sums[a] / static_cast<double>(counts[a]));
     }
-    std::vector<uint8_t> wanted(actions, 0);
-    for (size_t a = 0; a < actions; ++a) wanted[a] = seen[a] > 0 && mean[a] == best ? 1 : 0;
-    keep_actions(ds, members, count, wanted, keep);
+    for (int32_t a = 0; a < actions; ++a) {
+        wanted[a] = counts[a] > 0 && q_sums[a] / static_cast<double>(counts[a]) == best ? 1 : 0;
+    }
     return best;
+}
+
+double wanted_by_frequency(const int64_t* counts, int32_t actions, double percentile_kept, uint8_t* wanted) {
+    std::fill(wanted, wanted + actions, uint8_t{0});
+    int64_t total = 0;
+    for (int32_t a = 0; a < actions; ++a) total += counts[a];
+    int64_t smallest_kept = 0;
+    if (percentile_kept < 0.0) {
+        std::vector<double> present;
+        for (int32_t a = 0; a < actions; ++a) {
+            if (counts[a] > 0) present.push_back(static_cast<double>(counts[a]));
+        }
+        const std::optional<double> split = otsu_threshold(present);
+        for (int32_t a = 0; a < actions; ++a) {
+            const bool kept = counts[a] > 0 && (!split || static_cast<double>(counts[a]) > *split);
+            wanted[a] = kept ? 1 : 0;
+            if (kept && (smallest_kept == 0 || counts[a] < smallest_kept)) smallest_kept = counts[a];
+        }
+        return static_cast<double>(smallest_kept);
+    }
+    // Actions by decreasing count; ties by index only to make the order
+    // definite, since tied actions are decided together.
+    std::vector<int32_t> order(static_cast<size_t>(actions));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int32_t a, int32_t b) { return counts[a] > counts[b]; });
+    const double wanted_share = percentile_kept / 100.0;
+    int64_t taken = 0;
+    for (size_t at = 0; at < order.size() && counts[order[at]] > 0;) {
+        if (taken > 0 && static_cast<double>(taken) / static_cast<double>(total) >= wanted_share) break;
+        const int64_t c = counts[order[at]];
+        for (; at < order.size() && counts[order[at]] == c; ++at) {
+            wanted[order[at]] = 1;
+            taken += c;
+        }
+        smallest_kept = c;
+    }
+    return static_cast<double>(smallest_kept);
 }
 
 double thin_continuous_by_value(const int64_t* members, int64_t count, const std::vector<double>& q,
@@ -64,46 +75,6 @@ double thin_continuous_by_value(const int64_t* members, int64_t count, const std
         if (values[static_cast<size_t>(i)] < cut) keep[members[i]] = 0;
     }
     return cut;
-}
-
-double thin_discrete_by_frequency(const Dataset& ds, const int64_t* members, int64_t count, double percentile_kept,
-                                  uint8_t* keep) {
-    const auto actions = static_cast<size_t>(ds.shape().action_count);
-    std::vector<int64_t> counts(actions, 0);
-    for (int64_t i = 0; i < count; ++i) ++counts[static_cast<size_t>(action_of(ds, members[i]))];
-    std::vector<uint8_t> wanted(actions, 0);
-    int64_t smallest_kept = 0;
-    if (percentile_kept < 0.0) {
-        std::vector<double> present;
-        for (const int64_t c : counts) {
-            if (c > 0) present.push_back(static_cast<double>(c));
-        }
-        const std::optional<double> split = otsu_threshold(present);
-        for (size_t a = 0; a < actions; ++a) {
-            const bool kept = counts[a] > 0 && (!split || static_cast<double>(counts[a]) > *split);
-            wanted[a] = kept ? 1 : 0;
-            if (kept && (smallest_kept == 0 || counts[a] < smallest_kept)) smallest_kept = counts[a];
-        }
-    } else {
-        // Actions by decreasing count; ties by index only to make the
-        // order definite, since tied actions are decided together.
-        std::vector<size_t> order(actions);
-        std::iota(order.begin(), order.end(), size_t{0});
-        std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return counts[a] > counts[b]; });
-        const double wanted_share = percentile_kept / 100.0;
-        int64_t taken = 0;
-        for (size_t at = 0; at < actions && counts[order[at]] > 0;) {
-            if (taken > 0 && static_cast<double>(taken) / static_cast<double>(count) >= wanted_share) break;
-            const int64_t c = counts[order[at]];
-            for (; at < actions && counts[order[at]] == c; ++at) {
-                wanted[order[at]] = 1;
-                taken += c;
-            }
-            smallest_kept = c;
-        }
-    }
-    keep_actions(ds, members, count, wanted, keep);
-    return static_cast<double>(smallest_kept);
 }
 
 double thin_continuous_by_frequency(const Dataset& ds, const int64_t* members, int64_t count, double percentile_kept,
@@ -137,22 +108,6 @@ double thin_continuous_by_frequency(const Dataset& ds, const int64_t* members, i
         if (distance[static_cast<size_t>(i)] > cut) keep[members[i]] = 0;
     }
     return cut;
-}
-
-}  // namespace
-
-double thin_by_value(const Dataset& ds, const int64_t* members, int64_t count, const std::vector<double>& q,
-                     double percentile_kept, uint8_t* keep) {
-    if (ds.shape().kind == ActionKind::discrete) return thin_discrete_by_value(ds, members, count, q, keep);
-    return thin_continuous_by_value(members, count, q, percentile_kept, keep);
-}
-
-double thin_by_frequency(const Dataset& ds, const int64_t* members, int64_t count, double percentile_kept,
-                         uint8_t* keep) {
-    if (ds.shape().kind == ActionKind::discrete) {
-        return thin_discrete_by_frequency(ds, members, count, percentile_kept, keep);
-    }
-    return thin_continuous_by_frequency(ds, members, count, percentile_kept, keep);
 }
 
 }  // namespace pidail

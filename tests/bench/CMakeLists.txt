@@ -12,3 +12,9 @@ add_executable(bench_cluster cluster_bench.cpp)
 target_link_libraries(bench_cluster PRIVATE pidail pidail_warnings benchmark::benchmark)
 add_test(NAME bench.cluster_smoke
   COMMAND bench_cluster --benchmark_filter=^BM_Agglomerative/single/10000x8/ --benchmark_min_time=0.01)
+
+# Pruning 1M transitions in 1,000 groups through the public C API.
+add_executable(bench_prune prune_bench.cpp)
+target_link_libraries(bench_prune PRIVATE pidail pidail_warnings benchmark::benchmark)
+add_test(NAME bench.prune_smoke
+  COMMAND bench_prune --benchmark_filter=^BM_Prune/discrete4/group_dispersion/variance$ --benchmark_min_time=0.01)
