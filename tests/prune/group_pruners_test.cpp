@@ -130,6 +130,29 @@ TEST(GroupDispersion, AutomaticThresholdIsOtsusSplit) {
     EXPECT_EQ(flat.kept, 12);
 }
 
+TEST(GroupDispersion, ContinuousActionsVarianceAndGaussianEntropy) {
+    // 1-D actions: group 0 = {0, 2} (variance 1), group 1 = {0, 0.2} (0.01),
+    // group 2 = {1, 1} (0). Entropy: 1/2 log(2 pi e (var + ridge)), the ridge
+    // 1e-6 var + 1e-12.
+    HandEpisode e;
+    e.continuous = {{0.0f}, {2.0f}, {0.0f}, {0.2f}, {1.0f}, {1.0f}};
+    const Dataset ds = hand_dataset(testing::continuous(1), {e});
+    const std::vector<int32_t> labels{0, 0, 1, 1, 2, 2};
+    PruneReport r = prune(ds, labels.data(), labels.size(), group_options(50.0));
+    EXPECT_DOUBLE_EQ(r.groups[0].score, 1.0);
+    EXPECT_NEAR(r.groups[1].score, 0.01, 1e-9);  // 0.2f is not exactly 0.2
+    EXPECT_EQ(r.groups[2].score, 0.0);
+    EXPECT_EQ(r.keep, (std::vector<uint8_t>{0, 0, 1, 1, 1, 1}));
+    PruneOptions o = group_options(50.0);
+    o.measure = Dispersion::entropy;
+    r = prune(ds, labels.data(), labels.size(), o);
+    constexpr double kTwoPiE = 17.079468445347132;
+    EXPECT_NEAR(r.groups[0].score, 0.5 * std::log(kTwoPiE * (1.0 + 1e-6 + 1e-12)), 1e-12);
+    EXPECT_NEAR(r.groups[2].score, 0.5 * std::log(kTwoPiE * 1e-12), 1e-9);  // identical samples: far below
+    EXPECT_LT(r.groups[2].score, r.groups[1].score);
+    EXPECT_EQ(r.keep, (std::vector<uint8_t>{0, 0, 1, 1, 1, 1}));
+}
+
 // Outcome dispersion: two episodes whose observations are s_t = t (episode
 // 0) and s_t = 10 t (episode 1). With H = 2 the outcome of the transition
 // at step t is s_{t+2}, or the episode's last observation.
