@@ -31,6 +31,7 @@ add_library(pidail_internal STATIC
   data/npz.cpp
   data/zip_fd_sink.cpp
   data/python_json.cpp
+  env/numpy_random.cpp
   prune/dispersion.cpp
   prune/episode_values.cpp
   prune/group_measures.cpp
@@ -41,6 +42,10 @@ add_library(pidail_internal STATIC
   prune/thinning.cpp
   prune/thresholds.cpp
 )
+# Environments reproduce Gymnasium's float64 arithmetic operation for
+# operation: no fused multiply-add contraction (and never fast-math).
+file(GLOB _pidail_env_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/env/*.cpp)
+set_source_files_properties(${_pidail_env_sources} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(pidail_internal PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/include)

@@ -1,8 +1,8 @@
 #include "prune/dispersion.hpp"
 
+#include <Eigen/Core>
 #include <lapacke.h>
 
-#include <Eigen/Core>
 #include <cmath>
 
 #include "core/error.hpp"
