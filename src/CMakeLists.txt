@@ -31,7 +31,17 @@ add_library(pidail_internal STATIC
   data/npz.cpp
   data/zip_fd_sink.cpp
   data/python_json.cpp
+  demo/cartpole_expert.cpp
+  demo/collect.cpp
+  demo/experts.cpp
+  env/cartpole.cpp
+  env/env.cpp
   env/numpy_random.cpp
+  env/options.cpp
+  env/policy.cpp
+  env/registry.cpp
+  env/space.cpp
+  env/vector_env.cpp
   prune/dispersion.cpp
   prune/episode_values.cpp
   prune/group_measures.cpp
@@ -60,10 +70,14 @@ target_compile_definitions(pidail_internal PUBLIC PIDAIL_BUILDING_LIBRARY)
 add_library(pidail SHARED
   capi/barrier.cpp
   capi/base_api.cpp
+  capi/callback_env.cpp
   capi/cluster_api.cpp
   capi/cluster_options.cpp
   capi/prune_api.cpp
   capi/dataset_api.cpp
+  capi/demo_api.cpp
+  capi/env_api.cpp
+  capi/policy_api.cpp
 )
 add_library(pidail::pidail ALIAS pidail)
 target_link_libraries(pidail PRIVATE pidail_internal pidail_warnings)

@@ -12,7 +12,10 @@
 #include "pidail/base.h"
 #include "pidail/cluster.h"
 #include "pidail/dataset.h"
+#include "pidail/demo.h"
+#include "pidail/env.h"
 #include "pidail/errors.h"
+#include "pidail/learn.h"
 #include "pidail/prune.h"
 #include "pidail/version.h"
 

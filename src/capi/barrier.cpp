@@ -20,6 +20,23 @@ pidail_status status_of(ErrorKind kind) noexcept {
     return PIDAIL_EINTERNAL;
 }
 
+ErrorKind kind_of(pidail_status status) noexcept {
+    switch (status) {
+        case PIDAIL_EINVAL: return ErrorKind::invalid_argument;
+        case PIDAIL_EDEF: return ErrorKind::bad_def;
+        case PIDAIL_ENOMEM: return ErrorKind::out_of_memory;
+        case PIDAIL_ESHAPE: return ErrorKind::shape;
+        case PIDAIL_ESTATE: return ErrorKind::state;
+        case PIDAIL_EIO: return ErrorKind::io;
+        case PIDAIL_EFORMAT: return ErrorKind::format;
+        case PIDAIL_ENOTFOUND: return ErrorKind::not_found;
+        case PIDAIL_EUNSUPPORTED: return ErrorKind::unsupported;
+        case PIDAIL_ECANCELLED: return ErrorKind::cancelled;
+        case PIDAIL_ENUMERIC: return ErrorKind::numeric;
+        default: return ErrorKind::internal;  // PIDAIL_ERROR, EINTERNAL, anything unknown
+    }
+}
+
 pidail_status report(const char* function, pidail_status status, const char* message) noexcept {
     try {
         set_last_error(std::string(function) + ": " + message);

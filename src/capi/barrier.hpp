@@ -20,6 +20,9 @@
 namespace pidail::capi {
 
 pidail_status status_of(ErrorKind kind) noexcept;
+// The other way, for statuses a host's callback returns; PIDAIL_ERROR and
+// unknown values become ErrorKind::internal (reported as PIDAIL_EINTERNAL).
+ErrorKind kind_of(pidail_status status) noexcept;
 
 // Records `message` for `function` and returns `status`.
 pidail_status report(const char* function, pidail_status status, const char* message) noexcept;

@@ -9,6 +9,7 @@
 #include "capi/cluster_options.hpp"
 #include "capi/defs.hpp"
 #include "capi/handles.hpp"
+#include "capi/outputs.hpp"
 #include "capi/progress_adapter.hpp"
 #include "pidail/cluster.h"
 
@@ -27,10 +28,6 @@ const Clustering& agglomerative(const pidail_clustering* c, const char* what) {
         fail(ErrorKind::unsupported, "c is a k-means clustering, which has no dendrogram to ", what);
     }
     return c->value;
-}
-
-void check_capacity(size_t capacity, uint64_t needed, const char* what) {
-    if (capacity < needed) fail(ErrorKind::shape, "capacity is ", capacity, " but ", what, " take ", needed);
 }
 
 // How messages name the options: a NULL def means every value is a default.

@@ -26,3 +26,25 @@ struct pidail_prune_report {
     explicit pidail_prune_report(pidail::PruneReport r) : value(std::move(r)) {}
     pidail::PruneReport value;
 };
+
+#include "env/env.hpp"
+#include "env/vector_env.hpp"
+#include "pidail/env.h"
+
+struct pidail_env {
+    explicit pidail_env(std::unique_ptr<pidail::Env> e) : value(std::move(e)) {}
+    std::unique_ptr<pidail::Env> value;
+};
+
+struct pidail_vec_env {
+    explicit pidail_vec_env(std::unique_ptr<pidail::VectorEnv> v) : value(std::move(v)) {}
+    std::unique_ptr<pidail::VectorEnv> value;
+};
+
+#include "env/policy.hpp"
+#include "pidail/learn.h"
+
+struct pidail_policy {
+    explicit pidail_policy(std::unique_ptr<pidail::Policy> p) : value(std::move(p)) {}
+    std::unique_ptr<pidail::Policy> value;
+};

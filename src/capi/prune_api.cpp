@@ -10,6 +10,7 @@
 #include "capi/cluster_options.hpp"
 #include "capi/defs.hpp"
 #include "capi/handles.hpp"
+#include "capi/outputs.hpp"
 #include "capi/progress_adapter.hpp"
 #include "prune/pipeline.hpp"
 
@@ -84,15 +85,6 @@ pidail_group_decision decision_code(GroupDecision d) {
         case GroupDecision::empty: return PIDAIL_GROUP_EMPTY;
     }
     return PIDAIL_GROUP_KEPT;
-}
-
-// Output structs carry the caller's size; only the first layout exists.
-template <class Out>
-void check_out_size(const Out* out, const char* type) {
-    if (out->struct_size != sizeof(Out)) {
-        fail(ErrorKind::bad_def, "out->struct_size is ", out->struct_size, "; set it to sizeof(", type, ") (",
-             sizeof(Out), ")");
-    }
 }
 
 const char* prune_def_name(const pidail_prune_def* def) {

@@ -18,3 +18,8 @@ add_executable(bench_prune prune_bench.cpp)
 target_link_libraries(bench_prune PRIVATE pidail pidail_warnings benchmark::benchmark)
 add_test(NAME bench.prune_smoke
   COMMAND bench_prune --benchmark_filter=^BM_Prune/discrete4/group_dispersion/variance$ --benchmark_min_time=0.01)
+
+# Environment stepping through the public C API.
+add_executable(bench_env env_bench.cpp)
+target_link_libraries(bench_env PRIVATE pidail pidail_warnings benchmark::benchmark)
+add_test(NAME bench.env_smoke COMMAND bench_env --benchmark_filter=BM_CartPoleStep --benchmark_min_time=0.01)

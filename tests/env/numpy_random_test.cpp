@@ -23,7 +23,8 @@ uint64_t u64(const nlohmann::json& v) {
 }
 
 TEST(NumpyRandom, SeedSequenceStateMatchesNumpy) {
-    for (const auto& c : reference()["cases"]) {
+    const nlohmann::json ref = reference();  // the loop must not outlive it
+    for (const auto& c : ref["cases"]) {
         const auto seed = c["seed"].get<uint64_t>();
         const std::vector<uint64_t> state = seed_sequence_state(seed, 4);
         ASSERT_EQ(state.size(), 4u);
@@ -32,14 +33,16 @@ TEST(NumpyRandom, SeedSequenceStateMatchesNumpy) {
 }
 
 TEST(NumpyRandom, Pcg64RawOutputsMatchNumpy) {
-    for (const auto& c : reference()["cases"]) {
+    const nlohmann::json ref = reference();  // the loop must not outlive it
+    for (const auto& c : ref["cases"]) {
         NumpyPcg64 rng(c["seed"].get<uint64_t>());
         for (const auto& v : c["raw"]) EXPECT_EQ(rng.next_u64(), u64(v)) << "seed " << c["seed"];
     }
 }
 
 TEST(NumpyRandom, RandomAndUniformMatchNumpyBitForBit) {
-    for (const auto& c : reference()["cases"]) {
+    const nlohmann::json ref = reference();  // the loop must not outlive it
+    for (const auto& c : ref["cases"]) {
         NumpyPcg64 a(c["seed"].get<uint64_t>());
         for (const auto& v : c["random"]) EXPECT_EQ(a.next_double(), v.get<double>());
         NumpyPcg64 b(c["seed"].get<uint64_t>());
@@ -48,7 +51,8 @@ TEST(NumpyRandom, RandomAndUniformMatchNumpyBitForBit) {
 }
 
 TEST(NumpyRandom, IntegersShareBufferedHalfWordsLikeNumpy) {
-    for (const auto& c : reference()["cases"]) {
+    const nlohmann::json ref = reference();  // the loop must not outlive it
+    for (const auto& c : ref["cases"]) {
         NumpyPcg64 rng(c["seed"].get<uint64_t>());
         for (const auto& step : c["mixed"]) {
             if (step["op"] == "random") {

@@ -1,0 +1,69 @@
+/**
+ * @file demo.h
+ * @brief Demonstrators: built-in experts, noise, and collecting demonstrations.
+ *
+ * pidail_collect() rolls any demonstrator policy out in an environment and
+ * records a dataset, with optional noise, marking every step whose action
+ * deviated from what the clean demonstrator would have done — the ground
+ * truth that pidail_prune_report_quality() scores pruning against.
+ */
+#ifndef PIDAIL_DEMO_H
+#define PIDAIL_DEMO_H
+
+#include "pidail/base.h"
+#include "pidail/dataset.h"
+#include "pidail/env.h"
+#include "pidail/learn.h"
+
+PIDAIL_EXTERN_C_BEGIN
+
+/**
+ * A built-in expert for an environment: "CartPole-v1" (a state-feedback
+ * controller that balances to the 500-step limit).
+ *
+ * @param env_id  the environment's id
+ * @param options expert options, or NULL (none exist yet)
+ * @param out     receives the policy
+ * @return ::PIDAIL_ENOTFOUND for an id without an expert (the message lists those with one)
+ */
+PIDAIL_API pidail_status pidail_expert_make(const char* env_id, const char* options, pidail_policy** out);
+
+/** Which noise makes the demonstrator inconsistent. */
+typedef enum pidail_noise_kind {
+    PIDAIL_NOISE_NONE = 0,   /**< the demonstrator's own actions */
+    PIDAIL_NOISE_EPSILON = 1 /**< with probability epsilon, a uniformly random action */
+} pidail_noise_kind;
+
+/** Options of pidail_collect()'s noise; fill with pidail_noise_def_init(). */
+typedef struct pidail_noise_def {
+    uint32_t struct_size;   /**< set by pidail_noise_def_init() */
+    pidail_noise_kind kind; /**< default ::PIDAIL_NOISE_NONE */
+    double epsilon;         /**< ::PIDAIL_NOISE_EPSILON: probability of a random action, 0 .. 1; default 0.1 */
+    uint64_t seed;          /**< the noise's random stream (one per episode); default 0 */
+} pidail_noise_def;
+
+/** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
+PIDAIL_API pidail_status pidail_noise_def_init(pidail_noise_def* def, size_t size);
+/** pidail_noise_def_init() with the size of the struct `def` points to. */
+#define PIDAIL_NOISE_DEF_INIT(def) pidail_noise_def_init((def), sizeof *(def))
+
+/**
+ * Roll `demonstrator` out for `episodes` episodes, episode e starting from
+ * pidail_env_reset(env, seed + e), into a new dataset with the deviated flags
+ * set. The env must have a time limit (built-ins do).
+ *
+ * @param env             the environment (it is reset and stepped)
+ * @param demonstrator    a policy whose spaces match the env's (else ::PIDAIL_ESHAPE)
+ * @param noise           noise options, or NULL for none
+ * @param episodes        number of episodes, >= 0
+ * @param seed            the first episode's reset seed
+ * @param demonstrator_id recorded with every transition, >= 0
+ * @param out             receives the dataset
+ */
+PIDAIL_API pidail_status pidail_collect(pidail_env* env, const pidail_policy* demonstrator,
+                                        const pidail_noise_def* noise, int32_t episodes, uint64_t seed,
+                                        int32_t demonstrator_id, pidail_dataset** out);
+
+PIDAIL_EXTERN_C_END
+
+#endif /* PIDAIL_DEMO_H */

@@ -1,0 +1,93 @@
+// C shims for the policy part of pidail/learn.h.
+#include <vector>
+
+#include "capi/barrier.hpp"
+#include "capi/handles.hpp"
+#include "capi/outputs.hpp"
+#include "cluster/points.hpp"
+
+namespace pidail::capi {
+namespace {
+
+const Policy& policy_of(const pidail_policy* p) {
+    require_non_null(p, "p");
+    return *p->value;
+}
+
+void check_observation(const Policy& p, const float* obs, size_t obs_len) {
+    require_non_null(obs, "obs");
+    if (obs_len != static_cast<size_t>(p.obs_dim())) {
+        fail(ErrorKind::shape, "obs_len is ", obs_len, " but the policy takes observations of ", p.obs_dim(),
+             " values");
+    }
+}
+
+}  // namespace
+}  // namespace pidail::capi
+
+using pidail::ErrorKind;
+using pidail::fail;
+using pidail::capi::guarded;
+using pidail::capi::require_non_null;
+
+extern "C" {
+
+PIDAIL_API int32_t pidail_policy_observation_dim(const pidail_policy* p) {
+    return p == nullptr ? 0 : p->value->obs_dim();
+}
+
+PIDAIL_API pidail_status pidail_policy_action_space(const pidail_policy* p, pidail_space* out) {
+    return guarded(__func__, [&] { pidail::capi::describe(pidail::capi::policy_of(p).action_space(), out); });
+}
+
+PIDAIL_API pidail_status pidail_policy_act(const pidail_policy* p, const float* obs, size_t obs_len, float* action_out,
+                                           size_t capacity) {
+    return guarded(__func__, [&] {
+        const pidail::Policy& policy = pidail::capi::policy_of(p);
+        pidail::capi::check_observation(policy, obs, obs_len);
+        require_non_null(action_out, "action_out");
+        pidail::capi::check_capacity(capacity, static_cast<uint64_t>(policy.action_space().size()),
+                                     "the action's floats");
+        policy.act(obs, action_out);
+    });
+}
+
+PIDAIL_API pidail_status pidail_policy_act_discrete(const pidail_policy* p, const float* obs, size_t obs_len,
+                                                    int32_t* action_out) {
+    return guarded(__func__, [&] {
+        const pidail::Policy& policy = pidail::capi::policy_of(p);
+        pidail::capi::check_observation(policy, obs, obs_len);
+        require_non_null(action_out, "action_out");
+        if (policy.action_space().kind != pidail::SpaceKind::discrete) {
+            fail(ErrorKind::unsupported, "the policy's actions are ", policy.action_space().describe(),
+                 ": use pidail_policy_act");
+        }
+        *action_out = policy.act_discrete(obs);
+    });
+}
+
+PIDAIL_API pidail_status pidail_policy_act_batch(const pidail_policy* p, const pidail_matrix_view* obs,
+                                                 float* actions_out, size_t capacity) {
+    return guarded(__func__, [&] {
+        const pidail::Policy& policy = pidail::capi::policy_of(p);
+        require_non_null(obs, "obs");
+        require_non_null(actions_out, "actions_out");
+        const pidail::StridedPoints points{obs->data, obs->rows, obs->cols, obs->row_stride, obs->col_stride};
+        pidail::check_strided_points(points, "obs");
+        if (points.cols != policy.obs_dim()) {
+            fail(ErrorKind::shape, "obs->cols is ", points.cols, " but the policy takes observations of ",
+                 policy.obs_dim(), " values");
+        }
+        const auto per_action = static_cast<uint64_t>(policy.action_space().size());
+        pidail::capi::check_capacity(capacity, static_cast<uint64_t>(points.rows) * per_action,
+                                     "rows x the action's floats");
+        const pidail::PointMatrix dense = pidail::copy_points(points, "obs");
+        policy.act_batch(dense.row(0), points.rows, actions_out);
+    });
+}
+
+PIDAIL_API void pidail_policy_free(pidail_policy* p) {
+    delete p;
+}
+
+}  // extern "C"

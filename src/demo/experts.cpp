@@ -1,0 +1,18 @@
+#include "demo/experts.hpp"
+
+#include "core/error.hpp"
+#include "demo/cartpole_expert.hpp"
+#include "env/options.hpp"
+
+namespace pidail {
+
+std::unique_ptr<Policy> make_expert(const std::string& env_id, const char* options) {
+    if (env_id == "CartPole-v1") {
+        const EnvOptions o(options, "the CartPole-v1 expert", {});
+        (void)o;
+        return std::make_unique<CartPoleExpert>();
+    }
+    fail(ErrorKind::not_found, "env_id is '", env_id, "'; built-in experts exist for CartPole-v1");
+}
+
+}  // namespace pidail

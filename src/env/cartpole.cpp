@@ -1,0 +1,100 @@
+#include "env/cartpole.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "env/options.hpp"
+
+namespace pidail {
+
+namespace {
+
+// gymnasium/envs/classic_control/cartpole.py, CartPoleEnv.__init__.
+constexpr double kGravity = 9.8;
+constexpr double kMassCart = 1.0;
+constexpr double kMassPole = 0.1;
+constexpr double kTotalMass = kMassPole + kMassCart;
+constexpr double kLength = 0.5;  // half the pole's length
+constexpr double kPoleMassLength = kMassPole * kLength;
+constexpr double kForceMag = 10.0;
+constexpr double kTau = 0.02;
+const double kThetaThreshold = 12 * 2 * M_PI / 360;
+constexpr double kXThreshold = 2.4;
+
+Space cartpole_observation_space() {
+    const float inf = std::numeric_limits<float>::infinity();
+    const auto x = static_cast<float>(kXThreshold * 2);
+    const auto theta = static_cast<float>(kThetaThreshold * 2);
+    return Space::box({-x, -inf, -theta, -inf}, {x, inf, theta, inf});
+}
+
+}  // namespace
+
+CartPole::CartPole(const CartPoleOptions& options)
+    : Env(cartpole_observation_space(), Space::discrete(2), options.max_episode_steps), options_(options) {}
+
+std::unique_ptr<Env> CartPole::make(const char* text) {
+    const EnvOptions o(text, "CartPole-v1", {"sutton_barto_reward", "max_episode_steps"});
+    CartPoleOptions options;
+    options.sutton_barto_reward = o.flag("sutton_barto_reward", false);
+    options.max_episode_steps = static_cast<int32_t>(o.integer("max_episode_steps", 500, 0, INT32_MAX));
+    return std::make_unique<CartPole>(options);
+}
+
+void CartPole::observe(float* obs) const {
+    for (int i = 0; i < 4; ++i) obs[i] = static_cast<float>(state_[i]);
+}
+
+void CartPole::reset_model(uint64_t seed, float* obs) {
+    if (seed != kSeedNone) rng_ = NumpyPcg64(seed);
+    // np_random.uniform(low=-0.05, high=0.05, size=(4,)).
+    for (double& v : state_) v = rng_.uniform(-0.05, 0.05);
+    observe(obs);
+}
+
+StepResult CartPole::step_model(const float* /*continuous*/, int32_t action, float* obs) {
+    double x = state_[0];
+    double x_dot = state_[1];
+    double theta = state_[2];
+    double theta_dot = state_[3];
+    // Gymnasium's expressions, evaluated left to right as Python does.
+    const double force = action == 1 ? kForceMag : -kForceMag;
+    const double costheta = std::cos(theta);
+    const double sintheta = std::sin(theta);
+    const double temp = (force + kPoleMassLength * (theta_dot * theta_dot) * sintheta) / kTotalMass;
+    const double thetaacc = (kGravity * sintheta - costheta * temp) /
+                            (kLength * (4.0 / 3.0 - kMassPole * (costheta * costheta) / kTotalMass));
+    const double xacc = temp - kPoleMassLength * thetaacc * costheta / kTotalMass;
+    x = x + kTau * x_dot;
+    x_dot = x_dot + kTau * xacc;
+    theta = theta + kTau * theta_dot;
+    theta_dot = theta_dot + kTau * thetaacc;
+    state_[0] = x;
+    state_[1] = x_dot;
+    state_[2] = theta;
+    state_[3] = theta_dot;
+    observe(obs);
+
+    StepResult r;
+    r.terminated = x < -kXThreshold || x > kXThreshold || theta < -kThetaThreshold || theta > kThetaThreshold;
+    if (options_.sutton_barto_reward) {
+        r.reward = r.terminated ? -1.0 : 0.0;
+    } else {
+        r.reward = 1.0;
+    }
+    return r;
+}
+
+void CartPole::model_state(double* out) const {
+    for (int i = 0; i < 4; ++i) out[i] = state_[i];
+}
+
+void CartPole::set_model_state(const double* values) {
+    for (int i = 0; i < 4; ++i) {
+        if (!std::isfinite(values[i])) fail(ErrorKind::invalid_argument, "state[", i, "] is ", values[i]);
+    }
+    for (int i = 0; i < 4; ++i) state_[i] = values[i];
+}
+
+}  // namespace pidail

@@ -1,0 +1,45 @@
+// CartPole-v1 exactly as Gymnasium 1.x computes it: the same constants,
+// float64 state updated by explicit Euler in the same operation order, the
+// float32 observation, +1 per step (or Sutton and Barto's 0 / -1), the
+// 500-step limit, and resets drawn from numpy's PCG64 stream, so that
+// reset(seed) gives Gymnasium's initial state bit for bit.
+#pragma once
+
+#include <memory>
+
+#include "env/env.hpp"
+#include "env/numpy_random.hpp"
+
+namespace pidail {
+
+struct CartPoleOptions {
+    bool sutton_barto_reward = false;
+    int32_t max_episode_steps = 500;
+};
+
+class CartPole final : public Env {
+public:
+    explicit CartPole(const CartPoleOptions& options = {});
+
+    // "sutton_barto_reward=0|1 max_episode_steps=N".
+    static std::unique_ptr<Env> make(const char* options);
+
+    // The float64 state (x, x_dot, theta, theta_dot).
+    const double* physics() const { return state_; }
+
+protected:
+    void reset_model(uint64_t seed, float* obs) override;
+    StepResult step_model(const float* continuous, int32_t discrete, float* obs) override;
+    size_t model_state_size() const override { return 4; }
+    void model_state(double* out) const override;
+    void set_model_state(const double* values) override;
+
+private:
+    void observe(float* obs) const;
+
+    CartPoleOptions options_;
+    NumpyPcg64 rng_;
+    double state_[4] = {0, 0, 0, 0};
+};
+
+}  // namespace pidail

@@ -1,0 +1,94 @@
+// An environment with Gymnasium's semantics. The base class does what
+// Gymnasium's wrappers do around every env — order enforcing (reset before
+// the first step, and after an episode ends), action checks, the time limit
+// that truncates an episode — and leaves the dynamics to a model
+// (reset_model, step_model) that the built-in and host-defined
+// environments implement.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "env/space.hpp"
+
+namespace pidail {
+
+// reset(kSeedNone) continues the environment's random stream instead of
+// reseeding it (Gymnasium's reset(seed=None)).
+constexpr uint64_t kSeedNone = std::numeric_limits<uint64_t>::max();
+
+struct StepResult {
+    double reward = 0.0;
+    bool terminated = false;  // a terminal state: no future reward
+    bool truncated = false;   // cut off (time limit): the state is not terminal
+};
+
+class Env {
+public:
+    // max_episode_steps: the time limit (0: none).
+    Env(Space observation, Space action, int32_t max_episode_steps);
+    virtual ~Env() = default;
+    Env(const Env&) = delete;
+    Env& operator=(const Env&) = delete;
+
+    const Space& observation_space() const { return observation_; }
+    const Space& action_space() const { return action_; }
+    int32_t obs_dim() const { return observation_.dim; }
+    int32_t max_episode_steps() const { return max_episode_steps_; }
+    int64_t elapsed_steps() const { return elapsed_; }
+    bool episode_over() const { return phase_ != Phase::running; }
+
+    // Starts an episode; writes obs_dim() floats. The first reset of an env
+    // that was never seeded seeds it with 0.
+    void reset(uint64_t seed, float* obs);
+
+    // One step. Error(state) before the first reset or after the episode
+    // ended; Error(invalid_argument) for an action outside the action space
+    // (a discrete action may be passed as one float holding its index).
+    // These checks change nothing; a model that fails inside its step (a
+    // host's callback) leaves the episode ended.
+    StepResult step(const float* action, size_t len, float* obs);
+    // The action checks of step(), alone; `name` names the action in messages.
+    void check_action(const float* action, size_t len, const char* name = "action") const;
+    // Whether an action of the space's size lies in the space (no message).
+    bool action_valid(const float* action) const;
+    StepResult step_discrete(int32_t action, float* obs);
+
+    // The whole dynamic state: the model's values, then the elapsed steps
+    // and the phase (0 before the first reset, 1 running, 2 ended). The
+    // random stream is not part of it.
+    // Error(unsupported) for environments whose state pidail cannot see (a
+    // host's callbacks).
+    std::vector<double> state() const;
+    void set_state(const double* values, size_t len);
+    virtual bool has_state() const { return true; }
+    size_t state_size() const { return model_state_size() + 2; }
+
+protected:
+    virtual void reset_model(uint64_t seed, float* obs) = 0;
+    // `continuous` is the action for box spaces (dim values), `discrete` the
+    // index for discrete spaces; both already checked against the space.
+    virtual StepResult step_model(const float* continuous, int32_t discrete, float* obs) = 0;
+    virtual size_t model_state_size() const = 0;
+    virtual void model_state(double* out) const = 0;
+    // Checks the values (Error(invalid_argument) naming the index) before
+    // changing anything.
+    virtual void set_model_state(const double* values) = 0;
+
+private:
+    enum class Phase { not_reset = 0, running = 1, ended = 2 };
+    StepResult run_model(const float* continuous, int32_t discrete, float* obs);
+    void require_running() const;
+
+    Space observation_;
+    Space action_;
+    int32_t max_episode_steps_ = 0;
+    int64_t elapsed_ = 0;
+    Phase phase_ = Phase::not_reset;
+    bool seeded_ = false;
+};
+
+}  // namespace pidail

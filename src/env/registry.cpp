@@ -1,0 +1,36 @@
+#include "env/registry.hpp"
+
+#include "core/error.hpp"
+#include "env/cartpole.hpp"
+
+namespace pidail {
+
+namespace {
+
+struct Entry {
+    const char* id;
+    std::unique_ptr<Env> (*make)(const char* options);
+};
+
+const Entry kEntries[] = {
+    {"CartPole-v1", &CartPole::make},
+};
+
+}  // namespace
+
+std::vector<std::string> env_ids() {
+    std::vector<std::string> ids;
+    for (const Entry& e : kEntries) ids.emplace_back(e.id);
+    return ids;
+}
+
+std::unique_ptr<Env> make_env(const std::string& id, const char* options) {
+    for (const Entry& e : kEntries) {
+        if (id == e.id) return e.make(options);
+    }
+    std::string known;
+    for (const Entry& e : kEntries) known += (known.empty() ? "" : ", ") + std::string(e.id);
+    fail(ErrorKind::not_found, "id is '", id, "'; the built-in environments are ", known);
+}
+
+}  // namespace pidail
