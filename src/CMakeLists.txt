@@ -17,6 +17,7 @@ add_library(pidail_internal STATIC
   core/file_status.cpp
   core/huge_pages.cpp
   core/random.cpp
+  core/spin_pool.cpp
   core/system_memory.cpp
   core/thread_pool.cpp
   data/d4rl_import.cpp

@@ -65,6 +65,12 @@ bool Env::action_valid(const float* action) const {
     return true;
 }
 
+StepResult Env::step_checked(const float* action, float* obs) {
+    require_running();
+    if (action_.kind == SpaceKind::discrete) return run_model(nullptr, static_cast<int32_t>(action[0]), obs);
+    return run_model(action, 0, obs);
+}
+
 StepResult Env::step(const float* action, size_t len, float* obs) {
     require_running();
     check_action(action, len);

@@ -55,6 +55,9 @@ public:
     void check_action(const float* action, size_t len, const char* name = "action") const;
     // Whether an action of the space's size lies in the space (no message).
     bool action_valid(const float* action) const;
+    // step() for an action the caller has already found action_valid():
+    // the vector env's hot path, which checks every copy's action first.
+    StepResult step_checked(const float* action, float* obs);
     StepResult step_discrete(int32_t action, float* obs);
 
     // The whole dynamic state: the model's values, then the elapsed steps

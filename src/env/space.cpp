@@ -26,7 +26,9 @@ Space Space::box(std::vector<float> low, std::vector<float> high) {
 
 bool Space::contains(const float* value) const {
     if (kind == SpaceKind::discrete) {
-        return value[0] >= 0.0f && value[0] < static_cast<float>(n) && std::floor(value[0]) == value[0];
+        // In range first, so that the conversion below is defined.
+        if (!(value[0] >= 0.0f && value[0] < static_cast<float>(n))) return false;
+        return static_cast<float>(static_cast<int32_t>(value[0])) == value[0];
     }
     for (int32_t j = 0; j < dim; ++j) {
         if (!(value[j] >= low[static_cast<size_t>(j)] && value[j] <= high[static_cast<size_t>(j)])) return false;

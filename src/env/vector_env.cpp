@@ -5,30 +5,31 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/thread_pool.hpp"
 
 namespace pidail {
 
 namespace {
 
-// Copies per task: large enough that waking a worker pays, fixed so that
-// the split never depends on the thread count.
-constexpr int64_t kEnvsPerTask = 64;
+// Fewer copies than this per thread are not worth a second thread.
+constexpr int64_t kMinCopiesPerThread = 32;
+
+int threads_for(int32_t requested, size_t copies) {
+    const auto most = static_cast<int>(std::max<size_t>(1, copies / kMinCopiesPerThread));
+    return std::min(resolve_thread_count(requested), most);
+}
 
 }  // namespace
 
 VectorEnv::VectorEnv(std::vector<std::unique_ptr<Env>> envs, int32_t threads)
-    : envs_(std::move(envs)), needs_reset_(envs_.size(), 0), pool_(resolve_thread_count(threads)) {}
+    : envs_(std::move(envs)), needs_reset_(envs_.size(), 0), pool_(threads_for(threads, envs_.size())) {}
 
 void VectorEnv::reset(uint64_t seed, float* obs) {
     const int32_t dim = envs_.front()->obs_dim();
-    const auto n = static_cast<int64_t>(envs_.size());
-    pool_.run(block_count(n, kEnvsPerTask), [&](int64_t task) {
-        const int64_t end = std::min(n, (task + 1) * kEnvsPerTask);
-        for (int64_t i = task * kEnvsPerTask; i < end; ++i) {
-            const uint64_t s = seed == kSeedNone ? kSeedNone : seed + static_cast<uint64_t>(i);
-            envs_[static_cast<size_t>(i)]->reset(s, obs + i * dim);
-            needs_reset_[static_cast<size_t>(i)] = 0;
-        }
+    for_each_copy([&](int64_t i) {
+        const uint64_t s = seed == kSeedNone ? kSeedNone : seed + static_cast<uint64_t>(i);
+        envs_[static_cast<size_t>(i)]->reset(s, obs + i * dim);
+        needs_reset_[static_cast<size_t>(i)] = 0;
     });
     was_reset_ = true;
 }
@@ -45,25 +46,22 @@ void VectorEnv::step(const float* actions, float* obs, double* rewards, uint8_t*
         const std::string name = message("actions[", i * action_size, " ..]: action");
         envs_[static_cast<size_t>(i)]->check_action(a, static_cast<size_t>(action_size), name.c_str());
     }
-    pool_.run(block_count(n, kEnvsPerTask), [&](int64_t task) {
-        const int64_t end = std::min(n, (task + 1) * kEnvsPerTask);
-        for (int64_t i = task * kEnvsPerTask; i < end; ++i) {
-            Env& e = *envs_[static_cast<size_t>(i)];
-            float* o = obs + i * dim;
-            if (needs_reset_[static_cast<size_t>(i)] != 0) {
-                e.reset(kSeedNone, o);
-                needs_reset_[static_cast<size_t>(i)] = 0;
-                rewards[i] = 0.0;
-                terminated[i] = 0;
-                truncated[i] = 0;
-                continue;
-            }
-            const StepResult r = e.step(actions + i * action_size, static_cast<size_t>(action_size), o);
-            rewards[i] = r.reward;
-            terminated[i] = r.terminated ? 1 : 0;
-            truncated[i] = r.truncated ? 1 : 0;
-            needs_reset_[static_cast<size_t>(i)] = r.terminated || r.truncated ? 1 : 0;
+    for_each_copy([&](int64_t i) {
+        Env& e = *envs_[static_cast<size_t>(i)];
+        float* o = obs + i * dim;
+        if (needs_reset_[static_cast<size_t>(i)] != 0) {
+            e.reset(kSeedNone, o);
+            needs_reset_[static_cast<size_t>(i)] = 0;
+            rewards[i] = 0.0;
+            terminated[i] = 0;
+            truncated[i] = 0;
+            return;
         }
+        const StepResult r = e.step_checked(actions + i * action_size, o);
+        rewards[i] = r.reward;
+        terminated[i] = r.terminated ? 1 : 0;
+        truncated[i] = r.truncated ? 1 : 0;
+        needs_reset_[static_cast<size_t>(i)] = r.terminated || r.truncated ? 1 : 0;
     });
 }
 

@@ -1,16 +1,18 @@
 // n environments stepped together, in parallel, each resetting itself when
 // its episode ends (Gymnasium 1.x's "next step" autoreset: the call after
 // the one that ended an episode resets that copy instead of stepping it).
-// Copies are split into fixed blocks of the thread pool, and every copy
-// only ever touches its own slots of the outputs, so the results equal
-// stepping the copies one by one, whatever the thread count.
+// Each thread steps a contiguous share of the copies (a spinning pool: a
+// vector env is stepped every few microseconds), and every copy only ever
+// touches its own slots of the outputs, so the results equal stepping the
+// copies one by one, whatever the thread count.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
-#include "core/thread_pool.hpp"
+#include "core/spin_pool.hpp"
 #include "env/env.hpp"
 
 namespace pidail {
@@ -32,7 +34,17 @@ public:
 private:
     std::vector<std::unique_ptr<Env>> envs_;
     std::vector<uint8_t> needs_reset_;
-    ThreadPool pool_;
+    SpinPool pool_;
+    // body(i) for every copy, each thread a contiguous share.
+    template <class Body>
+    void for_each_copy(const Body& body) {
+        const auto n = static_cast<int64_t>(envs_.size());
+        const int64_t parts = pool_.size();
+        pool_.run([&](int part) {
+            const int64_t end = n * (part + 1) / parts;
+            for (int64_t i = n * part / parts; i < end; ++i) body(i);
+        });
+    }
     bool was_reset_ = false;
 };
 
