@@ -35,8 +35,10 @@ add_library(pidail_internal STATIC
   demo/cartpole_expert.cpp
   demo/collect.cpp
   demo/experts.cpp
+  demo/lunar_lander_expert.cpp
   env/cartpole.cpp
   env/env.cpp
+  env/lunar_lander.cpp
   env/numpy_random.cpp
   env/options.cpp
   env/policy.cpp
@@ -62,7 +64,7 @@ target_include_directories(pidail_internal PUBLIC
   ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pidail_internal
   PUBLIC Threads::Threads
-  PRIVATE pidail_warnings Eigen3::Eigen PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
+  PRIVATE pidail_warnings box2d::box2d Eigen3::Eigen PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
 target_compile_definitions(pidail_internal PUBLIC PIDAIL_BUILDING_LIBRARY)
 
 # The shared library: the C shims over pidail_internal. Only pidail_* is

@@ -11,7 +11,11 @@
  * first reset or after an episode ended is ::PIDAIL_ESTATE.
  *
  * Built-in ids: `"CartPole-v1"` (options `sutton_barto_reward=0|1`,
- * `max_episode_steps=N`, default 500). docs/environments.md describes each.
+ * `max_episode_steps=N`, default 500) and `"LunarLander-v3"` (options
+ * `continuous=0|1`, `gravity=G` (-12 < G < 0, default -10), `enable_wind=0|1`,
+ * `wind_power=P` (0 .. 20, default 15), `turbulence_power=T` (0 .. 2,
+ * default 1.5), `max_episode_steps=N`, default 1000). docs/environments.md
+ * describes each.
  */
 #ifndef PIDAIL_ENV_H
 #define PIDAIL_ENV_H
@@ -121,9 +125,12 @@ PIDAIL_API pidail_status pidail_env_step_discrete(pidail_env* env, int32_t actio
                                                   pidail_step_result* out);
 
 /**
- * Copy the environment's whole dynamic state (its physics, the steps of the
- * episode so far and whether it ended); the random stream is not included.
- * With `state_out` NULL only the length is reported.
+ * Copy the environment's whole dynamic state: the steps of the episode so far,
+ * whether it ended, then the model's values — CartPole's four physics values;
+ * for LunarLander how the episode came about (the random stream before its
+ * reset and every action since, because Box2D's solver caches cannot be
+ * written back), so its length grows with the episode. With `state_out` NULL
+ * only the length is reported.
  *
  * @param env       the environment
  * @param state_out receives the values, or NULL
@@ -135,7 +142,10 @@ PIDAIL_API pidail_status pidail_env_get_state(const pidail_env* env, double* sta
 
 /**
  * Restore a state taken with pidail_env_get_state() from an environment of the
- * same id. Values are checked first; on error nothing changes.
+ * same id and options (LunarLander replays the episode into a fresh world,
+ * which gives the same world bit for bit). Values are checked first; on error
+ * nothing changes. A host-defined environment's state lives in the host:
+ * ::PIDAIL_EUNSUPPORTED, as for pidail_env_get_state().
  *
  * @param env   the environment
  * @param state the values

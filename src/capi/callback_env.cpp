@@ -97,6 +97,4 @@ StepResult CallbackEnv::step_model(const float* continuous, int32_t discrete, fl
     return r;
 }
 
-void CallbackEnv::set_model_state(const double* /*values*/) {}
-
 }  // namespace pidail::capi

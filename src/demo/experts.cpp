@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "demo/cartpole_expert.hpp"
+#include "demo/lunar_lander_expert.hpp"
 #include "env/options.hpp"
 
 namespace pidail {
@@ -12,7 +13,11 @@ std::unique_ptr<Policy> make_expert(const std::string& env_id, const char* optio
         (void)o;
         return std::make_unique<CartPoleExpert>();
     }
-    fail(ErrorKind::not_found, "env_id is '", env_id, "'; built-in experts exist for CartPole-v1");
+    if (env_id == "LunarLander-v3") {
+        const EnvOptions o(options, "the LunarLander-v3 expert", {"continuous"});
+        return std::make_unique<LunarLanderExpert>(o.flag("continuous", false));
+    }
+    fail(ErrorKind::not_found, "env_id is '", env_id, "'; built-in experts exist for CartPole-v1 and LunarLander-v3");
 }
 
 }  // namespace pidail

@@ -90,9 +90,10 @@ void CartPole::model_state(double* out) const {
     for (int i = 0; i < 4; ++i) out[i] = state_[i];
 }
 
-void CartPole::set_model_state(const double* values) {
+void CartPole::set_model_state(const double* values, size_t len, int64_t /*elapsed*/) {
+    if (len != 4) fail(ErrorKind::shape, "len is ", len + 2, " but a CartPole state has 6 values");
     for (int i = 0; i < 4; ++i) {
-        if (!std::isfinite(values[i])) fail(ErrorKind::invalid_argument, "state[", i, "] is ", values[i]);
+        if (!std::isfinite(values[i])) fail(ErrorKind::invalid_argument, "state[", i + 2, "] is ", values[i]);
     }
     for (int i = 0; i < 4; ++i) state_[i] = values[i];
 }

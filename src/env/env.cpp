@@ -94,30 +94,28 @@ StepResult Env::step_discrete(int32_t action, float* obs) {
 std::vector<double> Env::state() const {
     if (!has_state()) fail(ErrorKind::unsupported, "a host-defined environment's state lives in the host");
     std::vector<double> out(state_size());
-    model_state(out.data());
-    out[model_state_size()] = static_cast<double>(elapsed_);
-    out[model_state_size() + 1] = static_cast<double>(static_cast<int>(phase_));
+    out[0] = static_cast<double>(elapsed_);
+    out[1] = static_cast<double>(static_cast<int>(phase_));
+    model_state(out.data() + 2);
     return out;
 }
 
 void Env::set_state(const double* values, size_t len) {
     if (!has_state()) fail(ErrorKind::unsupported, "a host-defined environment's state lives in the host");
-    if (len != state_size()) {
-        fail(ErrorKind::shape, "len is ", len, " but this environment's state has ", state_size(), " values");
-    }
-    const double elapsed = values[model_state_size()];
-    const double phase = values[model_state_size() + 1];
+    if (len < 2) fail(ErrorKind::shape, "len is ", len, "; a state starts with the elapsed steps and the phase");
+    const double elapsed = values[0];
+    const double phase = values[1];
     if (!(elapsed >= 0.0 && elapsed <= 9.0e15) || std::floor(elapsed) != elapsed) {
-        fail(ErrorKind::invalid_argument, "state[", model_state_size(), "] (elapsed steps) is ", elapsed,
-             "; expected a whole number >= 0");
+        fail(ErrorKind::invalid_argument, "state[0] (elapsed steps) is ", elapsed, "; expected a whole number >= 0");
     }
     if (phase != 0.0 && phase != 1.0 && phase != 2.0) {
-        fail(ErrorKind::invalid_argument, "state[", model_state_size() + 1, "] (phase) is ", phase,
+        fail(ErrorKind::invalid_argument, "state[1] (phase) is ", phase,
              "; expected 0 (not reset), 1 (running) or 2 (ended)");
     }
-    set_model_state(values);
+    set_model_state(values + 2, len - 2, static_cast<int64_t>(elapsed));
     elapsed_ = static_cast<int64_t>(elapsed);
     phase_ = static_cast<Phase>(static_cast<int>(phase));
+    if (phase_ != Phase::not_reset) seeded_ = true;
 }
 
 }  // namespace pidail

@@ -60,9 +60,9 @@ public:
     StepResult step_checked(const float* action, float* obs);
     StepResult step_discrete(int32_t action, float* obs);
 
-    // The whole dynamic state: the model's values, then the elapsed steps
-    // and the phase (0 before the first reset, 1 running, 2 ended). The
-    // random stream is not part of it.
+    // The whole dynamic state: the elapsed steps, the phase (0 before the
+    // first reset, 1 running, 2 ended), then the model's values (how many
+    // depends on the model, and for some on the episode so far).
     // Error(unsupported) for environments whose state pidail cannot see (a
     // host's callbacks).
     std::vector<double> state() const;
@@ -77,9 +77,10 @@ protected:
     virtual StepResult step_model(const float* continuous, int32_t discrete, float* obs) = 0;
     virtual size_t model_state_size() const = 0;
     virtual void model_state(double* out) const = 0;
-    // Checks the values (Error(invalid_argument) naming the index) before
-    // changing anything.
-    virtual void set_model_state(const double* values) = 0;
+    // Checks the values (Error(invalid_argument) naming the index, counted
+    // in the whole state: the model's start at 2; Error(shape) for a wrong
+    // count) before changing anything. `elapsed` is the state's step count.
+    virtual void set_model_state(const double* values, size_t len, int64_t elapsed) = 0;
 
 private:
     enum class Phase { not_reset = 0, running = 1, ended = 2 };

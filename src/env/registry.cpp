@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "env/cartpole.hpp"
+#include "env/lunar_lander.hpp"
 
 namespace pidail {
 
@@ -14,6 +15,7 @@ struct Entry {
 
 const Entry kEntries[] = {
     {"CartPole-v1", &CartPole::make},
+    {"LunarLander-v3", &LunarLander::make},
 };
 
 }  // namespace

@@ -101,7 +101,7 @@ static void test_state_round_trip(void) {
     REQUIRE_STATUS(pidail_env_set_state(env, state, len), PIDAIL_OK);
     REQUIRE_STATUS(pidail_env_step_discrete(env, 1, again, 4, &r), PIDAIL_OK);
     CHECK(memcmp(obs, again, sizeof obs) == 0);
-    state[0] = NAN;
+    state[3] = NAN;
     CHECK_STATUS(pidail_env_set_state(env, state, len), PIDAIL_EINVAL);
     CHECK_STATUS(pidail_env_set_state(env, state, 5), PIDAIL_ESHAPE);
     pidail_env_free(env);

@@ -102,12 +102,12 @@ TEST(CartPole, SuttonBartoRewardAndStateRoundTrip) {
     env->step_discrete(1, obs);
     EXPECT_EQ(std::vector<float>(obs, obs + 4), first);
     std::vector<double> broken = saved;
-    broken[2] = std::nan("");
-    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "state[2] is nan", env->set_state(broken.data(), 6));
+    broken[4] = std::nan("");
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "state[4] is nan", env->set_state(broken.data(), 6));
     broken = saved;
-    broken[5] = 7;
+    broken[1] = 7;
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "(phase) is 7", env->set_state(broken.data(), 6));
-    EXPECT_PIDAIL_ERROR(ErrorKind::shape, "len is 4", env->set_state(saved.data(), 4));
+    EXPECT_PIDAIL_ERROR(ErrorKind::shape, "len is 4 but a CartPole state has 6", env->set_state(saved.data(), 4));
 }
 
 TEST(Registry, UnknownIdsAndOptionsNameTheValidOnes) {

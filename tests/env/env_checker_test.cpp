@@ -4,8 +4,10 @@
 // spaces are well formed, and the state round-trips.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -15,7 +17,30 @@
 namespace pidail {
 namespace {
 
-class EnvChecker : public ::testing::TestWithParam<std::string> {};
+// Every built-in id with its defaults, plus the option sets that change
+// the dynamics.
+struct Variant {
+    std::string id;
+    std::string options;
+};
+
+// How gtest names a variant in its output (and ctest's test list).
+void PrintTo(const Variant& v, std::ostream* os) {
+    *os << v.id << (v.options.empty() ? "" : " ") << v.options;
+}
+
+std::vector<Variant> variants() {
+    std::vector<Variant> out;
+    for (const std::string& id : env_ids()) out.push_back({id, ""});
+    out.push_back({"LunarLander-v3", "continuous=1"});
+    out.push_back({"LunarLander-v3", "enable_wind=1 wind_power=20 turbulence_power=2 gravity=-11"});
+    return out;
+}
+
+class EnvChecker : public ::testing::TestWithParam<Variant> {
+protected:
+    std::unique_ptr<Env> make() const { return make_env(GetParam().id, GetParam().options.c_str()); }
+};
 
 // A seeded random policy's actions, valid for the space.
 std::vector<float> random_action(const Space& s, Rng& rng) {
@@ -55,7 +80,7 @@ Trace roll(Env& env, uint64_t seed, uint64_t policy_seed, int steps) {
 }
 
 TEST_P(EnvChecker, SpacesAreWellFormed) {
-    const std::unique_ptr<Env> env = make_env(GetParam(), nullptr);
+    const std::unique_ptr<Env> env = make();
     check_space(env->observation_space(), "observation_space");
     check_space(env->action_space(), "action_space");
     EXPECT_EQ(env->observation_space().kind, SpaceKind::box);
@@ -63,8 +88,8 @@ TEST_P(EnvChecker, SpacesAreWellFormed) {
 }
 
 TEST_P(EnvChecker, SameSeedSameTrajectoryAndObservationsInsideTheSpace) {
-    const std::unique_ptr<Env> a = make_env(GetParam(), nullptr);
-    const std::unique_ptr<Env> b = make_env(GetParam(), nullptr);
+    const std::unique_ptr<Env> a = make();
+    const std::unique_ptr<Env> b = make();
     const Trace ta = roll(*a, 42, 7, 600);
     const Trace tb = roll(*b, 42, 7, 600);
     EXPECT_EQ(ta.obs, tb.obs);
@@ -84,7 +109,7 @@ TEST_P(EnvChecker, SameSeedSameTrajectoryAndObservationsInsideTheSpace) {
 }
 
 TEST_P(EnvChecker, ResetWithoutSeedContinuesTheStream) {
-    const std::unique_ptr<Env> env = make_env(GetParam(), nullptr);
+    const std::unique_ptr<Env> env = make();
     std::vector<float> first(static_cast<size_t>(env->obs_dim()));
     std::vector<float> second(first.size());
     std::vector<float> again(first.size());
@@ -96,7 +121,8 @@ TEST_P(EnvChecker, ResetWithoutSeedContinuesTheStream) {
 }
 
 TEST_P(EnvChecker, StateRoundTripsMidEpisode) {
-    const std::unique_ptr<Env> env = make_env(GetParam(), nullptr);
+    const std::unique_ptr<Env> env = make();
+    if (!env->has_state()) GTEST_SKIP() << GetParam().id << " cannot restore its state (see its header)";
     Rng rng(3, 0);
     std::vector<float> obs(static_cast<size_t>(env->obs_dim()));
     env->reset(11, obs.data());
@@ -117,15 +143,15 @@ TEST_P(EnvChecker, StateRoundTripsMidEpisode) {
 }
 
 // Test names may not contain '-'.
-std::string env_test_name(const ::testing::TestParamInfo<std::string>& param) {
-    std::string name = param.param;
+std::string env_test_name(const ::testing::TestParamInfo<Variant>& param) {
+    std::string name = param.param.id + "_" + param.param.options;
     for (char& c : name) {
-        if (c == '-') c = '_';
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     }
     return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(BuiltIn, EnvChecker, ::testing::ValuesIn(env_ids()), env_test_name);
+INSTANTIATE_TEST_SUITE_P(BuiltIn, EnvChecker, ::testing::ValuesIn(variants()), env_test_name);
 
 }  // namespace
 }  // namespace pidail
