@@ -11,8 +11,10 @@ namespace pidail {
 
 namespace {
 
-// Fewer copies than this per thread are not worth a second thread.
-constexpr int64_t kMinCopiesPerThread = 32;
+// Fewer copies than this per thread are not worth a second thread: handing
+// work over and moving the outputs between caches costs a few microseconds
+// per call (64 copies ran 3 times slower on 2 threads than on 1).
+constexpr int64_t kMinCopiesPerThread = 256;
 
 int threads_for(int32_t requested, size_t copies) {
     const auto most = static_cast<int>(std::max<size_t>(1, copies / kMinCopiesPerThread));
@@ -39,10 +41,13 @@ void VectorEnv::step(const float* actions, float* obs, double* rewards, uint8_t*
     const int32_t dim = envs_.front()->obs_dim();
     const int32_t action_size = envs_.front()->action_space().size();
     const auto n = static_cast<int64_t>(envs_.size());
-    // Every action is checked before any copy moves, so a bad one changes nothing.
+    // Every action is checked before any copy moves, so a bad one changes
+    // nothing. The copies share one action space (same id and options), so
+    // the check reads only the actions.
+    const Env& first = *envs_.front();
     for (int64_t i = 0; i < n; ++i) {
         const float* a = actions + i * action_size;
-        if (needs_reset_[static_cast<size_t>(i)] != 0 || envs_[static_cast<size_t>(i)]->action_valid(a)) continue;
+        if (needs_reset_[static_cast<size_t>(i)] != 0 || first.action_valid(a)) continue;
         const std::string name = message("actions[", i * action_size, " ..]: action");
         envs_[static_cast<size_t>(i)]->check_action(a, static_cast<size_t>(action_size), name.c_str());
     }

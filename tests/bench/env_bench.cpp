@@ -1,6 +1,7 @@
-// Environment stepping through the public C API (pidail/env.h only):
-// CartPole-v1 one env at a time (with the reset every episode needs), and
-// as a vector env of 1,024 copies on 2 threads. Gymnasium is not installable
+// Environment stepping through the public C API (pidail/env.h, and
+// pidail/demo.h for the LunarLander expert): CartPole-v1 one env at a time
+// (with the reset every episode needs) and as a vector env of 1,024 copies
+// on 2 threads; LunarLander-v3 on one core. Gymnasium is not installable
 // here (no PyPI); its figures from the reference pages, measured on this
 // machine class, are the anchor: 8.7e4 steps/s single, 1.6e7 for its numpy
 // CartPoleVectorEnv of 1,024.
@@ -10,6 +11,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "pidail/demo.h"
 #include "pidail/env.h"
 #include "pidail/errors.h"
 
@@ -60,6 +62,35 @@ void BM_CartPoleVector(benchmark::State& state) {
     pidail_vec_env_free(v);
 }
 BENCHMARK(BM_CartPoleVector)->Args({1024, 1})->Args({1024, 2})->Args({64, 2})->UseRealTime();
+
+// LunarLander-v3 on one core, driven by the built-in heuristic expert (its
+// cost included), resetting when an episode ends. Gymnasium with pybox2d:
+// 4.0e4 steps/s discrete, 2.8e4 continuous on this machine class.
+void BM_LunarLanderStep(benchmark::State& state) {
+    const bool continuous = state.range(0) != 0;
+    pidail_env* env = nullptr;
+    pidail_policy* expert = nullptr;
+    const char* options = continuous ? "continuous=1" : nullptr;
+    if (pidail_env_make("LunarLander-v3", options, &env) != PIDAIL_OK) std::abort();
+    if (pidail_expert_make("LunarLander-v3", options, &expert) != PIDAIL_OK) std::abort();
+    float obs[8];
+    float action[2];
+    pidail_step_result r{};
+    r.struct_size = sizeof r;
+    uint64_t seed = 0;
+    pidail_env_reset(env, seed++, obs, 8);
+    int64_t steps = 0;
+    for (auto _ : state) {
+        pidail_policy_act(expert, obs, 8, action, 2);
+        if (pidail_env_step(env, action, continuous ? 2 : 1, obs, 8, &r) != PIDAIL_OK) std::abort();
+        if (r.terminated || r.truncated) pidail_env_reset(env, seed++, obs, 8);
+        ++steps;
+    }
+    state.SetItemsProcessed(steps);
+    pidail_policy_free(expert);
+    pidail_env_free(env);
+}
+BENCHMARK(BM_LunarLanderStep)->Arg(0)->Arg(1);
 
 }  // namespace
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "../data/expect_pidail_error.hpp"
+#include "core/random.hpp"
 #include "demo/lunar_lander_expert.hpp"
 #include "env/registry.hpp"
 
@@ -104,6 +105,50 @@ TEST(LunarLander, HeuristicExpertLandsLikeGymnasiums) {
                 discrete.std, continuous.mean, continuous.std);
     EXPECT_GE(discrete.mean, 200.0);
     EXPECT_GE(continuous.mean, 250.0);
+}
+
+// A uniformly random policy, 200 episodes from reset(1000 + i).
+Returns random_returns(bool continuous) {
+    LunarLanderOptions o;
+    o.continuous = continuous;
+    LunarLander env(o);
+    Rng rng(99, 0);
+    std::vector<double> returns;
+    float obs[8];
+    float action[2];
+    for (int i = 0; i < 200; ++i) {
+        env.reset(static_cast<uint64_t>(1000 + i), obs);
+        double total = 0.0;
+        while (!env.episode_over()) {
+            if (continuous) {
+                action[0] = static_cast<float>(2.0 * rng.uniform01() - 1.0);
+                action[1] = static_cast<float>(2.0 * rng.uniform01() - 1.0);
+            } else {
+                action[0] = static_cast<float>(rng.below(4));
+            }
+            total += env.step(action, continuous ? 2 : 1, obs).reward;
+        }
+        returns.push_back(total);
+    }
+    Returns r;
+    for (const double v : returns) r.mean += v / 200.0;
+    for (const double v : returns) r.std += (v - r.mean) * (v - r.mean) / 200.0;
+    r.std = std::sqrt(r.std);
+    return r;
+}
+
+TEST(LunarLander, RandomPolicyScoresLikeGymnasiums) {
+    // Gymnasium with pybox2d over reset(seed=1000+i), i < 200: -175.6 +- 101.5
+    // (discrete), -209.8 +- 120.4 (continuous). Box2D 2.4 lets a randomly
+    // driven lander tumble past half a turn more often (5-6 % of episodes,
+    // whose returns the -100 |angle| shaping drives to -600 .. -1000), so the
+    // means are lower by 10-15 % (docs/environments.md); within a quarter.
+    const Returns discrete = random_returns(false);
+    const Returns continuous = random_returns(true);
+    std::printf("random policy over 200 seeds: discrete %.1f +- %.1f, continuous %.1f +- %.1f\n", discrete.mean,
+                discrete.std, continuous.mean, continuous.std);
+    EXPECT_NEAR(discrete.mean, -175.6, 0.25 * 175.6);
+    EXPECT_NEAR(continuous.mean, -209.8, 0.25 * 209.8);
 }
 
 TEST(LunarLander, OptionsAreChecked) {
