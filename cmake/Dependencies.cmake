@@ -14,6 +14,7 @@ pkg_check_modules(PIDAIL_HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)  # libhdf5-d
 pkg_check_modules(PIDAIL_ZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(ZLIB REQUIRED)                                     # zlib1g-dev (CRC-32 of .npz members)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)                # nlohmann-json3-dev
+pkg_check_modules(PIDAIL_CAIRO REQUIRED IMPORTED_TARGET cairo)  # libcairo2-dev (rendering)
 
 if(PIDAIL_BUILD_TESTS)
   find_package(GTest REQUIRED CONFIG)                           # libgtest-dev, libgmock-dev

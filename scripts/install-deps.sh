@@ -13,7 +13,7 @@ build_and_test=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev liblapacke-dev libopenblas-dev
   libbox2d-dev libode-dev
-  libhdf5-dev libzip-dev zlib1g-dev
+  libhdf5-dev libzip-dev zlib1g-dev libcairo2-dev
   nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev

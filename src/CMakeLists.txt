@@ -36,6 +36,7 @@ add_library(pidail_internal STATIC
   demo/collect.cpp
   demo/experts.cpp
   demo/lunar_lander_expert.cpp
+  env/canvas.cpp
   env/cartpole.cpp
   env/env.cpp
   env/lunar_lander.cpp
@@ -64,7 +65,7 @@ target_include_directories(pidail_internal PUBLIC
   ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pidail_internal
   PUBLIC Threads::Threads
-  PRIVATE pidail_warnings box2d::box2d Eigen3::Eigen PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
+  PRIVATE pidail_warnings box2d::box2d PkgConfig::PIDAIL_CAIRO Eigen3::Eigen PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
 target_compile_definitions(pidail_internal PUBLIC PIDAIL_BUILDING_LIBRARY)
 
 # The shared library: the C shims over pidail_internal. Only pidail_* is
@@ -106,9 +107,10 @@ add_executable(pidail_cli
   cli/main.cpp
   cli/dataset_command.cpp
   cli/demo_command.cpp
+  cli/render_command.cpp
 )
 set_target_properties(pidail_cli PROPERTIES
   OUTPUT_NAME pidail
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(pidail_cli PRIVATE pidail pidail_warnings)
+target_link_libraries(pidail_cli PRIVATE pidail pidail_warnings PkgConfig::PIDAIL_CAIRO)
 target_include_directories(pidail_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

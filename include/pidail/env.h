@@ -153,6 +153,21 @@ PIDAIL_API pidail_status pidail_env_get_state(const pidail_env* env, double* sta
  */
 PIDAIL_API pidail_status pidail_env_set_state(pidail_env* env, const double* state, size_t len);
 
+/**
+ * Draw the current state as Gymnasium's rgb_array rendering shows it, into
+ * packed RGB24: width * height * 3 bytes, rows top to bottom, no padding.
+ * Drawn with Cairo at any size (the picture is Gymnasium's 600 x 400 scaled).
+ *
+ * @param env      a built-in environment that has been reset (else ::PIDAIL_ESTATE)
+ * @param rgb_out  receives the pixels
+ * @param capacity bytes `rgb_out` can hold (at least width * height * 3)
+ * @param width    pixels, 1 .. 8192
+ * @param height   pixels, 1 .. 8192
+ * @return ::PIDAIL_EUNSUPPORTED for a host-defined environment
+ */
+PIDAIL_API pidail_status pidail_env_render(const pidail_env* env, uint8_t* rgb_out, size_t capacity, int32_t width,
+                                           int32_t height);
+
 /** Release an environment (and a host-defined one's user data through its destroy callback); NULL is a no-op. */
 PIDAIL_API void pidail_env_free(pidail_env* env);
 

@@ -113,6 +113,20 @@ PIDAIL_API pidail_status pidail_env_set_state(pidail_env* env, const double* sta
     });
 }
 
+PIDAIL_API pidail_status pidail_env_render(const pidail_env* env, uint8_t* rgb_out, size_t capacity, int32_t width,
+                                           int32_t height) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        require_non_null(rgb_out, "rgb_out");
+        if (width < 1 || height < 1) {
+            fail(ErrorKind::invalid_argument, "width x height is ", width, " x ", height, "; each must be >= 1");
+        }
+        pidail::capi::check_capacity(capacity, static_cast<uint64_t>(width) * static_cast<uint64_t>(height) * 3u,
+                                     "width x height RGB pixels' bytes");
+        env->value->render(rgb_out, width, height);
+    });
+}
+
 PIDAIL_API void pidail_env_free(pidail_env* env) {
     delete env;
 }

@@ -10,6 +10,7 @@ using Args = std::vector<std::string>;
 
 int run_demo(const Args& args);
 int run_dataset(const Args& args);
+int run_render(const Args& args);
 
 // Prints "pidail <what>: <library message>" to stderr and returns 1.
 int report_failure(const std::string& what, int status);

@@ -18,6 +18,8 @@ void print_usage(std::FILE* to) {
         "        and show what removing the inconsistent part changes\n"
         "  dataset info FILE        describe a dataset (.npz, Minari or D4RL HDF5)\n"
         "  dataset convert IN OUT   load IN (any supported format) and save it as OUT (.npz)\n"
+        "  render ENV_ID [--options S] [--seed S] [--size WxH] [--frames N] [--out DIR]\n"
+        "        play an episode of a built-in environment with its expert, one PNG per frame\n"
         "  version                  print the library version\n"
         "  help                     print this text\n",
         to);
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
     const pidail::cli::Args rest(argv + 2, argv + argc);
     if (command == "demo") return pidail::cli::run_demo(rest);
     if (command == "dataset") return pidail::cli::run_dataset(rest);
+    if (command == "render") return pidail::cli::run_render(rest);
     if (command == "version" || command == "--version") {
         std::printf("pidail %s (ABI %u)\n", pidail_version_string(), pidail_abi_version());
         return 0;

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "env/canvas.hpp"
 #include "env/options.hpp"
 
 namespace pidail {
@@ -96,6 +97,42 @@ void CartPole::set_model_state(const double* values, size_t len, int64_t /*elaps
         if (!std::isfinite(values[i])) fail(ErrorKind::invalid_argument, "state[", i + 2, "] is ", values[i]);
     }
     for (int i = 0; i < 4; ++i) state_[i] = values[i];
+}
+
+void CartPole::draw(uint8_t* rgb, int32_t width, int32_t height) const {
+    // Gymnasium's picture: a 600 x 400 view of the track, 4.8 units wide,
+    // the cart's top at 100 px, a pole as long as the real one.
+    constexpr double kView[2] = {600.0, 400.0};
+    const double scale = kView[0] / (kXThreshold * 2);
+    Canvas canvas(width, height, kView[0], kView[1]);
+    canvas.clear({255, 255, 255});
+    const double cart_x = state_[0] * scale + kView[0] / 2;
+    const double cart_top = 100.0;
+    const double cart_w = 50.0;
+    const double cart_h = 30.0;
+    canvas.line(0.0, cart_top, kView[0], cart_top, {0, 0, 0}, 1.0);
+    const double cart[] = {cart_x - cart_w / 2, cart_top - cart_h / 2, cart_x - cart_w / 2, cart_top + cart_h / 2,
+                           cart_x + cart_w / 2, cart_top + cart_h / 2, cart_x + cart_w / 2, cart_top - cart_h / 2};
+    canvas.polygon(cart, 4, {0, 0, 0});
+    // The pole, rotated by -theta about the axle (theta > 0 leans right).
+    const double pole_w = 10.0;
+    const double pole_len = scale * (2 * kLength);
+    const double axle_y = cart_top + cart_h / 4;
+    const double c = std::cos(-state_[2]);
+    const double s = std::sin(-state_[2]);
+    const double corners[4][2] = {{-pole_w / 2, -pole_w / 2},
+                                  {-pole_w / 2, pole_len - pole_w / 2},
+                                  {pole_w / 2, pole_len - pole_w / 2},
+                                  {pole_w / 2, -pole_w / 2}};
+    double pole[8];
+    for (int i = 0; i < 4; ++i) {
+        // Rotating by -theta (y up) turns the pole clockwise, to the right.
+        pole[2 * i] = cart_x + corners[i][0] * c - corners[i][1] * s;
+        pole[2 * i + 1] = axle_y + corners[i][0] * s + corners[i][1] * c;
+    }
+    canvas.polygon(pole, 4, {202, 152, 101});
+    canvas.circle(cart_x, axle_y, pole_w / 2, {129, 132, 203});
+    canvas.read_rgb(rgb);
 }
 
 }  // namespace pidail

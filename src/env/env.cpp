@@ -91,6 +91,15 @@ StepResult Env::step_discrete(int32_t action, float* obs) {
     return run_model(nullptr, action, obs);
 }
 
+void Env::render(uint8_t* rgb, int32_t width, int32_t height) const {
+    if (phase_ == Phase::not_reset) fail(ErrorKind::state, "the environment was never reset: there is nothing to draw");
+    draw(rgb, width, height);
+}
+
+void Env::draw(uint8_t* /*rgb*/, int32_t /*width*/, int32_t /*height*/) const {
+    fail(ErrorKind::unsupported, "this environment has no drawing (host-defined environments draw themselves)");
+}
+
 std::vector<double> Env::state() const {
     if (!has_state()) fail(ErrorKind::unsupported, "a host-defined environment's state lives in the host");
     std::vector<double> out(state_size());

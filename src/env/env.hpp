@@ -68,6 +68,12 @@ public:
     std::vector<double> state() const;
     void set_state(const double* values, size_t len);
     virtual bool has_state() const { return true; }
+
+    // Draws the current state into width x height pixels of packed RGB24
+    // (3 bytes per pixel, rows top to bottom), as Gymnasium's rgb_array
+    // rendering shows it. Error(state) before the first reset;
+    // Error(unsupported) for environments that draw nothing.
+    void render(uint8_t* rgb, int32_t width, int32_t height) const;
     size_t state_size() const { return model_state_size() + 2; }
 
 protected:
@@ -81,6 +87,8 @@ protected:
     // in the whole state: the model's start at 2; Error(shape) for a wrong
     // count) before changing anything. `elapsed` is the state's step count.
     virtual void set_model_state(const double* values, size_t len, int64_t elapsed) = 0;
+    // The drawing itself; the default draws nothing (Error(unsupported)).
+    virtual void draw(uint8_t* rgb, int32_t width, int32_t height) const;
 
 private:
     enum class Phase { not_reset = 0, running = 1, ended = 2 };

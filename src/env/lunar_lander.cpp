@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "env/canvas.hpp"
 #include "env/options.hpp"
 
 namespace pidail {
@@ -83,6 +84,7 @@ struct LunarLander::World final : public b2ContactListener {
     bool has_prev_shaping = false;
     double prev_shaping = 0.0;
     double helipad_y = 0.0;
+    double terrain[kChunks][2] = {};  // the surface's points, for drawing
     int64_t wind_idx = 0;
     int64_t torque_idx = 0;
 };
@@ -130,6 +132,8 @@ void LunarLander::reset_model(uint64_t seed, float* obs) {
     for (int i = 0; i < kChunks; ++i) {
         const double before = i == 0 ? height[kChunks] : height[i - 1];
         smooth_y[i] = 0.33 * (before + height[i] + height[i + 1]);
+        w.terrain[i][0] = chunk_x[i];
+        w.terrain[i][1] = smooth_y[i];
     }
     b2BodyDef moon_def;
     w.moon = w.world.CreateBody(&moon_def);
@@ -317,6 +321,42 @@ StepResult LunarLander::physics_step(double main, double lateral, bool continuou
         r.reward = +100;
     }
     return r;
+}
+
+void LunarLander::draw(uint8_t* rgb, int32_t width, int32_t height) const {
+    // Gymnasium's picture: black sky over white ground, the pad's two
+    // flags, the lander and legs in its purple and grey.
+    const World& w = *world_;
+    Canvas canvas(width, height, kW, kH);
+    canvas.clear({255, 255, 255});
+    for (int i = 0; i + 1 < kChunks; ++i) {
+        const double sky[] = {w.terrain[i][0],     w.terrain[i][1],
+                              w.terrain[i + 1][0], w.terrain[i + 1][1],
+                              w.terrain[i + 1][0], kH,
+                              w.terrain[i][0],     kH};
+        canvas.polygon(sky, 4, {0, 0, 0});
+    }
+    const double pixel = kW / kViewportW;  // world units per pixel of the 600 px view
+    for (const double x : {w.terrain[kChunks / 2 - 1][0], w.terrain[kChunks / 2 + 1][0]}) {
+        const double top = w.helipad_y + 50 * pixel;
+        canvas.line(x, w.helipad_y, x, top, {255, 255, 255}, pixel);
+        const double flag[] = {x, top, x, top - 10 * pixel, x + 25 * pixel, top - 5 * pixel};
+        canvas.polygon(flag, 3, {204, 204, 0});
+    }
+    for (const b2Body* body : {w.lander, w.legs[0], w.legs[1]}) {
+        for (const b2Fixture* fx = body->GetFixtureList(); fx != nullptr; fx = fx->GetNext()) {
+            const auto* poly = static_cast<const b2PolygonShape*>(fx->GetShape());
+            double xy[2 * b2_maxPolygonVertices];
+            for (int v = 0; v < poly->m_count; ++v) {
+                const b2Vec2 p = b2Mul(body->GetTransform(), poly->m_vertices[v]);
+                xy[2 * v] = static_cast<double>(p.x);
+                xy[2 * v + 1] = static_cast<double>(p.y);
+            }
+            canvas.polygon(xy, poly->m_count, {128, 102, 230});
+            canvas.polygon_outline(xy, poly->m_count, {77, 77, 128}, pixel);
+        }
+    }
+    canvas.read_rgb(rgb);
 }
 
 namespace {

@@ -192,6 +192,11 @@ static void test_custom_env(void) {
     w.fail_next_step = 0;
     CHECK_STATUS(pidail_env_step_discrete(env, 0, obs, 1, &r), PIDAIL_ESTATE);
     CHECK_STATUS(pidail_env_get_state(env, NULL, 0, &len), PIDAIL_EUNSUPPORTED);
+    {
+        uint8_t rgb[12];
+        REQUIRE_STATUS(pidail_env_reset(env, 1, obs, 1), PIDAIL_OK);
+        CHECK_STATUS(pidail_env_render(env, rgb, sizeof rgb, 2, 2), PIDAIL_EUNSUPPORTED);
+    }
     pidail_env_free(env);
     CHECK(w.destroyed == 1);
 }
@@ -249,11 +254,43 @@ static void test_vector_env_matches_single_envs(void) {
     pidail_vec_env_free(NULL);
 }
 
+static void test_render(void) {
+    static uint8_t rgb[600 * 400 * 3];
+    pidail_env* env = NULL;
+    float obs[8];
+    REQUIRE_STATUS(pidail_env_make("CartPole-v1", NULL, &env), PIDAIL_OK);
+    CHECK_STATUS(pidail_env_render(env, rgb, sizeof rgb, 600, 400), PIDAIL_ESTATE);
+    REQUIRE_STATUS(pidail_env_reset(env, 0, obs, 4), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_env_render(env, rgb, sizeof rgb, 600, 400), PIDAIL_OK);
+    /* White background; the black cart, its top 100 px above the bottom edge. */
+    CHECK(rgb[0] == 255 && rgb[1] == 255 && rgb[2] == 255);
+    {
+        const size_t at = ((size_t)305 * 600 + 280) * 3;
+        CHECK(rgb[at] == 0 && rgb[at + 1] == 0 && rgb[at + 2] == 0);
+    }
+    CHECK_STATUS(pidail_env_render(env, rgb, 600 * 400 * 3 - 1, 600, 400), PIDAIL_ESHAPE);
+    CHECK_MESSAGE_HAS("capacity is 719999");
+    CHECK_STATUS(pidail_env_render(env, rgb, sizeof rgb, 0, 400), PIDAIL_EINVAL);
+    CHECK_STATUS(pidail_env_render(env, rgb, sizeof rgb, 9000, 10), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("each must be 1 .. 8192");
+    REQUIRE_STATUS(pidail_env_render(env, rgb, sizeof rgb, 60, 40), PIDAIL_OK);
+    pidail_env_free(env);
+
+    REQUIRE_STATUS(pidail_env_make("LunarLander-v3", NULL, &env), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_env_reset(env, 1, obs, 8), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_env_render(env, rgb, sizeof rgb, 600, 400), PIDAIL_OK);
+    /* Black sky at the top, white ground at the bottom. */
+    CHECK(rgb[(5 * 600 + 5) * 3] == 0 && rgb[(5 * 600 + 5) * 3 + 1] == 0);
+    CHECK(rgb[(395 * 600 + 5) * 3] == 255 && rgb[(395 * 600 + 5) * 3 + 2] == 255);
+    pidail_env_free(env);
+}
+
 int main(void) {
     RUN(test_cartpole_basics);
     RUN(test_make_errors);
     RUN(test_state_round_trip);
     RUN(test_custom_env);
     RUN(test_vector_env_matches_single_envs);
+    RUN(test_render);
     return check_summary();
 }

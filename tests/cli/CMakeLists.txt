@@ -28,3 +28,12 @@ add_test(NAME cli.demo_bad_episodes COMMAND ${_pidail} demo --episodes 0)
 set_tests_properties(cli.demo_bad_episodes PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.version COMMAND ${_pidail} version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^pidail ${PROJECT_VERSION} \\(ABI [0-9]+\\)")
+
+# render: an episode of a built-in env with its expert, one PNG per frame.
+add_test(NAME cli.render_cartpole COMMAND ${_pidail} render CartPole-v1 --frames 5 --size 120x80 --out ${_out}/frames)
+set_tests_properties(cli.render_cartpole PROPERTIES
+  PASS_REGULAR_EXPRESSION "wrote 5 frames \\(120 x 80\\) of CartPole-v1, seed 0")
+add_test(NAME cli.render_unknown_env COMMAND ${_pidail} render Pong-v5 --out ${_out}/frames)
+set_tests_properties(cli.render_unknown_env PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.render_bad_size COMMAND ${_pidail} render CartPole-v1 --size 10by10)
+set_tests_properties(cli.render_bad_size PROPERTIES WILL_FAIL TRUE)
