@@ -55,6 +55,34 @@ void CartPole::reset_model(uint64_t seed, float* obs) {
 }
 
 StepResult CartPole::step_model(const float* /*continuous*/, int32_t action, float* obs) {
+    return physics_step(action, obs);
+}
+
+void CartPole::step_copies(CartPole* const* envs, int64_t begin, int64_t end, const float* actions, float* obs,
+                           double* rewards, uint8_t* terminated, uint8_t* truncated, uint8_t* needs_reset) {
+    for (int64_t i = begin; i < end; ++i) {
+        CartPole& e = *envs[i];
+        float* o = obs + i * 4;
+        if (needs_reset[i] != 0) {
+            e.reset(kSeedNone, o);
+            needs_reset[i] = 0;
+            rewards[i] = 0.0;
+            terminated[i] = 0;
+            truncated[i] = 0;
+            continue;
+        }
+        if (!e.running()) fail(ErrorKind::state, "the environment was never reset: reset it first");
+        // The physics inlined here, without the virtual call and the checks
+        // the caller has already made; the same arithmetic, so the same bits.
+        const StepResult r = e.account_step(e.physics_step(static_cast<int32_t>(actions[i]), o));
+        rewards[i] = r.reward;
+        terminated[i] = r.terminated ? 1 : 0;
+        truncated[i] = r.truncated ? 1 : 0;
+        needs_reset[i] = r.terminated || r.truncated ? 1 : 0;
+    }
+}
+
+StepResult CartPole::physics_step(int32_t action, float* obs) {
     double x = state_[0];
     double x_dot = state_[1];
     double theta = state_[2];

@@ -27,6 +27,13 @@ public:
     // The float64 state (x, x_dot, theta, theta_dot).
     const double* physics() const { return state_; }
 
+    // The vector env's fast path: steps copies [begin, end) of `envs` with
+    // the already checked actions (one float index each), resetting those
+    // flagged in needs_reset instead, exactly as stepping them one by one
+    // would. Error(state) for a copy that was never reset.
+    static void step_copies(CartPole* const* envs, int64_t begin, int64_t end, const float* actions, float* obs,
+                            double* rewards, uint8_t* terminated, uint8_t* truncated, uint8_t* needs_reset);
+
 protected:
     void reset_model(uint64_t seed, float* obs) override;
     StepResult step_model(const float* continuous, int32_t discrete, float* obs) override;
@@ -37,6 +44,7 @@ protected:
 
 private:
     void observe(float* obs) const;
+    StepResult physics_step(int32_t action, float* obs);
 
     CartPoleOptions options_;
     NumpyPcg64 rng_;

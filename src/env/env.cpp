@@ -34,6 +34,10 @@ StepResult Env::run_model(const float* continuous, int32_t discrete, float* obs)
         phase_ = Phase::ended;  // the model's state is unknown now
         throw;
     }
+    return account_step(r);
+}
+
+StepResult Env::account_step(StepResult r) {
     ++elapsed_;
     if (max_episode_steps_ > 0 && elapsed_ >= max_episode_steps_) r.truncated = true;
     if (r.terminated || r.truncated) phase_ = Phase::ended;

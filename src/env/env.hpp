@@ -77,6 +77,12 @@ public:
     size_t state_size() const { return model_state_size() + 2; }
 
 protected:
+    // For models that step many copies in a batch (the vector env's fast
+    // path): whether an episode is running, and the bookkeeping every step
+    // ends with (elapsed steps, the time limit, the phase).
+    bool running() const { return phase_ == Phase::running; }
+    StepResult account_step(StepResult r);
+
     virtual void reset_model(uint64_t seed, float* obs) = 0;
     // `continuous` is the action for box spaces (dim values), `discrete` the
     // index for discrete spaces; both already checked against the space.

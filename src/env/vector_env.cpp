@@ -24,7 +24,16 @@ int threads_for(int32_t requested, size_t copies) {
 }  // namespace
 
 VectorEnv::VectorEnv(std::vector<std::unique_ptr<Env>> envs, int32_t threads)
-    : envs_(std::move(envs)), needs_reset_(envs_.size(), 0), pool_(threads_for(threads, envs_.size())) {}
+    : envs_(std::move(envs)), needs_reset_(envs_.size(), 0), pool_(threads_for(threads, envs_.size())) {
+    for (const std::unique_ptr<Env>& e : envs_) {
+        auto* c = dynamic_cast<CartPole*>(e.get());
+        if (c == nullptr) {
+            cartpoles_.clear();
+            break;
+        }
+        cartpoles_.push_back(c);
+    }
+}
 
 void VectorEnv::reset(uint64_t seed, float* obs) {
     const int32_t dim = envs_.front()->obs_dim();
@@ -50,6 +59,13 @@ void VectorEnv::step(const float* actions, float* obs, double* rewards, uint8_t*
         if (needs_reset_[static_cast<size_t>(i)] != 0 || first.action_valid(a)) continue;
         const std::string name = message("actions[", i * action_size, " ..]: action");
         envs_[static_cast<size_t>(i)]->check_action(a, static_cast<size_t>(action_size), name.c_str());
+    }
+    if (!cartpoles_.empty()) {
+        for_each_share([&](int64_t begin, int64_t end) {
+            CartPole::step_copies(cartpoles_.data(), begin, end, actions, obs, rewards, terminated, truncated,
+                                  needs_reset_.data());
+        });
+        return;
     }
     for_each_copy([&](int64_t i) {
         Env& e = *envs_[static_cast<size_t>(i)];

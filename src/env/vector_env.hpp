@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/spin_pool.hpp"
+#include "env/cartpole.hpp"
 #include "env/env.hpp"
 
 namespace pidail {
@@ -33,16 +34,21 @@ public:
 
 private:
     std::vector<std::unique_ptr<Env>> envs_;
+    std::vector<CartPole*> cartpoles_;  // all the copies when they are CartPoles: the fast path
     std::vector<uint8_t> needs_reset_;
     SpinPool pool_;
+    // body(begin, end) for each thread's contiguous share of the copies.
+    template <class Body>
+    void for_each_share(const Body& body) {
+        const auto n = static_cast<int64_t>(envs_.size());
+        const int64_t parts = pool_.size();
+        pool_.run([&](int part) { body(n * part / parts, n * (part + 1) / parts); });
+    }
     // body(i) for every copy, each thread a contiguous share.
     template <class Body>
     void for_each_copy(const Body& body) {
-        const auto n = static_cast<int64_t>(envs_.size());
-        const int64_t parts = pool_.size();
-        pool_.run([&](int part) {
-            const int64_t end = n * (part + 1) / parts;
-            for (int64_t i = n * part / parts; i < end; ++i) body(i);
+        for_each_share([&](int64_t begin, int64_t end) {
+            for (int64_t i = begin; i < end; ++i) body(i);
         });
     }
     bool was_reset_ = false;
