@@ -46,6 +46,9 @@ add_library(pidail_internal STATIC
   env/registry.cpp
   env/space.cpp
   env/vector_env.cpp
+  nn/adam.cpp
+  nn/losses.cpp
+  nn/mlp.cpp
   prune/dispersion.cpp
   prune/episode_values.cpp
   prune/group_measures.cpp
@@ -65,7 +68,8 @@ target_include_directories(pidail_internal PUBLIC
   ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pidail_internal
   PUBLIC Threads::Threads
-  PRIVATE pidail_warnings box2d::box2d PkgConfig::PIDAIL_CAIRO Eigen3::Eigen PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
+  PUBLIC Eigen3::Eigen
+  PRIVATE pidail_warnings box2d::box2d PkgConfig::PIDAIL_CAIRO PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
 target_compile_definitions(pidail_internal PUBLIC PIDAIL_BUILDING_LIBRARY)
 
 # The shared library: the C shims over pidail_internal. Only pidail_* is

@@ -1,0 +1,209 @@
+#include "nn/mlp.hpp"
+
+#include <Eigen/QR>
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace pidail {
+
+namespace {
+
+template <class T>
+void activate(Activation a, Eigen::Ref<typename BasicMlp<T>::Matrix> z) {
+    if (a == Activation::tanh) {
+        z = z.array().tanh();
+    } else {
+        z = z.array().max(T(0));
+    }
+}
+
+// Multiplies the gradient by the activation's derivative, from the
+// activated values (tanh' = 1 - y^2, relu' = [y > 0]).
+template <class T>
+void activation_backward(Activation a, const typename BasicMlp<T>::Matrix& y, typename BasicMlp<T>::Matrix& g) {
+    if (a == Activation::tanh) {
+        g.array() *= T(1) - y.array().square();
+    } else {
+        g.array() *= (y.array() > T(0)).template cast<T>();
+    }
+}
+
+double standard_normal(Rng& rng) {
+    // Box-Muller: one value per call, from two uniforms in (0, 1].
+    const double u1 = 1.0 - rng.uniform01();
+    const double u2 = rng.uniform01();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+}
+
+}  // namespace
+
+template <class T>
+BasicMlp<T>::BasicMlp(std::vector<int32_t> sizes, Activation activation)
+    : sizes_(std::move(sizes)), activation_(activation) {
+    if (sizes_.size() < 2) fail(ErrorKind::invalid_argument, "a network needs an input and an output size");
+    constexpr int32_t kMaxWidth = 1 << 16;
+    for (size_t i = 0; i < sizes_.size(); ++i) {
+        if (sizes_[i] < 1 || sizes_[i] > kMaxWidth) {
+            fail(ErrorKind::invalid_argument, "layer size ", i, " is ", sizes_[i], "; expected 1 .. ", kMaxWidth);
+        }
+    }
+    allocate();
+}
+
+template <class T>
+void BasicMlp<T>::allocate() {
+    offsets_.clear();
+    int64_t total = 0;
+    for (int l = 0; l < layers(); ++l) {
+        offsets_.push_back(total);
+        total += static_cast<int64_t>(sizes_[static_cast<size_t>(l) + 1]) * (sizes_[static_cast<size_t>(l)] + 1);
+    }
+    params_.assign(static_cast<size_t>(total), T(0));
+    grads_.assign(static_cast<size_t>(total), T(0));
+}
+
+template <class T>
+typename BasicMlp<T>::MatrixMap BasicMlp<T>::weights(int l) {
+    return MatrixMap(params_.data() + offsets_[static_cast<size_t>(l)], sizes_[static_cast<size_t>(l) + 1],
+                     sizes_[static_cast<size_t>(l)]);
+}
+
+template <class T>
+typename BasicMlp<T>::ConstMatrixMap BasicMlp<T>::weights(int l) const {
+    return ConstMatrixMap(params_.data() + offsets_[static_cast<size_t>(l)], sizes_[static_cast<size_t>(l) + 1],
+                          sizes_[static_cast<size_t>(l)]);
+}
+
+template <class T>
+typename BasicMlp<T>::VectorMap BasicMlp<T>::biases(int l) {
+    const int64_t out = sizes_[static_cast<size_t>(l) + 1];
+    return VectorMap(params_.data() + offsets_[static_cast<size_t>(l)] + out * sizes_[static_cast<size_t>(l)], out);
+}
+
+template <class T>
+typename BasicMlp<T>::ConstVectorMap BasicMlp<T>::biases(int l) const {
+    const int64_t out = sizes_[static_cast<size_t>(l) + 1];
+    return ConstVectorMap(params_.data() + offsets_[static_cast<size_t>(l)] + out * sizes_[static_cast<size_t>(l)],
+                          out);
+}
+
+template <class T>
+void BasicMlp<T>::initialise(Init init, Rng& rng, T output_gain) {
+    for (int l = 0; l < layers(); ++l) {
+        const int64_t out = sizes_[static_cast<size_t>(l) + 1];
+        const int64_t in = sizes_[static_cast<size_t>(l)];
+        MatrixMap w = weights(l);
+        biases(l).setZero();
+        if (init == Init::xavier) {
+            const double bound = std::sqrt(6.0 / static_cast<double>(in + out));
+            for (int64_t j = 0; j < in; ++j) {
+                for (int64_t i = 0; i < out; ++i) w(i, j) = static_cast<T>(bound * (2.0 * rng.uniform01() - 1.0));
+            }
+            continue;
+        }
+        if (init == Init::he) {
+            const double sd = std::sqrt(2.0 / static_cast<double>(in));
+            for (int64_t j = 0; j < in; ++j) {
+                for (int64_t i = 0; i < out; ++i) w(i, j) = static_cast<T>(sd * standard_normal(rng));
+            }
+            continue;
+        }
+        // Orthogonal, as torch.nn.init.orthogonal_: QR of a Gaussian matrix
+        // of the taller shape, signs fixed by R's diagonal, transposed if wide.
+        const int64_t rows = std::max(out, in);
+        const int64_t cols = std::min(out, in);
+        Eigen::MatrixXd g(rows, cols);
+        for (int64_t j = 0; j < cols; ++j) {
+            for (int64_t i = 0; i < rows; ++i) g(i, j) = standard_normal(rng);
+        }
+        const Eigen::HouseholderQR<Eigen::MatrixXd> qr(g);
+        Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(rows, cols);
+        const Eigen::MatrixXd r = qr.matrixQR().topRows(cols).template triangularView<Eigen::Upper>();
+        for (int64_t j = 0; j < cols; ++j) {
+            if (r(j, j) < 0) q.col(j) = -q.col(j);
+        }
+        const double gain = l + 1 == layers() ? static_cast<double>(output_gain) : std::sqrt(2.0);
+        if (out >= in) {
+            w = (gain * q).template cast<T>();
+        } else {
+            w = (gain * q.transpose()).template cast<T>();
+        }
+    }
+}
+
+template <class T>
+const typename BasicMlp<T>::Matrix& BasicMlp<T>::forward(const Eigen::Ref<const Matrix>& x) {
+    if (x.rows() != inputs()) {
+        fail(ErrorKind::shape, "the batch has ", x.rows(), " features but the network takes ", inputs());
+    }
+    activations_.resize(static_cast<size_t>(layers()) + 1);
+    activations_[0] = x;
+    for (int l = 0; l < layers(); ++l) {
+        Matrix& y = activations_[static_cast<size_t>(l) + 1];
+        y.noalias() = weights(l) * activations_[static_cast<size_t>(l)];
+        y.colwise() += biases(l);
+        if (l + 1 < layers()) activate<T>(activation_, y);
+    }
+    return activations_.back();
+}
+
+template <class T>
+void BasicMlp<T>::backward(const Eigen::Ref<const Matrix>& d_output, Matrix* d_input) {
+    if (activations_.empty() || d_output.rows() != outputs() || d_output.cols() != activations_.back().cols()) {
+        fail(ErrorKind::state, "backward needs the gradient of the last forward batch's outputs");
+    }
+    delta_ = d_output;
+    for (int l = layers() - 1; l >= 0; --l) {
+        const Matrix& in = activations_[static_cast<size_t>(l)];
+        MatrixMap dw(grads_.data() + offsets_[static_cast<size_t>(l)], sizes_[static_cast<size_t>(l) + 1],
+                     sizes_[static_cast<size_t>(l)]);
+        VectorMap db(grads_.data() + offsets_[static_cast<size_t>(l)] + dw.size(), dw.rows());
+        dw.noalias() = delta_ * in.transpose();
+        db = delta_.rowwise().sum();
+        if (l == 0 && d_input == nullptr) break;
+        Matrix back = weights(l).transpose() * delta_;
+        if (l > 0) activation_backward<T>(activation_, in, back);
+        if (l == 0) {
+            *d_input = std::move(back);
+        } else {
+            delta_ = std::move(back);
+        }
+    }
+}
+
+template <class T>
+int64_t BasicMlp<T>::scratch_size() const {
+    int64_t widest = 0;
+    for (const int32_t s : sizes_) widest = std::max<int64_t>(widest, s);
+    return 2 * widest;
+}
+
+template <class T>
+void BasicMlp<T>::forward_one(const T* x, T* y, T* scratch) const {
+    const int64_t widest = scratch_size() / 2;
+    T* a = scratch;
+    T* b = scratch + widest;
+    const T* in = x;
+    for (int l = 0; l < layers(); ++l) {
+        const int64_t out = sizes_[static_cast<size_t>(l) + 1];
+        T* dst = l + 1 == layers() ? y : (l % 2 == 0 ? a : b);
+        Eigen::Map<Vector> o(dst, out);
+        o.noalias() = weights(l) * ConstVectorMap(in, sizes_[static_cast<size_t>(l)]);
+        o += biases(l);
+        if (l + 1 < layers()) {
+            if (activation_ == Activation::tanh) {
+                o = o.array().tanh();
+            } else {
+                o = o.array().max(T(0));
+            }
+        }
+        in = dst;
+    }
+}
+
+template class BasicMlp<float>;
+template class BasicMlp<double>;
+
+}  // namespace pidail
