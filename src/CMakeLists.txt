@@ -59,6 +59,9 @@ add_library(pidail_internal STATIC
   prune/thinning.cpp
   prune/thresholds.cpp
 )
+# The network's matrix products go to BLAS (Debian's OpenBLAS picks its
+# kernels for the CPU at run time: AVX2, AVX-512), the rest stays Eigen.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/nn/mlp.cpp PROPERTIES COMPILE_DEFINITIONS EIGEN_USE_BLAS)
 # Environments reproduce Gymnasium's float64 arithmetic operation for
 # operation: no fused multiply-add contraction (and never fast-math).
 file(GLOB _pidail_env_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/env/*.cpp)
@@ -69,7 +72,7 @@ target_include_directories(pidail_internal PUBLIC
 target_link_libraries(pidail_internal
   PUBLIC Threads::Threads
   PUBLIC Eigen3::Eigen
-  PRIVATE pidail_warnings box2d::box2d PkgConfig::PIDAIL_CAIRO PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
+  PRIVATE pidail_warnings BLAS::BLAS box2d::box2d PkgConfig::PIDAIL_CAIRO PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
 target_compile_definitions(pidail_internal PUBLIC PIDAIL_BUILDING_LIBRARY)
 
 # The shared library: the C shims over pidail_internal. Only pidail_* is

@@ -29,11 +29,16 @@ void BasicAdam<T>::step(std::vector<T>& params, std::vector<T>& grads) {
     const auto sqrt_c2 = static_cast<T>(std::sqrt(correction2));
     const auto eps = static_cast<T>(options_.epsilon);
     const size_t n = params.size();
+    // Distinct arrays (restrict) so that the loop vectorises.
+    T* __restrict p = params.data();
+    const T* __restrict gr = grads.data();
+    T* __restrict m = m_.data();
+    T* __restrict v = v_.data();
     for (size_t i = 0; i < n; ++i) {
-        const T g = wd != T(0) ? grads[i] + wd * params[i] : grads[i];
-        m_[i] = b1 * m_[i] + (T(1) - b1) * g;
-        v_[i] = b2 * v_[i] + (T(1) - b2) * g * g;
-        params[i] -= step_size * m_[i] / (std::sqrt(v_[i]) / sqrt_c2 + eps);
+        const T g = gr[i] + wd * p[i];
+        m[i] = b1 * m[i] + (T(1) - b1) * g;
+        v[i] = b2 * v[i] + (T(1) - b2) * g * g;
+        p[i] -= step_size * m[i] / (std::sqrt(v[i]) / sqrt_c2 + eps);
     }
 }
 

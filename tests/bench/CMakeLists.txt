@@ -23,3 +23,8 @@ add_test(NAME bench.prune_smoke
 add_executable(bench_env env_bench.cpp)
 target_link_libraries(bench_env PRIVATE pidail pidail_warnings benchmark::benchmark)
 add_test(NAME bench.env_smoke COMMAND bench_env --benchmark_filter=BM_CartPoleStep --benchmark_min_time=0.01)
+
+# Neural-network training steps and batch-1 inference (internal API).
+add_executable(bench_nn nn_bench.cpp)
+target_link_libraries(bench_nn PRIVATE pidail_internal pidail_warnings benchmark::benchmark)
+add_test(NAME bench.nn_smoke COMMAND bench_nn --benchmark_filter=BM_ActOne --benchmark_min_time=0.01)
