@@ -47,6 +47,7 @@ add_library(pidail_internal STATIC
   env/space.cpp
   env/vector_env.cpp
   nn/adam.cpp
+  nn/fast_tanh.cpp
   nn/losses.cpp
   nn/mlp.cpp
   prune/dispersion.cpp
@@ -62,6 +63,9 @@ add_library(pidail_internal STATIC
 # The network's matrix products go to BLAS (Debian's OpenBLAS picks its
 # kernels for the CPU at run time: AVX2, AVX-512), the rest stays Eigen.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/nn/mlp.cpp PROPERTIES COMPILE_DEFINITIONS EIGEN_USE_BLAS)
+# Adam's square roots vectorise only when they need not set errno (nothing
+# here reads it).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/nn/adam.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 # Environments reproduce Gymnasium's float64 arithmetic operation for
 # operation: no fused multiply-add contraction (and never fast-math).
 file(GLOB _pidail_env_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/env/*.cpp)

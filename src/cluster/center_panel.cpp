@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "cluster/simd.hpp"
+#include "core/simd.hpp"
 
 namespace pidail {
 namespace {

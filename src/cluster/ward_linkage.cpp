@@ -14,7 +14,7 @@
 #include <limits>
 
 #include "cluster/linkage_algorithms.hpp"
-#include "cluster/simd.hpp"
+#include "core/simd.hpp"
 #include "core/thread_pool.hpp"
 
 namespace pidail {

@@ -4,6 +4,25 @@
 
 namespace pidail {
 
+namespace {
+
+// The element-wise update, compiled for AVX-512, AVX2 and the baseline
+// (chosen at load time): with square roots and divisions per parameter it
+// is a tenth of a small network's step.
+template <class T>
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void adam_update(
+    T* __restrict p, const T* __restrict gr, T* __restrict m, T* __restrict v, size_t n, T b1, T b2, T wd, T step_size,
+    T sqrt_c2, T eps) {
+    for (size_t i = 0; i < n; ++i) {
+        const T g = gr[i] + wd * p[i];
+        m[i] = b1 * m[i] + (T(1) - b1) * g;
+        v[i] = b2 * v[i] + (T(1) - b2) * g * g;
+        p[i] -= step_size * m[i] / (std::sqrt(v[i]) / sqrt_c2 + eps);
+    }
+}
+
+}  // namespace
+
 template <class T>
 BasicAdam<T>::BasicAdam(int64_t parameters, const AdamOptions& options)
     : options_(options), m_(static_cast<size_t>(parameters), T(0)), v_(static_cast<size_t>(parameters), T(0)) {}
@@ -28,18 +47,8 @@ void BasicAdam<T>::step(std::vector<T>& params, std::vector<T>& grads) {
     const auto step_size = static_cast<T>(options_.learning_rate / correction1);
     const auto sqrt_c2 = static_cast<T>(std::sqrt(correction2));
     const auto eps = static_cast<T>(options_.epsilon);
-    const size_t n = params.size();
-    // Distinct arrays (restrict) so that the loop vectorises.
-    T* __restrict p = params.data();
-    const T* __restrict gr = grads.data();
-    T* __restrict m = m_.data();
-    T* __restrict v = v_.data();
-    for (size_t i = 0; i < n; ++i) {
-        const T g = gr[i] + wd * p[i];
-        m[i] = b1 * m[i] + (T(1) - b1) * g;
-        v[i] = b2 * v[i] + (T(1) - b2) * g * g;
-        p[i] -= step_size * m[i] / (std::sqrt(v[i]) / sqrt_c2 + eps);
-    }
+    adam_update<T>(params.data(), grads.data(), m_.data(), v_.data(), params.size(), b1, b2, wd, step_size, sqrt_c2,
+                   eps);
 }
 
 template class BasicAdam<float>;

@@ -1,5 +1,6 @@
 #include "nn/losses.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pidail {
@@ -22,14 +23,24 @@ LossMatrix<T> log_softmax(const LossMatrix<T>& z) {
 
 template <class T>
 T cross_entropy(const LossMatrix<T>& logits, const int32_t* targets, T scale, LossMatrix<T>& grad) {
-    const LossMatrix<T> lp = log_softmax(logits);
+    // Plain loops over each column: with a handful of classes, Eigen's
+    // per-column expressions cost more than the arithmetic.
+    const Eigen::Index k = logits.rows();
     const auto n = static_cast<T>(logits.cols());
+    const T w = scale / n;
     T loss = 0;
     for (Eigen::Index j = 0; j < logits.cols(); ++j) {
-        loss -= lp(targets[j], j);
+        const T* z = logits.data() + j * k;
+        T* g = grad.data() + j * k;
+        T top = z[0];
+        for (Eigen::Index i = 1; i < k; ++i) top = std::max(top, z[i]);
+        T sum = 0;
+        for (Eigen::Index i = 0; i < k; ++i) sum += std::exp(z[i] - top);
+        const T log_sum = std::log(sum);
+        loss -= z[targets[j]] - top - log_sum;
         // d/dz of -log p[target] = p - onehot.
-        grad.col(j) += (scale / n) * lp.col(j).array().exp().matrix();
-        grad(targets[j], j) -= scale / n;
+        for (Eigen::Index i = 0; i < k; ++i) g[i] += w * std::exp(z[i] - top - log_sum);
+        g[targets[j]] -= w;
     }
     return loss / n;
 }

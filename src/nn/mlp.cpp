@@ -3,19 +3,26 @@
 #include <Eigen/QR>
 
 #include <cmath>
+#include <type_traits>
 
 #include "core/error.hpp"
+#include "nn/fast_tanh.hpp"
 
 namespace pidail {
 
 namespace {
 
+// In place on contiguous values. Float networks use the vectorised tanh
+// (built per ISA); double ones (the gradient checks) Eigen's.
 template <class T>
-void activate(Activation a, Eigen::Ref<typename BasicMlp<T>::Matrix> z) {
-    if (a == Activation::tanh) {
-        z = z.array().tanh();
+void activate_values(Activation a, T* z, int64_t n) {
+    Eigen::Map<Eigen::Array<T, Eigen::Dynamic, 1>> v(z, n);
+    if (a == Activation::relu) {
+        v = v.max(T(0));
+    } else if constexpr (std::is_same_v<T, float>) {
+        fast_tanh(z, n);
     } else {
-        z = z.array().max(T(0));
+        v = v.tanh();
     }
 }
 
@@ -23,7 +30,13 @@ void activate(Activation a, Eigen::Ref<typename BasicMlp<T>::Matrix> z) {
 // activated values (tanh' = 1 - y^2, relu' = [y > 0]).
 template <class T>
 void activation_backward(Activation a, const typename BasicMlp<T>::Matrix& y, typename BasicMlp<T>::Matrix& g) {
-    if (a == Activation::tanh) {
+    if constexpr (std::is_same_v<T, float>) {
+        if (a == Activation::tanh) {
+            tanh_backward(y.data(), g.data(), g.size());
+        } else {
+            relu_backward(y.data(), g.data(), g.size());
+        }
+    } else if (a == Activation::tanh) {
         g.array() *= T(1) - y.array().square();
     } else {
         g.array() *= (y.array() > T(0)).template cast<T>();
@@ -144,7 +157,7 @@ const typename BasicMlp<T>::Matrix& BasicMlp<T>::forward(const Eigen::Ref<const 
         Matrix& y = activations_[static_cast<size_t>(l) + 1];
         y.noalias() = weights(l) * activations_[static_cast<size_t>(l)];
         y.colwise() += biases(l);
-        if (l + 1 < layers()) activate<T>(activation_, y);
+        if (l + 1 < layers()) activate_values<T>(activation_, y.data(), y.size());
     }
     return activations_.back();
 }
@@ -155,6 +168,7 @@ void BasicMlp<T>::backward(const Eigen::Ref<const Matrix>& d_output, Matrix* d_i
         fail(ErrorKind::state, "backward needs the gradient of the last forward batch's outputs");
     }
     delta_ = d_output;
+    back_.resize(2);
     for (int l = layers() - 1; l >= 0; --l) {
         const Matrix& in = activations_[static_cast<size_t>(l)];
         MatrixMap dw(grads_.data() + offsets_[static_cast<size_t>(l)], sizes_[static_cast<size_t>(l) + 1],
@@ -163,12 +177,14 @@ void BasicMlp<T>::backward(const Eigen::Ref<const Matrix>& d_output, Matrix* d_i
         dw.noalias() = delta_ * in.transpose();
         db = delta_.rowwise().sum();
         if (l == 0 && d_input == nullptr) break;
-        Matrix back = weights(l).transpose() * delta_;
+        // Into a kept buffer: no allocation per step once sizes settle.
+        Matrix& back = back_[static_cast<size_t>(l % 2)];
+        back.noalias() = weights(l).transpose() * delta_;
         if (l > 0) activation_backward<T>(activation_, in, back);
         if (l == 0) {
-            *d_input = std::move(back);
+            *d_input = back;
         } else {
-            delta_ = std::move(back);
+            delta_.swap(back);
         }
     }
 }
@@ -192,13 +208,7 @@ void BasicMlp<T>::forward_one(const T* x, T* y, T* scratch) const {
         Eigen::Map<Vector> o(dst, out);
         o.noalias() = weights(l) * ConstVectorMap(in, sizes_[static_cast<size_t>(l)]);
         o += biases(l);
-        if (l + 1 < layers()) {
-            if (activation_ == Activation::tanh) {
-                o = o.array().tanh();
-            } else {
-                o = o.array().max(T(0));
-            }
-        }
+        if (l + 1 < layers()) activate_values<T>(activation_, dst, out);
         in = dst;
     }
 }

@@ -79,6 +79,7 @@ private:
     // The last forward batch: inputs, and each layer's activated outputs.
     std::vector<Matrix> activations_;
     Matrix delta_;
+    std::vector<Matrix> back_;
 };
 
 using Mlp = BasicMlp<float>;

@@ -1,4 +1,4 @@
-// The SIMD vocabulary of the clustering kernels: GCC/Clang vector
+// The SIMD vocabulary of the hot kernels (clustering, network activations): GCC/Clang vector
 // extensions, which lower to AVX2 and FMA in the x86-64-v3 clone of a
 // kernel (target_clones) and to pairs of SSE2 operations in the baseline
 // one; the clone is chosen once, at load time, by CPU.
