@@ -46,6 +46,9 @@ add_library(pidail_internal STATIC
   env/registry.cpp
   env/space.cpp
   env/vector_env.cpp
+  learn/bc.cpp
+  learn/evaluate.cpp
+  learn/mlp_policy.cpp
   nn/adam.cpp
   nn/fast_tanh.cpp
   nn/losses.cpp

@@ -11,20 +11,8 @@ namespace pidail {
 namespace {
 
 void check_compatible(const Env& env, const Policy& p, const NoiseOptions& noise) {
+    check_policy_fits(p, env);
     const Space& a = env.action_space();
-    const Space& b = p.action_space();
-    if (p.obs_dim() != env.obs_dim()) {
-        fail(ErrorKind::shape, "the demonstrator takes observations of ", p.obs_dim(),
-             " values but the environment's have ", env.obs_dim());
-    }
-    if (a.kind != b.kind || a.size() != b.size() || (a.kind == SpaceKind::discrete && a.n != b.n)) {
-        fail(ErrorKind::shape, "the demonstrator acts in ", b.describe(), " but the environment's actions are ",
-             a.describe());
-    }
-    if (env.max_episode_steps() <= 0) {
-        fail(ErrorKind::invalid_argument, "the environment has no time limit (max_episode_steps 0), so an episode ",
-             "might never end; give it one");
-    }
     if (noise.kind == NoiseKind::epsilon) {
         if (!(noise.epsilon >= 0.0 && noise.epsilon <= 1.0)) {
             fail(ErrorKind::invalid_argument, "noise epsilon is ", noise.epsilon, "; expected 0 .. 1");

@@ -34,4 +34,11 @@ private:
     Space action_;
 };
 
+class Env;
+
+// Whether `policy` can act in `env`: the same observation size and action
+// space (Error(shape) otherwise), and a time limit so that an episode ends
+// (Error(invalid_argument)). Rolling out and evaluating check this first.
+void check_policy_fits(const Policy& policy, const Env& env);
+
 }  // namespace pidail

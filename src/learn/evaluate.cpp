@@ -1,0 +1,38 @@
+#include "learn/evaluate.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace pidail {
+
+EvalResult evaluate(const Policy& policy, Env& env, int32_t episodes, uint64_t seed) {
+    if (episodes < 1) fail(ErrorKind::invalid_argument, "episodes is ", episodes, "; expected >= 1");
+    check_policy_fits(policy, env);
+    std::vector<float> obs(static_cast<size_t>(env.obs_dim()));
+    std::vector<float> action(static_cast<size_t>(env.action_space().size()));
+    std::vector<double> returns;
+    double steps = 0.0;
+    for (int32_t e = 0; e < episodes; ++e) {
+        env.reset(seed + static_cast<uint64_t>(e), obs.data());
+        double total = 0.0;
+        while (!env.episode_over()) {
+            policy.act(obs.data(), action.data());
+            total += env.step(action.data(), action.size(), obs.data()).reward;
+            steps += 1.0;
+        }
+        returns.push_back(total);
+    }
+    EvalResult r;
+    r.episodes = episodes;
+    for (const double v : returns) r.mean_return += v;
+    r.mean_return /= episodes;
+    for (const double v : returns) r.std_return += (v - r.mean_return) * (v - r.mean_return);
+    r.std_return = std::sqrt(r.std_return / episodes);
+    r.stderr_return = r.std_return / std::sqrt(static_cast<double>(episodes));
+    r.mean_length = steps / episodes;
+    return r;
+}
+
+}  // namespace pidail
