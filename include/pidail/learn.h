@@ -2,16 +2,18 @@
  * @file learn.h
  * @brief Policies: whatever acts in an environment.
  *
- * A ::pidail_policy maps an observation to an action. Today's policies are
- * the built-in experts (pidail_expert_make() in demo.h); the learners add
- * trained networks and tables. A policy never changes once made, so one may
- * act from several threads at once.
+ * A ::pidail_policy maps an observation to an action: a built-in expert
+ * (pidail_expert_make() in demo.h) or a network trained by behavior cloning
+ * (pidail_bc_train()). A policy never changes once made, so one may act from
+ * several threads at once. pidail_evaluate() scores a policy over seeded
+ * episodes.
  */
 #ifndef PIDAIL_LEARN_H
 #define PIDAIL_LEARN_H
 
 #include "pidail/base.h"
 #include "pidail/cluster.h"
+#include "pidail/dataset.h"
 #include "pidail/env.h"
 
 PIDAIL_EXTERN_C_BEGIN
@@ -69,6 +71,88 @@ PIDAIL_API pidail_status pidail_policy_act_batch(const pidail_policy* p, const p
 
 /** Release a policy; NULL is a no-op. */
 PIDAIL_API void pidail_policy_free(pidail_policy* p);
+
+/** Hidden-layer activation of a network. */
+typedef enum pidail_activation {
+    PIDAIL_ACTIVATION_TANH = 0, /**< tanh (SB3's and imitation's default) */
+    PIDAIL_ACTIVATION_RELU = 1  /**< max(0, x) */
+} pidail_activation;
+
+/** A network's hidden layers, embedded in learner defs. */
+typedef struct pidail_network_def {
+    int32_t n_hidden;             /**< number of hidden layers, 1 .. 8 */
+    int32_t hidden[8];            /**< their widths, 1 .. 65536 */
+    pidail_activation activation; /**< hidden activation */
+} pidail_network_def;
+
+/** Optional evaluation during training. */
+typedef struct pidail_eval_def {
+    pidail_env* env;  /**< NULL: no evaluation */
+    int32_t episodes; /**< episodes per evaluation, >= 1 */
+    int64_t every;    /**< evaluate every this many epochs (BC), >= 1 */
+    uint64_t seed;    /**< episode i of each evaluation starts from reset(seed + i) */
+} pidail_eval_def;
+
+/** Options of pidail_bc_train(); fill with pidail_bc_def_init(). Defaults are imitation's. */
+typedef struct pidail_bc_def {
+    uint32_t struct_size;        /**< set by pidail_bc_def_init() */
+    pidail_network_def network;  /**< default 2 x 32 tanh (FeedForward32Policy) */
+    int32_t epochs;              /**< passes over the demonstrations, >= 1; default 10 */
+    int32_t batch_size;          /**< >= 1; default 32 */
+    double learning_rate;        /**< Adam's, > 0; default 1e-3 */
+    double ent_weight;           /**< weight of the entropy bonus, >= 0; default 1e-3 */
+    double l2_weight;            /**< weight of ||theta||^2 / 2, >= 0; default 0 */
+    bool normalize_observations; /**< standardise inputs with the demonstrations' mean and std
+                                      (stored with the policy); default true */
+    uint64_t seed;               /**< initial weights and batch order; default 0 */
+    pidail_eval_def eval;        /**< default: none */
+    pidail_progress_fn progress; /**< optional; stage "bc", done = epochs, metrics "loss" and, when
+                                      evaluating, "eval_return" */
+    void* user_data;             /**< passed to progress */
+    double max_grad_norm;        /**< clip the gradients' global L2 norm; 0 (default): no clipping */
+} pidail_bc_def;
+
+/** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
+PIDAIL_API pidail_status pidail_bc_def_init(pidail_bc_def* def, size_t size);
+/** pidail_bc_def_init() with the size of the struct `def` points to. */
+#define PIDAIL_BC_DEF_INIT(def) pidail_bc_def_init((def), sizeof *(def))
+
+/**
+ * Behavior cloning: minimise -mean log pi(a|s) - ent_weight * H(pi) +
+ * l2_weight * ||theta||^2 / 2 with Adam. Discrete actions: a categorical
+ * policy over the network's logits (acts by argmax); continuous: a Gaussian
+ * with a learned state-independent log-std (acts by its mean).
+ *
+ * @param demos the demonstrations (not empty)
+ * @param def   options, or NULL for defaults
+ * @param out   receives the trained policy
+ * @return ::PIDAIL_EINVAL for a bad option; ::PIDAIL_ENUMERIC if the loss
+ *         diverges; ::PIDAIL_ECANCELLED on request
+ */
+PIDAIL_API pidail_status pidail_bc_train(const pidail_dataset* demos, const pidail_bc_def* def, pidail_policy** out);
+
+/** What pidail_evaluate() measured. */
+typedef struct pidail_eval_result {
+    uint32_t struct_size; /**< sizeof(pidail_eval_result), set by the caller */
+    int32_t episodes;     /**< episodes played */
+    double mean_return;   /**< mean undiscounted return */
+    double std_return;    /**< population standard deviation of the returns */
+    double stderr_return; /**< std_return / sqrt(episodes) */
+    double mean_length;   /**< mean episode length in steps */
+} pidail_eval_result;
+
+/**
+ * Play `episodes` episodes, episode i from pidail_env_reset(env, seed + i),
+ * acting deterministically.
+ *
+ * @param p        the policy (its spaces must match the env's, else ::PIDAIL_ESHAPE)
+ * @param env      an environment with a time limit
+ * @param episodes >= 1
+ * @param seed     the first episode's seed
+ * @param out      receives the result; set out->struct_size first
+ */
+PIDAIL_API pidail_status pidail_evaluate(const pidail_policy* p, pidail_env* env, int32_t episodes, uint64_t seed,
+                                         pidail_eval_result* out);
 
 PIDAIL_EXTERN_C_END
 

@@ -1,0 +1,121 @@
+// C shims for the learners of pidail/learn.h: behavior cloning and evaluation.
+#include <memory>
+
+#include "capi/barrier.hpp"
+#include "capi/defs.hpp"
+#include "capi/handles.hpp"
+#include "capi/outputs.hpp"
+#include "capi/progress_adapter.hpp"
+#include "learn/bc.hpp"
+#include "learn/evaluate.hpp"
+
+namespace pidail::capi {
+
+template <>
+struct DefTraits<pidail_bc_def> {
+    static constexpr const char* name = "pidail_bc_def";
+    static constexpr size_t min_size = sizeof(pidail_bc_def);  // layout of 0.1
+    static pidail_bc_def defaults() {
+        const BcOptions o;
+        pidail_bc_def d{};
+        d.struct_size = sizeof d;
+        d.network.n_hidden = static_cast<int32_t>(o.hidden.size());
+        for (size_t i = 0; i < o.hidden.size(); ++i) d.network.hidden[i] = o.hidden[i];
+        d.network.activation = PIDAIL_ACTIVATION_TANH;
+        d.epochs = o.epochs;
+        d.batch_size = o.batch_size;
+        d.learning_rate = o.learning_rate;
+        d.ent_weight = o.ent_weight;
+        d.l2_weight = o.l2_weight;
+        d.normalize_observations = o.normalize_observations;
+        d.seed = o.seed;
+        d.eval.env = nullptr;
+        d.eval.episodes = o.eval_episodes;
+        d.eval.every = o.eval_every;
+        d.eval.seed = o.eval_seed;
+        d.progress = nullptr;
+        d.user_data = nullptr;
+        d.max_grad_norm = o.max_grad_norm;
+        return d;
+    }
+};
+
+namespace {
+
+BcOptions bc_options(const pidail_bc_def& d) {
+    BcOptions o;
+    if (d.network.n_hidden < 1 || d.network.n_hidden > 8) {
+        fail(ErrorKind::invalid_argument, "def->network.n_hidden is ", d.network.n_hidden, "; expected 1 .. 8");
+    }
+    o.hidden.assign(d.network.hidden, d.network.hidden + d.network.n_hidden);
+    const int32_t activation = enum_value(d.network.activation);
+    switch (activation) {
+        case PIDAIL_ACTIVATION_TANH: o.activation = Activation::tanh; break;
+        case PIDAIL_ACTIVATION_RELU: o.activation = Activation::relu; break;
+        default:
+            fail(ErrorKind::invalid_argument, "def->network.activation is ", activation,
+                 "; expected PIDAIL_ACTIVATION_TANH or _RELU (0..1)");
+    }
+    o.epochs = d.epochs;
+    o.batch_size = d.batch_size;
+    o.learning_rate = d.learning_rate;
+    o.ent_weight = d.ent_weight;
+    o.l2_weight = d.l2_weight;
+    o.normalize_observations = d.normalize_observations;
+    o.seed = d.seed;
+    o.max_grad_norm = d.max_grad_norm;
+    if (d.eval.env != nullptr) {
+        o.eval_env = d.eval.env->value.get();
+        o.eval_episodes = d.eval.episodes;
+        if (d.eval.every < 1 || d.eval.every > INT32_MAX) {
+            fail(ErrorKind::invalid_argument, "def->eval.every is ", d.eval.every, "; expected >= 1");
+        }
+        o.eval_every = static_cast<int32_t>(d.eval.every);
+        o.eval_seed = d.eval.seed;
+    }
+    o.progress = progress_from(d.progress, d.user_data);
+    return o;
+}
+
+}  // namespace
+}  // namespace pidail::capi
+
+using pidail::capi::guarded;
+using pidail::capi::require_non_null;
+
+PIDAIL_DEFINE_DEF_INIT(bc)
+
+extern "C" {
+
+PIDAIL_API pidail_status pidail_bc_train(const pidail_dataset* demos, const pidail_bc_def* def, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(demos, "demos");
+        require_non_null(out, "out");
+        const pidail_bc_def d = pidail::capi::read_def(def);
+        const pidail::BcOptions o = pidail::capi::bc_options(d);
+        auto policy = std::make_unique<pidail_policy>(
+            pidail::train_bc(demos->value, o, def == nullptr ? "def (NULL, so the default)" : "def"));
+        *out = policy.release();
+    });
+}
+
+PIDAIL_API pidail_status pidail_evaluate(const pidail_policy* p, pidail_env* env, int32_t episodes, uint64_t seed,
+                                         pidail_eval_result* out) {
+    return guarded(__func__, [&] {
+        require_non_null(p, "p");
+        require_non_null(env, "env");
+        require_non_null(out, "out");
+        pidail::capi::check_out_size(out, "pidail_eval_result");
+        const pidail::EvalResult r = pidail::evaluate(*p->value, *env->value, episodes, seed);
+        pidail_eval_result v{};
+        v.struct_size = out->struct_size;
+        v.episodes = r.episodes;
+        v.mean_return = r.mean_return;
+        v.std_return = r.std_return;
+        v.stderr_return = r.stderr_return;
+        v.mean_length = r.mean_length;
+        *out = v;
+    });
+}
+
+}  // extern "C"

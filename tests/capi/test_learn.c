@@ -1,0 +1,132 @@
+/* Behavior cloning and evaluation from C: clone the CartPole expert from
+ * its demonstrations, follow training through the progress callback, score
+ * the policy, and bad inputs. Public headers only. */
+#include <math.h>
+#include <pidail/pidail.h>
+#include <string.h>
+
+#include "check.h"
+
+typedef struct seen {
+    int calls;
+    int with_eval;
+    double last_loss;
+    double last_eval;
+} seen;
+
+static int watch(const pidail_progress* p, void* user_data) {
+    seen* s = (seen*)user_data;
+    ++s->calls;
+    if (strcmp(p->stage, "bc") != 0 || p->n_metrics < 1 || strcmp(p->metric_names[0], "loss") != 0) return 1;
+    s->last_loss = p->metric_values[0];
+    if (p->n_metrics == 2 && strcmp(p->metric_names[1], "eval_return") == 0) {
+        ++s->with_eval;
+        s->last_eval = p->metric_values[1];
+    }
+    return 0;
+}
+
+static pidail_policy* sentinel_policy(void) {
+    static union {
+        long double ld;
+        void* p;
+    } storage;
+    return (pidail_policy*)(void*)&storage;
+}
+
+static void test_clone_cartpole(void) {
+    pidail_env* env = NULL;
+    pidail_env* lander = NULL;
+    pidail_policy* expert = NULL;
+    pidail_policy* clone = NULL;
+    pidail_dataset* demos = NULL;
+    pidail_bc_def def;
+    pidail_eval_result r;
+    seen s = {0, 0, 0.0, 0.0};
+    int32_t action = -1;
+    float obs[4] = {0.0f, 0.0f, 0.05f, 0.0f};
+    REQUIRE_STATUS(pidail_env_make("CartPole-v1", NULL, &env), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_expert_make("CartPole-v1", NULL, &expert), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_collect(env, expert, NULL, 10, 0, 0, &demos), PIDAIL_OK);
+
+    REQUIRE_STATUS(PIDAIL_BC_DEF_INIT(&def), PIDAIL_OK);
+    CHECK(def.network.n_hidden == 2 && def.network.hidden[0] == 32 && def.network.hidden[1] == 32);
+    CHECK(def.network.activation == PIDAIL_ACTIVATION_TANH);
+    CHECK(def.batch_size == 32 && def.learning_rate == 1e-3 && def.ent_weight == 1e-3 && def.l2_weight == 0.0);
+    CHECK(def.epochs == 10 && def.normalize_observations && def.eval.env == NULL);
+    def.epochs = 6;
+    def.seed = 5;
+    def.eval.env = env;
+    def.eval.episodes = 3;
+    def.eval.every = 3;
+    def.progress = watch;
+    def.user_data = &s;
+    REQUIRE_STATUS(pidail_bc_train(demos, &def, &clone), PIDAIL_OK);
+    CHECK(s.calls == 6 && s.with_eval == 2);
+    CHECK(s.last_loss < 0.7 && s.last_eval > 400.0);
+
+    memset(&r, 0, sizeof r);
+    r.struct_size = sizeof r;
+    REQUIRE_STATUS(pidail_evaluate(clone, env, 20, 1000, &r), PIDAIL_OK);
+    CHECK(r.episodes == 20 && r.mean_return >= 475.0);
+    CHECK(fabs(r.stderr_return - r.std_return / sqrt(20.0)) < 1e-12);
+    CHECK(pidail_policy_observation_dim(clone) == 4);
+    REQUIRE_STATUS(pidail_policy_act_discrete(clone, obs, 4, &action), PIDAIL_OK);
+    CHECK(action == 1); /* the pole leans right: push right */
+
+    /* A CartPole policy cannot play LunarLander. */
+    REQUIRE_STATUS(pidail_env_make("LunarLander-v3", NULL, &lander), PIDAIL_OK);
+    CHECK_STATUS(pidail_evaluate(clone, lander, 1, 0, &r), PIDAIL_ESHAPE);
+    CHECK_MESSAGE_HAS("observations of 4 values");
+    CHECK_STATUS(pidail_evaluate(clone, env, 0, 0, &r), PIDAIL_EINVAL);
+    r.struct_size = 3;
+    CHECK_STATUS(pidail_evaluate(clone, env, 1, 0, &r), PIDAIL_EDEF);
+
+    pidail_policy_free(clone);
+    pidail_policy_free(expert);
+    pidail_dataset_free(demos);
+    pidail_env_free(lander);
+    pidail_env_free(env);
+}
+
+static void test_bad_defs(void) {
+    pidail_env* env = NULL;
+    pidail_policy* expert = NULL;
+    pidail_dataset* demos = NULL;
+    pidail_policy* out = sentinel_policy();
+    pidail_bc_def def;
+    REQUIRE_STATUS(pidail_env_make("CartPole-v1", "max_episode_steps=20", &env), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_expert_make("CartPole-v1", NULL, &expert), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_collect(env, expert, NULL, 2, 0, 0, &demos), PIDAIL_OK);
+    PIDAIL_BC_DEF_INIT(&def);
+    def.network.n_hidden = 9;
+    CHECK_STATUS(pidail_bc_train(demos, &def, &out), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("def->network.n_hidden is 9");
+    PIDAIL_BC_DEF_INIT(&def);
+    def.network.activation = (pidail_activation)4;
+    CHECK_STATUS(pidail_bc_train(demos, &def, &out), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("def->network.activation is 4");
+    PIDAIL_BC_DEF_INIT(&def);
+    def.batch_size = 0;
+    CHECK_STATUS(pidail_bc_train(demos, &def, &out), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("def.batch_size is 0");
+    PIDAIL_BC_DEF_INIT(&def);
+    def.network.hidden[0] = 0;
+    CHECK_STATUS(pidail_bc_train(demos, &def, &out), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("layer size 1 is 0");
+    def.struct_size = 1;
+    CHECK_STATUS(pidail_bc_train(demos, &def, &out), PIDAIL_EDEF);
+    CHECK_STATUS(pidail_bc_train(NULL, NULL, &out), PIDAIL_EINVAL);
+    CHECK(out == sentinel_policy());
+    REQUIRE_STATUS(pidail_bc_train(demos, NULL, &out), PIDAIL_OK);
+    pidail_policy_free(out);
+    pidail_policy_free(expert);
+    pidail_dataset_free(demos);
+    pidail_env_free(env);
+}
+
+int main(void) {
+    RUN(test_clone_cartpole);
+    RUN(test_bad_defs);
+    return check_summary();
+}
