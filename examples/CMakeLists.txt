@@ -32,3 +32,13 @@ if(PIDAIL_BUILD_TESTS)
   set_tests_properties(examples.prune_demonstrations PROPERTIES PASS_REGULAR_EXPRESSION
     "8000 transitions, 64 k-means groups.*group dispersion +[1-9][0-9.]*% +0[.][0-9]+.*action frequency +[1-9][0-9.]*%.*pidail_prune_with_kmeans: [1-7][0-9][0-9][0-9] of 8000 transitions kept")
 endif()
+
+add_executable(clone_expert c/clone_expert.c)
+target_link_libraries(clone_expert PRIVATE pidail)
+target_compile_options(clone_expert PRIVATE -Wall -Wextra -pedantic -Werror)
+if(PIDAIL_BUILD_TESTS)
+  # CartPole: the clone must score the limit like its expert.
+  add_test(NAME examples.clone_expert COMMAND clone_expert CartPole-v1 "" 10 6)
+  set_tests_properties(examples.clone_expert PROPERTIES PASS_REGULAR_EXPRESSION
+    "expert +500\\.0 .*clone +(4[89][0-9]|500)\\.[0-9]")
+endif()
