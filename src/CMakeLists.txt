@@ -30,6 +30,7 @@ add_library(pidail_internal STATIC
   data/minari_metadata.cpp
   data/npy.cpp
   data/npz.cpp
+  data/npz_archive.cpp
   data/zip_fd_sink.cpp
   data/python_json.cpp
   demo/cartpole_expert.cpp
