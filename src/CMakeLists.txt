@@ -50,6 +50,7 @@ add_library(pidail_internal STATIC
   learn/bc.cpp
   learn/evaluate.cpp
   learn/mlp_policy.cpp
+  learn/policy_file.cpp
   nn/adam.cpp
   nn/fast_tanh.cpp
   nn/losses.cpp

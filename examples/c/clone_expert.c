@@ -1,14 +1,15 @@
 /*
  * clone_expert: behavior cloning from a built-in expert's demonstrations.
  *
- *   clone_expert [ENV_ID [OPTIONS [EPISODES [EPOCHS]]]]
+ *   clone_expert [ENV_ID [OPTIONS [EPISODES [EPOCHS [SAVE_PATH]]]]]
  *
  * Collects EPISODES demonstrations (default 20) of ENV_ID's expert (default
  * CartPole-v1; OPTIONS such as "continuous=1", or "" for none), trains a BC
  * policy with imitation's defaults (2 x 32 tanh, batch 32, Adam 1e-3) for
  * EPOCHS epochs (default 10), printing the loss and a 5-episode evaluation
  * after each epoch, then scores the expert and the clone over 100 seeded
- * episodes. Exits non-zero on any error, printing pidail's message.
+ * episodes, and saves the clone to SAVE_PATH when given (an .npz numpy reads).
+ * Exits non-zero on any error, printing pidail's message.
  */
 #include <pidail/pidail.h>
 #include <stdio.h>
@@ -71,6 +72,10 @@ int main(int argc, char** argv) {
     printf("over 100 episodes from reset(1000 + i):\n");
     printf("  expert %7.1f +- %5.1f (standard error %4.1f)\n", a.mean_return, a.std_return, a.stderr_return);
     printf("  clone  %7.1f +- %5.1f (standard error %4.1f)\n", b.mean_return, b.std_return, b.stderr_return);
+    if (argc > 5) {
+        CHECK(pidail_policy_save(clone, argv[5]));
+        printf("saved the clone to %s\n", argv[5]);
+    }
     pidail_policy_free(clone);
     pidail_policy_free(expert);
     pidail_dataset_free(demos);

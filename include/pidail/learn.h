@@ -69,6 +69,25 @@ PIDAIL_API pidail_status pidail_policy_act_discrete(const pidail_policy* p, cons
 PIDAIL_API pidail_status pidail_policy_act_batch(const pidail_policy* p, const pidail_matrix_view* obs,
                                                  float* actions_out, size_t capacity);
 
+/**
+ * Save a trained policy as an .npz that numpy reads (docs/formats.md has the
+ * layout), atomically: the file is replaced whole or not at all.
+ *
+ * @param p    a trained policy (a built-in expert is ::PIDAIL_EUNSUPPORTED)
+ * @param path where to write
+ */
+PIDAIL_API pidail_status pidail_policy_save(const pidail_policy* p, const char* path);
+
+/**
+ * Load a policy saved with pidail_policy_save().
+ *
+ * @param path the file
+ * @param out  receives the policy
+ * @return ::PIDAIL_ENOTFOUND for a missing file; ::PIDAIL_EFORMAT for a damaged,
+ *         foreign or inconsistent one (the message names the member)
+ */
+PIDAIL_API pidail_status pidail_policy_load(const char* path, pidail_policy** out);
+
 /** Release a policy; NULL is a no-op. */
 PIDAIL_API void pidail_policy_free(pidail_policy* p);
 

@@ -1,10 +1,13 @@
 // C shims for the policy part of pidail/learn.h.
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "capi/barrier.hpp"
 #include "capi/handles.hpp"
 #include "capi/outputs.hpp"
 #include "cluster/points.hpp"
+#include "learn/policy_file.hpp"
 
 namespace pidail::capi {
 namespace {
@@ -83,6 +86,23 @@ PIDAIL_API pidail_status pidail_policy_act_batch(const pidail_policy* p, const p
                                      "rows x the action's floats");
         const pidail::PointMatrix dense = pidail::copy_points(points, "obs");
         policy.act_batch(dense.row(0), points.rows, actions_out);
+    });
+}
+
+PIDAIL_API pidail_status pidail_policy_save(const pidail_policy* p, const char* path) {
+    return guarded(__func__, [&] {
+        const pidail::Policy& policy = pidail::capi::policy_of(p);
+        const std::string file = pidail::capi::require_path(path, "path");
+        pidail::save_policy(policy, file);
+    });
+}
+
+PIDAIL_API pidail_status pidail_policy_load(const char* path, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        const std::string file = pidail::capi::require_path(path, "path");
+        require_non_null(out, "out");
+        auto policy = std::make_unique<pidail_policy>(pidail::load_policy(file));
+        *out = policy.release();
     });
 }
 

@@ -1,8 +1,12 @@
 /* Behavior cloning and evaluation from C: clone the CartPole expert from
  * its demonstrations, follow training through the progress callback, score
  * the policy, and bad inputs. Public headers only. */
+#define _POSIX_C_SOURCE 200809L
+
 #include <math.h>
 #include <pidail/pidail.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
@@ -125,8 +129,93 @@ static void test_bad_defs(void) {
     pidail_env_free(env);
 }
 
+static void write_bytes(const char* path, const void* data, size_t n) {
+    FILE* f = fopen(path, "wb");
+    REQUIRE(f != NULL);
+    REQUIRE(fwrite(data, 1, n, f) == n);
+    fclose(f);
+}
+
+static void test_policy_files(void) {
+    char dir[] = "/tmp/pidail-test-policy-XXXXXX";
+    char path[256], copy[256], dataset[256];
+    pidail_env* env = NULL;
+    pidail_policy* expert = NULL;
+    pidail_policy* clone = NULL;
+    pidail_policy* loaded = NULL;
+    pidail_policy* out = sentinel_policy();
+    pidail_dataset* demos = NULL;
+    pidail_bc_def def;
+    float obs[4 * 16];
+    float a1[16], a2[16];
+    pidail_matrix_view batch = {obs, 16, 4, 4, 1};
+    int i;
+    FILE* f;
+    long size;
+    unsigned char* bytes;
+    REQUIRE(mkdtemp(dir) != NULL);
+    snprintf(path, sizeof path, "%s/clone.npz", dir);
+    snprintf(copy, sizeof copy, "%s/damaged.npz", dir);
+    snprintf(dataset, sizeof dataset, "%s/demos.npz", dir);
+    REQUIRE_STATUS(pidail_env_make("CartPole-v1", "max_episode_steps=100", &env), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_expert_make("CartPole-v1", NULL, &expert), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_collect(env, expert, NULL, 3, 0, 0, &demos), PIDAIL_OK);
+    PIDAIL_BC_DEF_INIT(&def);
+    def.epochs = 2;
+    REQUIRE_STATUS(pidail_bc_train(demos, &def, &clone), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_policy_save(clone, path), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_policy_load(path, &loaded), PIDAIL_OK);
+    for (i = 0; i < 64; ++i) obs[i] = (float)((i * 37) % 11 - 5) * 0.03f;
+    REQUIRE_STATUS(pidail_policy_act_batch(clone, &batch, a1, 16), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_policy_act_batch(loaded, &batch, a2, 16), PIDAIL_OK);
+    CHECK(memcmp(a1, a2, sizeof a1) == 0);
+    pidail_policy_free(loaded);
+
+    CHECK_STATUS(pidail_policy_save(expert, path), PIDAIL_EUNSUPPORTED);
+    CHECK_MESSAGE_HAS("pidail_expert_make");
+    CHECK_STATUS(pidail_policy_load("/tmp/pidail-no-such-policy.npz", &out), PIDAIL_ENOTFOUND);
+    CHECK_STATUS(pidail_policy_load("", &out), PIDAIL_EINVAL);
+    /* A dataset file is an .npz too, but not a policy. */
+    REQUIRE_STATUS(pidail_dataset_save(demos, dataset), PIDAIL_OK);
+    CHECK_STATUS(pidail_policy_load(dataset, &out), PIDAIL_EFORMAT);
+    CHECK_MESSAGE_HAS("not a pidail policy file");
+    /* Truncated and bit-flipped copies are format errors, never crashes. */
+    f = fopen(path, "rb");
+    REQUIRE(f != NULL);
+    fseek(f, 0, SEEK_END);
+    size = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    bytes = (unsigned char*)malloc((size_t)size);
+    REQUIRE(bytes != NULL && fread(bytes, 1, (size_t)size, f) == (size_t)size);
+    fclose(f);
+    write_bytes(copy, bytes, (size_t)size / 2);
+    CHECK_STATUS(pidail_policy_load(copy, &out), PIDAIL_EFORMAT);
+    for (i = 0; i < 40; ++i) {
+        const size_t at = (size_t)(((long)i * 7919) % size);
+        pidail_status s;
+        bytes[at] ^= 0x5a;
+        write_bytes(copy, bytes, (size_t)size);
+        s = pidail_policy_load(copy, &out);
+        CHECK(s == PIDAIL_EFORMAT || s == PIDAIL_OK);
+        if (s == PIDAIL_OK) pidail_policy_free(out); /* a flip in padding can be harmless */
+        out = sentinel_policy();
+        bytes[at] ^= 0x5a;
+    }
+    free(bytes);
+    CHECK(out == sentinel_policy());
+    remove(copy);
+    remove(path);
+    remove(dataset);
+    remove(dir);
+    pidail_policy_free(clone);
+    pidail_policy_free(expert);
+    pidail_dataset_free(demos);
+    pidail_env_free(env);
+}
+
 int main(void) {
     RUN(test_clone_cartpole);
     RUN(test_bad_defs);
+    RUN(test_policy_files);
     return check_summary();
 }

@@ -10,3 +10,12 @@ if(TARGET dataset_roundtrip)
     set_tests_properties(interop.numpy_roundtrip PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
   endif()
 endif()
+
+# A saved policy crosses to numpy, which recomputes its actions. The script
+# loads libpidail.so into Python through ctypes, which a sanitizer build's
+# runtime does not allow, so the sanitizer build leaves it to the others.
+if(TARGET clone_expert AND PIDAIL_PYTHON AND NOT PIDAIL_SANITIZE)
+  add_test(NAME interop.policy_numpy
+    COMMAND ${PIDAIL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/policy_numpy.py
+            --example $<TARGET_FILE:clone_expert> --lib $<TARGET_FILE:pidail> --workdir ${CMAKE_CURRENT_BINARY_DIR}/policy)
+endif()

@@ -1,0 +1,24 @@
+// Policy files: a trained policy as an .npz of named arrays that numpy reads
+// (docs/formats.md has the layout), written atomically; loading checks every
+// member's presence, dtype, shape and values, so a damaged or mismatched file
+// is Error(format), never a crash.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "data/load_options.hpp"
+#include "env/policy.hpp"
+
+namespace pidail {
+
+// The layout version written into `policy_format_version` and the only one read.
+constexpr int kPolicyFormatVersion = 1;
+
+// Error(unsupported) for a policy that is not a trained network (a built-in
+// expert is made by name, not saved).
+void save_policy(const Policy& policy, const std::string& path);
+
+std::unique_ptr<Policy> load_policy(const std::string& path, const LoadOptions& options = LoadOptions());
+
+}  // namespace pidail
