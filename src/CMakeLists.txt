@@ -51,6 +51,7 @@ add_library(pidail_internal STATIC
   learn/evaluate.cpp
   learn/mlp_policy.cpp
   learn/policy_file.cpp
+  learn/tabular.cpp
   nn/adam.cpp
   nn/fast_tanh.cpp
   nn/losses.cpp

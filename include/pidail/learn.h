@@ -73,7 +73,8 @@ PIDAIL_API pidail_status pidail_policy_act_batch(const pidail_policy* p, const p
  * Save a trained policy as an .npz that numpy reads (docs/formats.md has the
  * layout), atomically: the file is replaced whole or not at all.
  *
- * @param p    a trained policy (a built-in expert is ::PIDAIL_EUNSUPPORTED)
+ * @param p    a trained network policy (a built-in expert, and for now a tabular policy, is
+ *             ::PIDAIL_EUNSUPPORTED)
  * @param path where to write
  */
 PIDAIL_API pidail_status pidail_policy_save(const pidail_policy* p, const char* path);
@@ -149,6 +150,46 @@ PIDAIL_API pidail_status pidail_bc_def_init(pidail_bc_def* def, size_t size);
  *         diverges; ::PIDAIL_ECANCELLED on request
  */
 PIDAIL_API pidail_status pidail_bc_train(const pidail_dataset* demos, const pidail_bc_def* def, pidail_policy** out);
+
+/** Options of pidail_tabular_train(); fill with pidail_tabular_def_init(). */
+typedef struct pidail_tabular_def {
+    uint32_t struct_size;        /**< set by pidail_tabular_def_init() */
+    int32_t grid_bins;           /**< > 0: a uniform grid of this many bins per feature over the
+                                      demonstrations' range (at most 2^24 cells); 0 (default): the states
+                                      are the clusters of the clustering passed */
+    double learning_rate;        /**< Q-learning's step, (0, 1]; default 0.1 */
+    double gamma;                /**< Q-learning's discount, 0 .. 1; default 0.99 */
+    double epsilon;              /**< Q-learning's exploration, 0 .. 1; default 0.1 */
+    int64_t q_steps;             /**< 0 (default): tabular BC; > 0: Q-learning with this many env steps */
+    uint64_t seed;               /**< exploration and the first reset; default 0 */
+    pidail_progress_fn progress; /**< optional; stage "tabular", done = Q-learning steps */
+    void* user_data;             /**< passed to progress */
+} pidail_tabular_def;
+
+/** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
+PIDAIL_API pidail_status pidail_tabular_def_init(pidail_tabular_def* def, size_t size);
+/** pidail_tabular_def_init() with the size of the struct `def` points to. */
+#define PIDAIL_TABULAR_DEF_INIT(def) pidail_tabular_def_init((def), sizeof *(def))
+
+/**
+ * Tabular learners over a discretisation of the observations: the clusters
+ * of `states` (new observations labelled by pidail_clustering_predict()) or a
+ * uniform grid. With q_steps = 0, tabular BC: each state's majority action
+ * (discrete; ties to the lowest index) or mean action (continuous); states
+ * no demonstration visits take the overall majority or mean. With q_steps >
+ * 0 (discrete actions), Q-learning: one pass over the demonstrations'
+ * transitions, then epsilon-greedy interaction with `env`; states it never
+ * updates keep the demonstrators' majority action.
+ *
+ * @param demos  the demonstrations (not empty)
+ * @param states a clustering fitted to observations like the demonstrations'
+ *               (copied into the policy: it may be freed afterwards), or NULL with grid_bins > 0
+ * @param def    options, or NULL for defaults
+ * @param env    for Q-learning, and for continuous actions the action bounds; may be NULL for BC
+ * @param out    receives the policy
+ */
+PIDAIL_API pidail_status pidail_tabular_train(const pidail_dataset* demos, const pidail_clustering* states,
+                                              const pidail_tabular_def* def, pidail_env* env, pidail_policy** out);
 
 /** What pidail_evaluate() measured. */
 typedef struct pidail_eval_result {

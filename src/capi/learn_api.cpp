@@ -8,6 +8,7 @@
 #include "capi/progress_adapter.hpp"
 #include "learn/bc.hpp"
 #include "learn/evaluate.hpp"
+#include "learn/tabular.hpp"
 
 namespace pidail::capi {
 
@@ -36,6 +37,26 @@ struct DefTraits<pidail_bc_def> {
         d.progress = nullptr;
         d.user_data = nullptr;
         d.max_grad_norm = o.max_grad_norm;
+        return d;
+    }
+};
+
+template <>
+struct DefTraits<pidail_tabular_def> {
+    static constexpr const char* name = "pidail_tabular_def";
+    static constexpr size_t min_size = sizeof(pidail_tabular_def);  // layout of 0.1
+    static pidail_tabular_def defaults() {
+        const TabularOptions o;
+        pidail_tabular_def d{};
+        d.struct_size = sizeof d;
+        d.grid_bins = o.grid_bins;
+        d.learning_rate = o.learning_rate;
+        d.gamma = o.gamma;
+        d.epsilon = o.epsilon;
+        d.q_steps = o.q_steps;
+        d.seed = o.seed;
+        d.progress = nullptr;
+        d.user_data = nullptr;
         return d;
     }
 };
@@ -84,6 +105,7 @@ using pidail::capi::guarded;
 using pidail::capi::require_non_null;
 
 PIDAIL_DEFINE_DEF_INIT(bc)
+PIDAIL_DEFINE_DEF_INIT(tabular)
 
 extern "C" {
 
@@ -95,6 +117,30 @@ PIDAIL_API pidail_status pidail_bc_train(const pidail_dataset* demos, const pida
         const pidail::BcOptions o = pidail::capi::bc_options(d);
         auto policy = std::make_unique<pidail_policy>(
             pidail::train_bc(demos->value, o, def == nullptr ? "def (NULL, so the default)" : "def"));
+        *out = policy.release();
+    });
+}
+
+PIDAIL_API pidail_status pidail_tabular_train(const pidail_dataset* demos, const pidail_clustering* states,
+                                              const pidail_tabular_def* def, pidail_env* env, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(demos, "demos");
+        require_non_null(out, "out");
+        const pidail_tabular_def d = pidail::capi::read_def(def);
+        pidail::TabularOptions o;
+        o.grid_bins = d.grid_bins;
+        o.learning_rate = d.learning_rate;
+        o.gamma = d.gamma;
+        o.epsilon = d.epsilon;
+        o.q_steps = d.q_steps;
+        o.seed = d.seed;
+        o.progress = pidail::capi::progress_from(d.progress, d.user_data);
+        // The policy keeps its own copy, so the caller may free `states`.
+        std::shared_ptr<const pidail::Clustering> clustering;
+        if (states != nullptr) clustering = std::make_shared<pidail::Clustering>(states->value);
+        auto policy = std::make_unique<pidail_policy>(
+            pidail::train_tabular(demos->value, std::move(clustering), o, env == nullptr ? nullptr : env->value.get(),
+                                  def == nullptr ? "def (NULL, so the default)" : "def"));
         *out = policy.release();
     });
 }

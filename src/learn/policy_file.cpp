@@ -36,7 +36,8 @@ void save_policy(const Policy& policy, const std::string& path) {
     const auto* mlp = dynamic_cast<const MlpPolicy*>(&policy);
     if (mlp == nullptr) {
         fail(ErrorKind::unsupported,
-             "only trained policies are saved; a built-in expert is made again with pidail_expert_make");
+             "only trained networks are saved so far: a built-in expert is made again with pidail_expert_make, "
+             "and tabular policies cannot be saved yet");
     }
     const Mlp& net = mlp->network();
     const Space& space = mlp->action_space();

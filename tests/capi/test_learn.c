@@ -213,9 +213,63 @@ static void test_policy_files(void) {
     pidail_env_free(env);
 }
 
+static void test_tabular(void) {
+    pidail_env* env = NULL;
+    pidail_policy* expert = NULL;
+    pidail_policy* table = NULL;
+    pidail_dataset* demos = NULL;
+    pidail_clustering* clusters = NULL;
+    pidail_matrix_view x;
+    pidail_kmeans_def km;
+    pidail_tabular_def def;
+    pidail_eval_result r;
+    REQUIRE_STATUS(pidail_env_make("CartPole-v1", NULL, &env), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_expert_make("CartPole-v1", NULL, &expert), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_collect(env, expert, NULL, 20, 0, 0, &demos), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_dataset_observations(demos, &x), PIDAIL_OK);
+    PIDAIL_KMEANS_DEF_INIT(&km);
+    km.k = 200;
+    km.n_init = 1;
+    km.standardize = true;
+    REQUIRE_STATUS(pidail_kmeans_fit(&x, &km, &clusters), PIDAIL_OK);
+    REQUIRE_STATUS(PIDAIL_TABULAR_DEF_INIT(&def), PIDAIL_OK);
+    CHECK(def.grid_bins == 0 && def.q_steps == 0 && def.learning_rate == 0.1 && def.gamma == 0.99);
+    REQUIRE_STATUS(pidail_tabular_train(demos, clusters, &def, NULL, &table), PIDAIL_OK);
+    pidail_clustering_free(clusters); /* the policy keeps its own copy */
+    memset(&r, 0, sizeof r);
+    r.struct_size = sizeof r;
+    REQUIRE_STATUS(pidail_evaluate(table, env, 10, 1000, &r), PIDAIL_OK);
+    CHECK(r.mean_return > 100.0);
+    CHECK_STATUS(pidail_policy_save(table, "/tmp/pidail-tabular.npz"), PIDAIL_EUNSUPPORTED);
+    pidail_policy_free(table);
+
+    /* Q-learning over a grid, from the demonstrations and 20k steps. */
+    def.grid_bins = 6;
+    def.q_steps = 20000;
+    def.seed = 2;
+    REQUIRE_STATUS(pidail_tabular_train(demos, NULL, &def, env, &table), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_evaluate(table, env, 10, 1000, &r), PIDAIL_OK);
+    CHECK(r.mean_return > 40.0);
+    pidail_policy_free(table);
+
+    table = sentinel_policy();
+    def.grid_bins = 0;
+    CHECK_STATUS(pidail_tabular_train(demos, NULL, &def, env, &table), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("a clustering of the observations is needed");
+    def.grid_bins = 4;
+    def.epsilon = 2.0;
+    CHECK_STATUS(pidail_tabular_train(demos, NULL, &def, env, &table), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("def.epsilon is 2");
+    CHECK(table == sentinel_policy());
+    pidail_policy_free(expert);
+    pidail_dataset_free(demos);
+    pidail_env_free(env);
+}
+
 int main(void) {
     RUN(test_clone_cartpole);
     RUN(test_bad_defs);
     RUN(test_policy_files);
+    RUN(test_tabular);
     return check_summary();
 }
