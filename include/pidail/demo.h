@@ -50,7 +50,8 @@ PIDAIL_API pidail_status pidail_noise_def_init(pidail_noise_def* def, size_t siz
 /**
  * Roll `demonstrator` out for `episodes` episodes, episode e starting from
  * pidail_env_reset(env, seed + e), into a new dataset with the deviated flags
- * set. The env must have a time limit (built-ins do).
+ * set. The env must have a time limit (built-ins do), and seed + episodes - 1
+ * must stay below ::PIDAIL_SEED_NONE.
  *
  * @param env             the environment (it is reset and stepped)
  * @param demonstrator    a policy whose spaces match the env's (else ::PIDAIL_ESHAPE)

@@ -85,7 +85,8 @@ PIDAIL_API pidail_status pidail_env_action_space(const pidail_env* env, pidail_s
 /**
  * Start an episode. A seed gives Gymnasium's initial state for that seed;
  * ::PIDAIL_SEED_NONE continues the random stream (an environment never seeded
- * starts from seed 0).
+ * starts from seed 0). If a host-defined environment's reset callback fails,
+ * an episode in progress is over (reset again).
  *
  * @param env      the environment
  * @param seed     the seed, or ::PIDAIL_SEED_NONE
@@ -216,7 +217,8 @@ PIDAIL_API int32_t pidail_vec_env_size(const pidail_vec_env* v);
 
 /**
  * Reset every copy: copy i with `seed + i` (Gymnasium's vector seeding), or
- * all with ::PIDAIL_SEED_NONE.
+ * all with ::PIDAIL_SEED_NONE. The last copy's seed must stay below
+ * ::PIDAIL_SEED_NONE (else ::PIDAIL_EINVAL).
  *
  * @param v        the vector environment
  * @param seed     the first copy's seed, or ::PIDAIL_SEED_NONE

@@ -37,7 +37,7 @@ PIDAIL_API pidail_status pidail_policy_action_space(const pidail_policy* p, pida
  * discrete action's index as one float.
  *
  * @param p          the policy
- * @param obs        the observation
+ * @param obs        the observation (finite values, else ::PIDAIL_EINVAL)
  * @param obs_len    floats in `obs` (must be the policy's observation dim)
  * @param action_out receives the action
  * @param capacity   floats `action_out` can hold
@@ -203,7 +203,8 @@ typedef struct pidail_eval_result {
 
 /**
  * Play `episodes` episodes, episode i from pidail_env_reset(env, seed + i),
- * acting deterministically.
+ * acting deterministically (seed + episodes - 1 must stay below
+ * ::PIDAIL_SEED_NONE).
  *
  * @param p        the policy (its spaces must match the env's, else ::PIDAIL_ESHAPE)
  * @param env      an environment with a time limit

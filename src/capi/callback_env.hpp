@@ -22,7 +22,7 @@ protected:
     StepResult step_model(const float* continuous, int32_t discrete, float* obs) override;
     size_t model_state_size() const override { return 0; }
     void model_state(double* /*out*/) const override {}
-    void set_model_state(const double* /*values*/, size_t /*len*/, int64_t /*elapsed*/) override {}
+    void set_model_state(const double* /*values*/, size_t /*len*/, int64_t /*elapsed*/, bool /*started*/) override {}
 
 private:
     void check_observation(const float* obs, const char* callback) const;

@@ -139,8 +139,11 @@ PIDAIL_API pidail_status pidail_env_create_custom(const pidail_env_callbacks* ca
             fail(ErrorKind::bad_def, "callbacks->struct_size is ", callbacks->struct_size,
                  "; set it to sizeof(pidail_env_callbacks) (", sizeof(pidail_env_callbacks), ")");
         }
-        auto env = std::make_unique<pidail::capi::CallbackEnv>(*callbacks);
-        *out = new pidail_env(std::move(env));
+        // The handle first: once the CallbackEnv exists, freeing it calls
+        // the host's destroy, which a failed call must not do.
+        auto handle = std::make_unique<pidail_env>(nullptr);
+        handle->value = std::make_unique<pidail::capi::CallbackEnv>(*callbacks);
+        *out = handle.release();
     });
 }
 

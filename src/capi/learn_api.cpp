@@ -69,6 +69,12 @@ BcOptions bc_options(const pidail_bc_def& d) {
         fail(ErrorKind::invalid_argument, "def->network.n_hidden is ", d.network.n_hidden, "; expected 1 .. 8");
     }
     o.hidden.assign(d.network.hidden, d.network.hidden + d.network.n_hidden);
+    for (int32_t i = 0; i < d.network.n_hidden; ++i) {
+        if (d.network.hidden[i] < 1 || d.network.hidden[i] > (1 << 16)) {
+            fail(ErrorKind::invalid_argument, "def->network.hidden[", i, "] is ", d.network.hidden[i],
+                 "; expected 1 .. 65536");
+        }
+    }
     const int32_t activation = enum_value(d.network.activation);
     switch (activation) {
         case PIDAIL_ACTIVATION_TANH: o.activation = Activation::tanh; break;

@@ -1,4 +1,5 @@
 // C shims for the policy part of pidail/learn.h.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ void check_observation(const Policy& p, const float* obs, size_t obs_len) {
     if (obs_len != static_cast<size_t>(p.obs_dim())) {
         fail(ErrorKind::shape, "obs_len is ", obs_len, " but the policy takes observations of ", p.obs_dim(),
              " values");
+    }
+    for (size_t j = 0; j < obs_len; ++j) {
+        if (!std::isfinite(obs[j])) fail(ErrorKind::invalid_argument, "obs[", j, "] is ", obs[j]);
     }
 }
 

@@ -88,7 +88,7 @@ pidail_group_decision decision_code(GroupDecision d) {
 }
 
 const char* prune_def_name(const pidail_prune_def* def) {
-    return def == nullptr ? "prune def (NULL, so the default)" : "def";
+    return def == nullptr ? "prune (NULL, so the default)" : "prune";
 }
 
 // The pipeline's second half, shared by both clusterers: prune with the

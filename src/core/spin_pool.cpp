@@ -18,7 +18,19 @@ inline void cpu_relax() {
 }  // namespace
 
 SpinPool::SpinPool(int threads) : failures_(static_cast<size_t>(threads < 1 ? 1 : threads)) {
-    for (int p = 1; p < threads; ++p) workers_.emplace_back([this, p] { worker_loop(p); });
+    try {
+        for (int p = 1; p < threads; ++p) workers_.emplace_back([this, p] { worker_loop(p); });
+    } catch (...) {
+        // A thread that could not start: stop and join the ones that did
+        // (destroying a joinable thread would terminate the process).
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            stopping_.store(true, std::memory_order_release);
+        }
+        wake_.notify_all();
+        for (std::thread& t : workers_) t.join();
+        throw;
+    }
 }
 
 SpinPool::~SpinPool() {

@@ -119,7 +119,7 @@ void CartPole::model_state(double* out) const {
     for (int i = 0; i < 4; ++i) out[i] = state_[i];
 }
 
-void CartPole::set_model_state(const double* values, size_t len, int64_t /*elapsed*/) {
+void CartPole::set_model_state(const double* values, size_t len, int64_t /*elapsed*/, bool /*started*/) {
     if (len != 4) fail(ErrorKind::shape, "len is ", len + 2, " but a CartPole state has 6 values");
     for (int i = 0; i < 4; ++i) {
         if (!std::isfinite(values[i])) fail(ErrorKind::invalid_argument, "state[", i + 2, "] is ", values[i]);

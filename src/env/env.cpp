@@ -13,7 +13,13 @@ Env::Env(Space observation, Space action, int32_t max_episode_steps)
 void Env::reset(uint64_t seed, float* obs) {
     // An env never seeded draws from seed 0, so every run is reproducible.
     if (seed == kSeedNone && !seeded_) seed = 0;
-    reset_model(seed, obs);
+    try {
+        reset_model(seed, obs);
+    } catch (...) {
+        // A host's reset that failed: whatever episode ran is over now.
+        if (phase_ == Phase::running) phase_ = Phase::ended;
+        throw;
+    }
     seeded_ = true;
     elapsed_ = 0;
     phase_ = Phase::running;
@@ -125,7 +131,7 @@ void Env::set_state(const double* values, size_t len) {
         fail(ErrorKind::invalid_argument, "state[1] (phase) is ", phase,
              "; expected 0 (not reset), 1 (running) or 2 (ended)");
     }
-    set_model_state(values + 2, len - 2, static_cast<int64_t>(elapsed));
+    set_model_state(values + 2, len - 2, static_cast<int64_t>(elapsed), phase != 0.0);
     elapsed_ = static_cast<int64_t>(elapsed);
     phase_ = static_cast<Phase>(static_cast<int>(phase));
     if (phase_ != Phase::not_reset) seeded_ = true;

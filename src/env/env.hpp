@@ -91,8 +91,9 @@ protected:
     virtual void model_state(double* out) const = 0;
     // Checks the values (Error(invalid_argument) naming the index, counted
     // in the whole state: the model's start at 2; Error(shape) for a wrong
-    // count) before changing anything. `elapsed` is the state's step count.
-    virtual void set_model_state(const double* values, size_t len, int64_t elapsed) = 0;
+    // count) before changing anything. `elapsed` is the state's step count,
+    // `started` whether its phase says an episode was begun (running or ended).
+    virtual void set_model_state(const double* values, size_t len, int64_t elapsed, bool started) = 0;
     // The drawing itself; the default draws nothing (Error(unsupported)).
     virtual void draw(uint8_t* rgb, int32_t width, int32_t height) const;
 

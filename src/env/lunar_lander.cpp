@@ -91,7 +91,8 @@ struct LunarLander::World final : public b2ContactListener {
 
 LunarLander::LunarLander(const LunarLanderOptions& options)
     : Env(lander_observation_space(), lander_action_space(options.continuous), options.max_episode_steps),
-      options_(options) {}
+      options_(options),
+      episode_start_(rng_.state()) {}
 
 LunarLander::~LunarLander() = default;
 
@@ -396,7 +397,7 @@ void LunarLander::model_state(double* out) const {
     for (size_t i = 0; i < actions_.size(); ++i) out[kStateHeader + i] = static_cast<double>(actions_[i]);
 }
 
-void LunarLander::set_model_state(const double* values, size_t len, int64_t elapsed) {
+void LunarLander::set_model_state(const double* values, size_t len, int64_t elapsed, bool begun) {
     const auto per_step = static_cast<size_t>(action_space().size());
     if (len < kStateHeader || (len - kStateHeader) % per_step != 0 ||
         (len - kStateHeader) / per_step != static_cast<size_t>(elapsed)) {
@@ -421,7 +422,12 @@ void LunarLander::set_model_state(const double* values, size_t len, int64_t elap
     start.has_u32 = values[8] != 0.0;
     start.buffered_u32 = static_cast<uint32_t>(values[9]);
     const bool started = values[10] != 0.0;
-    if (!started && elapsed > 0) fail(ErrorKind::invalid_argument, "the state has steps but no reset (state[12] is 0)");
+    if (started != begun) {
+        // A running or ended episode needs its reset replayed, and a state
+        // before any reset cannot claim one.
+        fail(ErrorKind::invalid_argument, "state[12] (reset happened) is ", values[10], " but state[1] (phase) says ",
+             begun ? "an episode was begun" : "no reset yet");
+    }
     std::vector<float> actions(len - kStateHeader);
     for (size_t i = 0; i < actions.size(); ++i) {
         const double v = values[kStateHeader + i];

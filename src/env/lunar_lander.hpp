@@ -49,7 +49,7 @@ protected:
     // gives the same world bit for bit.
     size_t model_state_size() const override;
     void model_state(double* out) const override;
-    void set_model_state(const double* values, size_t len, int64_t elapsed) override;
+    void set_model_state(const double* values, size_t len, int64_t elapsed, bool started) override;
     void draw(uint8_t* rgb, int32_t width, int32_t height) const override;
 
 private:

@@ -71,9 +71,16 @@ std::unique_ptr<MlpPolicy> train_bc(const Dataset& demos, const BcOptions& o, co
     if (demos.size() == 0) fail(ErrorKind::invalid_argument, "the demonstrations are empty");
     const DatasetShape& shape = demos.shape();
     const bool discrete = shape.kind == ActionKind::discrete;
-    if (o.eval_env != nullptr && o.eval_env->obs_dim() != shape.obs_dim) {
-        fail(ErrorKind::shape, name, ".eval env has observations of ", o.eval_env->obs_dim(),
-             " values but the demonstrations ", shape.obs_dim);
+    if (o.eval_env != nullptr) {
+        // Checked now, not after the first epochs of training.
+        const Space& a = o.eval_env->action_space();
+        const bool fits = o.eval_env->obs_dim() == shape.obs_dim &&
+                          (discrete ? a.kind == SpaceKind::discrete && a.n == shape.action_count
+                                    : a.kind == SpaceKind::box && a.dim == shape.action_dim);
+        if (!fits) {
+            fail(ErrorKind::shape, name, ".eval env (", a.describe(), " actions, ", o.eval_env->obs_dim(),
+                 " observation values) does not match the demonstrations");
+        }
     }
     const int32_t outputs = discrete ? shape.action_count : shape.action_dim;
     std::vector<int32_t> sizes{shape.obs_dim};
@@ -89,9 +96,10 @@ std::unique_ptr<MlpPolicy> train_bc(const Dataset& demos, const BcOptions& o, co
     if (o.normalize_observations) observation_moments(demos, mean, sd);
     LossVector<float> log_std = LossVector<float>::Zero(discrete ? 0 : outputs);
 
+    // Clipping is done here, over the network's and the log-std's gradients
+    // together (one global norm), so the optimisers do not clip on their own.
     AdamOptions adam_options;
     adam_options.learning_rate = o.learning_rate;
-    adam_options.max_grad_norm = o.max_grad_norm;
     Adam adam(net.parameter_count(), adam_options);
     Adam adam_log_std(log_std.size(), adam_options);
 
@@ -170,6 +178,18 @@ std::unique_ptr<MlpPolicy> train_bc(const Dataset& demos, const BcOptions& o, co
             if (!std::isfinite(loss)) {
                 fail(ErrorKind::numeric, "the BC loss became ", loss, " in epoch ", epoch + 1,
                      " (try a smaller learning_rate)");
+            }
+            if (o.max_grad_norm > 0.0) {
+                double norm = 0.0;
+                for (const float g : net.gradients()) norm += static_cast<double>(g) * static_cast<double>(g);
+                for (Eigen::Index i = 0; i < grad_log_std.size(); ++i) {
+                    norm += static_cast<double>(grad_log_std(i)) * static_cast<double>(grad_log_std(i));
+                }
+                const double coef = o.max_grad_norm / (std::sqrt(norm) + 1e-6);
+                if (coef < 1.0) {
+                    for (float& g : net.gradients()) g = static_cast<float>(static_cast<double>(g) * coef);
+                    grad_log_std *= static_cast<float>(coef);
+                }
             }
             adam.step(net.parameters(), net.gradients());
             if (!discrete) {

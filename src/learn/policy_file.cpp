@@ -91,6 +91,17 @@ std::unique_ptr<Policy> load_policy(const std::string& path, const LoadOptions& 
     }
     std::vector<int32_t> sizes;
     r.read("sizes", NpyTarget::int32, &sizes);
+    // The parameter count the sizes imply, checked against the params
+    // member before anything that large is allocated.
+    uint64_t count = 0;
+    for (size_t i = 0; i + 1 < sizes.size(); ++i) {
+        if (sizes[i] < 1 || sizes[i + 1] < 1 || sizes[i] > (1 << 16) || sizes[i + 1] > (1 << 16)) {
+            fail(ErrorKind::format, "'", path, "': sizes[", i, "..", i + 1, "] are ", sizes[i], ", ", sizes[i + 1],
+                 "; expected 1 .. 65536");
+        }
+        count += static_cast<uint64_t>(sizes[i + 1]) * (static_cast<uint64_t>(sizes[i]) + 1);
+    }
+    expect_shape(r, "params", r.header_of("params"), {count});
     Mlp net = [&] {
         try {
             return Mlp(sizes, activation == 0 ? Activation::tanh : Activation::relu);

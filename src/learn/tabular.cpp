@@ -27,7 +27,11 @@ int32_t GridDiscretizer::state_of(const float* obs) const {
     for (size_t j = 0; j < low_.size(); ++j) {
         const double span = static_cast<double>(high_[j]) - static_cast<double>(low_[j]);
         const double t = span > 0.0 ? (static_cast<double>(obs[j]) - static_cast<double>(low_[j])) / span : 0.0;
-        const int32_t bin = std::clamp(static_cast<int32_t>(std::floor(t * bins_)), 0, bins_ - 1);
+        // Clamp in double first: converting NaN or a huge value to int is undefined.
+        double f = std::floor(t * bins_);
+        if (!(f >= 0.0)) f = 0.0;
+        if (f > bins_ - 1) f = bins_ - 1;
+        const auto bin = static_cast<int32_t>(f);
         index = index * bins_ + bin;
     }
     return index;
@@ -144,6 +148,12 @@ std::unique_ptr<TabularPolicy> train_tabular(const Dataset& demos, std::shared_p
         }
         const std::vector<float> inf(dim, std::numeric_limits<float>::infinity());
         std::vector<float> neg(dim, -std::numeric_limits<float>::infinity());
+        if (env != nullptr && (env->action_space().kind != SpaceKind::box ||
+                               env->action_space().dim != shape.action_dim || env->obs_dim() != shape.obs_dim)) {
+            fail(ErrorKind::shape, "the env's spaces (", env->action_space().describe(), ", ", env->obs_dim(),
+                 " observation values) do not match the demonstrations' (Box(", shape.action_dim, "), ", shape.obs_dim,
+                 ")");
+        }
         Space actions = env != nullptr ? env->action_space() : Space::box(neg, inf);
         return std::make_unique<TabularPolicy>(states, std::move(actions), shape.obs_dim, std::move(table));
     }

@@ -1,6 +1,7 @@
 /* Policies and demonstrations from C: the CartPole expert through the policy
  * API, pidail_collect with and without epsilon noise, and a mismatch between
  * policy and environment. Public headers only. */
+#include <math.h>
 #include <pidail/pidail.h>
 #include <stdint.h>
 #include <string.h>
@@ -39,6 +40,10 @@ static void test_expert_policy(void) {
     CHECK_STATUS(pidail_policy_act(p, obs, 3, action, 1), PIDAIL_ESHAPE);
     CHECK_MESSAGE_HAS("obs_len is 3");
     CHECK_STATUS(pidail_policy_act(p, obs, 4, action, 0), PIDAIL_ESHAPE);
+    obs[1] = NAN;
+    CHECK_STATUS(pidail_policy_act(p, obs, 4, action, 1), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("obs[1] is nan");
+    obs[1] = 0.0f;
     CHECK_STATUS(pidail_expert_make("Hopper-v9", NULL, &p), PIDAIL_ENOTFOUND);
     pidail_policy_free(p);
     pidail_policy_free(NULL);

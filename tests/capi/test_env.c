@@ -249,6 +249,12 @@ static void test_vector_env_matches_single_envs(void) {
     CHECK_STATUS(pidail_vec_env_step(v, actions, N, vobs, N * 4, rewards, term, trunc, N + 1), PIDAIL_ESHAPE);
     for (i = 0; i < N; ++i) pidail_env_free(single[i]);
     pidail_vec_env_free(v);
+    /* Copy seeds seed + i must not wrap into PIDAIL_SEED_NONE. */
+    REQUIRE_STATUS(pidail_vec_env_make("CartPole-v1", NULL, N, 1, &v), PIDAIL_OK);
+    CHECK_STATUS(pidail_vec_env_reset(v, UINT64_MAX - 2, vobs, N * 4), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("must stay below PIDAIL_SEED_NONE");
+    CHECK_STATUS(pidail_vec_env_reset(v, PIDAIL_SEED_NONE, vobs, N * 4), PIDAIL_OK);
+    pidail_vec_env_free(v);
     CHECK_STATUS(pidail_vec_env_make("CartPole-v1", NULL, 0, 1, &v), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("n is 0");
     pidail_vec_env_free(NULL);

@@ -117,7 +117,7 @@ static void test_bad_defs(void) {
     PIDAIL_BC_DEF_INIT(&def);
     def.network.hidden[0] = 0;
     CHECK_STATUS(pidail_bc_train(demos, &def, &out), PIDAIL_EINVAL);
-    CHECK_MESSAGE_HAS("layer size 1 is 0");
+    CHECK_MESSAGE_HAS("def->network.hidden[0] is 0");
     def.struct_size = 1;
     CHECK_STATUS(pidail_bc_train(demos, &def, &out), PIDAIL_EDEF);
     CHECK_STATUS(pidail_bc_train(NULL, NULL, &out), PIDAIL_EINVAL);

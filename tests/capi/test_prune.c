@@ -311,7 +311,7 @@ static void test_pipelines(void) {
     km.k = 2;
     def.horizon = 0;
     CHECK_STATUS(pidail_prune_with_kmeans(ds, &km, &def, &pruned, &r), PIDAIL_EINVAL);
-    CHECK_MESSAGE_HAS("def.horizon is 0");
+    CHECK_MESSAGE_HAS("prune.horizon is 0");
     CHECK(pruned == SENTINEL_DATASET && r == SENTINEL_REPORT);
     CHECK_STATUS(pidail_prune_with_kmeans(ds, &km, NULL, NULL, &r), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("pruned_out is NULL");

@@ -166,6 +166,13 @@ TEST(LunarLander, OptionsAreChecked) {
     EXPECT_NO_THROW(c->step(too_big, 2, obs));
 }
 
+TEST(LunarLander, AFreshLanderRestoresItsOwnState) {
+    const std::unique_ptr<Env> env = make_env("LunarLander-v3", nullptr);
+    const std::vector<double> fresh = env->state();
+    EXPECT_NO_THROW(env->set_state(fresh.data(), fresh.size()));
+    EXPECT_EQ(env->state(), fresh);
+}
+
 TEST(LunarLander, StateReplaysTheEpisodeExactly) {
     const char* options = "continuous=1 enable_wind=1";
     const std::unique_ptr<Env> env = make_env("LunarLander-v3", options);
@@ -204,6 +211,12 @@ TEST(LunarLander, StateReplaysTheEpisodeExactly) {
                         other->set_state(broken.data(), broken.size()));
     EXPECT_PIDAIL_ERROR(ErrorKind::shape, "a LunarLander state after 60 steps has 133 values",
                         other->set_state(saved.data(), saved.size() - 1));
+    // A running episode that claims no reset would leave no world to step.
+    std::vector<double> unreset(saved.begin(), saved.begin() + 13);
+    unreset[0] = 0.0;   // no steps
+    unreset[12] = 0.0;  // no reset, but the phase still says running
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "state[12] (reset happened) is 0",
+                        other->set_state(unreset.data(), unreset.size()));
 }
 
 }  // namespace

@@ -74,6 +74,9 @@ TEST(TabularBc, ContinuousActionsAreTheStatesMeans) {
     TabularOptions o;
     const std::unique_ptr<TabularPolicy> p = train_tabular(demos, kmeans_of(demos, 20), o, env.get());
     ASSERT_EQ(p->table().size(), 40u);
+    const std::unique_ptr<Env> discrete = make_env("LunarLander-v3", nullptr);
+    EXPECT_PIDAIL_ERROR(ErrorKind::shape, "do not match the demonstrations'",
+                        train_tabular(demos, kmeans_of(demos, 20), o, discrete.get()));
     EXPECT_EQ(p->action_space().kind, SpaceKind::box);
     float a[2];
     p->act(demos.columns().obs.data(), a);
