@@ -22,6 +22,7 @@
 
 #include "pidail/cluster.h"
 #include "pidail/errors.h"
+#include "splitmix.hpp"
 
 namespace {
 
@@ -29,23 +30,7 @@ constexpr int kBlobCentres = 50;
 constexpr int32_t kCutClusters = 50;  // agglomerative cut: one cluster per blob
 int32_t g_threads = 2;
 
-// splitmix64: a tiny portable generator, so the data is the same with every
-// standard library (std::normal_distribution is not).
-struct Rng {
-    uint64_t state;
-    uint64_t next() {
-        uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
-    }
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-    double normal() {                                                           // Box-Muller, one value per call
-        const double u1 = 1.0 - uniform();                                      // (0, 1]
-        const double u2 = uniform();
-        return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
-    }
-};
+using Rng = pidail::bench::SplitMix;
 
 // Row-major n x d blobs; the most recent shape is kept, the cases are registered grouped by shape.
 const std::vector<float>& blobs(int64_t n, int64_t d) {

@@ -21,6 +21,7 @@
 #include "pidail/dataset.h"
 #include "pidail/errors.h"
 #include "pidail/prune.h"
+#include "splitmix.hpp"
 
 namespace {
 
@@ -32,16 +33,7 @@ constexpr int32_t kActions = 4;
 constexpr int32_t kGroups = 1000;
 int32_t g_threads = 2;
 
-struct Rng {  // splitmix64
-    uint64_t state;
-    uint64_t next() {
-        uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
-    }
-    float uniform() { return static_cast<float>(next() >> 40) * 0x1.0p-24f; }  // [0, 1)
-};
+using Rng = pidail::bench::SplitMix;
 
 struct Data {
     pidail_dataset* ds = nullptr;
@@ -60,10 +52,10 @@ Data make(bool discrete) {
     std::vector<int32_t> actions(static_cast<size_t>(kSteps));
     std::vector<float> rewards(static_cast<size_t>(kSteps));
     for (int64_t e = 0; e < kEpisodes; ++e) {
-        for (float& v : obs) v = 2.0f * rng.uniform() - 1.0f;
-        for (float& v : continuous) v = 2.0f * rng.uniform() - 1.0f;
+        for (float& v : obs) v = 2.0f * rng.uniform_float() - 1.0f;
+        for (float& v : continuous) v = 2.0f * rng.uniform_float() - 1.0f;
         for (int32_t& a : actions) a = static_cast<int32_t>(rng.next() % kActions);
-        for (float& r : rewards) r = rng.uniform();
+        for (float& r : rewards) r = rng.uniform_float();
         const void* acts = discrete ? static_cast<const void*>(actions.data()) : continuous.data();
         if (pidail_dataset_add_episode(d.ds, kSteps, obs.data(), acts, rewards.data(), true, 0, nullptr) != PIDAIL_OK) {
             std::abort();

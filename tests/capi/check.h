@@ -78,6 +78,18 @@ static inline void check_abort_(void) {
     exit(EXIT_FAILURE);
 }
 
+/* An address no library call may write into an out-parameter: a failed call
+ * must leave the caller's pointer at this value. SENTINEL(pidail_env) etc. */
+static inline void* check_sentinel_(void) {
+    static union {
+        long double ld;
+        void* p;
+        long long ll;
+    } storage;
+    return &storage;
+}
+#define SENTINEL(type) ((type*)check_sentinel_())
+
 #define CHECK(cond) check_true_(!!(cond), #cond, __FILE__, __LINE__)
 #define CHECK_STATUS(call, expected) check_status_((call), (expected), #call, #expected, __FILE__, __LINE__)
 #define CHECK_MESSAGE_HAS(fragment) check_message_has_((fragment), __FILE__, __LINE__)

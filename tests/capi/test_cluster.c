@@ -11,17 +11,6 @@
 #include "check.h"
 #include "fixtures.h"
 
-/* An address no call may write into an out-parameter. */
-static pidail_clustering* sentinel_clustering(void) {
-    static union {
-        long double ld;
-        void* p;
-        long long ll;
-    } storage;
-    return (pidail_clustering*)(void*)&storage;
-}
-#define SENTINEL (sentinel_clustering())
-
 /* Three groups: points 0, 1, 4 near (0, 0); 2, 3, 5 near (10, 10); 6, 7 near (20, 0). */
 #define N_POINTS 8
 static const float kPoints[N_POINTS * 2] = {0.0f, 0.0f, 0.5f, 0.2f,  10.0f, 10.0f, 10.3f, 9.8f,
@@ -157,15 +146,15 @@ static void test_def_sizes(void) {
         pidail_matrix_view x = points_view();
         pidail_kmeans_def k = kmeans_def(2);
         pidail_agglomerative_def a = agglomerative_def(PIDAIL_LINKAGE_SINGLE, 2);
-        pidail_clustering* out = SENTINEL;
+        pidail_clustering* out = SENTINEL(pidail_clustering);
         k.struct_size = 0;
         CHECK_STATUS(pidail_kmeans_fit(&x, &k, &out), PIDAIL_EDEF);
         CHECK_MESSAGE_HAS("struct_size");
-        CHECK(out == SENTINEL);
+        CHECK(out == SENTINEL(pidail_clustering));
         a.struct_size = (uint32_t)sizeof a + 8;
         CHECK_STATUS(pidail_agglomerative_fit(&x, &a, &out), PIDAIL_EDEF);
         CHECK_MESSAGE_HAS("struct_size");
-        CHECK(out == SENTINEL);
+        CHECK(out == SENTINEL(pidail_clustering));
     }
 }
 
@@ -293,12 +282,12 @@ static pidail_status fit_ward2(const pidail_matrix_view* x, pidail_clustering** 
 
 static void expect_fit_fails(fit_fn fit, const pidail_matrix_view* x, pidail_status want, const char* function,
                              const char* fragment) {
-    pidail_clustering* out = SENTINEL;
+    pidail_clustering* out = SENTINEL(pidail_clustering);
     pidail_clear_error();
     CHECK_STATUS(fit(x, &out), want);
     CHECK_MESSAGE_HAS(function);
     CHECK_MESSAGE_HAS(fragment);
-    CHECK(out == SENTINEL);
+    CHECK(out == SENTINEL(pidail_clustering));
 }
 
 static void test_rejected_views(void) {
@@ -309,7 +298,7 @@ static void test_rejected_views(void) {
     size_t f;
     for (f = 0; f < 3; ++f) {
         pidail_matrix_view x;
-        pidail_clustering* out = SENTINEL;
+        pidail_clustering* out = SENTINEL(pidail_clustering);
         const char* fn = names[f];
 
         /* NULL view and NULL out. */
@@ -396,12 +385,12 @@ static void test_rejected_views(void) {
 
 static void expect_kmeans_fails(const pidail_kmeans_def* d, pidail_status want, const char* fragment) {
     pidail_matrix_view x = points_view();
-    pidail_clustering* out = SENTINEL;
+    pidail_clustering* out = SENTINEL(pidail_clustering);
     pidail_clear_error();
     CHECK_STATUS(pidail_kmeans_fit(&x, d, &out), want);
     CHECK_MESSAGE_HAS("pidail_kmeans_fit");
     CHECK_MESSAGE_HAS(fragment);
-    CHECK(out == SENTINEL);
+    CHECK(out == SENTINEL(pidail_clustering));
 }
 
 static void test_kmeans_rejected_options(void) {
@@ -448,12 +437,12 @@ static void test_kmeans_rejected_options(void) {
 
 static void expect_agglomerative_fails(const pidail_matrix_view* x, const pidail_agglomerative_def* d,
                                        pidail_status want, const char* fragment) {
-    pidail_clustering* out = SENTINEL;
+    pidail_clustering* out = SENTINEL(pidail_clustering);
     pidail_clear_error();
     CHECK_STATUS(pidail_agglomerative_fit(x, d, &out), want);
     CHECK_MESSAGE_HAS("pidail_agglomerative_fit");
     CHECK_MESSAGE_HAS(fragment);
-    CHECK(out == SENTINEL);
+    CHECK(out == SENTINEL(pidail_clustering));
 }
 
 static void test_agglomerative_rejected_options(void) {
@@ -537,7 +526,7 @@ static void test_null_handles(void) {
     float centres[4];
     double z[4];
     int32_t labels[1];
-    pidail_clustering* out = SENTINEL;
+    pidail_clustering* out = SENTINEL(pidail_clustering);
     pidail_matrix_view x = points_view();
     CHECK(pidail_clustering_size(NULL) == 0);
     CHECK(pidail_clustering_count(NULL) == 0);
@@ -550,7 +539,7 @@ static void test_null_handles(void) {
     CHECK_MESSAGE_HAS("c is NULL");
     CHECK_STATUS(pidail_clustering_cut(NULL, 1.0, 0, &out), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("c is NULL");
-    CHECK(out == SENTINEL);
+    CHECK(out == SENTINEL(pidail_clustering));
     CHECK_STATUS(pidail_clustering_predict(NULL, &x, labels, 1), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("c is NULL");
 }
@@ -606,14 +595,14 @@ static void test_kmeans_has_no_dendrogram(void) {
     pidail_matrix_view x = points_view();
     pidail_kmeans_def d = kmeans_def(3);
     pidail_clustering* k = NULL;
-    pidail_clustering* out = SENTINEL;
+    pidail_clustering* out = SENTINEL(pidail_clustering);
     double z[4 * (N_POINTS - 1)];
     REQUIRE_STATUS(pidail_kmeans_fit(&x, &d, &k), PIDAIL_OK);
     CHECK_STATUS(pidail_clustering_dendrogram(k, z, 4 * (N_POINTS - 1)), PIDAIL_EUNSUPPORTED);
     CHECK_MESSAGE_HAS("k-means");
     CHECK_STATUS(pidail_clustering_cut(k, 1.0, 0, &out), PIDAIL_EUNSUPPORTED);
     CHECK_MESSAGE_HAS("pidail_clustering_cut");
-    CHECK(out == SENTINEL);
+    CHECK(out == SENTINEL(pidail_clustering));
     pidail_clustering_free(k);
 }
 
@@ -626,7 +615,7 @@ static void test_cut_again(void) {
     static const int32_t three[5] = {0, 0, 1, 1, 2};
     pidail_matrix_view x = row_major_view(line, 5, 1);
     pidail_agglomerative_def d = agglomerative_def(PIDAIL_LINKAGE_SINGLE, 2);
-    pidail_clustering *c = NULL, *cut = NULL, *out = SENTINEL;
+    pidail_clustering *c = NULL, *cut = NULL, *out = SENTINEL(pidail_clustering);
     double z[16];
     REQUIRE_STATUS(pidail_agglomerative_fit(&x, &d, &c), PIDAIL_OK);
     CHECK(pidail_clustering_count(c) == 2);
@@ -657,7 +646,7 @@ static void test_cut_again(void) {
     CHECK_MESSAGE_HAS("n_clusters is 6");
     CHECK_STATUS(pidail_clustering_cut(c, 1.0, 0, NULL), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("out is NULL");
-    CHECK(out == SENTINEL);
+    CHECK(out == SENTINEL(pidail_clustering));
 
     /* A cut outlives the clustering it was cut from. */
     pidail_clustering_free(c);
@@ -745,7 +734,7 @@ static void test_progress_and_cancel(void) {
     pidail_kmeans_def kd = kmeans_def(3);
     pidail_agglomerative_def ad = agglomerative_def(PIDAIL_LINKAGE_WARD, 3);
     pidail_clustering* c = NULL;
-    pidail_clustering* out = SENTINEL;
+    pidail_clustering* out = SENTINEL(pidail_clustering);
     progress_log log;
 
     memset(&log, 0, sizeof log);
@@ -766,7 +755,7 @@ static void test_progress_and_cancel(void) {
     pidail_clear_error();
     CHECK_STATUS(pidail_kmeans_fit(&x, &kd, &out), PIDAIL_ECANCELLED);
     CHECK_MESSAGE_HAS("cancelled");
-    CHECK(out == SENTINEL);
+    CHECK(out == SENTINEL(pidail_clustering));
     CHECK(log.calls == 1);
 
     memset(&log, 0, sizeof log);
@@ -788,7 +777,7 @@ static void test_progress_and_cancel(void) {
     CHECK_STATUS(pidail_agglomerative_fit(&x, &ad, &out), PIDAIL_ECANCELLED);
     CHECK_MESSAGE_HAS("pidail_agglomerative_fit");
     CHECK_MESSAGE_HAS("cancelled");
-    CHECK(out == SENTINEL);
+    CHECK(out == SENTINEL(pidail_clustering));
 }
 
 /* ---- the dataset's observations -------------------------------------------- */
@@ -801,7 +790,7 @@ static void test_dataset_observations(void) {
     pidail_matrix_view x;
     pidail_kmeans_def d = kmeans_def(2);
     pidail_clustering* c = NULL;
-    pidail_clustering* out = SENTINEL;
+    pidail_clustering* out = SENTINEL(pidail_clustering);
 
     memset(&x, 0, sizeof x);
     REQUIRE_STATUS(pidail_dataset_observations(ds, &x), PIDAIL_OK);
@@ -837,7 +826,7 @@ static void test_dataset_observations(void) {
     CHECK(x.cols == 2);
     CHECK_STATUS(pidail_kmeans_fit(&x, &d, &out), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("x->rows is 0");
-    CHECK(out == SENTINEL);
+    CHECK(out == SENTINEL(pidail_clustering));
     pidail_dataset_free(empty);
     pidail_dataset_free(ds);
 }

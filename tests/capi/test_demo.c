@@ -8,14 +8,6 @@
 
 #include "check.h"
 
-static pidail_dataset* sentinel_dataset(void) {
-    static union {
-        long double ld;
-        void* p;
-    } storage;
-    return (pidail_dataset*)(void*)&storage;
-}
-
 static void test_expert_policy(void) {
     pidail_policy* p = NULL;
     pidail_space s;
@@ -91,10 +83,10 @@ static void test_collect_and_prune(void) {
     pidail_dataset_free(ds);
 
     noise.kind = (pidail_noise_kind)7;
-    ds = sentinel_dataset();
+    ds = SENTINEL(pidail_dataset);
     CHECK_STATUS(pidail_collect(env, expert, &noise, 1, 0, 0, &ds), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("noise->kind is 7");
-    CHECK(ds == sentinel_dataset());
+    CHECK(ds == SENTINEL(pidail_dataset));
     CHECK_STATUS(pidail_collect(env, NULL, NULL, 1, 0, 0, &ds), PIDAIL_EINVAL);
     CHECK_STATUS(pidail_collect(env, expert, NULL, -1, 0, 0, &ds), PIDAIL_EINVAL);
     REQUIRE_STATUS(pidail_collect(env, expert, NULL, 2, 0, 0, &ds), PIDAIL_OK);
@@ -126,7 +118,7 @@ static void test_mismatched_policy(void) {
     pidail_env_callbacks cb;
     pidail_env* env = NULL;
     pidail_policy* expert = NULL;
-    pidail_dataset* ds = sentinel_dataset();
+    pidail_dataset* ds = SENTINEL(pidail_dataset);
     memset(&cb, 0, sizeof cb);
     cb.struct_size = sizeof cb;
     cb.observation_space.kind = PIDAIL_SPACE_BOX;
@@ -142,7 +134,7 @@ static void test_mismatched_policy(void) {
     REQUIRE_STATUS(pidail_expert_make("CartPole-v1", NULL, &expert), PIDAIL_OK);
     CHECK_STATUS(pidail_collect(env, expert, NULL, 1, 0, 0, &ds), PIDAIL_ESHAPE);
     CHECK_MESSAGE_HAS("observations of 4 values but the environment's have 1");
-    CHECK(ds == sentinel_dataset());
+    CHECK(ds == SENTINEL(pidail_dataset));
     pidail_policy_free(expert);
     pidail_env_free(env);
 }

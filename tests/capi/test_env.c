@@ -9,15 +9,6 @@
 
 #include "check.h"
 
-static pidail_env* sentinel_env(void) {
-    static union {
-        long double ld;
-        void* p;
-    } storage;
-    return (pidail_env*)(void*)&storage;
-}
-#define SENTINEL_ENV (sentinel_env())
-
 static pidail_step_result result_init(void) {
     pidail_step_result r;
     memset(&r, 0, sizeof r);
@@ -75,14 +66,14 @@ static void test_cartpole_basics(void) {
 }
 
 static void test_make_errors(void) {
-    pidail_env* env = SENTINEL_ENV;
+    pidail_env* env = SENTINEL(pidail_env);
     CHECK_STATUS(pidail_env_make("Pendulum-v1", NULL, &env), PIDAIL_ENOTFOUND);
     CHECK_MESSAGE_HAS("CartPole-v1");
     CHECK_STATUS(pidail_env_make("CartPole-v1", "wind=1", &env), PIDAIL_ENOTFOUND);
     CHECK_MESSAGE_HAS("sutton_barto_reward, max_episode_steps");
     CHECK_STATUS(pidail_env_make("CartPole-v1", "max_episode_steps=abc", &env), PIDAIL_EINVAL);
     CHECK_STATUS(pidail_env_make(NULL, NULL, &env), PIDAIL_EINVAL);
-    CHECK(env == SENTINEL_ENV);
+    CHECK(env == SENTINEL(pidail_env));
 }
 
 static void test_state_round_trip(void) {
@@ -143,7 +134,7 @@ static void test_custom_env(void) {
     static const float low[1] = {-10.0f}, high[1] = {10.0f};
     walker w = {0.0f, 0, 0, 0};
     pidail_env_callbacks cb;
-    pidail_env* env = SENTINEL_ENV;
+    pidail_env* env = SENTINEL(pidail_env);
     pidail_step_result r = result_init();
     float obs[1];
     size_t len = 0;
@@ -172,7 +163,7 @@ static void test_custom_env(void) {
     CHECK_STATUS(pidail_env_create_custom(&cb, &env), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("callbacks->observation_space.dim is 0");
     cb.observation_space.dim = 1;
-    CHECK(env == SENTINEL_ENV && w.destroyed == 0);
+    CHECK(env == SENTINEL(pidail_env) && w.destroyed == 0);
 
     REQUIRE_STATUS(pidail_env_create_custom(&cb, &env), PIDAIL_OK);
     REQUIRE_STATUS(pidail_env_reset(env, 77, obs, 1), PIDAIL_OK);

@@ -30,14 +30,6 @@ static int watch(const pidail_progress* p, void* user_data) {
     return 0;
 }
 
-static pidail_policy* sentinel_policy(void) {
-    static union {
-        long double ld;
-        void* p;
-    } storage;
-    return (pidail_policy*)(void*)&storage;
-}
-
 static void test_clone_cartpole(void) {
     pidail_env* env = NULL;
     pidail_env* lander = NULL;
@@ -97,7 +89,7 @@ static void test_bad_defs(void) {
     pidail_env* env = NULL;
     pidail_policy* expert = NULL;
     pidail_dataset* demos = NULL;
-    pidail_policy* out = sentinel_policy();
+    pidail_policy* out = SENTINEL(pidail_policy);
     pidail_bc_def def;
     REQUIRE_STATUS(pidail_env_make("CartPole-v1", "max_episode_steps=20", &env), PIDAIL_OK);
     REQUIRE_STATUS(pidail_expert_make("CartPole-v1", NULL, &expert), PIDAIL_OK);
@@ -121,7 +113,7 @@ static void test_bad_defs(void) {
     def.struct_size = 1;
     CHECK_STATUS(pidail_bc_train(demos, &def, &out), PIDAIL_EDEF);
     CHECK_STATUS(pidail_bc_train(NULL, NULL, &out), PIDAIL_EINVAL);
-    CHECK(out == sentinel_policy());
+    CHECK(out == SENTINEL(pidail_policy));
     REQUIRE_STATUS(pidail_bc_train(demos, NULL, &out), PIDAIL_OK);
     pidail_policy_free(out);
     pidail_policy_free(expert);
@@ -143,7 +135,7 @@ static void test_policy_files(void) {
     pidail_policy* expert = NULL;
     pidail_policy* clone = NULL;
     pidail_policy* loaded = NULL;
-    pidail_policy* out = sentinel_policy();
+    pidail_policy* out = SENTINEL(pidail_policy);
     pidail_dataset* demos = NULL;
     pidail_bc_def def;
     float obs[4 * 16];
@@ -198,11 +190,11 @@ static void test_policy_files(void) {
         s = pidail_policy_load(copy, &out);
         CHECK(s == PIDAIL_EFORMAT || s == PIDAIL_OK);
         if (s == PIDAIL_OK) pidail_policy_free(out); /* a flip in padding can be harmless */
-        out = sentinel_policy();
+        out = SENTINEL(pidail_policy);
         bytes[at] ^= 0x5a;
     }
     free(bytes);
-    CHECK(out == sentinel_policy());
+    CHECK(out == SENTINEL(pidail_policy));
     remove(copy);
     remove(path);
     remove(dataset);
@@ -252,7 +244,7 @@ static void test_tabular(void) {
     CHECK(r.mean_return > 40.0);
     pidail_policy_free(table);
 
-    table = sentinel_policy();
+    table = SENTINEL(pidail_policy);
     def.grid_bins = 0;
     CHECK_STATUS(pidail_tabular_train(demos, NULL, &def, env, &table), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("a clustering of the observations is needed");
@@ -260,7 +252,7 @@ static void test_tabular(void) {
     def.epsilon = 2.0;
     CHECK_STATUS(pidail_tabular_train(demos, NULL, &def, env, &table), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("def.epsilon is 2");
-    CHECK(table == sentinel_policy());
+    CHECK(table == SENTINEL(pidail_policy));
     pidail_policy_free(expert);
     pidail_dataset_free(demos);
     pidail_env_free(env);

@@ -9,24 +9,6 @@
 
 #include "check.h"
 
-static pidail_prune_report* sentinel_report(void) {
-    static union {
-        long double ld;
-        void* p;
-    } storage;
-    return (pidail_prune_report*)(void*)&storage;
-}
-#define SENTINEL_REPORT (sentinel_report())
-
-static pidail_dataset* sentinel_dataset(void) {
-    static union {
-        long double ld;
-        void* p;
-    } storage;
-    return (pidail_dataset*)(void*)&storage;
-}
-#define SENTINEL_DATASET (sentinel_dataset())
-
 /* One episode of 12 steps, observations s_t = t (t < 6) or 100 + t, actions
  * 0 in the first half and 0 1 0 1 0 0 in the second; steps 7 and 9 (the 1s)
  * deviated. */
@@ -160,7 +142,7 @@ static void test_every_method_runs(void) {
 static void test_bad_inputs(void) {
     pidail_dataset* ds = two_halves(0);
     pidail_prune_def def;
-    pidail_prune_report* r = SENTINEL_REPORT;
+    pidail_prune_report* r = SENTINEL(pidail_prune_report);
     pidail_prune_quality q;
     int32_t labels[12];
     memcpy(labels, kHalves, sizeof labels);
@@ -206,7 +188,7 @@ static void test_bad_inputs(void) {
     CHECK_MESSAGE_HAS("def.threads is -2");
     def.struct_size = 0;
     CHECK_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_EDEF);
-    CHECK(r == SENTINEL_REPORT);
+    CHECK(r == SENTINEL(pidail_prune_report));
 
     /* Quality needs deviated flags and the same dataset. */
     PIDAIL_PRUNE_DEF_INIT(&def);
@@ -247,21 +229,21 @@ static int cancel_at_once(const pidail_progress* p, void* user_data) {
 static void test_cancel(void) {
     pidail_dataset* ds = two_halves(0);
     pidail_prune_def def;
-    pidail_prune_report* r = SENTINEL_REPORT;
+    pidail_prune_report* r = SENTINEL(pidail_prune_report);
     int calls = 0;
     PIDAIL_PRUNE_DEF_INIT(&def);
     def.progress = cancel_at_once;
     def.user_data = &calls;
     CHECK_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_ECANCELLED);
     CHECK(calls == 1);
-    CHECK(r == SENTINEL_REPORT);
+    CHECK(r == SENTINEL(pidail_prune_report));
     pidail_dataset_free(ds);
 }
 
 static void test_pipelines(void) {
     pidail_dataset* ds = two_halves(1);
-    pidail_dataset* pruned = SENTINEL_DATASET;
-    pidail_prune_report* r = SENTINEL_REPORT;
+    pidail_dataset* pruned = SENTINEL(pidail_dataset);
+    pidail_prune_report* r = SENTINEL(pidail_prune_report);
     pidail_kmeans_def km;
     pidail_agglomerative_def ag;
     pidail_prune_def def;
@@ -302,17 +284,17 @@ static void test_pipelines(void) {
     pidail_dataset_free(pruned);
 
     /* Failures leave both outputs alone. */
-    pruned = SENTINEL_DATASET;
-    r = SENTINEL_REPORT;
+    pruned = SENTINEL(pidail_dataset);
+    r = SENTINEL(pidail_prune_report);
     km.k = 13;
     CHECK_STATUS(pidail_prune_with_kmeans(ds, &km, &def, &pruned, &r), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("k");
-    CHECK(pruned == SENTINEL_DATASET && r == SENTINEL_REPORT);
+    CHECK(pruned == SENTINEL(pidail_dataset) && r == SENTINEL(pidail_prune_report));
     km.k = 2;
     def.horizon = 0;
     CHECK_STATUS(pidail_prune_with_kmeans(ds, &km, &def, &pruned, &r), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("prune.horizon is 0");
-    CHECK(pruned == SENTINEL_DATASET && r == SENTINEL_REPORT);
+    CHECK(pruned == SENTINEL(pidail_dataset) && r == SENTINEL(pidail_prune_report));
     CHECK_STATUS(pidail_prune_with_kmeans(ds, &km, NULL, NULL, &r), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("pruned_out is NULL");
     CHECK_STATUS(pidail_prune_with_agglomerative(NULL, &ag, NULL, &pruned, &r), PIDAIL_EINVAL);
@@ -320,7 +302,7 @@ static void test_pipelines(void) {
     ag.metric = PIDAIL_METRIC_L1;
     ag.linkage = PIDAIL_LINKAGE_WARD;
     CHECK_STATUS(pidail_prune_with_agglomerative(ds, &ag, NULL, &pruned, &r), PIDAIL_EINVAL);
-    CHECK(pruned == SENTINEL_DATASET && r == SENTINEL_REPORT);
+    CHECK(pruned == SENTINEL(pidail_dataset) && r == SENTINEL(pidail_prune_report));
     pidail_dataset_free(ds);
 }
 
