@@ -15,8 +15,9 @@ public:
     int32_t act_discrete(const float* obs) const override;
 
 private:
-    // The two targets of the heuristic, from an observation.
-    static void todo(const float* s, double& angle_todo, double& hover_todo);
+    // The heuristic's two corrections (Gymnasium's angle_todo and hover_todo),
+    // from an observation.
+    static void corrections(const float* s, double& angle_correction, double& hover_correction);
     bool continuous_;
 };
 

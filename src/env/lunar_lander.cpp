@@ -226,16 +226,14 @@ void LunarLander::reset_model(uint64_t seed, float* obs) {
 }
 
 StepResult LunarLander::step_model(const float* continuous, int32_t discrete, float* obs) {
+    // Every action is recorded: the state is the episode's history.
     if (options_.continuous) {
         actions_.insert(actions_.end(), continuous, continuous + 2);
-    } else {
-        actions_.push_back(static_cast<float>(discrete));
-    }
-    if (options_.continuous) {
         const double main = std::clamp(static_cast<double>(continuous[0]), -1.0, 1.0);
         const double lateral = std::clamp(static_cast<double>(continuous[1]), -1.0, 1.0);
         return physics_step(main, lateral, true, obs);
     }
+    actions_.push_back(static_cast<float>(discrete));
     // Discrete actions as the throttles they stand for: 2 main, 1 left, 3 right.
     return physics_step(discrete == 2 ? 1.0 : 0.0, discrete == 1 ? -1.0 : (discrete == 3 ? 1.0 : 0.0), false, obs);
 }
