@@ -6,6 +6,7 @@
 #include "capi/barrier.hpp"
 #include "capi/defs.hpp"
 #include "capi/handles.hpp"
+#include "capi/outputs.hpp"
 #include "data/load.hpp"
 #include "data/npz.hpp"
 #include "pidail/dataset.h"
@@ -123,13 +124,9 @@ PIDAIL_API pidail_status pidail_dataset_view_get(const pidail_dataset* ds, pidai
     return guarded(__func__, [&] {
         require_non_null(ds, "ds");
         require_non_null(out, "out");
-        // The view is an output struct, so its size comes from the caller; the
-        // first release's layout is the smallest accepted.
-        // Only one layout has been released so far, so only its size is valid.
-        if (out->struct_size != sizeof(pidail_dataset_view)) {
-            fail(ErrorKind::bad_def, "out->struct_size is ", out->struct_size,
-                 "; set it to sizeof(pidail_dataset_view) (", sizeof(pidail_dataset_view), ")");
-        }
+        // The view is an output struct, so its size comes from the caller;
+        // only one layout has been released so far, so only its size is valid.
+        pidail::capi::check_out_size(out, "pidail_dataset_view");
         const pidail::Dataset& d = ds->value;
         const auto& c = d.columns();
         const bool discrete = d.shape().kind == pidail::ActionKind::discrete;

@@ -49,10 +49,7 @@ Dataset collect(Env& env, const Policy& demonstrator, const NoiseOptions& noise,
     if (demonstrator_id < 0)
         fail(ErrorKind::invalid_argument, "demonstrator_id is ", demonstrator_id, "; expected >= 0");
     check_compatible(env, demonstrator, noise);
-    if (episodes > 0 && seed > kSeedNone - static_cast<uint64_t>(episodes)) {
-        fail(ErrorKind::invalid_argument, "seed is ", seed, "; the episodes' seeds seed + 0 .. seed + ", episodes - 1,
-             " must stay below PIDAIL_SEED_NONE");
-    }
+    check_seed_range(seed, static_cast<uint64_t>(episodes), "episodes");
     const Space& space = env.action_space();
     const bool discrete = space.kind == SpaceKind::discrete;
     const auto dim = static_cast<size_t>(env.obs_dim());

@@ -7,6 +7,13 @@
 
 namespace pidail {
 
+void check_seed_range(uint64_t seed, uint64_t count, const char* what) {
+    if (count > 0 && seed > kSeedNone - count) {
+        fail(ErrorKind::invalid_argument, "seed is ", seed, "; the ", what, "' seeds seed + 0 .. seed + ", count - 1,
+             " must stay below PIDAIL_SEED_NONE");
+    }
+}
+
 Env::Env(Space observation, Space action, int32_t max_episode_steps)
     : observation_(std::move(observation)), action_(std::move(action)), max_episode_steps_(max_episode_steps) {}
 
@@ -84,8 +91,7 @@ StepResult Env::step_checked(const float* action, float* obs) {
 StepResult Env::step(const float* action, size_t len, float* obs) {
     require_running();
     check_action(action, len);
-    if (action_.kind == SpaceKind::discrete) return run_model(nullptr, static_cast<int32_t>(action[0]), obs);
-    return run_model(action, 0, obs);
+    return step_checked(action, obs);
 }
 
 StepResult Env::step_discrete(int32_t action, float* obs) {

@@ -36,10 +36,7 @@ VectorEnv::VectorEnv(std::vector<std::unique_ptr<Env>> envs, int32_t threads)
 }
 
 void VectorEnv::reset(uint64_t seed, float* obs) {
-    if (seed != kSeedNone && seed > kSeedNone - static_cast<uint64_t>(envs_.size())) {
-        fail(ErrorKind::invalid_argument, "seed is ", seed, "; the copies' seeds seed + 0 .. seed + ", envs_.size() - 1,
-             " must stay below PIDAIL_SEED_NONE");
-    }
+    if (seed != kSeedNone) check_seed_range(seed, envs_.size(), "copies");
     const int32_t dim = envs_.front()->obs_dim();
     for_each_copy([&](int64_t i) {
         const uint64_t s = seed == kSeedNone ? kSeedNone : seed + static_cast<uint64_t>(i);

@@ -10,10 +10,7 @@ namespace pidail {
 EvalResult evaluate(const Policy& policy, Env& env, int32_t episodes, uint64_t seed) {
     if (episodes < 1) fail(ErrorKind::invalid_argument, "episodes is ", episodes, "; expected >= 1");
     check_policy_fits(policy, env);
-    if (seed > kSeedNone - static_cast<uint64_t>(episodes)) {
-        fail(ErrorKind::invalid_argument, "seed is ", seed, "; the episodes' seeds seed + 0 .. seed + ", episodes - 1,
-             " must stay below PIDAIL_SEED_NONE");
-    }
+    check_seed_range(seed, static_cast<uint64_t>(episodes), "episodes");
     std::vector<float> obs(static_cast<size_t>(env.obs_dim()));
     std::vector<float> action(static_cast<size_t>(env.action_space().size()));
     std::vector<double> returns;
