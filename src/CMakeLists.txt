@@ -53,7 +53,8 @@ add_library(pidail_internal STATIC
   learn/policy_file.cpp
   learn/tabular.cpp
   nn/adam.cpp
-  nn/fast_tanh.cpp
+  nn/fast_math.cpp
+  nn/gemm.cpp
   nn/losses.cpp
   nn/mlp.cpp
   prune/dispersion.cpp

@@ -2,21 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "nn/fast_math.hpp"
 
 namespace pidail {
 
 namespace {
 
-// Column-wise log-softmax, stable: z - max - log sum exp(z - max).
-template <class T>
-LossMatrix<T> log_softmax(const LossMatrix<T>& z) {
-    LossMatrix<T> out(z.rows(), z.cols());
-    for (Eigen::Index j = 0; j < z.cols(); ++j) {
-        const T top = z.col(j).maxCoeff();
-        const T log_sum = std::log((z.col(j).array() - top).exp().sum());
-        out.col(j) = z.col(j).array() - top - log_sum;
-    }
-    return out;
+void exp_nonpositive(float* values, int64_t count) {
+    fast_exp_nonpositive(values, count);
+}
+
+void exp_nonpositive(double* values, int64_t count) {
+    for (int64_t i = 0; i < count; ++i) values[i] = std::exp(values[i]);
 }
 
 }  // namespace
@@ -24,22 +23,32 @@ LossMatrix<T> log_softmax(const LossMatrix<T>& z) {
 template <class T>
 T cross_entropy(const LossMatrix<T>& logits, const int32_t* targets, T scale, LossMatrix<T>& grad) {
     // Plain loops over each column: with a handful of classes, Eigen's
-    // per-column expressions cost more than the arithmetic.
+    // per-column expressions cost more than the arithmetic. The shifted
+    // logits z - max go through one exp pass over the whole batch (the
+    // vectorised one for float), then each column is normalised.
     const Eigen::Index k = logits.rows();
     const auto n = static_cast<T>(logits.cols());
     const T w = scale / n;
+    thread_local std::vector<T> shifted;
+    shifted.resize(static_cast<size_t>(logits.size()));
     T loss = 0;
     for (Eigen::Index j = 0; j < logits.cols(); ++j) {
         const T* z = logits.data() + j * k;
-        T* g = grad.data() + j * k;
         T top = z[0];
         for (Eigen::Index i = 1; i < k; ++i) top = std::max(top, z[i]);
+        for (Eigen::Index i = 0; i < k; ++i) shifted[static_cast<size_t>(j * k + i)] = z[i] - top;
+        loss -= z[targets[j]] - top;
+    }
+    exp_nonpositive(shifted.data(), logits.size());
+    for (Eigen::Index j = 0; j < logits.cols(); ++j) {
+        const T* e = shifted.data() + j * k;
+        T* g = grad.data() + j * k;
         T sum = 0;
-        for (Eigen::Index i = 0; i < k; ++i) sum += std::exp(z[i] - top);
-        const T log_sum = std::log(sum);
-        loss -= z[targets[j]] - top - log_sum;
+        for (Eigen::Index i = 0; i < k; ++i) sum += e[i];
+        loss += std::log(sum);
         // d/dz of -log p[target] = p - onehot.
-        for (Eigen::Index i = 0; i < k; ++i) g[i] += w * std::exp(z[i] - top - log_sum);
+        const T ws = w / sum;
+        for (Eigen::Index i = 0; i < k; ++i) g[i] += ws * e[i];
         g[targets[j]] -= w;
     }
     return loss / n;
@@ -47,15 +56,34 @@ T cross_entropy(const LossMatrix<T>& logits, const int32_t* targets, T scale, Lo
 
 template <class T>
 T categorical_entropy(const LossMatrix<T>& logits, T scale, LossMatrix<T>& grad) {
-    const LossMatrix<T> lp = log_softmax(logits);
+    // As cross_entropy: shifted logits s = z - max, one exp pass, then per
+    // column log p = s - log sum exp(s).
+    const Eigen::Index k = logits.rows();
     const auto n = static_cast<T>(logits.cols());
+    thread_local std::vector<T> shifted;
+    thread_local std::vector<T> exps;
+    shifted.resize(static_cast<size_t>(logits.size()));
+    for (Eigen::Index j = 0; j < logits.cols(); ++j) {
+        const T* z = logits.data() + j * k;
+        T top = z[0];
+        for (Eigen::Index i = 1; i < k; ++i) top = std::max(top, z[i]);
+        for (Eigen::Index i = 0; i < k; ++i) shifted[static_cast<size_t>(j * k + i)] = z[i] - top;
+    }
+    exps = shifted;
+    exp_nonpositive(exps.data(), logits.size());
     T total = 0;
     for (Eigen::Index j = 0; j < logits.cols(); ++j) {
-        const auto p = lp.col(j).array().exp();
-        const T h = -(p * lp.col(j).array()).sum();
+        const T* sh = shifted.data() + j * k;
+        const T* e = exps.data() + j * k;
+        T* g = grad.data() + j * k;
+        T sum = 0;
+        for (Eigen::Index i = 0; i < k; ++i) sum += e[i];
+        const T log_sum = std::log(sum);
+        T h = 0;
+        for (Eigen::Index i = 0; i < k; ++i) h -= e[i] / sum * (sh[i] - log_sum);
         total += h;
-        // dH/dz_k = -p_k (log p_k + H).
-        grad.col(j) += (scale / n) * (-(p * (lp.col(j).array() + h))).matrix();
+        // dH/dz_i = -p_i (log p_i + H).
+        for (Eigen::Index i = 0; i < k; ++i) g[i] -= scale / n * (e[i] / sum) * (sh[i] - log_sum + h);
     }
     return total / n;
 }

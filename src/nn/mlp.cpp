@@ -6,7 +6,8 @@
 #include <type_traits>
 
 #include "core/error.hpp"
-#include "nn/fast_tanh.hpp"
+#include "nn/fast_math.hpp"
+#include "nn/gemm.hpp"
 
 namespace pidail {
 
@@ -23,6 +24,33 @@ void activate_values(Activation a, T* z, int64_t n) {
         fast_tanh(z, n);
     } else {
         v = v.tanh();
+    }
+}
+
+// A layer's product plus its biases, activated unless it is the output
+// layer, in place: one fused pass for float networks.
+template <class T>
+void add_bias_and_activate(Activation a, bool activate, const T* bias, typename BasicMlp<T>::Matrix& y) {
+    if constexpr (std::is_same_v<T, float>) {
+        if (!activate) {
+            add_bias(y.data(), bias, y.rows(), y.cols());
+        } else if (a == Activation::tanh) {
+            add_bias_tanh(y.data(), bias, y.rows(), y.cols());
+        } else {
+            add_bias_relu(y.data(), bias, y.rows(), y.cols());
+        }
+    } else {
+        y.colwise() += Eigen::Map<const typename BasicMlp<T>::Vector>(bias, y.rows());
+        if (activate) activate_values<T>(a, y.data(), y.size());
+    }
+}
+
+template <class T>
+void bias_gradient(const typename BasicMlp<T>::Matrix& delta, T* db) {
+    if constexpr (std::is_same_v<T, float>) {
+        row_sums(delta.data(), delta.rows(), delta.cols(), db);
+    } else {
+        Eigen::Map<typename BasicMlp<T>::Vector>(db, delta.rows()) = delta.rowwise().sum();
     }
 }
 
@@ -154,10 +182,13 @@ const typename BasicMlp<T>::Matrix& BasicMlp<T>::forward(const Eigen::Ref<const 
     activations_.resize(static_cast<size_t>(layers()) + 1);
     activations_[0] = x;
     for (int l = 0; l < layers(); ++l) {
+        const Matrix& in = activations_[static_cast<size_t>(l)];
         Matrix& y = activations_[static_cast<size_t>(l) + 1];
-        y.noalias() = weights(l) * activations_[static_cast<size_t>(l)];
-        y.colwise() += biases(l);
-        if (l + 1 < layers()) activate_values<T>(activation_, y.data(), y.size());
+        const int64_t out = sizes_[static_cast<size_t>(l) + 1];
+        y.resize(out, in.cols());
+        gemm(false, false, {out, in.cols(), in.rows()}, weights(l).data(), out, in.data(), in.rows(), T(0), y.data(),
+             out);
+        add_bias_and_activate<T>(activation_, l + 1 < layers(), biases(l).data(), y);
     }
     return activations_.back();
 }
@@ -174,12 +205,16 @@ void BasicMlp<T>::backward(const Eigen::Ref<const Matrix>& d_output, Matrix* d_i
         MatrixMap dw(grads_.data() + offsets_[static_cast<size_t>(l)], sizes_[static_cast<size_t>(l) + 1],
                      sizes_[static_cast<size_t>(l)]);
         VectorMap db(grads_.data() + offsets_[static_cast<size_t>(l)] + dw.size(), dw.rows());
-        dw.noalias() = delta_ * in.transpose();
-        db = delta_.rowwise().sum();
+        const int64_t out = dw.rows();
+        const int64_t batch = delta_.cols();
+        gemm(false, true, {out, in.rows(), batch}, delta_.data(), out, in.data(), in.rows(), T(0), dw.data(), out);
+        bias_gradient<T>(delta_, db.data());
         if (l == 0 && d_input == nullptr) break;
         // Into a kept buffer: no allocation per step once sizes settle.
         Matrix& back = back_[static_cast<size_t>(l % 2)];
-        back.noalias() = weights(l).transpose() * delta_;
+        back.resize(in.rows(), batch);
+        gemm(true, false, {in.rows(), batch, out}, weights(l).data(), out, delta_.data(), out, T(0), back.data(),
+             in.rows());
         if (l > 0) activation_backward<T>(activation_, in, back);
         if (l == 0) {
             *d_input = back;
