@@ -10,6 +10,7 @@ add_library(pidail_internal STATIC
   cluster/kmeans.cpp
   cluster/kmeans_plus_plus.cpp
   cluster/matrix_linkage.cpp
+  cluster/nearest_centre.cpp
   cluster/points.cpp
   cluster/single_linkage.cpp
   cluster/ward_linkage.cpp

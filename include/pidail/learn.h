@@ -73,8 +73,10 @@ PIDAIL_API pidail_status pidail_policy_act_batch(const pidail_policy* p, const p
  * Save a trained policy as an .npz that numpy reads (docs/formats.md has the
  * layout), atomically: the file is replaced whole or not at all.
  *
- * @param p    a trained network policy (a built-in expert, and for now a tabular policy, is
- *             ::PIDAIL_EUNSUPPORTED)
+ * @param p    a trained policy: a network (pidail_bc_train()) or a table
+ *             (pidail_tabular_train(), saved with its discretisation: the
+ *             grid, or the cluster centres, scaling and metric); a built-in
+ *             expert is ::PIDAIL_EUNSUPPORTED (make it again by name)
  * @param path where to write
  */
 PIDAIL_API pidail_status pidail_policy_save(const pidail_policy* p, const char* path);

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "cluster/center_panel.hpp"
+#include "cluster/nearest_centre.hpp"
 #include "core/error.hpp"
 
 namespace pidail {
@@ -43,23 +44,6 @@ PointMatrix scaled_copy(const StridedPoints& points, const FeatureScaling** scal
     check_point_magnitudes(x, name);
     *scaling_out = &scaling;
     return x;
-}
-
-double l1_distance(const float* a, const float* b, int32_t d) {
-    double s = 0.0;
-    for (int32_t j = 0; j < d; ++j) s += std::fabs(static_cast<double>(a[j]) - static_cast<double>(b[j]));
-    return s;
-}
-
-double cosine_similarity(const float* a, const float* b, int32_t d) {
-    double dot = 0.0, na = 0.0, nb = 0.0;
-    for (int32_t j = 0; j < d; ++j) {
-        dot += static_cast<double>(a[j]) * static_cast<double>(b[j]);
-        na += static_cast<double>(a[j]) * static_cast<double>(a[j]);
-        nb += static_cast<double>(b[j]) * static_cast<double>(b[j]);
-    }
-    if (na == 0.0 || nb == 0.0) return -std::numeric_limits<double>::infinity();
-    return dot / (std::sqrt(na) * std::sqrt(nb));
 }
 
 }  // namespace
@@ -159,6 +143,10 @@ std::vector<float> Clustering::centers() const {
     return out;
 }
 
+NearestCentre Clustering::nearest_centre() const {
+    return NearestCentre(scaling_, centers_, cols_, kind_ == Kind::kmeans ? Metric::l2 : tree_->metric);
+}
+
 std::vector<int32_t> Clustering::predict(const StridedPoints& points, const char* name) const {
     PointMatrix x = copy_points(points, name);
     if (x.cols != cols_) {
@@ -170,22 +158,9 @@ std::vector<int32_t> Clustering::predict(const StridedPoints& points, const char
     const Metric metric = kind_ == Kind::kmeans ? Metric::l2 : tree_->metric;
     if (metric == Metric::cosine) reject_zero_points(x, name, !scaling_.identity());
     if (metric == Metric::l2) return nearest_centers(x, centers_, count_, threads_);
+    const NearestCentre model = nearest_centre();
     std::vector<int32_t> labels(static_cast<size_t>(x.rows));
-    for (int64_t i = 0; i < x.rows; ++i) {
-        const float* row = x.row(i);
-        int32_t best = 0;
-        double best_value = std::numeric_limits<double>::infinity();
-        for (int32_t c = 0; c < count_; ++c) {
-            const float* m = centers_.data() + static_cast<int64_t>(c) * cols_;
-            // Cosine: the largest similarity is the smallest distance.
-            const double v = metric == Metric::l1 ? l1_distance(row, m, cols_) : -cosine_similarity(row, m, cols_);
-            if (v < best_value) {
-                best_value = v;
-                best = c;
-            }
-        }
-        labels[static_cast<size_t>(i)] = best;
-    }
+    for (int64_t i = 0; i < x.rows; ++i) labels[static_cast<size_t>(i)] = model.label_of_scaled(x.row(i));
     return labels;
 }
 

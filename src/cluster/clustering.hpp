@@ -13,6 +13,7 @@
 #include "cluster/feature_scaling.hpp"
 #include "cluster/kmeans.hpp"
 #include "cluster/metric.hpp"
+#include "cluster/nearest_centre.hpp"
 #include "cluster/points.hpp"
 
 namespace pidail {
@@ -51,6 +52,9 @@ public:
     Clustering cut(const CutRequest& request, const char* threshold_name, const char* clusters_name) const;
 
     std::vector<int32_t> predict(const StridedPoints& points, const char* name) const;
+    // The one-point labelling rule predict applies (for policies acting by
+    // cluster, and what their files store).
+    NearestCentre nearest_centre() const;
 
 private:
     // What all cuts of one agglomerative fit share.

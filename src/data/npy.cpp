@@ -152,6 +152,7 @@ void store(Src v, NpyTarget target, void* dst, uint64_t i, uint64_t index, const
             static_cast<float*>(dst)[i] = static_cast<float>(v);
             return;
         }
+        case NpyTarget::float64: static_cast<double*>(dst)[i] = static_cast<double>(v); return;
         case NpyTarget::int32:
         case NpyTarget::int64: {
             if constexpr (std::is_integral_v<Src>) {
@@ -318,7 +319,8 @@ std::string make_npy_header(const NpyDType& dtype, const std::vector<uint64_t>& 
 
 bool npy_dtype_converts_to(const NpyDType& dtype, NpyTarget target) {
     switch (target) {
-        case NpyTarget::float32: return true;
+        case NpyTarget::float32:
+        case NpyTarget::float64: return true;
         case NpyTarget::int32:
         case NpyTarget::int64: return dtype.kind == 'i' || dtype.kind == 'u';
         case NpyTarget::flag: return dtype.kind != 'f';
@@ -330,6 +332,7 @@ bool npy_dtype_is_native(const NpyDType& dtype, NpyTarget target) {
     if (dtype.size > 1 && dtype.big_endian != machine_is_big_endian()) return false;
     switch (target) {
         case NpyTarget::float32: return dtype.kind == 'f' && dtype.size == 4;
+        case NpyTarget::float64: return dtype.kind == 'f' && dtype.size == 8;
         case NpyTarget::int32: return dtype.kind == 'i' && dtype.size == 4;
         case NpyTarget::int64: return dtype.kind == 'i' && dtype.size == 8;
         // Native bools may still hold bytes other than 0 and 1; the dataset

@@ -56,7 +56,7 @@ std::string make_npy_header(const NpyDType& dtype, const std::vector<uint64_t>& 
 // fit, flags must be 0 or 1); float32 targets round like numpy's astype
 // (float64 and integers above 2^24 lose precision) but fail on a finite value
 // outside the float32 range.
-enum class NpyTarget { float32, int32, int64, flag };
+enum class NpyTarget { float32, float64, int32, int64, flag };
 
 // Converts `count` elements of `dtype` starting at `src` into `dst` (an array
 // of float, int32_t, int64_t or uint8_t as `target` says). `first_index` is the

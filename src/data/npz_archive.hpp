@@ -74,7 +74,7 @@ struct PlannedMember {
 template <class T>
 NpyDType dtype_of() {
     NpyDType dt;
-    if constexpr (std::is_same_v<T, float>) {
+    if constexpr (std::is_floating_point_v<T>) {
         dt.kind = 'f';
     } else if constexpr (std::is_same_v<T, uint8_t>) {
         dt.kind = 'b';

@@ -37,14 +37,6 @@ int32_t GridDiscretizer::state_of(const float* obs) const {
     return index;
 }
 
-ClusterDiscretizer::ClusterDiscretizer(std::shared_ptr<const Clustering> clustering)
-    : clustering_(std::move(clustering)) {}
-
-int32_t ClusterDiscretizer::state_of(const float* obs) const {
-    const StridedPoints one{obs, 1, clustering_->cols(), clustering_->cols(), 1};
-    return clustering_->predict(one, "obs")[0];
-}
-
 TabularPolicy::TabularPolicy(std::shared_ptr<const Discretizer> states, Space actions, int32_t obs_dim,
                              std::vector<float> table)
     : Policy(obs_dim, std::move(actions)), states_(std::move(states)), table_(std::move(table)) {}
@@ -100,7 +92,7 @@ std::shared_ptr<const Discretizer> discretizer(const Dataset& demos, std::shared
     if (clustering->cols() != d) {
         fail(ErrorKind::shape, "the clustering has ", clustering->cols(), " features but the observations ", d);
     }
-    return std::make_shared<ClusterDiscretizer>(std::move(clustering));
+    return std::make_shared<ClusterDiscretizer>(clustering->nearest_centre());
 }
 
 int32_t argmax_row(const std::vector<double>& q, size_t row, int32_t actions) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cluster/clustering.hpp"
+#include "cluster/nearest_centre.hpp"
 #include "core/progress.hpp"
 #include "data/dataset.hpp"
 #include "env/env.hpp"
@@ -33,6 +34,9 @@ public:
     GridDiscretizer(std::vector<float> low, std::vector<float> high, int32_t bins);
     int32_t states() const override { return states_; }
     int32_t state_of(const float* obs) const override;
+    const std::vector<float>& low() const { return low_; }
+    const std::vector<float>& high() const { return high_; }
+    int32_t bins() const { return bins_; }
 
 private:
     std::vector<float> low_, high_;
@@ -40,15 +44,17 @@ private:
     int32_t states_ = 0;
 };
 
-// The clusters of a fitted clustering, new observations labelled by predict.
+// The clusters of a fitted clustering: a new observation's state is its
+// nearest centre by the clustering's own rule (no allocation per call).
 class ClusterDiscretizer final : public Discretizer {
 public:
-    explicit ClusterDiscretizer(std::shared_ptr<const Clustering> clustering);
-    int32_t states() const override { return clustering_->count(); }
-    int32_t state_of(const float* obs) const override;
+    explicit ClusterDiscretizer(NearestCentre model) : model_(std::move(model)) {}
+    int32_t states() const override { return model_.count(); }
+    int32_t state_of(const float* obs) const override { return model_.label_of(obs); }
+    const NearestCentre& model() const { return model_; }
 
 private:
-    std::shared_ptr<const Clustering> clustering_;
+    NearestCentre model_;
 };
 
 // Acts by its table: the action stored for the observation's state.
@@ -59,6 +65,7 @@ public:
     void act(const float* obs, float* action) const override;
     int32_t act_discrete(const float* obs) const override;
     const std::vector<float>& table() const { return table_; }
+    const Discretizer& discretizer() const { return *states_; }
 
 private:
     std::shared_ptr<const Discretizer> states_;

@@ -215,6 +215,10 @@ static void test_tabular(void) {
     pidail_kmeans_def km;
     pidail_tabular_def def;
     pidail_eval_result r;
+    pidail_policy* loaded = NULL;
+    const char* tabular_path = "/tmp/pidail-test-tabular.npz";
+    int i;
+    int differ = 0;
     REQUIRE_STATUS(pidail_env_make("CartPole-v1", NULL, &env), PIDAIL_OK);
     REQUIRE_STATUS(pidail_expert_make("CartPole-v1", NULL, &expert), PIDAIL_OK);
     REQUIRE_STATUS(pidail_collect(env, expert, NULL, 20, 0, 0, &demos), PIDAIL_OK);
@@ -232,7 +236,21 @@ static void test_tabular(void) {
     r.struct_size = sizeof r;
     REQUIRE_STATUS(pidail_evaluate(table, env, 10, 1000, &r), PIDAIL_OK);
     CHECK(r.mean_return > 100.0);
-    CHECK_STATUS(pidail_policy_save(table, "/tmp/pidail-tabular.npz"), PIDAIL_EUNSUPPORTED);
+    /* Saved and loaded, the table acts the same on the demonstrations. */
+    REQUIRE_STATUS(pidail_policy_save(table, tabular_path), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_policy_load(tabular_path, &loaded), PIDAIL_OK);
+    for (i = 0; i < 200; ++i) {
+        int32_t a1 = -1;
+        int32_t a2 = -2;
+        REQUIRE_STATUS(pidail_policy_act_discrete(table, x.data + i * x.row_stride, 4, &a1), PIDAIL_OK);
+        REQUIRE_STATUS(pidail_policy_act_discrete(loaded, x.data + i * x.row_stride, 4, &a2), PIDAIL_OK);
+        if (a1 != a2) ++differ;
+    }
+    CHECK(differ == 0);
+    REQUIRE_STATUS(pidail_evaluate(loaded, env, 10, 1000, &r), PIDAIL_OK);
+    CHECK(r.mean_return > 100.0);
+    pidail_policy_free(loaded);
+    remove(tabular_path);
     pidail_policy_free(table);
 
     /* Q-learning over a grid, from the demonstrations and 20k steps. */

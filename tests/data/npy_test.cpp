@@ -392,6 +392,7 @@ TEST(NpyDType, Descr) {
 const char* target_name(NpyTarget t) {
     switch (t) {
         case NpyTarget::float32: return "float32";
+        case NpyTarget::float64: return "float64";
         case NpyTarget::int32: return "int32";
         case NpyTarget::int64: return "int64";
         case NpyTarget::flag: return "flag";
@@ -442,7 +443,8 @@ TEST(NpyConvert, NumpyBytesOfEveryDtypeToEveryTarget) {
         const json& values = a.at("values");
         const uint64_t n = values.size();
         ASSERT_EQ(data.size(), n * static_cast<uint64_t>(dt.size)) << descr;
-        for (const NpyTarget target : {NpyTarget::float32, NpyTarget::int32, NpyTarget::int64, NpyTarget::flag}) {
+        for (const NpyTarget target :
+             {NpyTarget::float32, NpyTarget::float64, NpyTarget::int32, NpyTarget::int64, NpyTarget::flag}) {
             SCOPED_TRACE(descr + " to " + target_name(target));
             const uint64_t first = 100;  // where this chunk starts in the whole array
             if (!npy_dtype_converts_to(dt, target)) {
@@ -459,6 +461,30 @@ TEST(NpyConvert, NumpyBytesOfEveryDtypeToEveryTarget) {
                     convert_npy_elements(data.data(), n, dt, target, out.data(), first, "col");
                     for (uint64_t i = 0; i < n; ++i) {
                         EXPECT_EQ(bits(out[i]), bits(float_of_hex(a.at("float32").at(i)))) << "element " << i;
+                    }
+                    break;
+                }
+                case NpyTarget::float64: {
+                    // Floats widen exactly (the values are numpy's, as hex
+                    // doubles); integers round to nearest, as numpy's astype.
+                    std::vector<double> out(n);
+                    convert_npy_elements(data.data(), n, dt, target, out.data(), first, "col");
+                    for (uint64_t i = 0; i < n; ++i) {
+                        const json& v = values[i];
+                        double want = 0.0;
+                        if (v.is_string()) {
+                            want = std::strtod(v.get<std::string>().c_str(), nullptr);
+                        } else if (v.is_boolean()) {
+                            want = v.get<bool>() ? 1.0 : 0.0;
+                        } else {
+                            const IntValue iv = int_value(v);
+                            want = iv.negative ? static_cast<double>(iv.as_int64()) : static_cast<double>(iv.magnitude);
+                        }
+                        if (std::isnan(want)) {
+                            EXPECT_TRUE(std::isnan(out[i])) << "element " << i;
+                        } else {
+                            EXPECT_EQ(out[i], want) << "element " << i;
+                        }
                     }
                     break;
                 }
