@@ -49,9 +49,16 @@ add_library(pidail_internal STATIC
   env/space.cpp
   env/vector_env.cpp
   learn/bc.cpp
+  learn/dqfd.cpp
   learn/evaluate.cpp
   learn/mlp_policy.cpp
   learn/policy_file.cpp
+  learn/q_learner.cpp
+  learn/q_losses.cpp
+  learn/q_network.cpp
+  learn/replay_buffer.cpp
+  learn/sqil.cpp
+  learn/sum_tree.cpp
   learn/tabular.cpp
   nn/adam.cpp
   nn/fast_math.cpp

@@ -111,7 +111,7 @@ typedef struct pidail_network_def {
 typedef struct pidail_eval_def {
     pidail_env* env;  /**< NULL: no evaluation */
     int32_t episodes; /**< episodes per evaluation, >= 1 */
-    int64_t every;    /**< evaluate every this many epochs (BC), >= 1 */
+    int64_t every;    /**< evaluate every this many epochs (BC) or environment steps (DQfD, SQIL), >= 1 */
     uint64_t seed;    /**< episode i of each evaluation starts from reset(seed + i) */
 } pidail_eval_def;
 
@@ -192,6 +192,116 @@ PIDAIL_API pidail_status pidail_tabular_def_init(pidail_tabular_def* def, size_t
  */
 PIDAIL_API pidail_status pidail_tabular_train(const pidail_dataset* demos, const pidail_clustering* states,
                                               const pidail_tabular_def* def, pidail_env* env, pidail_policy** out);
+
+/**
+ * Options of pidail_dqfd_train(); fill with pidail_dqfd_def_init(). The
+ * defaults are DQfD's (Hester et al.: lambdas 1, 1, 1e-5, margin 0.8, n = 10,
+ * demonstration priority bonus 1) on rl-baselines3-zoo's DQN network for
+ * CartPole and LunarLander (2 x 256 ReLU).
+ */
+typedef struct pidail_dqfd_def {
+    uint32_t struct_size;        /**< set by pidail_dqfd_def_init() */
+    pidail_network_def network;  /**< default 2 x 256 ReLU */
+    bool dueling;                /**< a dueling head, Q = V + A - mean(A); default true */
+    int64_t total_steps;         /**< environment steps, >= 0; default 100,000 */
+    int64_t pretrain_steps;      /**< gradient steps on the demonstrations alone first, >= 0; default 10,000 */
+    int32_t batch_size;          /**< 2 .. 65536; default 64 */
+    double learning_rate;        /**< Adam's, > 0; default 5e-4 */
+    double gamma;                /**< discount, 0 .. 1; default 0.99 */
+    int32_t n_step;              /**< n of the n-step return, 1 .. 1000; default 10 */
+    double margin;               /**< large-margin loss's margin, >= 0; default 0.8 */
+    double lambda_n;             /**< weight of the n-step loss, >= 0; default 1 */
+    double lambda_e;             /**< weight of the large-margin loss, >= 0; default 1 */
+    double lambda_l2;            /**< L2 on the weights (Adam's weight decay), 0 .. 1; default 1e-5 */
+    int64_t target_update;       /**< gradient steps between target updates, >= 1; default 500 */
+    double target_tau;           /**< target <- tau online + (1 - tau) target, (0, 1]; default 1 (a copy) */
+    int64_t buffer_size;         /**< agent transitions kept (demonstrations are kept apart), 1 .. 2^32;
+                                      default 100,000 */
+    double per_alpha;            /**< priority exponent, 0 .. 1 (0: uniform replay); default 0.4 */
+    double per_beta0;            /**< importance-weight exponent at the start, annealed to 1; default 0.6 */
+    double per_eps;              /**< priority floor, > 0; default 1e-3 */
+    double demo_bonus;           /**< priority bonus of demonstrations, >= 0; default 1 */
+    double epsilon_start;        /**< epsilon-greedy exploration at the first step, 0 .. 1; default 0.1 */
+    double epsilon_end;          /**< ... and after epsilon_decay_steps (linear); default 0.01 */
+    int64_t epsilon_decay_steps; /**< >= 0; default 10,000 */
+    int32_t train_every;         /**< environment steps per gradient step, >= 1; default 1 */
+    uint64_t seed;               /**< weights, sampling, exploration and the first reset; default 0 */
+    pidail_eval_def eval;        /**< optional greedy evaluation every eval.every environment steps
+                                      (eval.env must not be the training env); default none */
+    pidail_progress_fn progress; /**< optional; stage "dqfd", done counts pretraining updates then
+                                      environment steps; metrics "loss" and, once evaluated, "eval_return" */
+    void* user_data;             /**< passed to progress */
+    double max_grad_norm;        /**< clip the gradients' global L2 norm, >= 0 (0: none); default 10 */
+} pidail_dqfd_def;
+
+/** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
+PIDAIL_API pidail_status pidail_dqfd_def_init(pidail_dqfd_def* def, size_t size);
+/** pidail_dqfd_def_init() with the size of the struct `def` points to. */
+#define PIDAIL_DQFD_DEF_INIT(def) pidail_dqfd_def_init((def), sizeof *(def))
+
+/**
+ * Deep Q-learning from demonstrations (discrete actions): the loss
+ * J = J_DQ + lambda_n J_n + lambda_e J_E + lambda_l2 ||theta||^2 — double-DQN
+ * 1-step and n-step Huber TD losses and the large-margin loss
+ * max_a [Q(s, a) + margin [a != a_E]] - Q(s, a_E) on demonstration samples —
+ * over prioritised batches; pretrain_steps updates on the demonstrations
+ * alone, then epsilon-greedy interaction with `env`, whose transitions may be
+ * overwritten when the buffer is full but the demonstrations never. n-step
+ * windows stop at episode ends and at gaps pruning left. With `demos` NULL
+ * or empty this is double DQN (with the same replay, n-step and dueling
+ * options).
+ *
+ * @param env   the training environment, discrete actions (built-in or a host's)
+ * @param demos demonstrations with the env's spaces, or NULL
+ * @param def   options, or NULL for defaults
+ * @param out   receives the greedy policy (a network policy: save, load, evaluate)
+ * @return ::PIDAIL_EINVAL for a bad option; ::PIDAIL_ESHAPE for mismatched
+ *         spaces; ::PIDAIL_ECANCELLED on request
+ */
+PIDAIL_API pidail_status pidail_dqfd_train(pidail_env* env, const pidail_dataset* demos, const pidail_dqfd_def* def,
+                                           pidail_policy** out);
+
+/** Options of pidail_sqil_train(); fill with pidail_sqil_def_init(). */
+typedef struct pidail_sqil_def {
+    uint32_t struct_size;        /**< set by pidail_sqil_def_init() */
+    pidail_network_def network;  /**< default 2 x 256 ReLU */
+    int64_t total_steps;         /**< environment steps, >= 0; default 100,000 */
+    int32_t batch_size;          /**< half demonstrations, half agent transitions, 2 .. 65536; default 64 */
+    double learning_rate;        /**< Adam's, > 0; default 5e-4 */
+    double gamma;                /**< discount, 0 .. 1; default 0.99 */
+    double temperature;          /**< alpha of the soft value alpha log sum exp(Q / alpha) and of the
+                                      Boltzmann exploration, > 0; default 1 */
+    int64_t target_update;       /**< gradient steps between target updates, >= 1; default 500 */
+    double target_tau;           /**< (0, 1]; default 1 (a copy) */
+    int64_t buffer_size;         /**< agent transitions kept, 1 .. 2^32; default 100,000 */
+    int32_t train_every;         /**< environment steps per gradient step, >= 1; default 1 */
+    uint64_t seed;               /**< weights, sampling, exploration and the first reset; default 0 */
+    pidail_eval_def eval;        /**< optional greedy evaluation every eval.every environment steps */
+    pidail_progress_fn progress; /**< optional; stage "sqil", done = environment steps; metrics as DQfD's */
+    void* user_data;             /**< passed to progress */
+    double max_grad_norm;        /**< >= 0 (0: none); default 10 */
+} pidail_sqil_def;
+
+/** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
+PIDAIL_API pidail_status pidail_sqil_def_init(pidail_sqil_def* def, size_t size);
+/** pidail_sqil_def_init() with the size of the struct `def` points to. */
+#define PIDAIL_SQIL_DEF_INIT(def) pidail_sqil_def_init((def), sizeof *(def))
+
+/**
+ * SQIL (discrete actions) as real soft Q-learning: reward 1 for every
+ * demonstrated transition and 0 for the agent's, each batch half of each,
+ * targets r + gamma alpha log sum_a' exp(Q_target(s', a') / alpha) with the
+ * squared soft Bellman error, and Boltzmann exploration
+ * pi(a|s) ~ exp(Q(s, a) / alpha). (The `imitation` library's SQIL is a
+ * hard-max DQN with these rewards.) The policy handed back acts greedily.
+ *
+ * @param env   the training environment, discrete actions
+ * @param demos demonstrations with the env's spaces (not empty)
+ * @param def   options, or NULL for defaults
+ * @param out   receives the greedy policy
+ */
+PIDAIL_API pidail_status pidail_sqil_train(pidail_env* env, const pidail_dataset* demos, const pidail_sqil_def* def,
+                                           pidail_policy** out);
 
 /** What pidail_evaluate() measured. */
 typedef struct pidail_eval_result {

@@ -1,4 +1,5 @@
-// C shims for the learners of pidail/learn.h: behavior cloning and evaluation.
+// C shims for the learners of pidail/learn.h: behavior cloning, tabular
+// learners, DQfD, SQIL and evaluation.
 #include <memory>
 
 #include "capi/barrier.hpp"
@@ -9,6 +10,7 @@
 #include "learn/bc.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/tabular.hpp"
+#include "learn/value_learners.hpp"
 
 namespace pidail::capi {
 
@@ -61,28 +63,102 @@ struct DefTraits<pidail_tabular_def> {
     }
 };
 
+// The network and evaluation fields every learner def shares.
+template <class Def, class Options>
+void fill_network_and_eval(Def& d, const Options& o) {
+    d.network.n_hidden = static_cast<int32_t>(o.hidden.size());
+    for (size_t i = 0; i < o.hidden.size(); ++i) d.network.hidden[i] = o.hidden[i];
+    d.network.activation = o.activation == Activation::tanh ? PIDAIL_ACTIVATION_TANH : PIDAIL_ACTIVATION_RELU;
+    d.eval.env = nullptr;
+    d.eval.episodes = o.eval_episodes;
+    d.eval.every = o.eval_every;
+    d.eval.seed = o.eval_seed;
+    d.progress = nullptr;
+    d.user_data = nullptr;
+}
+
+template <class Def>
+void fill_q_learner(Def& d, const QLearnerOptions& o) {
+    fill_network_and_eval(d, o);
+    d.total_steps = o.total_steps;
+    d.batch_size = o.batch_size;
+    d.learning_rate = o.learning_rate;
+    d.gamma = o.gamma;
+    d.target_update = o.target_update;
+    d.target_tau = o.target_tau;
+    d.buffer_size = o.buffer_size;
+    d.train_every = o.train_every;
+    d.seed = o.seed;
+    d.max_grad_norm = o.max_grad_norm;
+}
+
+template <>
+struct DefTraits<pidail_dqfd_def> {
+    static constexpr const char* name = "pidail_dqfd_def";
+    static constexpr size_t min_size = sizeof(pidail_dqfd_def);  // layout of 0.1
+    static pidail_dqfd_def defaults() {
+        const DqfdOptions o;
+        pidail_dqfd_def d{};
+        d.struct_size = sizeof d;
+        fill_q_learner(d, o);
+        d.dueling = o.dueling;
+        d.pretrain_steps = o.pretrain_steps;
+        d.n_step = o.n_step;
+        d.margin = o.margin;
+        d.lambda_n = o.lambda_n;
+        d.lambda_e = o.lambda_e;
+        d.lambda_l2 = o.lambda_l2;
+        d.per_alpha = o.per_alpha;
+        d.per_beta0 = o.per_beta0;
+        d.per_eps = o.per_eps;
+        d.demo_bonus = o.demo_bonus;
+        d.epsilon_start = o.epsilon_start;
+        d.epsilon_end = o.epsilon_end;
+        d.epsilon_decay_steps = o.epsilon_decay_steps;
+        return d;
+    }
+};
+
+template <>
+struct DefTraits<pidail_sqil_def> {
+    static constexpr const char* name = "pidail_sqil_def";
+    static constexpr size_t min_size = sizeof(pidail_sqil_def);  // layout of 0.1
+    static pidail_sqil_def defaults() {
+        const SqilOptions o;
+        pidail_sqil_def d{};
+        d.struct_size = sizeof d;
+        fill_q_learner(d, o);
+        d.temperature = o.temperature;
+        return d;
+    }
+};
+
 namespace {
+
+// The network fields of a def, checked.
+void read_network(const pidail_network_def& n, std::vector<int32_t>* hidden, Activation* activation) {
+    if (n.n_hidden < 1 || n.n_hidden > 8) {
+        fail(ErrorKind::invalid_argument, "def->network.n_hidden is ", n.n_hidden, "; expected 1 .. 8");
+    }
+    hidden->assign(n.hidden, n.hidden + n.n_hidden);
+    for (int32_t i = 0; i < n.n_hidden; ++i) {
+        if (n.hidden[i] < 1 || n.hidden[i] > (1 << 16)) {
+            fail(ErrorKind::invalid_argument, "def->network.hidden[", i, "] is ", n.hidden[i], "; expected 1 .. 65536");
+        }
+    }
+    const int32_t a = enum_value(n.activation);
+    switch (a) {
+        case PIDAIL_ACTIVATION_TANH: *activation = Activation::tanh; break;
+        case PIDAIL_ACTIVATION_RELU: *activation = Activation::relu; break;
+        default:
+            fail(ErrorKind::invalid_argument, "def->network.activation is ", a,
+                 "; expected PIDAIL_ACTIVATION_TANH or _RELU (0..1)");
+    }
+}
 
 BcOptions bc_options(const pidail_bc_def& d) {
     BcOptions o;
-    if (d.network.n_hidden < 1 || d.network.n_hidden > 8) {
-        fail(ErrorKind::invalid_argument, "def->network.n_hidden is ", d.network.n_hidden, "; expected 1 .. 8");
-    }
-    o.hidden.assign(d.network.hidden, d.network.hidden + d.network.n_hidden);
-    for (int32_t i = 0; i < d.network.n_hidden; ++i) {
-        if (d.network.hidden[i] < 1 || d.network.hidden[i] > (1 << 16)) {
-            fail(ErrorKind::invalid_argument, "def->network.hidden[", i, "] is ", d.network.hidden[i],
-                 "; expected 1 .. 65536");
-        }
-    }
-    const int32_t activation = enum_value(d.network.activation);
-    switch (activation) {
-        case PIDAIL_ACTIVATION_TANH: o.activation = Activation::tanh; break;
-        case PIDAIL_ACTIVATION_RELU: o.activation = Activation::relu; break;
-        default:
-            fail(ErrorKind::invalid_argument, "def->network.activation is ", activation,
-                 "; expected PIDAIL_ACTIVATION_TANH or _RELU (0..1)");
-    }
+    read_network(d.network, &o.hidden, &o.activation);
     o.epochs = d.epochs;
     o.batch_size = d.batch_size;
     o.learning_rate = d.learning_rate;
@@ -104,6 +180,55 @@ BcOptions bc_options(const pidail_bc_def& d) {
     return o;
 }
 
+template <class Def>
+void read_q_learner(const Def& d, QLearnerOptions& o) {
+    read_network(d.network, &o.hidden, &o.activation);
+    o.total_steps = d.total_steps;
+    o.batch_size = d.batch_size;
+    o.learning_rate = d.learning_rate;
+    o.gamma = d.gamma;
+    o.target_update = d.target_update;
+    o.target_tau = d.target_tau;
+    o.buffer_size = d.buffer_size;
+    o.train_every = d.train_every;
+    o.seed = d.seed;
+    o.max_grad_norm = d.max_grad_norm;
+    if (d.eval.env != nullptr) {
+        o.eval_env = d.eval.env->value.get();
+        o.eval_episodes = d.eval.episodes;
+        o.eval_every = d.eval.every;
+        o.eval_seed = d.eval.seed;
+    }
+    o.progress = progress_from(d.progress, d.user_data);
+}
+
+DqfdOptions dqfd_options(const pidail_dqfd_def& d) {
+    DqfdOptions o;
+    read_q_learner(d, o);
+    o.dueling = d.dueling;
+    o.pretrain_steps = d.pretrain_steps;
+    o.n_step = d.n_step;
+    o.margin = d.margin;
+    o.lambda_n = d.lambda_n;
+    o.lambda_e = d.lambda_e;
+    o.lambda_l2 = d.lambda_l2;
+    o.per_alpha = d.per_alpha;
+    o.per_beta0 = d.per_beta0;
+    o.per_eps = d.per_eps;
+    o.demo_bonus = d.demo_bonus;
+    o.epsilon_start = d.epsilon_start;
+    o.epsilon_end = d.epsilon_end;
+    o.epsilon_decay_steps = d.epsilon_decay_steps;
+    return o;
+}
+
+SqilOptions sqil_options(const pidail_sqil_def& d) {
+    SqilOptions o;
+    read_q_learner(d, o);
+    o.temperature = d.temperature;
+    return o;
+}
+
 }  // namespace
 }  // namespace pidail::capi
 
@@ -112,6 +237,8 @@ using pidail::capi::require_non_null;
 
 PIDAIL_DEFINE_DEF_INIT(bc)
 PIDAIL_DEFINE_DEF_INIT(tabular)
+PIDAIL_DEFINE_DEF_INIT(dqfd)
+PIDAIL_DEFINE_DEF_INIT(sqil)
 
 extern "C" {
 
@@ -123,6 +250,35 @@ PIDAIL_API pidail_status pidail_bc_train(const pidail_dataset* demos, const pida
         const pidail::BcOptions o = pidail::capi::bc_options(d);
         auto policy = std::make_unique<pidail_policy>(
             pidail::train_bc(demos->value, o, def == nullptr ? "def (NULL, so the default)" : "def"));
+        *out = policy.release();
+    });
+}
+
+PIDAIL_API pidail_status pidail_dqfd_train(pidail_env* env, const pidail_dataset* demos, const pidail_dqfd_def* def,
+                                           pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        require_non_null(out, "out");
+        const pidail_dqfd_def d = pidail::capi::read_def(def);
+        const pidail::DqfdOptions o = pidail::capi::dqfd_options(d);
+        pidail::QTrainingResult r = pidail::train_dqfd(*env->value, demos != nullptr ? &demos->value : nullptr, o,
+                                                       def == nullptr ? "def (NULL, so the default)" : "def");
+        auto policy = std::make_unique<pidail_policy>(std::move(r.policy));
+        *out = policy.release();
+    });
+}
+
+PIDAIL_API pidail_status pidail_sqil_train(pidail_env* env, const pidail_dataset* demos, const pidail_sqil_def* def,
+                                           pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        require_non_null(demos, "demos");
+        require_non_null(out, "out");
+        const pidail_sqil_def d = pidail::capi::read_def(def);
+        const pidail::SqilOptions o = pidail::capi::sqil_options(d);
+        pidail::QTrainingResult r =
+            pidail::train_sqil(*env->value, demos->value, o, def == nullptr ? "def (NULL, so the default)" : "def");
+        auto policy = std::make_unique<pidail_policy>(std::move(r.policy));
         *out = policy.release();
     });
 }

@@ -276,10 +276,114 @@ static void test_tabular(void) {
     pidail_env_free(env);
 }
 
+/* A progress callback that keeps the last evaluation. */
+typedef struct {
+    int reports;
+    double last_eval;
+    int saw_eval;
+} value_progress;
+
+static int32_t record_eval(const pidail_progress* progress, void* user_data) {
+    value_progress* p = (value_progress*)user_data;
+    ++p->reports;
+    if (progress->n_metrics == 2 && strcmp(progress->metric_names[1], "eval_return") == 0) {
+        p->last_eval = progress->metric_values[1];
+        p->saw_eval = 1;
+    }
+    return 0;
+}
+
+static void test_value_learners(void) {
+    pidail_env* env = NULL;
+    pidail_env* eval_env = NULL;
+    pidail_policy* expert = NULL;
+    pidail_policy* q = SENTINEL(pidail_policy);
+    pidail_dataset* demos = NULL;
+    pidail_dqfd_def dqfd;
+    pidail_sqil_def sqil;
+    pidail_eval_result r;
+    value_progress seen;
+    REQUIRE_STATUS(pidail_env_make("CartPole-v1", NULL, &env), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_env_make("CartPole-v1", NULL, &eval_env), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_expert_make("CartPole-v1", NULL, &expert), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_collect(env, expert, NULL, 5, 100, 0, &demos), PIDAIL_OK);
+
+    REQUIRE_STATUS(PIDAIL_DQFD_DEF_INIT(&dqfd), PIDAIL_OK);
+    CHECK(dqfd.n_step == 10 && dqfd.margin == 0.8 && dqfd.lambda_n == 1.0 && dqfd.lambda_e == 1.0);
+    CHECK(dqfd.lambda_l2 == 1e-5 && dqfd.dueling && dqfd.demo_bonus == 1.0 && dqfd.network.n_hidden == 2);
+    CHECK(dqfd.network.hidden[0] == 256 && dqfd.network.activation == PIDAIL_ACTIVATION_RELU);
+    dqfd.network.hidden[0] = 64;
+    dqfd.network.hidden[1] = 64;
+    dqfd.total_steps = 3000;
+    dqfd.pretrain_steps = 2000;
+    dqfd.seed = 1;
+    dqfd.eval.env = eval_env;
+    dqfd.eval.episodes = 3;
+    dqfd.eval.every = 1000;
+    dqfd.progress = record_eval;
+    memset(&seen, 0, sizeof seen);
+    dqfd.user_data = &seen;
+    REQUIRE_STATUS(pidail_dqfd_train(env, demos, &dqfd, &q), PIDAIL_OK);
+    CHECK(seen.reports > 10 && seen.saw_eval);
+    memset(&r, 0, sizeof r);
+    r.struct_size = sizeof r;
+    REQUIRE_STATUS(pidail_evaluate(q, eval_env, 10, 1000, &r), PIDAIL_OK);
+    CHECK(r.mean_return >= 200.0);
+    pidail_policy_free(q);
+
+    /* Without demonstrations: double DQN, a short run that must only work. */
+    dqfd.total_steps = 500;
+    dqfd.eval.env = NULL;
+    REQUIRE_STATUS(pidail_dqfd_train(env, NULL, &dqfd, &q), PIDAIL_OK);
+    pidail_policy_free(q);
+
+    REQUIRE_STATUS(PIDAIL_SQIL_DEF_INIT(&sqil), PIDAIL_OK);
+    CHECK(sqil.temperature == 1.0 && sqil.batch_size == 64 && sqil.gamma == 0.99);
+    sqil.network.hidden[0] = 64;
+    sqil.network.hidden[1] = 64;
+    sqil.total_steps = 10000;
+    sqil.seed = 2;
+    REQUIRE_STATUS(pidail_sqil_train(env, demos, &sqil, &q), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_evaluate(q, eval_env, 10, 1000, &r), PIDAIL_OK);
+    CHECK(r.mean_return >= 100.0); /* random play: about 22 */
+    pidail_policy_free(q);
+
+    /* Bad options change nothing. */
+    q = SENTINEL(pidail_policy);
+    dqfd.n_step = 0;
+    CHECK_STATUS(pidail_dqfd_train(env, demos, &dqfd, &q), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("def.n_step is 0");
+    dqfd.n_step = 3;
+    dqfd.eval.env = env;
+    CHECK_STATUS(pidail_dqfd_train(env, demos, &dqfd, &q), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("def.eval.env is the training env");
+    dqfd.eval.env = NULL;
+    dqfd.per_alpha = 1.5;
+    CHECK_STATUS(pidail_dqfd_train(env, demos, &dqfd, &q), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("def.per_alpha is 1.5");
+    sqil.temperature = 0.0;
+    CHECK_STATUS(pidail_sqil_train(env, demos, &sqil, &q), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("def.temperature is 0");
+    CHECK_STATUS(pidail_sqil_train(env, NULL, &sqil, &q), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("demos");
+    CHECK(q == SENTINEL(pidail_policy));
+    pidail_env_free(env);
+    /* A continuous env is a shape error. */
+    REQUIRE_STATUS(pidail_env_make("LunarLander-v3", "continuous=1", &env), PIDAIL_OK);
+    CHECK_STATUS(pidail_dqfd_train(env, NULL, NULL, &q), PIDAIL_ESHAPE);
+    CHECK_MESSAGE_HAS("need discrete actions");
+    CHECK(q == SENTINEL(pidail_policy));
+    pidail_env_free(env);
+    pidail_env_free(eval_env);
+    pidail_policy_free(expert);
+    pidail_dataset_free(demos);
+}
+
 int main(void) {
     RUN(test_clone_cartpole);
     RUN(test_bad_defs);
     RUN(test_policy_files);
     RUN(test_tabular);
+    RUN(test_value_learners);
     return check_summary();
 }

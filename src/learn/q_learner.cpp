@@ -1,0 +1,195 @@
+#include "learn/q_learner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/error.hpp"
+#include "learn/evaluate.hpp"
+
+namespace pidail {
+
+namespace {
+
+AdamOptions adam_options(const QLearnerOptions& o, double weight_decay) {
+    AdamOptions a;
+    a.learning_rate = o.learning_rate;
+    a.weight_decay = weight_decay;
+    a.max_grad_norm = o.max_grad_norm;
+    return a;
+}
+
+}  // namespace
+
+void RunningMean::add(double v) {
+    if (values_.size() < window_) {
+        values_.push_back(v);
+    } else {
+        values_[next_] = v;
+    }
+    next_ = (next_ + 1) % window_;
+}
+
+double RunningMean::mean() const {
+    if (values_.empty()) return 0.0;
+    return std::accumulate(values_.begin(), values_.end(), 0.0) / static_cast<double>(values_.size());
+}
+
+void check_q_learner(const Env& env, const Dataset* demos, const QLearnerOptions& o, const char* name) {
+    if (env.action_space().kind != SpaceKind::discrete) {
+        fail(ErrorKind::shape, "the env's actions are ", env.action_space().describe(),
+             "; the value learners need discrete actions");
+    }
+    if (demos != nullptr && demos->size() > 0) {
+        const DatasetShape& s = demos->shape();
+        if (s.kind != ActionKind::discrete || s.obs_dim != env.obs_dim() || s.action_count != env.action_space().n) {
+            fail(ErrorKind::shape, "the demonstrations (", s.obs_dim, " observation values, ",
+                 s.kind == ActionKind::discrete ? "Discrete(" + std::to_string(s.action_count) + ")" : "Box",
+                 " actions) do not match the env's (", env.obs_dim(), ", ", env.action_space().describe(), ")");
+        }
+    }
+    if (o.hidden.empty() || o.hidden.size() > 8) {
+        fail(ErrorKind::invalid_argument, name, ".network has ", o.hidden.size(), " hidden layers; expected 1 .. 8");
+    }
+    for (size_t i = 0; i < o.hidden.size(); ++i) {
+        if (o.hidden[i] < 1 || o.hidden[i] > (1 << 16)) {
+            fail(ErrorKind::invalid_argument, name, ".network.hidden[", i, "] is ", o.hidden[i],
+                 "; expected 1 .. 65536");
+        }
+    }
+    if (o.total_steps < 0) fail(ErrorKind::invalid_argument, name, ".total_steps is ", o.total_steps, "; expected >= 0");
+    if (o.batch_size < 2 || o.batch_size > (1 << 16)) {
+        fail(ErrorKind::invalid_argument, name, ".batch_size is ", o.batch_size, "; expected 2 .. 65536");
+    }
+    if (!(o.learning_rate > 0.0 && std::isfinite(o.learning_rate))) {
+        fail(ErrorKind::invalid_argument, name, ".learning_rate is ", o.learning_rate, "; expected > 0");
+    }
+    if (!(o.gamma >= 0.0 && o.gamma <= 1.0)) {
+        fail(ErrorKind::invalid_argument, name, ".gamma is ", o.gamma, "; expected 0 .. 1");
+    }
+    if (o.target_update < 1) {
+        fail(ErrorKind::invalid_argument, name, ".target_update is ", o.target_update, "; expected >= 1");
+    }
+    if (!(o.target_tau > 0.0 && o.target_tau <= 1.0)) {
+        fail(ErrorKind::invalid_argument, name, ".target_tau is ", o.target_tau, "; expected (0, 1]");
+    }
+    if (o.buffer_size < 1 || o.buffer_size > (int64_t{1} << 32)) {
+        fail(ErrorKind::invalid_argument, name, ".buffer_size is ", o.buffer_size, "; expected 1 .. 2^32");
+    }
+    if (o.train_every < 1) {
+        fail(ErrorKind::invalid_argument, name, ".train_every is ", o.train_every, "; expected >= 1");
+    }
+    if (!(o.max_grad_norm >= 0.0)) {
+        fail(ErrorKind::invalid_argument, name, ".max_grad_norm is ", o.max_grad_norm, "; expected >= 0");
+    }
+    if (o.eval_env != nullptr) {
+        if (o.eval_env == &env) {
+            fail(ErrorKind::invalid_argument, name,
+                 ".eval.env is the training env; evaluation needs an env of its own (it resets it)");
+        }
+        if (o.eval_episodes < 1 || o.eval_every < 1) {
+            fail(ErrorKind::invalid_argument, name, ".eval episodes and every are ", o.eval_episodes, " and ",
+                 o.eval_every, "; expected >= 1");
+        }
+        if (o.eval_env->obs_dim() != env.obs_dim() ||
+            o.eval_env->action_space().describe() != env.action_space().describe()) {
+            fail(ErrorKind::shape, name, ".eval.env (", o.eval_env->obs_dim(), " observation values, ",
+                 o.eval_env->action_space().describe(), ") does not match the training env");
+        }
+        check_seed_range(o.eval_seed, static_cast<uint64_t>(o.eval_episodes), "episodes");
+    }
+}
+
+QLearner::QLearner(Env& env, const QLearnerOptions& o, bool dueling, double weight_decay, const char* stage)
+    : env_(env),
+      o_(o),
+      stage_(stage),
+      actions_(env.action_space().n),
+      online_(env.obs_dim(), o.hidden, o.activation, actions_, dueling),
+      target_(env.obs_dim(), o.hidden, o.activation, actions_, dueling),
+      adam_(online_.network().parameter_count(), adam_options(o, weight_decay)),
+      rng_(o.seed, 7) {
+    online_.initialise(rng_);
+    target_.network().parameters() = online_.network().parameters();
+    obs_.resize(static_cast<size_t>(env.obs_dim()));
+    next_.resize(obs_.size());
+    scratch_.resize(static_cast<size_t>(online_.scratch_size()));
+    env_.reset(o.seed, obs_.data());
+}
+
+void QLearner::gather_obs(const ReplayBuffer& b, const std::vector<int64_t>& slots, Matrix& out) const {
+    out.resize(b.obs_dim(), static_cast<Eigen::Index>(slots.size()));
+    for (size_t j = 0; j < slots.size(); ++j) {
+        std::copy(b.obs(slots[j]), b.obs(slots[j]) + b.obs_dim(), out.col(static_cast<Eigen::Index>(j)).data());
+    }
+}
+
+void QLearner::gather_next(const ReplayBuffer& b, const std::vector<int64_t>& slots, Matrix& out) const {
+    out.resize(b.obs_dim(), static_cast<Eigen::Index>(slots.size()));
+    for (size_t j = 0; j < slots.size(); ++j) {
+        std::copy(b.next_obs(slots[j]), b.next_obs(slots[j]) + b.obs_dim(),
+                  out.col(static_cast<Eigen::Index>(j)).data());
+    }
+}
+
+void QLearner::apply_gradients(const QLossTerms& loss) {
+    adam_.step(online_.network().parameters(), online_.network().gradients());
+    ++updates_;
+    if (updates_ % o_.target_update == 0) {
+        std::vector<float>& t = target_.network().parameters();
+        const std::vector<float>& p = online_.network().parameters();
+        if (o_.target_tau == 1.0) {
+            t = p;
+        } else {
+            const auto tau = static_cast<float>(o_.target_tau);
+            for (size_t i = 0; i < t.size(); ++i) t[i] = tau * p[i] + (1.0f - tau) * t[i];
+        }
+    }
+    total_.add(loss.total);
+    td_.add(loss.td);
+    n_step_.add(loss.n_step);
+    margin_.add(loss.margin);
+}
+
+void QLearner::q_values(const float* obs, float* q) { online_.q_one(obs, q, scratch_.data()); }
+
+int64_t QLearner::step_and_store(int32_t action, ReplayBuffer& b) {
+    const StepResult r = env_.step_discrete(action, next_.data());
+    const int64_t slot = b.add(obs_.data(), action, static_cast<float>(r.reward), next_.data(), r.terminated, previous_);
+    if (r.terminated || r.truncated) {
+        env_.reset(kSeedNone, obs_.data());
+        previous_ = ReplayBuffer::kNone;
+    } else {
+        obs_.swap(next_);
+        previous_ = slot;
+    }
+    return slot;
+}
+
+void QLearner::after_step(int64_t done, int64_t total, int64_t env_steps, bool last) {
+    const bool eval_due =
+        o_.eval_env != nullptr && env_steps > 0 && (env_steps % o_.eval_every == 0 || (last && env_steps > 0));
+    if (eval_due && (curve_.steps.empty() || curve_.steps.back() != env_steps)) {
+        const std::unique_ptr<MlpPolicy> greedy = online_.to_policy();
+        last_eval_ = evaluate(*greedy, *o_.eval_env, o_.eval_episodes, o_.eval_seed).mean_return;
+        evaluated_ = true;
+        curve_.steps.push_back(env_steps);
+        curve_.mean_returns.push_back(last_eval_);
+    }
+    const int64_t every = std::max<int64_t>(1, total / 100);
+    if (!o_.progress.enabled() || (done % every != 0 && !last && !eval_due)) return;
+    const char* names[2] = {"loss", "eval_return"};
+    const double metrics[2] = {total_.mean(), last_eval_};
+    o_.progress.report(ProgressReport{stage_, done, total, evaluated_ ? 2 : 1, names, metrics}, stage_);
+}
+
+QTrainingResult QLearner::finish() {
+    QTrainingResult r;
+    r.policy = online_.to_policy();
+    r.curve = curve_;
+    r.final_loss = QLossTerms{total_.mean(), td_.mean(), n_step_.mean(), margin_.mean()};
+    r.updates = updates_;
+    return r;
+}
+
+}  // namespace pidail

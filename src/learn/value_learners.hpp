@@ -1,0 +1,96 @@
+// Value-based learners for discrete actions that learn from demonstrations
+// and interaction: DQfD (Hester et al. 2018) on a double-DQN core with
+// optional dueling head, prioritised replay and n-step returns, which with
+// no demonstrations is plain DQN; and SQIL (Reddy et al. 2020) as real soft
+// Q-learning. Both train on one environment, built-in or a host's, and
+// hand back the greedy policy as a network policy.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/progress.hpp"
+#include "data/dataset.hpp"
+#include "env/env.hpp"
+#include "learn/mlp_policy.hpp"
+#include "nn/mlp.hpp"
+
+namespace pidail {
+
+// What DQfD and SQIL share.
+struct QLearnerOptions {
+    std::vector<int32_t> hidden{256, 256};  // rl-baselines3-zoo's DQN network for CartPole and LunarLander
+    Activation activation = Activation::relu;
+    int64_t total_steps = 100000;  // environment steps
+    int32_t batch_size = 64;
+    double learning_rate = 5e-4;
+    double gamma = 0.99;
+    // Every target_update gradient steps: target <- tau * online + (1 - tau)
+    // * target (tau = 1: a hard copy).
+    int64_t target_update = 500;
+    double target_tau = 1.0;
+    int64_t buffer_size = 100000;  // agent transitions kept (demonstrations are kept apart)
+    int32_t train_every = 1;       // environment steps per gradient step
+    double max_grad_norm = 10.0;   // global gradient-norm clipping (SB3's DQN default); 0: none
+    uint64_t seed = 0;
+    // Optional greedy evaluation every eval_every environment steps (and at
+    // the end), reported as the metric eval_return and kept in the curve.
+    Env* eval_env = nullptr;
+    int32_t eval_episodes = 10;
+    int64_t eval_every = 10000;
+    uint64_t eval_seed = 0;
+    Progress progress;
+};
+
+struct DqfdOptions : QLearnerOptions {
+    bool dueling = true;
+    int64_t pretrain_steps = 10000;  // gradient steps on the demonstrations alone, before acting
+    int32_t n_step = 10;
+    double margin = 0.8;
+    double lambda_n = 1.0;     // weight of the n-step TD loss
+    double lambda_e = 1.0;     // weight of the large-margin loss
+    double lambda_l2 = 1e-5;   // L2 on the weights, as Adam's (coupled) weight decay
+    double per_alpha = 0.4;    // priority exponent; 0: uniform replay
+    double per_beta0 = 0.6;    // importance-weight exponent, annealed linearly to 1
+    double per_eps = 1e-3;     // priority floor
+    double demo_bonus = 1.0;   // priority bonus of demonstrations (eps_d)
+    double epsilon_start = 0.1;
+    double epsilon_end = 0.01;
+    int64_t epsilon_decay_steps = 10000;
+};
+
+struct SqilOptions : QLearnerOptions {
+    double temperature = 1.0;  // alpha of the soft value alpha log sum exp(Q / alpha)
+};
+
+// Greedy-policy returns measured during training.
+struct LearningCurve {
+    std::vector<int64_t> steps;
+    std::vector<double> mean_returns;
+};
+
+// Means over the last 1,000 gradient steps: the whole loss and DQfD's
+// terms (unweighted; SQIL has only the TD term, its soft Bellman error).
+struct QLossTerms {
+    double total = 0.0;
+    double td = 0.0;
+    double n_step = 0.0;
+    double margin = 0.0;
+};
+
+struct QTrainingResult {
+    std::unique_ptr<MlpPolicy> policy;
+    LearningCurve curve;
+    QLossTerms final_loss;
+    int64_t updates = 0;  // gradient steps taken
+};
+
+// demos may be null or empty (DQN); a non-empty dataset must have discrete
+// actions and the env's observation size. Error(invalid_argument) naming
+// `name`'s field for a bad option, Error(shape) for mismatched spaces.
+QTrainingResult train_dqfd(Env& env, const Dataset* demos, const DqfdOptions& options, const char* name = "options");
+
+QTrainingResult train_sqil(Env& env, const Dataset& demos, const SqilOptions& options, const char* name = "options");
+
+}  // namespace pidail
