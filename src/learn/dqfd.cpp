@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/denormals.hpp"
 #include "core/error.hpp"
 #include "learn/q_learner.hpp"
 #include "learn/q_losses.hpp"
@@ -188,6 +189,7 @@ QTrainingResult train_dqfd(Env& env, const Dataset* demos, const DqfdOptions& op
     check_q_learner(env, demos, options, name);
     check_dqfd(options, name);
     const Dataset* stored = demos != nullptr && demos->size() > 0 ? demos : nullptr;
+    const FlushDenormals fast_tiny_values;
     Dqfd run(env, stored, options);
     return run.run();
 }

@@ -169,18 +169,19 @@ int64_t QLearner::step_and_store(int32_t action, ReplayBuffer& b) {
 void QLearner::after_step(int64_t done, int64_t total, int64_t env_steps, bool last) {
     const bool eval_due =
         o_.eval_env != nullptr && env_steps > 0 && (env_steps % o_.eval_every == 0 || (last && env_steps > 0));
-    if (eval_due && (curve_.steps.empty() || curve_.steps.back() != env_steps)) {
+    const bool evaluated_now = eval_due && (curve_.steps.empty() || curve_.steps.back() != env_steps);
+    if (evaluated_now) {
         const std::unique_ptr<MlpPolicy> greedy = online_.to_policy();
         last_eval_ = evaluate(*greedy, *o_.eval_env, o_.eval_episodes, o_.eval_seed).mean_return;
-        evaluated_ = true;
         curve_.steps.push_back(env_steps);
         curve_.mean_returns.push_back(last_eval_);
     }
     const int64_t every = std::max<int64_t>(1, total / 100);
-    if (!o_.progress.enabled() || (done % every != 0 && !last && !eval_due)) return;
+    if (!o_.progress.enabled() || (done % every != 0 && !last && !evaluated_now)) return;
     const char* names[2] = {"loss", "eval_return"};
     const double metrics[2] = {total_.mean(), last_eval_};
-    o_.progress.report(ProgressReport{stage_, done, total, evaluated_ ? 2 : 1, names, metrics}, stage_);
+    // eval_return only in the report right after an evaluation.
+    o_.progress.report(ProgressReport{stage_, done, total, evaluated_now ? 2 : 1, names, metrics}, stage_);
 }
 
 QTrainingResult QLearner::finish() {

@@ -87,7 +87,6 @@ private:
     RunningMean total_, td_, n_step_, margin_;
     LearningCurve curve_;
     double last_eval_ = 0.0;
-    bool evaluated_ = false;
 };
 
 }  // namespace pidail

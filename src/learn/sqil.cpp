@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/denormals.hpp"
 #include "core/error.hpp"
 #include "learn/q_learner.hpp"
 #include "learn/q_losses.hpp"
@@ -98,6 +99,7 @@ QTrainingResult train_sqil(Env& env, const Dataset& demos, const SqilOptions& op
     if (!(options.temperature > 0.0 && options.temperature <= 1e6)) {
         fail(ErrorKind::invalid_argument, name, ".temperature is ", options.temperature, "; expected > 0");
     }
+    const FlushDenormals fast_tiny_values;
     Sqil run(env, demos, options);
     return run.run();
 }
