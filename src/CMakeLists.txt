@@ -51,6 +51,7 @@ add_library(pidail_internal STATIC
   learn/bc.cpp
   learn/dqfd.cpp
   learn/evaluate.cpp
+  learn/fitted_q.cpp
   learn/mlp_policy.cpp
   learn/policy_file.cpp
   learn/q_learner.cpp

@@ -43,7 +43,8 @@ static int32_t on_progress(const pidail_progress* p, void* user_data) {
     const long long step = (long long)p->done - c->offset;
     if (p->n_metrics == 2 && step > 0 && step != c->last_step) {
         printf("  step %8lld  loss %9.4f  eval return %7.1f\n", step, p->metric_values[0], p->metric_values[1]);
-        if (c->csv != NULL) fprintf(c->csv, "%s,%s,%llu,%lld,%.4f\n", c->algo, c->env, c->seed, step, p->metric_values[1]);
+        if (c->csv != NULL)
+            fprintf(c->csv, "%s,%s,%llu,%lld,%.4f\n", c->algo, c->env, c->seed, step, p->metric_values[1]);
         c->last_step = step;
     }
     return 0;

@@ -37,7 +37,10 @@ typedef enum pidail_dispersion {
 
 /** Where the action value pruner's Q comes from. */
 typedef enum pidail_value_source {
-    PIDAIL_VALUE_RETURNS = 0 /**< the discounted return-to-go along each recorded episode */
+    PIDAIL_VALUE_RETURNS = 0, /**< the discounted return-to-go along each recorded episode */
+    PIDAIL_VALUE_FITTED_Q = 1 /**< Q(s, a) of a Q function fitted to the dataset alone: offline double
+                                   DQN for discrete actions, fitted Q evaluation of the demonstrators
+                                   for continuous ones (docs/pruning.md) */
 } pidail_value_source;
 
 /** Options of pidail_prune(); fill with pidail_prune_def_init(). */
@@ -61,6 +64,9 @@ typedef struct pidail_prune_def {
     double gate_percentile;           /**< action value and frequency: thin only the groups whose action
                                            dispersion is above this percentile of the scored groups'
                                            (the research code's gate); 0 (default) thins every group */
+    uint64_t seed;                    /**< ::PIDAIL_VALUE_FITTED_Q: the fit's weights and batches; default 0 */
+    int64_t fitted_q_steps;           /**< ::PIDAIL_VALUE_FITTED_Q: gradient steps of the fit, >= 1;
+                                           default 5,000 */
 } pidail_prune_def;
 
 /** What happened to one group. */

@@ -1,6 +1,7 @@
 // C shims for pidail/prune.h: read the def into PruneOptions, run the
 // pruner (or the cluster + prune + select pipeline), hand out the report.
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "capi/handles.hpp"
 #include "capi/outputs.hpp"
 #include "capi/progress_adapter.hpp"
+#include "learn/fitted_q.hpp"
 #include "prune/pipeline.hpp"
 
 namespace pidail::capi {
@@ -19,7 +21,9 @@ namespace pidail::capi {
 template <>
 struct DefTraits<pidail_prune_def> {
     static constexpr const char* name = "pidail_prune_def";
-    static constexpr size_t min_size = sizeof(pidail_prune_def);  // layout of 0.1
+    // Callers built before the fitted-Q fields (seed, fitted_q_steps) pass
+    // the shorter struct; those fields then take their defaults.
+    static constexpr size_t min_size = offsetof(pidail_prune_def, seed);
     static pidail_prune_def defaults() {
         const PruneOptions o;
         pidail_prune_def d{};
@@ -35,6 +39,9 @@ struct DefTraits<pidail_prune_def> {
         d.progress = nullptr;
         d.user_data = nullptr;
         d.gate_percentile = o.gate_percentile;
+        const FittedQOptions q;
+        d.seed = q.seed;
+        d.fitted_q_steps = q.steps;
         return d;
     }
 };
@@ -63,8 +70,9 @@ PruneOptions prune_options(const pidail_prune_def& d) {
                  "; expected PIDAIL_DISPERSION_VARIANCE or _ENTROPY (0..1)");
     }
     const int32_t source = enum_value(d.value_source);
-    if (source != PIDAIL_VALUE_RETURNS) {
-        fail(ErrorKind::invalid_argument, "def->value_source is ", source, "; expected PIDAIL_VALUE_RETURNS (0)");
+    if (source != PIDAIL_VALUE_RETURNS && source != PIDAIL_VALUE_FITTED_Q) {
+        fail(ErrorKind::invalid_argument, "def->value_source is ", source,
+             "; expected PIDAIL_VALUE_RETURNS or _FITTED_Q (0..1)");
     }
     o.percentile = d.percentile;
     o.horizon = d.horizon;
@@ -87,6 +95,20 @@ pidail_group_decision decision_code(GroupDecision d) {
     return PIDAIL_GROUP_KEPT;
 }
 
+// The action-value pruner with a fitted Q: the values, fitted to `ds` once
+// the options are known good, into `storage`, which `options` then points to.
+void fit_values_if_asked(const pidail_prune_def& d, const Dataset& ds, const char* name, PruneOptions& options,
+                         std::vector<double>& storage) {
+    if (options.method != PruneMethod::action_value || enum_value(d.value_source) != PIDAIL_VALUE_FITTED_Q) return;
+    check_prune_options(options, name);
+    FittedQOptions q;
+    q.steps = d.fitted_q_steps;
+    q.gamma = d.gamma;
+    q.seed = d.seed;
+    storage = fitted_q_values(ds, q, name);
+    options.values = &storage;
+}
+
 const char* prune_def_name(const pidail_prune_def* def) {
     return def == nullptr ? "prune (NULL, so the default)" : "prune";
 }
@@ -96,7 +118,9 @@ const char* prune_def_name(const pidail_prune_def* def) {
 void run_pipeline(const pidail_dataset* ds, const Clusterer& cluster, const pidail_prune_def* prune_def,
                   pidail_dataset** pruned_out, pidail_prune_report** report_out) {
     const pidail_prune_def d = read_def(prune_def);
-    const PruneOptions options = prune_options(d);
+    PruneOptions options = prune_options(d);
+    std::vector<double> values;
+    fit_values_if_asked(d, ds->value, prune_def_name(prune_def), options, values);
     PrunedDataset result = cluster_and_prune(ds->value, cluster, options, prune_def_name(prune_def));
     auto pruned = std::make_unique<pidail_dataset>(std::move(result.data));
     std::unique_ptr<pidail_prune_report> report;
@@ -123,9 +147,11 @@ PIDAIL_API pidail_status pidail_prune(const pidail_dataset* ds, const int32_t* l
         require_non_null(ds, "ds");
         require_non_null(out, "out");
         const pidail_prune_def d = pidail::capi::read_def(def);
-        const pidail::PruneOptions options = pidail::capi::prune_options(d);
-        *out = new pidail_prune_report(
-            pidail::prune(ds->value, labels, n, options, def == nullptr ? "def (NULL, so the default)" : "def"));
+        pidail::PruneOptions options = pidail::capi::prune_options(d);
+        const char* name = def == nullptr ? "def (NULL, so the default)" : "def";
+        std::vector<double> values;
+        pidail::capi::fit_values_if_asked(d, ds->value, name, options, values);
+        *out = new pidail_prune_report(pidail::prune(ds->value, labels, n, options, name));
     });
 }
 

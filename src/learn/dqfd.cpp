@@ -18,7 +18,8 @@ namespace {
 
 void check_dqfd(const DqfdOptions& o, const char* name) {
     auto in_range = [&](const char* field, double v, double lo, double hi) {
-        if (!(v >= lo && v <= hi)) fail(ErrorKind::invalid_argument, name, ".", field, " is ", v, "; expected ", lo, " .. ", hi);
+        if (!(v >= lo && v <= hi))
+            fail(ErrorKind::invalid_argument, name, ".", field, " is ", v, "; expected ", lo, " .. ", hi);
     };
     if (o.pretrain_steps < 0) {
         fail(ErrorKind::invalid_argument, name, ".pretrain_steps is ", o.pretrain_steps, "; expected >= 0");
@@ -45,10 +46,11 @@ void check_dqfd(const DqfdOptions& o, const char* name) {
 
 class Dqfd {
 public:
-    Dqfd(Env& env, const Dataset* demos, const DqfdOptions& o)
+    // env null: learning from the demonstrations alone (pretraining only).
+    Dqfd(Env* env, int32_t obs_dim, int32_t actions, const Dataset* demos, const DqfdOptions& o, const char* stage)
         : o_(o),
-          learner_(env, o, o.dueling, o.lambda_l2, "dqfd"),
-          buffer_(demos, env.obs_dim(), o.buffer_size),
+          learner_(env, obs_dim, actions, o, o.dueling, o.lambda_l2, stage),
+          buffer_(demos, obs_dim, o.buffer_size),
           tree_(buffer_.capacity()) {
         for (int64_t i = 0; i < buffer_.demo_count(); ++i) tree_.set(i, std::pow(max_priority_, o.per_alpha));
         const int64_t acting_updates = o.total_steps / o.train_every;
@@ -97,7 +99,8 @@ private:
         weights_.resize(static_cast<size_t>(b));
         const double total = tree_.total();
         const double segment = total / b;
-        const double progress = std::min(1.0, static_cast<double>(learner_.updates()) / static_cast<double>(total_updates_));
+        const double progress =
+            std::min(1.0, static_cast<double>(learner_.updates()) / static_cast<double>(total_updates_));
         const double beta = o_.per_beta0 + (1.0 - o_.per_beta0) * progress;
         const auto n = static_cast<double>(buffer_.size());
         const double max_weight = std::pow(n * tree_.min() / total, -beta);
@@ -136,14 +139,13 @@ private:
             const int64_t s = slots_[static_cast<size_t>(j)];
             actions_[static_cast<size_t>(j)] = buffer_.action(s);
             demo_[static_cast<size_t>(j)] = buffer_.is_demo(s) ? 1 : 0;
-            const double boot1 = buffer_.terminated(s) ? 0.0
-                                                       : double_q_value(q_online_next.col(j).data(),
-                                                                        q_target_next.col(j).data(), a);
+            const double boot1 = buffer_.terminated(s)
+                                     ? 0.0
+                                     : double_q_value(q_online_next.col(j).data(), q_target_next.col(j).data(), a);
             y1_[static_cast<size_t>(j)] = static_cast<double>(buffer_.reward(s)) + o_.gamma * boot1;
             const NStepWindow& w = windows_[static_cast<size_t>(j)];
-            const double boot_n = w.terminal ? 0.0
-                                             : double_q_value(q_online_next.col(b + j).data(),
-                                                              q_target_next.col(b + j).data(), a);
+            const double boot_n =
+                w.terminal ? 0.0 : double_q_value(q_online_next.col(b + j).data(), q_target_next.col(b + j).data(), a);
             yn_[static_cast<size_t>(j)] = w.reward_sum + std::pow(o_.gamma, w.steps) * boot_n;
         }
         learner_.gather_obs(buffer_, slots_, obs_);
@@ -162,7 +164,8 @@ private:
         learner_.online().backward(d_q_);
         learner_.apply_gradients(loss);
         for (int32_t j = 0; j < b; ++j) {
-            const double raw = abs_td_[static_cast<size_t>(j)] + o_.per_eps + (demo_[static_cast<size_t>(j)] != 0 ? o_.demo_bonus : 0.0);
+            const double raw = abs_td_[static_cast<size_t>(j)] + o_.per_eps +
+                               (demo_[static_cast<size_t>(j)] != 0 ? o_.demo_bonus : 0.0);
             max_priority_ = std::max(max_priority_, raw);
             tree_.set(slots_[static_cast<size_t>(j)], std::pow(raw, o_.per_alpha));
         }
@@ -190,7 +193,22 @@ QTrainingResult train_dqfd(Env& env, const Dataset* demos, const DqfdOptions& op
     check_dqfd(options, name);
     const Dataset* stored = demos != nullptr && demos->size() > 0 ? demos : nullptr;
     const FlushDenormals fast_tiny_values;
-    Dqfd run(env, stored, options);
+    Dqfd run(&env, env.obs_dim(), env.action_space().n, stored, options, "dqfd");
+    return run.run();
+}
+
+QTrainingResult fit_q_offline(const Dataset& demos, const DqfdOptions& options, const char* name) {
+    check_q_options(options, name);
+    check_dqfd(options, name);
+    if (demos.size() == 0) fail(ErrorKind::invalid_argument, "fitting Q needs transitions; the dataset is empty");
+    if (demos.shape().kind != ActionKind::discrete) {
+        fail(ErrorKind::internal, "fit_q_offline: continuous actions");
+    }
+    DqfdOptions o = options;
+    o.total_steps = 0;
+    o.eval_env = nullptr;
+    const FlushDenormals fast_tiny_values;
+    Dqfd run(nullptr, demos.shape().obs_dim, demos.shape().action_count, &demos, o, "fitted_q");
     return run.run();
 }
 

@@ -35,19 +35,7 @@ double RunningMean::mean() const {
     return std::accumulate(values_.begin(), values_.end(), 0.0) / static_cast<double>(values_.size());
 }
 
-void check_q_learner(const Env& env, const Dataset* demos, const QLearnerOptions& o, const char* name) {
-    if (env.action_space().kind != SpaceKind::discrete) {
-        fail(ErrorKind::shape, "the env's actions are ", env.action_space().describe(),
-             "; the value learners need discrete actions");
-    }
-    if (demos != nullptr && demos->size() > 0) {
-        const DatasetShape& s = demos->shape();
-        if (s.kind != ActionKind::discrete || s.obs_dim != env.obs_dim() || s.action_count != env.action_space().n) {
-            fail(ErrorKind::shape, "the demonstrations (", s.obs_dim, " observation values, ",
-                 s.kind == ActionKind::discrete ? "Discrete(" + std::to_string(s.action_count) + ")" : "Box",
-                 " actions) do not match the env's (", env.obs_dim(), ", ", env.action_space().describe(), ")");
-        }
-    }
+void check_q_options(const QLearnerOptions& o, const char* name) {
     if (o.hidden.empty() || o.hidden.size() > 8) {
         fail(ErrorKind::invalid_argument, name, ".network has ", o.hidden.size(), " hidden layers; expected 1 .. 8");
     }
@@ -57,7 +45,8 @@ void check_q_learner(const Env& env, const Dataset* demos, const QLearnerOptions
                  "; expected 1 .. 65536");
         }
     }
-    if (o.total_steps < 0) fail(ErrorKind::invalid_argument, name, ".total_steps is ", o.total_steps, "; expected >= 0");
+    if (o.total_steps < 0)
+        fail(ErrorKind::invalid_argument, name, ".total_steps is ", o.total_steps, "; expected >= 0");
     if (o.batch_size < 2 || o.batch_size > (1 << 16)) {
         fail(ErrorKind::invalid_argument, name, ".batch_size is ", o.batch_size, "; expected 2 .. 65536");
     }
@@ -82,6 +71,22 @@ void check_q_learner(const Env& env, const Dataset* demos, const QLearnerOptions
     if (!(o.max_grad_norm >= 0.0)) {
         fail(ErrorKind::invalid_argument, name, ".max_grad_norm is ", o.max_grad_norm, "; expected >= 0");
     }
+}
+
+void check_q_learner(const Env& env, const Dataset* demos, const QLearnerOptions& o, const char* name) {
+    check_q_options(o, name);
+    if (env.action_space().kind != SpaceKind::discrete) {
+        fail(ErrorKind::shape, "the env's actions are ", env.action_space().describe(),
+             "; the value learners need discrete actions");
+    }
+    if (demos != nullptr && demos->size() > 0) {
+        const DatasetShape& s = demos->shape();
+        if (s.kind != ActionKind::discrete || s.obs_dim != env.obs_dim() || s.action_count != env.action_space().n) {
+            fail(ErrorKind::shape, "the demonstrations (", s.obs_dim, " observation values, ",
+                 s.kind == ActionKind::discrete ? "Discrete(" + std::to_string(s.action_count) + ")" : "Box",
+                 " actions) do not match the env's (", env.obs_dim(), ", ", env.action_space().describe(), ")");
+        }
+    }
     if (o.eval_env != nullptr) {
         if (o.eval_env == &env) {
             fail(ErrorKind::invalid_argument, name,
@@ -100,21 +105,22 @@ void check_q_learner(const Env& env, const Dataset* demos, const QLearnerOptions
     }
 }
 
-QLearner::QLearner(Env& env, const QLearnerOptions& o, bool dueling, double weight_decay, const char* stage)
+QLearner::QLearner(Env* env, int32_t obs_dim, int32_t actions, const QLearnerOptions& o, bool dueling,
+                   double weight_decay, const char* stage)
     : env_(env),
       o_(o),
       stage_(stage),
-      actions_(env.action_space().n),
-      online_(env.obs_dim(), o.hidden, o.activation, actions_, dueling),
-      target_(env.obs_dim(), o.hidden, o.activation, actions_, dueling),
+      actions_(actions),
+      online_(obs_dim, o.hidden, o.activation, actions_, dueling),
+      target_(obs_dim, o.hidden, o.activation, actions_, dueling),
       adam_(online_.network().parameter_count(), adam_options(o, weight_decay)),
       rng_(o.seed, 7) {
     online_.initialise(rng_);
     target_.network().parameters() = online_.network().parameters();
-    obs_.resize(static_cast<size_t>(env.obs_dim()));
+    obs_.resize(static_cast<size_t>(obs_dim));
     next_.resize(obs_.size());
     scratch_.resize(static_cast<size_t>(online_.scratch_size()));
-    env_.reset(o.seed, obs_.data());
+    if (env_ != nullptr) env_->reset(o.seed, obs_.data());
 }
 
 void QLearner::gather_obs(const ReplayBuffer& b, const std::vector<int64_t>& slots, Matrix& out) const {
@@ -151,13 +157,16 @@ void QLearner::apply_gradients(const QLossTerms& loss) {
     margin_.add(loss.margin);
 }
 
-void QLearner::q_values(const float* obs, float* q) { online_.q_one(obs, q, scratch_.data()); }
+void QLearner::q_values(const float* obs, float* q) {
+    online_.q_one(obs, q, scratch_.data());
+}
 
 int64_t QLearner::step_and_store(int32_t action, ReplayBuffer& b) {
-    const StepResult r = env_.step_discrete(action, next_.data());
-    const int64_t slot = b.add(obs_.data(), action, static_cast<float>(r.reward), next_.data(), r.terminated, previous_);
+    const StepResult r = env_->step_discrete(action, next_.data());
+    const int64_t slot =
+        b.add(obs_.data(), action, static_cast<float>(r.reward), next_.data(), r.terminated, previous_);
     if (r.terminated || r.truncated) {
-        env_.reset(kSeedNone, obs_.data());
+        env_->reset(kSeedNone, obs_.data());
         previous_ = ReplayBuffer::kNone;
     } else {
         obs_.swap(next_);

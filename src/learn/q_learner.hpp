@@ -29,15 +29,20 @@ private:
     std::vector<double> values_;
 };
 
-// Checks the shared options and the env/demonstration spaces; throws
-// Error(invalid_argument) naming `name`'s field, Error(shape).
+// Checks the shared options; throws Error(invalid_argument) naming `name`'s field.
+void check_q_options(const QLearnerOptions& o, const char* name);
+// The same, and the env's, the demonstrations' and the evaluation env's
+// spaces (Error(shape)).
 void check_q_learner(const Env& env, const Dataset* demos, const QLearnerOptions& o, const char* name);
 
 class QLearner {
 public:
     using Matrix = QNetwork::Matrix;
 
-    QLearner(Env& env, const QLearnerOptions& o, bool dueling, double weight_decay, const char* stage);
+    // env may be null for learning from stored transitions alone (then
+    // step_and_store must not be called).
+    QLearner(Env* env, int32_t obs_dim, int32_t actions, const QLearnerOptions& o, bool dueling, double weight_decay,
+             const char* stage);
 
     QNetwork& online() { return online_; }
     QNetwork& target() { return target_; }
@@ -72,7 +77,7 @@ public:
     QTrainingResult finish();
 
 private:
-    Env& env_;
+    Env* env_;
     const QLearnerOptions& o_;
     const char* stage_;
     int32_t actions_;

@@ -36,8 +36,7 @@ double huber_td_loss(const QMatrix& q, const int32_t* actions, const double* tar
     return loss / n;
 }
 
-double squared_td_loss(const QMatrix& q, const int32_t* actions, const double* targets, double scale,
-                       QMatrix& d_q) {
+double squared_td_loss(const QMatrix& q, const int32_t* actions, const double* targets, double scale, QMatrix& d_q) {
     const auto n = static_cast<double>(q.cols());
     double loss = 0.0;
     for (Eigen::Index j = 0; j < q.cols(); ++j) {

@@ -4,9 +4,9 @@
 // DQfD's terms accumulate into one gradient (as the network losses do).
 #pragma once
 
-#include <cstdint>
-
 #include <Eigen/Core>
+
+#include <cstdint>
 
 namespace pidail {
 
@@ -27,8 +27,7 @@ double huber_td_loss(const QMatrix& q, const int32_t* actions, const double* tar
                      double scale, QMatrix& d_q, double* abs_delta);
 
 // The same with the squared error (Q - y)^2 / 2 (SQIL's soft Bellman error).
-double squared_td_loss(const QMatrix& q, const int32_t* actions, const double* targets, double scale,
-                       QMatrix& d_q);
+double squared_td_loss(const QMatrix& q, const int32_t* actions, const double* targets, double scale, QMatrix& d_q);
 
 // DQfD's large-margin loss on demonstration samples (is_demo[j] != 0):
 // max_a [Q(s, a) + l(a_E, a)] - Q(s, a_E), l = margin for a != a_E and 0

@@ -30,7 +30,9 @@ QNetwork::QNetwork(int32_t obs_dim, const std::vector<int32_t>& hidden, Activati
       actions_(actions),
       dueling_(dueling) {}
 
-void QNetwork::initialise(Rng& rng) { net_.initialise(Init::orthogonal, rng, 1.0f); }
+void QNetwork::initialise(Rng& rng) {
+    net_.initialise(Init::orthogonal, rng, 1.0f);
+}
 
 const QNetwork::Matrix& QNetwork::forward(const Eigen::Ref<const Matrix>& obs) {
     const Matrix& out = net_.forward(obs);
@@ -67,8 +69,9 @@ void QNetwork::q_one(const float* obs, float* q, float* scratch) const {
 }
 
 std::unique_ptr<MlpPolicy> QNetwork::to_policy() const {
-    if (!dueling_) return std::make_unique<MlpPolicy>(net_, Space::discrete(actions_), std::vector<float>{},
-                                                      std::vector<float>{}, std::vector<float>{});
+    if (!dueling_)
+        return std::make_unique<MlpPolicy>(net_, Space::discrete(actions_), std::vector<float>{}, std::vector<float>{},
+                                           std::vector<float>{});
     // Q = V + A - mean(A) is linear in the last layer's rows: row_a(Q) =
     // row(V) + row_a(A) - mean_b row_b(A), for the weights and the bias.
     std::vector<int32_t> sizes = net_.sizes();
@@ -84,8 +87,7 @@ std::unique_ptr<MlpPolicy> QNetwork::to_policy() const {
     const Eigen::RowVectorXd mean_w = w.bottomRows(actions_).cast<double>().colwise().mean();
     const double mean_b = b.tail(actions_).cast<double>().mean();
     for (int32_t a = 0; a < actions_; ++a) {
-        plain.weights(last).row(a) =
-            (w.row(0).cast<double>() + w.row(1 + a).cast<double>() - mean_w).cast<float>();
+        plain.weights(last).row(a) = (w.row(0).cast<double>() + w.row(1 + a).cast<double>() - mean_w).cast<float>();
         plain.biases(last)(a) = static_cast<float>(static_cast<double>(b(0)) + static_cast<double>(b(1 + a)) - mean_b);
     }
     return std::make_unique<MlpPolicy>(std::move(plain), Space::discrete(actions_), std::vector<float>{},

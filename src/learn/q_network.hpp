@@ -20,8 +20,7 @@ class QNetwork {
 public:
     using Matrix = Mlp::Matrix;
 
-    QNetwork(int32_t obs_dim, const std::vector<int32_t>& hidden, Activation activation, int32_t actions,
-             bool dueling);
+    QNetwork(int32_t obs_dim, const std::vector<int32_t>& hidden, Activation activation, int32_t actions, bool dueling);
 
     int32_t actions() const { return actions_; }
     bool dueling() const { return dueling_; }

@@ -19,7 +19,9 @@ namespace {
 class Sqil {
 public:
     Sqil(Env& env, const Dataset& demos, const SqilOptions& o)
-        : o_(o), learner_(env, o, false, 0.0, "sqil"), buffer_(&demos, env.obs_dim(), o.buffer_size) {}
+        : o_(o),
+          learner_(&env, env.obs_dim(), env.action_space().n, o, false, 0.0, "sqil"),
+          buffer_(&demos, env.obs_dim(), o.buffer_size) {}
 
     QTrainingResult run() {
         std::vector<float> q(static_cast<size_t>(learner_.actions()));
@@ -56,9 +58,10 @@ private:
         slots_.resize(static_cast<size_t>(b));
         for (int32_t j = 0; j < b; ++j) {
             slots_[static_cast<size_t>(j)] =
-                j < demo_half ? static_cast<int64_t>(learner_.rng().below(static_cast<uint64_t>(buffer_.demo_count())))
-                              : buffer_.demo_count() + static_cast<int64_t>(learner_.rng().below(
-                                                           static_cast<uint64_t>(buffer_.agent_count())));
+                j < demo_half
+                    ? static_cast<int64_t>(learner_.rng().below(static_cast<uint64_t>(buffer_.demo_count())))
+                    : buffer_.demo_count() +
+                          static_cast<int64_t>(learner_.rng().below(static_cast<uint64_t>(buffer_.agent_count())));
         }
         learner_.gather_next(buffer_, slots_, next_);
         const QLearner::Matrix& q_target_next = learner_.target().forward(next_);
@@ -68,8 +71,9 @@ private:
             const int64_t s = slots_[static_cast<size_t>(j)];
             actions_[static_cast<size_t>(j)] = buffer_.action(s);
             const double reward = buffer_.is_demo(s) ? 1.0 : 0.0;
-            const double value =
-                buffer_.terminated(s) ? 0.0 : soft_value(q_target_next.col(j).data(), learner_.actions(), o_.temperature);
+            const double value = buffer_.terminated(s)
+                                     ? 0.0
+                                     : soft_value(q_target_next.col(j).data(), learner_.actions(), o_.temperature);
             targets_[static_cast<size_t>(j)] = reward + o_.gamma * value;
         }
         learner_.gather_obs(buffer_, slots_, obs_);

@@ -48,13 +48,13 @@ struct DqfdOptions : QLearnerOptions {
     int64_t pretrain_steps = 10000;  // gradient steps on the demonstrations alone, before acting
     int32_t n_step = 10;
     double margin = 0.8;
-    double lambda_n = 1.0;     // weight of the n-step TD loss
-    double lambda_e = 1.0;     // weight of the large-margin loss
-    double lambda_l2 = 1e-5;   // L2 on the weights, as Adam's (coupled) weight decay
-    double per_alpha = 0.4;    // priority exponent; 0: uniform replay
-    double per_beta0 = 0.6;    // importance-weight exponent, annealed linearly to 1
-    double per_eps = 1e-3;     // priority floor
-    double demo_bonus = 1.0;   // priority bonus of demonstrations (eps_d)
+    double lambda_n = 1.0;    // weight of the n-step TD loss
+    double lambda_e = 1.0;    // weight of the large-margin loss
+    double lambda_l2 = 1e-5;  // L2 on the weights, as Adam's (coupled) weight decay
+    double per_alpha = 0.4;   // priority exponent; 0: uniform replay
+    double per_beta0 = 0.6;   // importance-weight exponent, annealed linearly to 1
+    double per_eps = 1e-3;    // priority floor
+    double demo_bonus = 1.0;  // priority bonus of demonstrations (eps_d)
     double epsilon_start = 0.1;
     double epsilon_end = 0.01;
     int64_t epsilon_decay_steps = 10000;
@@ -90,6 +90,11 @@ struct QTrainingResult {
 // actions and the env's observation size. Error(invalid_argument) naming
 // `name`'s field for a bad option, Error(shape) for mismatched spaces.
 QTrainingResult train_dqfd(Env& env, const Dataset* demos, const DqfdOptions& options, const char* name = "options");
+
+// DQfD's core on stored transitions alone (discrete actions, not empty):
+// options.pretrain_steps updates, no environment (total_steps and the
+// evaluation are ignored). What the action-value pruner's fitted Q uses.
+QTrainingResult fit_q_offline(const Dataset& demos, const DqfdOptions& options, const char* name = "options");
 
 QTrainingResult train_sqil(Env& env, const Dataset& demos, const SqilOptions& options, const char* name = "options");
 

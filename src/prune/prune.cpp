@@ -115,6 +115,13 @@ PruneReport prune(const Dataset& ds, const int32_t* labels, size_t n, const Prun
         fail(ErrorKind::shape, "n is ", n, " but the dataset holds ", ds.size(), " transitions: one label each");
     }
     if (labels == nullptr && n > 0) fail(ErrorKind::invalid_argument, "labels is NULL");
+    if (options.values != nullptr) {
+        const std::vector<double>& v = *options.values;
+        if (v.size() != n) fail(ErrorKind::shape, "the action values are ", v.size(), " for ", n, " transitions");
+        for (size_t i = 0; i < v.size(); ++i) {
+            if (!std::isfinite(v[i])) fail(ErrorKind::numeric, "the action value of transition ", i, " is ", v[i]);
+        }
+    }
     const bool discrete = ds.shape().kind == ActionKind::discrete;
     const bool outcome = options.method == PruneMethod::outcome_dispersion;
     // Only vector dispersions and continuous thinning read a group's rows.
@@ -146,7 +153,9 @@ PruneReport prune(const Dataset& ds, const int32_t* labels, size_t n, const Prun
     options.progress.report(ProgressReport{"prune", 0, total, 0, nullptr, nullptr}, what);
 
     std::vector<double> q;
-    if (options.method == PruneMethod::action_value) q = returns_to_go(ds, options.gamma);
+    if (options.method == PruneMethod::action_value) {
+        q = options.values != nullptr ? *options.values : returns_to_go(ds, options.gamma);
+    }
     ActionTable table;
     if (discrete && !outcome) {
         table = action_table(ds, labels, group_count, options.method == PruneMethod::action_value ? &q : nullptr);

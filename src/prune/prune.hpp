@@ -28,6 +28,9 @@ struct PruneOptions {
     int32_t horizon = 10;         // outcome dispersion: steps ahead, >= 1
     int32_t min_group_size = 10;  // smaller groups are always kept
     double gamma = 0.99;          // action value: discount of the returns-to-go
+    // Action value: one value per transition to use instead of the
+    // returns-to-go (a fitted Q function's, say); null: the returns.
+    const std::vector<double>* values = nullptr;
     // Within-group pruners only: thin out only the groups whose action
     // dispersion lies above this percentile (0: every group).
     double gate_percentile = 0.0;

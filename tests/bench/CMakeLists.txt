@@ -28,3 +28,9 @@ add_test(NAME bench.env_smoke COMMAND bench_env --benchmark_filter=BM_CartPoleSt
 add_executable(bench_nn nn_bench.cpp)
 target_link_libraries(bench_nn PRIVATE pidail_internal pidail_warnings benchmark::benchmark)
 add_test(NAME bench.nn_smoke COMMAND bench_nn --benchmark_filter=BM_ActOne --benchmark_min_time=0.01)
+
+# DQfD and SQIL: gradient updates and training-loop steps per second.
+add_executable(bench_value_learning value_learning_bench.cpp)
+target_link_libraries(bench_value_learning PRIVATE pidail_internal pidail_warnings benchmark::benchmark)
+add_test(NAME bench.value_learning_smoke
+  COMMAND bench_value_learning --benchmark_filter=BM_SqilTrainingLoop --benchmark_min_time=0.01)

@@ -171,9 +171,24 @@ static void test_bad_inputs(void) {
     CHECK_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("def->measure is -1");
     PIDAIL_PRUNE_DEF_INIT(&def);
-    def.value_source = (pidail_value_source)1;
+    def.value_source = (pidail_value_source)2;
     CHECK_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_EINVAL);
-    CHECK_MESSAGE_HAS("def->value_source is 1");
+    CHECK_MESSAGE_HAS("def->value_source is 2");
+    PIDAIL_PRUNE_DEF_INIT(&def);
+    CHECK(def.fitted_q_steps == 5000 && def.seed == 0);
+    def.method = PIDAIL_PRUNE_ACTION_VALUE;
+    def.value_source = PIDAIL_VALUE_FITTED_Q;
+    def.fitted_q_steps = 0;
+    CHECK_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("def.fitted_q_steps is 0");
+    /* A short fit runs and thins the groups by its values. */
+    def.fitted_q_steps = 200;
+    def.min_group_size = 2;
+    def.percentile = 50.0;
+    REQUIRE_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_OK);
+    CHECK(pidail_prune_report_kept(r) > 0 && pidail_prune_report_kept(r) < 12);
+    pidail_prune_report_free(r);
+    r = SENTINEL(pidail_prune_report);
     PIDAIL_PRUNE_DEF_INIT(&def);
     def.percentile = NAN;
     CHECK_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_EINVAL);

@@ -3,8 +3,8 @@
 // asserted, every loss term finite, and bad options.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
