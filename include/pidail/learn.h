@@ -303,6 +303,21 @@ PIDAIL_API pidail_status pidail_sqil_def_init(pidail_sqil_def* def, size_t size)
 PIDAIL_API pidail_status pidail_sqil_train(pidail_env* env, const pidail_dataset* demos, const pidail_sqil_def* def,
                                            pidail_policy** out);
 
+/**
+ * pidail_dqfd_train() acting in every copy of a vector environment each
+ * step: each copy's episodes are transition streams of their own (n-step
+ * windows never mix copies), a copy's self-reset step stores nothing, and
+ * total_steps counts the stored transitions of all copies. The first
+ * reset gives copy i the seed def->seed + i; buffer_size must exceed the
+ * copy count. Evaluation uses def->eval.env as usual.
+ */
+PIDAIL_API pidail_status pidail_dqfd_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
+                                               const pidail_dqfd_def* def, pidail_policy** out);
+
+/** pidail_sqil_train() acting in every copy of a vector environment; see pidail_dqfd_train_vec(). */
+PIDAIL_API pidail_status pidail_sqil_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
+                                               const pidail_sqil_def* def, pidail_policy** out);
+
 /** What pidail_evaluate() measured. */
 typedef struct pidail_eval_result {
     uint32_t struct_size; /**< sizeof(pidail_eval_result), set by the caller */

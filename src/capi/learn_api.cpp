@@ -283,6 +283,35 @@ PIDAIL_API pidail_status pidail_sqil_train(pidail_env* env, const pidail_dataset
     });
 }
 
+PIDAIL_API pidail_status pidail_dqfd_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
+                                               const pidail_dqfd_def* def, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        require_non_null(out, "out");
+        const pidail_dqfd_def d = pidail::capi::read_def(def);
+        const pidail::DqfdOptions o = pidail::capi::dqfd_options(d);
+        pidail::QTrainingResult r = pidail::train_dqfd(*env->value, demos != nullptr ? &demos->value : nullptr, o,
+                                                       def == nullptr ? "def (NULL, so the default)" : "def");
+        auto policy = std::make_unique<pidail_policy>(std::move(r.policy));
+        *out = policy.release();
+    });
+}
+
+PIDAIL_API pidail_status pidail_sqil_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
+                                               const pidail_sqil_def* def, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        require_non_null(demos, "demos");
+        require_non_null(out, "out");
+        const pidail_sqil_def d = pidail::capi::read_def(def);
+        const pidail::SqilOptions o = pidail::capi::sqil_options(d);
+        pidail::QTrainingResult r =
+            pidail::train_sqil(*env->value, demos->value, o, def == nullptr ? "def (NULL, so the default)" : "def");
+        auto policy = std::make_unique<pidail_policy>(std::move(r.policy));
+        *out = policy.release();
+    });
+}
+
 PIDAIL_API pidail_status pidail_tabular_train(const pidail_dataset* demos, const pidail_clustering* states,
                                               const pidail_tabular_def* def, pidail_env* env, pidail_policy** out) {
     return guarded(__func__, [&] {

@@ -47,9 +47,10 @@ void check_dqfd(const DqfdOptions& o, const char* name) {
 class Dqfd {
 public:
     // env null: learning from the demonstrations alone (pretraining only).
-    Dqfd(Env* env, int32_t obs_dim, int32_t actions, const Dataset* demos, const DqfdOptions& o, const char* stage)
+    Dqfd(Env* env, VectorEnv* vec, int32_t obs_dim, int32_t actions, const Dataset* demos, const DqfdOptions& o,
+         const char* stage)
         : o_(o),
-          learner_(env, obs_dim, actions, o, o.dueling, o.lambda_l2, stage),
+          learner_(env, vec, obs_dim, actions, o, o.dueling, o.lambda_l2, stage),
           buffer_(demos, obs_dim, o.buffer_size),
           tree_(buffer_.capacity()) {
         for (int64_t i = 0; i < buffer_.demo_count(); ++i) tree_.set(i, std::pow(max_priority_, o.per_alpha));
@@ -66,18 +67,24 @@ public:
             learner_.after_step(u + 1, total, 0, false);
         }
         std::vector<float> q(static_cast<size_t>(learner_.actions()));
-        for (int64_t t = 0; t < o_.total_steps; ++t) {
-            int32_t action = 0;
+        std::vector<int64_t> slots;
+        int64_t t = 0;  // transitions stored, the environment steps counted
+        auto choose = [&](const float* obs) {
             if (learner_.rng().uniform01() < epsilon(t)) {
-                action = static_cast<int32_t>(learner_.rng().below(static_cast<uint64_t>(learner_.actions())));
-            } else {
-                learner_.q_values(learner_.observation(), q.data());
-                action = static_cast<int32_t>(std::max_element(q.begin(), q.end()) - q.begin());
+                return static_cast<int32_t>(learner_.rng().below(static_cast<uint64_t>(learner_.actions())));
             }
-            const int64_t slot = learner_.step_and_store(action, buffer_);
-            tree_.set(slot, std::pow(max_priority_, o_.per_alpha));  // new data: the largest priority seen
-            if ((t + 1) % o_.train_every == 0 && buffer_.size() >= o_.batch_size) update();
-            learner_.after_step(pre + t + 1, total, t + 1, t + 1 == o_.total_steps);
+            learner_.q_values(obs, q.data());
+            return static_cast<int32_t>(std::max_element(q.begin(), q.end()) - q.begin());
+        };
+        while (t < o_.total_steps) {
+            learner_.act_and_store(choose, buffer_, slots);
+            for (const int64_t slot : slots) {
+                if (t == o_.total_steps) break;
+                tree_.set(slot, std::pow(max_priority_, o_.per_alpha));  // new data: the largest priority seen
+                ++t;
+                if (t % o_.train_every == 0 && buffer_.size() >= o_.batch_size) update();
+                learner_.after_step(pre + t, total, t, t == o_.total_steps);
+            }
         }
         return learner_.finish();
     }
@@ -193,7 +200,16 @@ QTrainingResult train_dqfd(Env& env, const Dataset* demos, const DqfdOptions& op
     check_dqfd(options, name);
     const Dataset* stored = demos != nullptr && demos->size() > 0 ? demos : nullptr;
     const FlushDenormals fast_tiny_values;
-    Dqfd run(&env, env.obs_dim(), env.action_space().n, stored, options, "dqfd");
+    Dqfd run(&env, nullptr, env.obs_dim(), env.action_space().n, stored, options, "dqfd");
+    return run.run();
+}
+
+QTrainingResult train_dqfd(VectorEnv& vec, const Dataset* demos, const DqfdOptions& options, const char* name) {
+    check_q_learner(vec, demos, options, name);
+    check_dqfd(options, name);
+    const Dataset* stored = demos != nullptr && demos->size() > 0 ? demos : nullptr;
+    const FlushDenormals fast_tiny_values;
+    Dqfd run(nullptr, &vec, vec.env(0).obs_dim(), vec.env(0).action_space().n, stored, options, "dqfd");
     return run.run();
 }
 
@@ -208,7 +224,7 @@ QTrainingResult fit_q_offline(const Dataset& demos, const DqfdOptions& options, 
     o.total_steps = 0;
     o.eval_env = nullptr;
     const FlushDenormals fast_tiny_values;
-    Dqfd run(nullptr, demos.shape().obs_dim, demos.shape().action_count, &demos, o, "fitted_q");
+    Dqfd run(nullptr, nullptr, demos.shape().obs_dim, demos.shape().action_count, &demos, o, "fitted_q");
     return run.run();
 }
 

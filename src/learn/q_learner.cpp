@@ -105,9 +105,21 @@ void check_q_learner(const Env& env, const Dataset* demos, const QLearnerOptions
     }
 }
 
-QLearner::QLearner(Env* env, int32_t obs_dim, int32_t actions, const QLearnerOptions& o, bool dueling,
+void check_q_learner(const VectorEnv& vec, const Dataset* demos, const QLearnerOptions& o, const char* name) {
+    check_q_learner(vec.env(0), demos, o, name);
+    if (o.buffer_size <= vec.size()) {
+        fail(ErrorKind::invalid_argument, name, ".buffer_size is ", o.buffer_size, " for ", vec.size(),
+             " copies; expected more than the copies");
+    }
+    check_seed_range(o.seed, static_cast<uint64_t>(vec.size()), "copies");
+}
+
+QLearner::QLearner(Env* env, VectorEnv* vec, int32_t obs_dim, int32_t actions, const QLearnerOptions& o, bool dueling,
                    double weight_decay, const char* stage)
     : env_(env),
+      vec_(vec),
+      copies_(vec != nullptr ? vec->size() : 1),
+      dim_(static_cast<size_t>(obs_dim)),
       o_(o),
       stage_(stage),
       actions_(actions),
@@ -117,10 +129,18 @@ QLearner::QLearner(Env* env, int32_t obs_dim, int32_t actions, const QLearnerOpt
       rng_(o.seed, 7) {
     online_.initialise(rng_);
     target_.network().parameters() = online_.network().parameters();
-    obs_.resize(static_cast<size_t>(obs_dim));
-    next_.resize(obs_.size());
+    const auto n = static_cast<size_t>(copies_);
+    obs_.resize(n * dim_);
+    next_.resize(n * dim_);
+    chosen_.resize(n);
+    rewards_.resize(n);
+    terminated_.resize(n);
+    truncated_.resize(n);
+    ended_.assign(n, 0);
+    previous_.assign(n, ReplayBuffer::kNone);
     scratch_.resize(static_cast<size_t>(online_.scratch_size()));
     if (env_ != nullptr) env_->reset(o.seed, obs_.data());
+    if (vec_ != nullptr) vec_->reset(o.seed, obs_.data());
 }
 
 void QLearner::gather_obs(const ReplayBuffer& b, const std::vector<int64_t>& slots, Matrix& out) const {
@@ -161,18 +181,38 @@ void QLearner::q_values(const float* obs, float* q) {
     online_.q_one(obs, q, scratch_.data());
 }
 
-int64_t QLearner::step_and_store(int32_t action, ReplayBuffer& b) {
-    const StepResult r = env_->step_discrete(action, next_.data());
-    const int64_t slot =
-        b.add(obs_.data(), action, static_cast<float>(r.reward), next_.data(), r.terminated, previous_);
-    if (r.terminated || r.truncated) {
-        env_->reset(kSeedNone, obs_.data());
-        previous_ = ReplayBuffer::kNone;
-    } else {
-        obs_.swap(next_);
-        previous_ = slot;
+void QLearner::step_all() {
+    if (vec_ != nullptr) {
+        vec_->step(chosen_.data(), next_.data(), rewards_.data(), terminated_.data(), truncated_.data());
+        return;
     }
-    return slot;
+    const StepResult r = env_->step_discrete(static_cast<int32_t>(chosen_[0]), next_.data());
+    rewards_[0] = r.reward;
+    terminated_[0] = r.terminated ? 1 : 0;
+    truncated_[0] = r.truncated ? 1 : 0;
+}
+
+void QLearner::store_all(ReplayBuffer& b, std::vector<int64_t>& slots) {
+    slots.clear();
+    for (int32_t i = 0; i < copies_; ++i) {
+        const auto k = static_cast<size_t>(i);
+        if (ended_[k] != 0) {
+            // A vector env's copy reset itself this step: no transition.
+            ended_[k] = 0;
+            previous_[k] = ReplayBuffer::kNone;
+            continue;
+        }
+        const int64_t slot = b.add(&obs_[k * dim_], static_cast<int32_t>(chosen_[k]), static_cast<float>(rewards_[k]),
+                                   &next_[k * dim_], terminated_[k] != 0, previous_[k]);
+        slots.push_back(slot);
+        const bool ended = terminated_[k] != 0 || truncated_[k] != 0;
+        previous_[k] = ended ? ReplayBuffer::kNone : slot;
+        if (ended && vec_ != nullptr) ended_[k] = 1;
+    }
+    if (env_ != nullptr && (terminated_[0] != 0 || truncated_[0] != 0)) {
+        env_->reset(kSeedNone, next_.data());
+    }
+    obs_.swap(next_);
 }
 
 void QLearner::after_step(int64_t done, int64_t total, int64_t env_steps, bool last) {

@@ -9,6 +9,7 @@
 
 #include "core/random.hpp"
 #include "env/env.hpp"
+#include "env/vector_env.hpp"
 #include "learn/q_network.hpp"
 #include "learn/replay_buffer.hpp"
 #include "learn/value_learners.hpp"
@@ -34,15 +35,19 @@ void check_q_options(const QLearnerOptions& o, const char* name);
 // The same, and the env's, the demonstrations' and the evaluation env's
 // spaces (Error(shape)).
 void check_q_learner(const Env& env, const Dataset* demos, const QLearnerOptions& o, const char* name);
+// For a vector env: its first copy's spaces (all copies share them), and a
+// buffer larger than the copy count.
+void check_q_learner(const VectorEnv& vec, const Dataset* demos, const QLearnerOptions& o, const char* name);
 
 class QLearner {
 public:
     using Matrix = QNetwork::Matrix;
 
-    // env may be null for learning from stored transitions alone (then
-    // step_and_store must not be called).
-    QLearner(Env* env, int32_t obs_dim, int32_t actions, const QLearnerOptions& o, bool dueling, double weight_decay,
-             const char* stage);
+    // Acts in `env` or in every copy of `vec` (one of them, or neither for
+    // learning from stored transitions alone: then act_and_store must not
+    // be called).
+    QLearner(Env* env, VectorEnv* vec, int32_t obs_dim, int32_t actions, const QLearnerOptions& o, bool dueling,
+             double weight_decay, const char* stage);
 
     QNetwork& online() { return online_; }
     QNetwork& target() { return target_; }
@@ -62,13 +67,19 @@ public:
     // Q of one observation (actions values).
     void q_values(const float* obs, float* q);
 
-    // The environment loop's state: the current observation and the slot
-    // of the last transition of the running episode.
-    const float* observation() const { return obs_.data(); }
-    // Steps the env with `action`, stores the transition (reward as the env
-    // gives it) and starts a new episode when this one ended; returns the
-    // transition's slot.
-    int64_t step_and_store(int32_t action, ReplayBuffer& b);
+    // One step of every copy (one env: one copy): each copy's action from
+    // `choose` (its observation in, the action out), then its transition
+    // stored, except for a vector env's copy that was resetting itself
+    // (Gymnasium's next-step autoreset: that step is no transition). The
+    // slots written go to `slots`, in copy order.
+    template <class Choose>
+    void act_and_store(const Choose& choose, ReplayBuffer& b, std::vector<int64_t>& slots) {
+        for (int32_t i = 0; i < copies_; ++i) {
+            chosen_[static_cast<size_t>(i)] = static_cast<float>(choose(&obs_[static_cast<size_t>(i) * dim_]));
+        }
+        step_all();
+        store_all(b, slots);
+    }
 
     // Evaluates every eval_every steps (and at `last`) and reports every
     // hundredth of `total`; done counts from the stage's start.
@@ -77,7 +88,13 @@ public:
     QTrainingResult finish();
 
 private:
+    void step_all();
+    void store_all(ReplayBuffer& b, std::vector<int64_t>& slots);
+
     Env* env_;
+    VectorEnv* vec_;
+    int32_t copies_ = 1;
+    size_t dim_ = 0;
     const QLearnerOptions& o_;
     const char* stage_;
     int32_t actions_;
@@ -86,8 +103,12 @@ private:
     Adam adam_;
     Rng rng_;
     int64_t updates_ = 0;
-    std::vector<float> obs_, next_, scratch_;
-    int64_t previous_ = ReplayBuffer::kNone;
+    // Per copy: the observation, the step's result, the slot of the
+    // episode's last stored transition, whether the episode just ended.
+    std::vector<float> obs_, next_, scratch_, chosen_;
+    std::vector<double> rewards_;
+    std::vector<uint8_t> terminated_, truncated_, ended_;
+    std::vector<int64_t> previous_;
     // The last 1,000 losses, for the reports and the final figures.
     RunningMean total_, td_, n_step_, margin_;
     LearningCurve curve_;

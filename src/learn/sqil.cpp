@@ -18,19 +18,27 @@ namespace {
 
 class Sqil {
 public:
-    Sqil(Env& env, const Dataset& demos, const SqilOptions& o)
+    Sqil(Env* env, VectorEnv* vec, const Dataset& demos, const SqilOptions& o)
         : o_(o),
-          learner_(&env, env.obs_dim(), env.action_space().n, o, false, 0.0, "sqil"),
-          buffer_(&demos, env.obs_dim(), o.buffer_size) {}
+          learner_(env, vec, demos.shape().obs_dim, demos.shape().action_count, o, false, 0.0, "sqil"),
+          buffer_(&demos, demos.shape().obs_dim, o.buffer_size) {}
 
     QTrainingResult run() {
         std::vector<float> q(static_cast<size_t>(learner_.actions()));
         const int32_t agent_half = o_.batch_size - o_.batch_size / 2;
-        for (int64_t t = 0; t < o_.total_steps; ++t) {
-            learner_.q_values(learner_.observation(), q.data());
-            learner_.step_and_store(boltzmann(q), buffer_);
-            if ((t + 1) % o_.train_every == 0 && buffer_.agent_count() >= agent_half) update();
-            learner_.after_step(t + 1, o_.total_steps, t + 1, t + 1 == o_.total_steps);
+        std::vector<int64_t> slots;
+        auto choose = [&](const float* obs) {
+            learner_.q_values(obs, q.data());
+            return boltzmann(q);
+        };
+        int64_t t = 0;
+        while (t < o_.total_steps) {
+            learner_.act_and_store(choose, buffer_, slots);
+            for (size_t i = 0; i < slots.size() && t < o_.total_steps; ++i) {
+                ++t;
+                if (t % o_.train_every == 0 && buffer_.agent_count() >= agent_half) update();
+                learner_.after_step(t, o_.total_steps, t, t == o_.total_steps);
+            }
         }
         return learner_.finish();
     }
@@ -97,14 +105,30 @@ private:
 
 }  // namespace
 
-QTrainingResult train_sqil(Env& env, const Dataset& demos, const SqilOptions& options, const char* name) {
-    check_q_learner(env, &demos, options, name);
+namespace {
+
+void check_sqil(const Dataset& demos, const SqilOptions& options, const char* name) {
     if (demos.size() == 0) fail(ErrorKind::invalid_argument, "SQIL needs demonstrations; the dataset is empty");
     if (!(options.temperature > 0.0 && options.temperature <= 1e6)) {
         fail(ErrorKind::invalid_argument, name, ".temperature is ", options.temperature, "; expected > 0");
     }
+}
+
+}  // namespace
+
+QTrainingResult train_sqil(Env& env, const Dataset& demos, const SqilOptions& options, const char* name) {
+    check_q_learner(env, &demos, options, name);
+    check_sqil(demos, options, name);
     const FlushDenormals fast_tiny_values;
-    Sqil run(env, demos, options);
+    Sqil run(&env, nullptr, demos, options);
+    return run.run();
+}
+
+QTrainingResult train_sqil(VectorEnv& vec, const Dataset& demos, const SqilOptions& options, const char* name) {
+    check_q_learner(vec, &demos, options, name);
+    check_sqil(demos, options, name);
+    const FlushDenormals fast_tiny_values;
+    Sqil run(nullptr, &vec, demos, options);
     return run.run();
 }
 

@@ -13,6 +13,7 @@
 #include "core/progress.hpp"
 #include "data/dataset.hpp"
 #include "env/env.hpp"
+#include "env/vector_env.hpp"
 #include "learn/mlp_policy.hpp"
 #include "nn/mlp.hpp"
 
@@ -90,6 +91,11 @@ struct QTrainingResult {
 // actions and the env's observation size. Error(invalid_argument) naming
 // `name`'s field for a bad option, Error(shape) for mismatched spaces.
 QTrainingResult train_dqfd(Env& env, const Dataset* demos, const DqfdOptions& options, const char* name = "options");
+// The same acting in every copy of a vector env each step (each copy's
+// transitions an episode stream of their own; total_steps counts stored
+// transitions of all copies). buffer_size must exceed the copy count.
+QTrainingResult train_dqfd(VectorEnv& vec, const Dataset* demos, const DqfdOptions& options,
+                           const char* name = "options");
 
 // DQfD's core on stored transitions alone (discrete actions, not empty):
 // options.pretrain_steps updates, no environment (total_steps and the
@@ -97,5 +103,7 @@ QTrainingResult train_dqfd(Env& env, const Dataset* demos, const DqfdOptions& op
 QTrainingResult fit_q_offline(const Dataset& demos, const DqfdOptions& options, const char* name = "options");
 
 QTrainingResult train_sqil(Env& env, const Dataset& demos, const SqilOptions& options, const char* name = "options");
+QTrainingResult train_sqil(VectorEnv& vec, const Dataset& demos, const SqilOptions& options,
+                           const char* name = "options");
 
 }  // namespace pidail

@@ -379,11 +379,117 @@ static void test_value_learners(void) {
     pidail_dataset_free(demos);
 }
 
+/* A host's environment: a corridor of positions 0 .. 6 starting at 3;
+   action 1 steps right, 0 left; reaching 6 ends with reward 1, reaching 0
+   ends with nothing. The observation is the position / 6. */
+typedef struct {
+    int position;
+} corridor;
+
+static pidail_status corridor_reset(void* user_data, uint64_t seed, float* obs_out) {
+    corridor* c = (corridor*)user_data;
+    (void)seed;
+    c->position = 3;
+    obs_out[0] = 0.5f;
+    return PIDAIL_OK;
+}
+
+static pidail_status corridor_step(void* user_data, const float* action, float* obs_out, pidail_step_result* out) {
+    corridor* c = (corridor*)user_data;
+    c->position += action[0] > 0.5f ? 1 : -1;
+    obs_out[0] = (float)c->position / 6.0f;
+    out->reward = c->position == 6 ? 1.0 : 0.0;
+    out->terminated = c->position == 6 || c->position == 0;
+    out->truncated = false;
+    return PIDAIL_OK;
+}
+
+static void test_value_learners_elsewhere(void) {
+    static const float low[1] = {0.0f};
+    static const float high[1] = {1.0f};
+    corridor state;
+    pidail_env_callbacks cb;
+    pidail_env* host = NULL;
+    pidail_env* eval_env = NULL;
+    pidail_vec_env* vec = NULL;
+    pidail_policy* q = NULL;
+    pidail_policy* expert = NULL;
+    pidail_dataset* demos = NULL;
+    pidail_dqfd_def def;
+    pidail_eval_result r;
+    int32_t a = -1;
+    float obs[1];
+
+    /* Double DQN (no demonstrations) on the host's corridor learns to walk right. */
+    memset(&cb, 0, sizeof cb);
+    cb.struct_size = sizeof cb;
+    cb.observation_space.struct_size = sizeof cb.observation_space;
+    cb.observation_space.kind = PIDAIL_SPACE_BOX;
+    cb.observation_space.dim = 1;
+    cb.observation_space.low = low;
+    cb.observation_space.high = high;
+    cb.action_space.struct_size = sizeof cb.action_space;
+    cb.action_space.kind = PIDAIL_SPACE_DISCRETE;
+    cb.action_space.n = 2;
+    cb.action_space.dim = 1;
+    cb.max_episode_steps = 50;
+    cb.reset = corridor_reset;
+    cb.step = corridor_step;
+    cb.user_data = &state;
+    REQUIRE_STATUS(pidail_env_create_custom(&cb, &host), PIDAIL_OK);
+    REQUIRE_STATUS(PIDAIL_DQFD_DEF_INIT(&def), PIDAIL_OK);
+    def.network.n_hidden = 1;
+    def.network.hidden[0] = 16;
+    def.total_steps = 3000;
+    def.epsilon_start = 1.0;
+    def.epsilon_end = 0.05;
+    def.epsilon_decay_steps = 1000;
+    def.n_step = 3;
+    def.target_update = 100;
+    def.seed = 5;
+    REQUIRE_STATUS(pidail_dqfd_train(host, NULL, &def, &q), PIDAIL_OK);
+    for (int p = 1; p <= 5; ++p) {
+        obs[0] = (float)p / 6.0f;
+        REQUIRE_STATUS(pidail_policy_act_discrete(q, obs, 1, &a), PIDAIL_OK);
+        CHECK(a == 1);
+    }
+    pidail_policy_free(q);
+    pidail_env_free(host);
+
+    /* DQfD acting in 4 CartPole copies at once. */
+    REQUIRE_STATUS(pidail_vec_env_make("CartPole-v1", NULL, 4, 1, &vec), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_env_make("CartPole-v1", NULL, &eval_env), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_expert_make("CartPole-v1", NULL, &expert), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_collect(eval_env, expert, NULL, 5, 100, 0, &demos), PIDAIL_OK);
+    REQUIRE_STATUS(PIDAIL_DQFD_DEF_INIT(&def), PIDAIL_OK);
+    def.network.hidden[0] = 64;
+    def.network.hidden[1] = 64;
+    def.total_steps = 4000;
+    def.pretrain_steps = 2000;
+    def.seed = 1;
+    REQUIRE_STATUS(pidail_dqfd_train_vec(vec, demos, &def, &q), PIDAIL_OK);
+    memset(&r, 0, sizeof r);
+    r.struct_size = sizeof r;
+    REQUIRE_STATUS(pidail_evaluate(q, eval_env, 10, 1000, &r), PIDAIL_OK);
+    CHECK(r.mean_return >= 200.0);
+    pidail_policy_free(q);
+    def.buffer_size = 4;
+    q = SENTINEL(pidail_policy);
+    CHECK_STATUS(pidail_dqfd_train_vec(vec, demos, &def, &q), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("def.buffer_size is 4 for 4 copies");
+    CHECK(q == SENTINEL(pidail_policy));
+    pidail_vec_env_free(vec);
+    pidail_env_free(eval_env);
+    pidail_policy_free(expert);
+    pidail_dataset_free(demos);
+}
+
 int main(void) {
     RUN(test_clone_cartpole);
     RUN(test_bad_defs);
     RUN(test_policy_files);
     RUN(test_tabular);
     RUN(test_value_learners);
+    RUN(test_value_learners_elsewhere);
     return check_summary();
 }

@@ -111,6 +111,28 @@ TEST(Dqfd, TheSameSeedGivesTheSameNetworkBitForBit) {
     EXPECT_EQ(d.policy->network().parameters(), e.policy->network().parameters());
 }
 
+TEST(Sqil, ActsInEveryCopyOfAVectorEnv) {
+    CartPole t;
+    const Dataset demos = collect(*t.env, *t.expert, NoiseOptions{}, 5, 100, 0);
+    std::vector<std::unique_ptr<Env>> copies;
+    for (int i = 0; i < 4; ++i) copies.push_back(make_env("CartPole-v1", nullptr));
+    VectorEnv vec(std::move(copies), 1);
+    SqilOptions o;
+    o.hidden = {64, 64};
+    o.total_steps = 10000;
+    o.seed = 2;
+    int64_t last_done = 0;
+    o.progress = Progress([&](const ProgressReport& p) {
+        last_done = p.done;
+        return true;
+    });
+    const QTrainingResult r = train_sqil(vec, demos, o);
+    EXPECT_EQ(last_done, 10000);
+    const EvalResult e = evaluate(*r.policy, *t.eval, 20, 1000);
+    std::printf("SQIL on 4 CartPole copies, 10k transitions: %.1f\n", e.mean_return);
+    EXPECT_GE(e.mean_return, 100.0);
+}
+
 TEST(Dqn, WithoutDemonstrationsLearnsFromInteractionAlone) {
     CartPole t;
     DqfdOptions o;
