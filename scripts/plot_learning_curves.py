@@ -1,4 +1,4 @@
-#!/ usr / bin / python3
+#!/usr/bin/python3
 """Learning curves from the CSV files examples/c/learn_with_demonstrations writes
 (columns algo, env, seed, step, mean_return): one panel per environment, one line per
 algorithm, the mean over seeds with a band of one standard error (the paper's style).
@@ -23,7 +23,7 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 2
     out, paths = argv[1], argv[2:]
-#(env, algo)->seed->{step : return }
+    # (env, algo) -> seed -> {step: mean return}
     runs = defaultdict(lambda: defaultdict(dict))
     for path in paths:
         with open(path, newline="") as f:
@@ -39,7 +39,7 @@ def main(argv):
             values = np.array([[seeds[s][t] for t in steps] for s in seeds])
             mean = values.mean(axis=0)
             se = values.std(axis=0, ddof=1) / np.sqrt(len(values)) if len(values) > 1 else 0 * mean
-            colour = COLOURS.get(algo, None)
+            colour = COLOURS.get(algo)
             ax.plot(steps, mean, label=f"{algo.upper()} ({len(values)} seeds)", color=colour)
             ax.fill_between(steps, mean - se, mean + se, alpha=0.25, color=colour)
         ax.set_title(env)
