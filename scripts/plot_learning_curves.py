@@ -16,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 COLOURS = {"dqfd": "tab:orange", "sqil": "tab:green", "dqn": "tab:blue"}
+NAMES = {"dqfd": "DQfD", "sqil": "SQIL", "dqn": "DQN"}
 
 
 def main(argv):
@@ -40,7 +41,7 @@ def main(argv):
             mean = values.mean(axis=0)
             se = values.std(axis=0, ddof=1) / np.sqrt(len(values)) if len(values) > 1 else 0 * mean
             colour = COLOURS.get(algo)
-            ax.plot(steps, mean, label=f"{algo.upper()} ({len(values)} seeds)", color=colour)
+            ax.plot(steps, mean, label=f"{NAMES.get(algo, algo)} ({len(values)} seeds)", color=colour)
             ax.fill_between(steps, mean - se, mean + se, alpha=0.25, color=colour)
         ax.set_title(env)
         ax.set_xlabel("environment steps")
