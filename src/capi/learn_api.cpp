@@ -229,6 +229,17 @@ SqilOptions sqil_options(const pidail_sqil_def& d) {
     return o;
 }
 
+// What the four value-learner shims share: out checked, the def read and
+// turned into options, the training run, the policy handed out.
+template <class Def, class Options, class Train>
+void train_value_learner(const Def* def, pidail_policy** out, Options (*to_options)(const Def&), const Train& train) {
+    require_non_null(out, "out");
+    const Def d = read_def(def);
+    const Options o = to_options(d);
+    QTrainingResult r = train(o, def == nullptr ? "def (NULL, so the default)" : "def");
+    *out = std::make_unique<pidail_policy>(std::move(r.policy)).release();
+}
+
 }  // namespace
 }  // namespace pidail::capi
 
@@ -258,13 +269,19 @@ PIDAIL_API pidail_status pidail_dqfd_train(pidail_env* env, const pidail_dataset
                                            pidail_policy** out) {
     return guarded(__func__, [&] {
         require_non_null(env, "env");
-        require_non_null(out, "out");
-        const pidail_dqfd_def d = pidail::capi::read_def(def);
-        const pidail::DqfdOptions o = pidail::capi::dqfd_options(d);
-        pidail::QTrainingResult r = pidail::train_dqfd(*env->value, demos != nullptr ? &demos->value : nullptr, o,
-                                                       def == nullptr ? "def (NULL, so the default)" : "def");
-        auto policy = std::make_unique<pidail_policy>(std::move(r.policy));
-        *out = policy.release();
+        pidail::capi::train_value_learner(def, out, pidail::capi::dqfd_options, [&](const auto& o, const char* name) {
+            return pidail::train_dqfd(*env->value, demos != nullptr ? &demos->value : nullptr, o, name);
+        });
+    });
+}
+
+PIDAIL_API pidail_status pidail_dqfd_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
+                                               const pidail_dqfd_def* def, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        pidail::capi::train_value_learner(def, out, pidail::capi::dqfd_options, [&](const auto& o, const char* name) {
+            return pidail::train_dqfd(*env->value, demos != nullptr ? &demos->value : nullptr, o, name);
+        });
     });
 }
 
@@ -273,27 +290,9 @@ PIDAIL_API pidail_status pidail_sqil_train(pidail_env* env, const pidail_dataset
     return guarded(__func__, [&] {
         require_non_null(env, "env");
         require_non_null(demos, "demos");
-        require_non_null(out, "out");
-        const pidail_sqil_def d = pidail::capi::read_def(def);
-        const pidail::SqilOptions o = pidail::capi::sqil_options(d);
-        pidail::QTrainingResult r =
-            pidail::train_sqil(*env->value, demos->value, o, def == nullptr ? "def (NULL, so the default)" : "def");
-        auto policy = std::make_unique<pidail_policy>(std::move(r.policy));
-        *out = policy.release();
-    });
-}
-
-PIDAIL_API pidail_status pidail_dqfd_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
-                                               const pidail_dqfd_def* def, pidail_policy** out) {
-    return guarded(__func__, [&] {
-        require_non_null(env, "env");
-        require_non_null(out, "out");
-        const pidail_dqfd_def d = pidail::capi::read_def(def);
-        const pidail::DqfdOptions o = pidail::capi::dqfd_options(d);
-        pidail::QTrainingResult r = pidail::train_dqfd(*env->value, demos != nullptr ? &demos->value : nullptr, o,
-                                                       def == nullptr ? "def (NULL, so the default)" : "def");
-        auto policy = std::make_unique<pidail_policy>(std::move(r.policy));
-        *out = policy.release();
+        pidail::capi::train_value_learner(def, out, pidail::capi::sqil_options, [&](const auto& o, const char* name) {
+            return pidail::train_sqil(*env->value, demos->value, o, name);
+        });
     });
 }
 
@@ -302,13 +301,9 @@ PIDAIL_API pidail_status pidail_sqil_train_vec(pidail_vec_env* env, const pidail
     return guarded(__func__, [&] {
         require_non_null(env, "env");
         require_non_null(demos, "demos");
-        require_non_null(out, "out");
-        const pidail_sqil_def d = pidail::capi::read_def(def);
-        const pidail::SqilOptions o = pidail::capi::sqil_options(d);
-        pidail::QTrainingResult r =
-            pidail::train_sqil(*env->value, demos->value, o, def == nullptr ? "def (NULL, so the default)" : "def");
-        auto policy = std::make_unique<pidail_policy>(std::move(r.policy));
-        *out = policy.release();
+        pidail::capi::train_value_learner(def, out, pidail::capi::sqil_options, [&](const auto& o, const char* name) {
+            return pidail::train_sqil(*env->value, demos->value, o, name);
+        });
     });
 }
 

@@ -1,6 +1,7 @@
 #include "learn/policy_file.hpp"
 
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "core/atomic_file.hpp"
@@ -22,14 +23,20 @@ constexpr int32_t kMetricL2 = 0;
 constexpr int32_t kMetricL1 = 1;
 constexpr int32_t kMetricCosine = 2;
 
-std::vector<float> read_floats(const NpzReader& r, const std::string& key, const std::vector<uint64_t>& shape) {
+// A member of the given shape, every value finite, as float or double.
+template <class T>
+std::vector<T> read_finite(const NpzReader& r, const std::string& key, const std::vector<uint64_t>& shape) {
     expect_shape(r, key, r.header_of(key), shape);
-    std::vector<float> v;
-    r.read(key, NpyTarget::float32, &v);
+    std::vector<T> v;
+    r.read(key, std::is_same_v<T, float> ? NpyTarget::float32 : NpyTarget::float64, &v);
     for (size_t i = 0; i < v.size(); ++i) {
         if (!std::isfinite(v[i])) fail(ErrorKind::format, "'", r.source(), "': ", key, "[", i, "] is ", v[i]);
     }
     return v;
+}
+
+std::vector<float> read_floats(const NpzReader& r, const std::string& key, const std::vector<uint64_t>& shape) {
+    return read_finite<float>(r, key, shape);
 }
 
 int64_t read_scalar(const NpzReader& r, const std::string& key) {
@@ -38,13 +45,7 @@ int64_t read_scalar(const NpzReader& r, const std::string& key) {
 }
 
 std::vector<double> read_doubles(const NpzReader& r, const std::string& key, uint64_t count) {
-    expect_shape(r, key, r.header_of(key), {count});
-    std::vector<double> v;
-    r.read(key, NpyTarget::float64, &v);
-    for (size_t i = 0; i < v.size(); ++i) {
-        if (!std::isfinite(v[i])) fail(ErrorKind::format, "'", r.source(), "': ", key, "[", i, "] is ", v[i]);
-    }
-    return v;
+    return read_finite<double>(r, key, {count});
 }
 
 // The members every policy file has: format version, kind, action space.
