@@ -28,18 +28,31 @@ PIDAIL_EXTERN_C_BEGIN
  */
 PIDAIL_API pidail_status pidail_expert_make(const char* env_id, const char* options, pidail_policy** out);
 
-/** Which noise makes the demonstrator inconsistent. */
+/** Which noise makes the demonstrator inconsistent (docs/demonstrators.md). */
 typedef enum pidail_noise_kind {
-    PIDAIL_NOISE_NONE = 0,   /**< the demonstrator's own actions */
-    PIDAIL_NOISE_EPSILON = 1 /**< with probability epsilon, a uniformly random action */
+    PIDAIL_NOISE_NONE = 0,      /**< the demonstrator's own actions */
+    PIDAIL_NOISE_EPSILON = 1,   /**< with probability epsilon, a uniformly random action */
+    PIDAIL_NOISE_GAUSSIAN = 2,  /**< continuous actions: a = clip(a* + N(0, sigma^2)) per dimension */
+    PIDAIL_NOISE_INDECISIVE = 3 /**< the paper's indecisive demonstrator: random actions with probability
+                                     epsilon, but only in a fraction of the state space's regions */
 } pidail_noise_kind;
 
 /** Options of pidail_collect()'s noise; fill with pidail_noise_def_init(). */
 typedef struct pidail_noise_def {
-    uint32_t struct_size;   /**< set by pidail_noise_def_init() */
-    pidail_noise_kind kind; /**< default ::PIDAIL_NOISE_NONE */
-    double epsilon;         /**< ::PIDAIL_NOISE_EPSILON: probability of a random action, 0 .. 1; default 0.1 */
-    uint64_t seed;          /**< the noise's random stream (one per episode); default 0 */
+    uint32_t struct_size;    /**< set by pidail_noise_def_init() */
+    pidail_noise_kind kind;  /**< default ::PIDAIL_NOISE_NONE */
+    double epsilon;          /**< EPSILON, INDECISIVE: probability of a random action, 0 .. 1; default 0.1 */
+    double sigma;            /**< GAUSSIAN: the noise's standard deviation, > 0; default 0.1 */
+    double region_fraction;  /**< INDECISIVE: share of the regions where the demonstrator is unsure
+                                  (round(region_fraction * regions) of them, drawn by the seed), 0 .. 1;
+                                  default 0.5 */
+    int32_t regions;         /**< INDECISIVE: k-means regions over the clean demonstrator's own states,
+                                  1 .. 65536; default 20 */
+    uint64_t seed;           /**< the noise's random streams (one per episode) and regions; default 0 */
+    double deviation_norm;   /**< GAUSSIAN: a step counts as deviated when ||a - a*|| exceeds this, >= 0;
+                                  0 (default): sigma * sqrt(action dim) */
+    int32_t region_episodes; /**< INDECISIVE: clean episodes whose states define the regions (reset seeds
+                                  seed, seed + 1, ...), 1 .. 100000; default 10 */
 } pidail_noise_def;
 
 /** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */

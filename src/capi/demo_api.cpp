@@ -15,11 +15,17 @@ struct DefTraits<pidail_noise_def> {
     static constexpr const char* name = "pidail_noise_def";
     static constexpr size_t min_size = sizeof(pidail_noise_def);  // layout of 0.1
     static pidail_noise_def defaults() {
+        const NoiseOptions o;
         pidail_noise_def d{};
         d.struct_size = sizeof d;
         d.kind = PIDAIL_NOISE_NONE;
-        d.epsilon = 0.1;
-        d.seed = 0;
+        d.epsilon = o.epsilon;
+        d.sigma = o.sigma;
+        d.region_fraction = o.region_fraction;
+        d.regions = o.regions;
+        d.seed = o.seed;
+        d.deviation_norm = o.deviation_norm;
+        d.region_episodes = o.region_episodes;
         return d;
     }
 };
@@ -32,12 +38,19 @@ NoiseOptions noise_options(const pidail_noise_def& d) {
     switch (kind) {
         case PIDAIL_NOISE_NONE: o.kind = NoiseKind::none; break;
         case PIDAIL_NOISE_EPSILON: o.kind = NoiseKind::epsilon; break;
+        case PIDAIL_NOISE_GAUSSIAN: o.kind = NoiseKind::gaussian; break;
+        case PIDAIL_NOISE_INDECISIVE: o.kind = NoiseKind::indecisive; break;
         default:
             fail(ErrorKind::invalid_argument, "noise->kind is ", kind,
-                 "; expected PIDAIL_NOISE_NONE or _EPSILON (0..1)");
+                 "; expected PIDAIL_NOISE_NONE, _EPSILON, _GAUSSIAN or _INDECISIVE (0..3)");
     }
     o.epsilon = d.epsilon;
+    o.sigma = d.sigma;
+    o.region_fraction = d.region_fraction;
+    o.regions = d.regions;
     o.seed = d.seed;
+    o.deviation_norm = d.deviation_norm;
+    o.region_episodes = d.region_episodes;
     return o;
 }
 
@@ -69,7 +82,8 @@ PIDAIL_API pidail_status pidail_collect(pidail_env* env, const pidail_policy* de
         const pidail_noise_def d = pidail::capi::read_def(noise);
         const pidail::NoiseOptions o = pidail::capi::noise_options(d);
         auto ds = std::make_unique<pidail_dataset>(
-            pidail::collect(*env->value, *demonstrator->value, o, episodes, seed, demonstrator_id));
+            pidail::collect(*env->value, *demonstrator->value, o, episodes, seed, demonstrator_id, pidail::Progress(),
+                            noise == nullptr ? "noise (NULL, so none)" : "noise"));
         *out = ds.release();
     });
 }

@@ -1,5 +1,7 @@
 #include "core/random.hpp"
 
+#include <cmath>
+
 namespace pidail {
 namespace {
 
@@ -53,6 +55,12 @@ uint64_t Rng::below(uint64_t bound) {
         }
     }
     return static_cast<uint64_t>(product >> 64);
+}
+
+double standard_normal(Rng& rng) {
+    const double u1 = 1.0 - rng.uniform01();  // in (0, 1]: log is finite
+    const double u2 = rng.uniform01();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
 }  // namespace pidail

@@ -24,4 +24,8 @@ private:
     uint64_t s_[4];
 };
 
+// A standard normal draw by Box-Muller from two uniforms (one value per
+// call; libm's log and cos, so the last bits may differ between platforms).
+double standard_normal(Rng& rng);
+
 }  // namespace pidail

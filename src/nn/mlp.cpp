@@ -71,13 +71,6 @@ void activation_backward(Activation a, const typename BasicMlp<T>::Matrix& y, ty
     }
 }
 
-double standard_normal(Rng& rng) {
-    // Box-Muller: one value per call, from two uniforms in (0, 1].
-    const double u1 = 1.0 - rng.uniform01();
-    const double u2 = rng.uniform01();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
-}
-
 }  // namespace
 
 template <class T>

@@ -139,9 +139,61 @@ static void test_mismatched_policy(void) {
     pidail_env_free(env);
 }
 
+/* The Gaussian and indecisive models through the C API. */
+static void test_noise_models(void) {
+    pidail_env* lander = NULL;
+    pidail_env* cartpole = NULL;
+    pidail_policy* pilot = NULL;
+    pidail_policy* expert = NULL;
+    pidail_dataset* ds = NULL;
+    pidail_dataset_view v;
+    pidail_noise_def noise;
+    int64_t i;
+    int64_t off = 0;
+    REQUIRE_STATUS(PIDAIL_NOISE_DEF_INIT(&noise), PIDAIL_OK);
+    CHECK(noise.sigma == 0.1 && noise.regions == 20 && noise.region_fraction == 0.5 && noise.region_episodes == 10);
+    CHECK(noise.deviation_norm == 0.0);
+    REQUIRE_STATUS(pidail_env_make("LunarLander-v3", "continuous=1", &lander), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_expert_make("LunarLander-v3", "continuous=1", &pilot), PIDAIL_OK);
+    noise.kind = PIDAIL_NOISE_GAUSSIAN;
+    noise.sigma = 0.3;
+    REQUIRE_STATUS(pidail_collect(lander, pilot, &noise, 2, 0, 1, &ds), PIDAIL_OK);
+    memset(&v, 0, sizeof v);
+    v.struct_size = sizeof v;
+    REQUIRE_STATUS(pidail_dataset_view_get(ds, &v), PIDAIL_OK);
+    for (i = 0; i < v.size; ++i) off += v.deviated[i];
+    CHECK(off > 0 && off < v.size);
+    pidail_dataset_free(ds);
+
+    REQUIRE_STATUS(pidail_env_make("CartPole-v1", NULL, &cartpole), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_expert_make("CartPole-v1", NULL, &expert), PIDAIL_OK);
+    ds = SENTINEL(pidail_dataset);
+    CHECK_STATUS(pidail_collect(cartpole, expert, &noise, 1, 0, 0, &ds), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("needs continuous actions");
+    CHECK(ds == SENTINEL(pidail_dataset));
+    noise.kind = PIDAIL_NOISE_INDECISIVE;
+    noise.epsilon = 0.5;
+    REQUIRE_STATUS(pidail_collect(cartpole, expert, &noise, 5, 0, 0, &ds), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_dataset_view_get(ds, &v), PIDAIL_OK);
+    off = 0;
+    for (i = 0; i < v.size; ++i) off += v.deviated[i];
+    CHECK(off > 0 && off < v.size / 4); /* half the regions, a random action half the time, equal half of that */
+    pidail_dataset_free(ds);
+    noise.regions = -1;
+    ds = SENTINEL(pidail_dataset);
+    CHECK_STATUS(pidail_collect(cartpole, expert, &noise, 1, 0, 0, &ds), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("noise.regions is -1");
+    CHECK(ds == SENTINEL(pidail_dataset));
+    pidail_policy_free(expert);
+    pidail_policy_free(pilot);
+    pidail_env_free(cartpole);
+    pidail_env_free(lander);
+}
+
 int main(void) {
     RUN(test_expert_policy);
     RUN(test_collect_and_prune);
     RUN(test_mismatched_policy);
+    RUN(test_noise_models);
     return check_summary();
 }
