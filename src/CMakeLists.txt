@@ -38,6 +38,9 @@ add_library(pidail_internal STATIC
   demo/collect.cpp
   demo/experts.cpp
   demo/lunar_lander_expert.cpp
+  experiment/config.cpp
+  experiment/report.cpp
+  experiment/runner.cpp
   env/canvas.cpp
   env/cartpole.cpp
   env/env.cpp
@@ -107,6 +110,7 @@ add_library(pidail SHARED
   capi/prune_api.cpp
   capi/dataset_api.cpp
   capi/demo_api.cpp
+  capi/experiment_api.cpp
   capi/env_api.cpp
   capi/learn_api.cpp
   capi/policy_api.cpp
@@ -135,6 +139,8 @@ add_executable(pidail_cli
   cli/main.cpp
   cli/dataset_command.cpp
   cli/demo_command.cpp
+  cli/experiment_command.cpp
+  cli/progress_bar.cpp
   cli/render_command.cpp
 )
 set_target_properties(pidail_cli PROPERTIES
@@ -142,3 +148,7 @@ set_target_properties(pidail_cli PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(pidail_cli PRIVATE pidail pidail_warnings PkgConfig::PIDAIL_CAIRO)
 target_include_directories(pidail_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Where the plotting script is: the source tree when run from a build, the
+# installed data folder otherwise.
+target_compile_definitions(pidail_cli PRIVATE PIDAIL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PIDAIL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/pidail")

@@ -15,6 +15,7 @@
 #include "pidail/demo.h"
 #include "pidail/env.h"
 #include "pidail/errors.h"
+#include "pidail/experiment.h"
 #include "pidail/learn.h"
 #include "pidail/prune.h"
 #include "pidail/version.h"

@@ -18,6 +18,9 @@ void print_usage(std::FILE* to) {
         "        and show what removing the inconsistent part changes\n"
         "  dataset info FILE        describe a dataset (.npz, Minari or D4RL HDF5)\n"
         "  dataset convert IN OUT   load IN (any supported format) and save it as OUT (.npz)\n"
+        "  experiment CONFIG.json [--out DIR] [--no-plots]\n"
+        "        compare learning with and without pruning as the config describes\n"
+        "        (docs/experiments.md); results, summary and plots in DIR\n"
         "  render ENV_ID [--options S] [--seed S] [--size WxH] [--frames N] [--out DIR]\n"
         "        play an episode of a built-in environment with its expert, one PNG per frame\n"
         "  version                  print the library version\n"
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
     if (command == "demo") return pidail::cli::run_demo(rest);
     if (command == "dataset") return pidail::cli::run_dataset(rest);
     if (command == "render") return pidail::cli::run_render(rest);
+    if (command == "experiment") return pidail::cli::run_experiment(rest);
     if (command == "version" || command == "--version") {
         std::printf("pidail %s (ABI %u)\n", pidail_version_string(), pidail_abi_version());
         return 0;

@@ -1,0 +1,476 @@
+#include "experiment/config.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "core/error.hpp"
+
+namespace pidail {
+
+namespace {
+
+using nlohmann::json;
+
+// One JSON object being read: typed getters that check ranges and name the
+// path, and a final check that no field was misspelt.
+class Fields {
+public:
+    Fields(const json& j, std::string path) : j_(j), path_(std::move(path)) {
+        if (!j.is_object()) fail(ErrorKind::invalid_argument, where(""), " is ", j.dump(), "; expected an object");
+    }
+    ~Fields() = default;
+    Fields(const Fields&) = delete;
+    Fields& operator=(const Fields&) = delete;
+
+    std::string where(const std::string& key) const { return key.empty() ? path_ : path_ + "." + key; }
+    bool has(const std::string& key) const { return j_.contains(key); }
+    const json& raw(const std::string& key) {
+        seen_.insert(key);
+        return j_.at(key);
+    }
+
+    void number(const std::string& key, double& out, double lo, double hi) {
+        if (!has(key)) return;
+        const json& v = raw(key);
+        if (!v.is_number() || !(v.get<double>() >= lo && v.get<double>() <= hi)) {
+            fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected a number ", lo, " .. ", hi);
+        }
+        out = v.get<double>();
+    }
+    template <class Int>
+    void integer(const std::string& key, Int& out, int64_t lo, int64_t hi) {
+        if (!has(key)) return;
+        const json& v = raw(key);
+        if (!v.is_number_integer() || v.get<int64_t>() < lo || v.get<int64_t>() > hi) {
+            fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected an integer ", lo, " .. ", hi);
+        }
+        out = static_cast<Int>(v.get<int64_t>());
+    }
+    void seed(const std::string& key, uint64_t& out) {
+        if (!has(key)) return;
+        const json& v = raw(key);
+        if (!v.is_number_unsigned() || v.get<uint64_t>() >= (uint64_t{1} << 53)) {
+            fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected an integer 0 .. 2^53 - 1");
+        }
+        out = v.get<uint64_t>();
+    }
+    void boolean(const std::string& key, bool& out) {
+        if (!has(key)) return;
+        const json& v = raw(key);
+        if (!v.is_boolean())
+            fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected true or false");
+        out = v.get<bool>();
+    }
+    void text(const std::string& key, std::string& out) {
+        if (!has(key)) return;
+        const json& v = raw(key);
+        if (!v.is_string()) fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected a string");
+        out = v.get<std::string>();
+    }
+    template <class E>
+    void choice(const std::string& key, E& out, const std::map<std::string, E>& names) {
+        if (!has(key)) return;
+        const json& v = raw(key);
+        std::string list;
+        for (const auto& [name, value] : names) list += (list.empty() ? "" : ", ") + name;
+        if (!v.is_string() || names.count(v.get<std::string>()) == 0) {
+            fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected one of ", list);
+        }
+        out = names.at(v.get<std::string>());
+    }
+    void hidden(const std::string& key, std::vector<int32_t>& out) {
+        if (!has(key)) return;
+        const json& v = raw(key);
+        if (!v.is_array() || v.empty() || v.size() > 8) {
+            fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected 1 .. 8 layer widths");
+        }
+        out.clear();
+        for (size_t i = 0; i < v.size(); ++i) {
+            if (!v[i].is_number_integer() || v[i].get<int64_t>() < 1 || v[i].get<int64_t>() > (1 << 16)) {
+                fail(ErrorKind::invalid_argument, where(key), "[", i, "] is ", v[i].dump(), "; expected 1 .. 65536");
+            }
+            out.push_back(static_cast<int32_t>(v[i].get<int64_t>()));
+        }
+    }
+    // Every field read; anything else is a misspelling or a field of another kind.
+    void done() const {
+        for (auto it = j_.begin(); it != j_.end(); ++it) {
+            if (seen_.count(it.key()) == 0) {
+                fail(ErrorKind::invalid_argument, where(it.key()), " is not a field here");
+            }
+        }
+    }
+
+private:
+    const json& j_;
+    std::string path_;
+    std::set<std::string> seen_;
+};
+
+void read_noise(Fields& f, NoiseOptions& n) {
+    f.choice<NoiseKind>("kind", n.kind,
+                        {{"none", NoiseKind::none},
+                         {"epsilon", NoiseKind::epsilon},
+                         {"gaussian", NoiseKind::gaussian},
+                         {"indecisive", NoiseKind::indecisive}});
+    f.number("epsilon", n.epsilon, 0.0, 1.0);
+    f.number("sigma", n.sigma, 0.0, 1e6);
+    f.number("deviation_norm", n.deviation_norm, 0.0, 1e6);
+    f.integer("regions", n.regions, 1, 1 << 16);
+    f.number("region_fraction", n.region_fraction, 0.0, 1.0);
+    f.integer("region_episodes", n.region_episodes, 1, 100000);
+    f.seed("seed", n.seed);
+    f.done();
+}
+
+DemonstratorConfig read_demonstrator(const json& j, const std::string& path) {
+    DemonstratorConfig d;
+    Fields f(j, path);
+    f.text("policy", d.policy);
+    f.integer("episodes", d.episodes, 0, 1000000);
+    f.seed("seed", d.seed);
+    if (f.has("noise")) {
+        Fields n(f.raw("noise"), f.where("noise"));
+        read_noise(n, d.noise);
+    }
+    f.done();
+    return d;
+}
+
+ClustererConfig read_clusterer(const json& j, const std::string& path) {
+    ClustererConfig c;
+    Fields f(j, path);
+    f.text("name", c.name);
+    f.choice<ClustererConfig::Kind>(
+        "kind", c.kind,
+        {{"kmeans", ClustererConfig::Kind::kmeans}, {"agglomerative", ClustererConfig::Kind::agglomerative}});
+    f.boolean("standardize", c.standardize);
+    c.kmeans.k = 50;
+    c.kmeans.n_init = 1;
+    if (c.kind == ClustererConfig::Kind::kmeans) {
+        f.integer("k", c.kmeans.k, 1, 1 << 24);
+        f.integer("n_init", c.kmeans.n_init, 1, 1000);
+        f.integer("max_iter", c.kmeans.max_iter, 1, 1 << 20);
+        f.number("tol", c.kmeans.tol, 0.0, 1.0);
+        if (c.name.empty()) c.name = "k-means k=" + std::to_string(c.kmeans.k);
+    } else {
+        c.agglomerative.linkage = Linkage::average;
+        c.cut.n_clusters = 50;
+        f.choice<Linkage>("linkage", c.agglomerative.linkage,
+                          {{"single", Linkage::single},
+                           {"complete", Linkage::complete},
+                           {"average", Linkage::average},
+                           {"ward", Linkage::ward}});
+        f.choice<Metric>("metric", c.agglomerative.metric,
+                         {{"l2", Metric::l2}, {"l1", Metric::l1}, {"cosine", Metric::cosine}});
+        if (f.has("distance_threshold")) {
+            c.cut.n_clusters = 0;
+            f.number("distance_threshold", c.cut.distance_threshold, 1e-300, 1e300);
+            if (f.has("n_clusters")) {
+                fail(ErrorKind::invalid_argument, f.where("n_clusters"), " and ", f.where("distance_threshold"),
+                     " are both set; give one");
+            }
+        } else {
+            f.integer("n_clusters", c.cut.n_clusters, 1, int64_t{1} << 40);
+        }
+        if (c.name.empty()) {
+            c.name = std::string("agglomerative ") + linkage_name(c.agglomerative.linkage) + " " +
+                     (c.cut.n_clusters > 0 ? "n=" + std::to_string(c.cut.n_clusters) : "threshold");
+        }
+    }
+    f.done();
+    return c;
+}
+
+const std::map<std::string, PruneMethod> kMethods{{"group_dispersion", PruneMethod::group_dispersion},
+                                                  {"outcome_dispersion", PruneMethod::outcome_dispersion},
+                                                  {"action_value", PruneMethod::action_value},
+                                                  {"action_frequency", PruneMethod::action_frequency}};
+
+PrunerConfig read_pruner(const json& j, const std::string& path) {
+    PrunerConfig p;
+    Fields f(j, path);
+    f.text("name", p.name);
+    f.choice<PruneMethod>("method", p.options.method, kMethods);
+    f.choice<Dispersion>("measure", p.options.measure,
+                         {{"variance", Dispersion::variance}, {"entropy", Dispersion::entropy}});
+    f.number("percentile", p.options.percentile, -1.0, 100.0);
+    f.integer("horizon", p.options.horizon, 1, 1 << 20);
+    f.integer("min_group_size", p.options.min_group_size, 1, int64_t{1} << 40);
+    f.number("gamma", p.options.gamma, 0.0, 1.0);
+    f.number("gate_percentile", p.options.gate_percentile, 0.0, 100.0);
+    std::string source = "returns";
+    f.text("value_source", source);
+    if (source != "returns" && source != "fitted_q") {
+        fail(ErrorKind::invalid_argument, f.where("value_source"), " is \"", source,
+             "\"; expected returns or fitted_q");
+    }
+    if (source == "fitted_q") {
+        p.fitted_q_steps = 5000;
+        f.integer("fitted_q_steps", p.fitted_q_steps, 1, int64_t{1} << 40);
+    }
+    if (p.name.empty()) {
+        for (const auto& [name, method] : kMethods) {
+            if (method == p.options.method) p.name = name;
+        }
+    }
+    f.done();
+    return p;
+}
+
+void read_eval(Fields& f, EvaluationConfig& e, bool per_epoch) {
+    e.every = per_epoch ? 1 : 5000;
+    f.integer("episodes", e.episodes, 1, 100000);
+    f.integer("every", e.every, 1, int64_t{1} << 40);
+    f.integer("final_episodes", e.final_episodes, 1, 100000);
+    f.seed("seed", e.seed);
+    f.done();
+}
+
+LearnerConfig read_learner(const json& j, const std::string& path) {
+    LearnerConfig l;
+    Fields f(j, path);
+    f.choice<LearnerConfig::Kind>(
+        "kind", l.kind,
+        {{"bc", LearnerConfig::Kind::bc}, {"dqfd", LearnerConfig::Kind::dqfd}, {"sqil", LearnerConfig::Kind::sqil}});
+    const std::map<std::string, Activation> activations{{"tanh", Activation::tanh}, {"relu", Activation::relu}};
+    if (l.kind == LearnerConfig::Kind::bc) {
+        BcOptions& b = l.bc;
+        f.hidden("hidden", b.hidden);
+        f.choice<Activation>("activation", b.activation, activations);
+        f.integer("epochs", b.epochs, 1, 1000000);
+        f.integer("batch_size", b.batch_size, 1, 1 << 20);
+        f.number("learning_rate", b.learning_rate, 1e-12, 10.0);
+        f.number("ent_weight", b.ent_weight, 0.0, 1e6);
+        f.number("l2_weight", b.l2_weight, 0.0, 1e6);
+        f.boolean("normalize_observations", b.normalize_observations);
+    } else {
+        QLearnerOptions& q = l.kind == LearnerConfig::Kind::dqfd ? static_cast<QLearnerOptions&>(l.dqfd)
+                                                                 : static_cast<QLearnerOptions&>(l.sqil);
+        f.hidden("hidden", q.hidden);
+        f.choice<Activation>("activation", q.activation, activations);
+        f.integer("total_steps", q.total_steps, 0, int64_t{1} << 40);
+        f.integer("batch_size", q.batch_size, 2, 1 << 16);
+        f.number("learning_rate", q.learning_rate, 1e-12, 10.0);
+        f.number("gamma", q.gamma, 0.0, 1.0);
+        f.integer("target_update", q.target_update, 1, int64_t{1} << 40);
+        f.integer("buffer_size", q.buffer_size, 1, int64_t{1} << 32);
+        if (l.kind == LearnerConfig::Kind::dqfd) {
+            DqfdOptions& d = l.dqfd;
+            f.boolean("dueling", d.dueling);
+            f.integer("pretrain_steps", d.pretrain_steps, 0, int64_t{1} << 40);
+            f.integer("n_step", d.n_step, 1, 1000);
+            f.number("margin", d.margin, 0.0, 1e6);
+            f.number("lambda_n", d.lambda_n, 0.0, 1e6);
+            f.number("lambda_e", d.lambda_e, 0.0, 1e6);
+            f.number("epsilon_start", d.epsilon_start, 0.0, 1.0);
+            f.number("epsilon_end", d.epsilon_end, 0.0, 1.0);
+            f.integer("epsilon_decay_steps", d.epsilon_decay_steps, 0, int64_t{1} << 40);
+        } else {
+            f.number("temperature", l.sqil.temperature, 1e-12, 1e6);
+        }
+    }
+    f.done();
+    return l;
+}
+
+const char* noise_name(NoiseKind k) {
+    switch (k) {
+        case NoiseKind::none: return "none";
+        case NoiseKind::epsilon: return "epsilon";
+        case NoiseKind::gaussian: return "gaussian";
+        case NoiseKind::indecisive: return "indecisive";
+    }
+    return "none";
+}
+
+const char* learner_name(LearnerConfig::Kind k) {
+    switch (k) {
+        case LearnerConfig::Kind::bc: return "bc";
+        case LearnerConfig::Kind::dqfd: return "dqfd";
+        case LearnerConfig::Kind::sqil: return "sqil";
+    }
+    return "bc";
+}
+
+json q_learner_json(const QLearnerOptions& q) {
+    return json{{"hidden", q.hidden},
+                {"activation", q.activation == Activation::tanh ? "tanh" : "relu"},
+                {"total_steps", q.total_steps},
+                {"batch_size", q.batch_size},
+                {"learning_rate", q.learning_rate},
+                {"gamma", q.gamma},
+                {"target_update", q.target_update},
+                {"buffer_size", q.buffer_size}};
+}
+
+}  // namespace
+
+std::string experiment_config_json(const ExperimentConfig& c) {
+    json j;
+    j["name"] = c.name;
+    j["env"] = json{{"id", c.env_id}, {"options", c.env_options}};
+    for (const DemonstratorConfig& d : c.demonstrators) {
+        const NoiseOptions& n = d.noise;
+        j["demonstrators"].push_back(json{{"policy", d.policy},
+                                          {"episodes", d.episodes},
+                                          {"seed", d.seed},
+                                          {"noise",
+                                           {{"kind", noise_name(n.kind)},
+                                            {"epsilon", n.epsilon},
+                                            {"sigma", n.sigma},
+                                            {"deviation_norm", n.deviation_norm},
+                                            {"regions", n.regions},
+                                            {"region_fraction", n.region_fraction},
+                                            {"region_episodes", n.region_episodes},
+                                            {"seed", n.seed}}}});
+    }
+    for (const ClustererConfig& k : c.clusterers) {
+        json o{{"name", k.name}, {"standardize", k.standardize}};
+        if (k.kind == ClustererConfig::Kind::kmeans) {
+            o.update(json{{"kind", "kmeans"},
+                          {"k", k.kmeans.k},
+                          {"n_init", k.kmeans.n_init},
+                          {"max_iter", k.kmeans.max_iter},
+                          {"tol", k.kmeans.tol}});
+        } else {
+            o.update(json{{"kind", "agglomerative"},
+                          {"linkage", linkage_name(k.agglomerative.linkage)},
+                          {"metric", metric_name(k.agglomerative.metric)}});
+            if (k.cut.n_clusters > 0) {
+                o["n_clusters"] = k.cut.n_clusters;
+            } else {
+                o["distance_threshold"] = k.cut.distance_threshold;
+            }
+        }
+        j["clusterers"].push_back(o);
+    }
+    for (const PrunerConfig& p : c.pruners) {
+        json o{{"name", p.name},
+               {"measure", p.options.measure == Dispersion::variance ? "variance" : "entropy"},
+               {"percentile", p.options.percentile},
+               {"horizon", p.options.horizon},
+               {"min_group_size", p.options.min_group_size},
+               {"gamma", p.options.gamma},
+               {"gate_percentile", p.options.gate_percentile},
+               {"value_source", p.fitted_q_steps > 0 ? "fitted_q" : "returns"}};
+        for (const auto& [name, method] : kMethods) {
+            if (method == p.options.method) o["method"] = name;
+        }
+        if (p.fitted_q_steps > 0) o["fitted_q_steps"] = p.fitted_q_steps;
+        j["pruners"].push_back(o);
+    }
+    const LearnerConfig& l = c.learner;
+    json learner{{"kind", learner_name(l.kind)}};
+    if (l.kind == LearnerConfig::Kind::bc) {
+        learner.update(json{{"hidden", l.bc.hidden},
+                            {"activation", l.bc.activation == Activation::tanh ? "tanh" : "relu"},
+                            {"epochs", l.bc.epochs},
+                            {"batch_size", l.bc.batch_size},
+                            {"learning_rate", l.bc.learning_rate},
+                            {"ent_weight", l.bc.ent_weight},
+                            {"l2_weight", l.bc.l2_weight},
+                            {"normalize_observations", l.bc.normalize_observations}});
+    } else if (l.kind == LearnerConfig::Kind::dqfd) {
+        learner.update(q_learner_json(l.dqfd));
+        learner.update(json{{"dueling", l.dqfd.dueling},
+                            {"pretrain_steps", l.dqfd.pretrain_steps},
+                            {"n_step", l.dqfd.n_step},
+                            {"margin", l.dqfd.margin},
+                            {"lambda_n", l.dqfd.lambda_n},
+                            {"lambda_e", l.dqfd.lambda_e},
+                            {"epsilon_start", l.dqfd.epsilon_start},
+                            {"epsilon_end", l.dqfd.epsilon_end},
+                            {"epsilon_decay_steps", l.dqfd.epsilon_decay_steps}});
+    } else {
+        learner.update(q_learner_json(l.sqil));
+        learner["temperature"] = l.sqil.temperature;
+    }
+    j["learner"] = learner;
+    j["seeds"] = c.seeds;
+    j["evaluation"] = json{{"episodes", c.evaluation.episodes},
+                           {"every", c.evaluation.every},
+                           {"final_episodes", c.evaluation.final_episodes},
+                           {"seed", c.evaluation.seed}};
+    return j.dump(2);
+}
+
+ExperimentConfig parse_experiment_config(const std::string& text, const std::string& source) {
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::parse_error& e) {
+        fail(ErrorKind::invalid_argument, "'", source, "' is not valid JSON: ", e.what());
+    }
+    ExperimentConfig c;
+    Fields f(j, "config");
+    f.text("name", c.name);
+    if (f.has("env")) {
+        Fields env(f.raw("env"), f.where("env"));
+        env.text("id", c.env_id);
+        env.text("options", c.env_options);
+        env.done();
+    }
+    auto list = [&](const std::string& key) -> const json& {
+        const json& v = f.raw(key);
+        if (!v.is_array() || v.empty()) {
+            fail(ErrorKind::invalid_argument, f.where(key), " is ", v.dump(), "; expected a non-empty list");
+        }
+        return v;
+    };
+    if (f.has("demonstrators")) {
+        c.demonstrators.clear();
+        const json& v = list("demonstrators");
+        for (size_t i = 0; i < v.size(); ++i) {
+            c.demonstrators.push_back(
+                read_demonstrator(v[i], f.where("demonstrators") + "[" + std::to_string(i) + "]"));
+        }
+    }
+    if (f.has("clusterers")) {
+        const json& v = list("clusterers");
+        for (size_t i = 0; i < v.size(); ++i) {
+            c.clusterers.push_back(read_clusterer(v[i], f.where("clusterers") + "[" + std::to_string(i) + "]"));
+        }
+    } else {
+        c.clusterers.push_back(read_clusterer(json::object(), "config.clusterers[0]"));
+    }
+    if (f.has("pruners")) {
+        const json& v = list("pruners");
+        for (size_t i = 0; i < v.size(); ++i) {
+            c.pruners.push_back(read_pruner(v[i], f.where("pruners") + "[" + std::to_string(i) + "]"));
+        }
+    } else {
+        c.pruners.push_back(read_pruner(json::object(), "config.pruners[0]"));
+    }
+    if (f.has("learner")) c.learner = read_learner(f.raw("learner"), f.where("learner"));
+    if (f.has("seeds")) {
+        const json& v = f.raw("seeds");
+        c.seeds.clear();
+        if (v.is_number_integer() && v.get<int64_t>() >= 1 && v.get<int64_t>() <= 10000) {
+            for (int64_t s = 0; s < v.get<int64_t>(); ++s) c.seeds.push_back(static_cast<uint64_t>(s));
+        } else if (v.is_array() && !v.empty()) {
+            for (size_t i = 0; i < v.size(); ++i) {
+                if (!v[i].is_number_unsigned() || v[i].get<uint64_t>() >= 1000000) {
+                    fail(ErrorKind::invalid_argument, f.where("seeds"), "[", i, "] is ", v[i].dump(),
+                         "; expected an integer 0 .. 999999");
+                }
+                c.seeds.push_back(v[i].get<uint64_t>());
+            }
+        } else {
+            fail(ErrorKind::invalid_argument, f.where("seeds"), " is ", v.dump(),
+                 "; expected a count 1 .. 10000 or a list of seeds");
+        }
+    }
+    {
+        const json none = json::object();
+        Fields e(f.has("evaluation") ? f.raw("evaluation") : none, f.where("evaluation"));
+        read_eval(e, c.evaluation, c.learner.kind == LearnerConfig::Kind::bc);
+    }
+    f.done();
+    return c;
+}
+
+}  // namespace pidail

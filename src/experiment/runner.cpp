@@ -1,0 +1,212 @@
+#include "experiment/runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "cluster/clustering.hpp"
+#include "core/error.hpp"
+#include "demo/collect.hpp"
+#include "demo/experts.hpp"
+#include "env/registry.hpp"
+#include "learn/bc.hpp"
+#include "learn/evaluate.hpp"
+#include "learn/fitted_q.hpp"
+#include "learn/policy_file.hpp"
+
+namespace pidail {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Seeds are spread so that no two seeds' or demonstrators' episodes share
+// reset seeds.
+constexpr uint64_t kSeedStride = 1000003;
+constexpr uint64_t kDemonstratorStride = 100003;
+// The final evaluation's episodes are not the curve's.
+constexpr uint64_t kFinalEvalOffset = 1000000;
+
+class Experiment {
+public:
+    Experiment(const ExperimentConfig& c, const Progress& progress)
+        : c_(c),
+          outer_(progress),
+          env_(make_env(c.env_id, c.env_options.empty() ? nullptr : c.env_options.c_str())),
+          eval_env_(make_env(c.env_id, c.env_options.empty() ? nullptr : c.env_options.c_str())) {
+        for (const DemonstratorConfig& d : c.demonstrators) {
+            policies_.push_back(d.policy == "expert"
+                                    ? make_expert(c.env_id, c.env_options.empty() ? nullptr : c.env_options.c_str())
+                                    : load_policy(d.policy));
+        }
+        r_.config = c;
+        r_.planned = static_cast<int64_t>(c.seeds.size() * (1 + c.clusterers.size() * c.pruners.size()));
+    }
+
+    ExperimentResults run() {
+        const Clock::time_point start = Clock::now();
+        try {
+            for (const uint64_t seed : c_.seeds) run_seed(seed);
+            r_.complete = true;
+        } catch (const Error& e) {
+            if (e.kind() != ErrorKind::cancelled) throw;
+        }
+        r_.seconds = seconds_since(start);
+        return std::move(r_);
+    }
+
+private:
+    void report() const {
+        outer_.report(
+            ProgressReport{"experiment", static_cast<int64_t>(r_.runs.size()), r_.planned, 0, nullptr, nullptr},
+            "the experiment");
+    }
+
+    Dataset demonstrations(uint64_t seed) {
+        auto one = [&](size_t i) {
+            const DemonstratorConfig& d = c_.demonstrators[i];
+            NoiseOptions noise = d.noise;
+            noise.seed = d.noise.seed + seed;
+            const uint64_t first = d.seed + seed * kSeedStride + i * kDemonstratorStride;
+            return collect(*env_, *policies_[i], noise, d.episodes, first, static_cast<int32_t>(i), Progress(),
+                           "demonstrators[].noise");
+        };
+        Dataset all = one(0);
+        for (size_t i = 1; i < c_.demonstrators.size(); ++i) all.append(one(i));
+        return all;
+    }
+
+    void run_seed(uint64_t seed) {
+        Clock::time_point start = Clock::now();
+        const Dataset demos = demonstrations(seed);
+        RunRecord base = train("", "", seed, demos, demos);
+        base.seconds = seconds_since(start);
+        finish(std::move(base));
+        const int32_t d = demos.shape().obs_dim;
+        const StridedPoints obs{demos.columns().obs.data(), demos.size(), d, d, 1};
+        for (const ClustererConfig& k : c_.clusterers) {
+            const Clock::time_point cluster_start = Clock::now();
+            const Clustering groups = cluster(k, obs, seed);
+            const double cluster_seconds = seconds_since(cluster_start);
+            for (const PrunerConfig& p : c_.pruners) {
+                start = Clock::now();
+                PruneOptions o = p.options;
+                std::vector<double> values;
+                if (p.fitted_q_steps > 0 && o.method == PruneMethod::action_value) {
+                    FittedQOptions q;
+                    q.steps = p.fitted_q_steps;
+                    q.gamma = o.gamma;
+                    q.seed = seed;
+                    values = fitted_q_values(demos, q, "pruner");
+                    o.values = &values;
+                }
+                const PruneReport report = prune(demos, groups.labels().data(), groups.labels().size(), o, "pruner");
+                const Dataset kept = demos.select(report.keep.data(), report.keep.size());
+                RunRecord run = train(k.name, p.name, seed, demos, kept);
+                run.quality = prune_quality(report, demos);
+                run.seconds = seconds_since(start) + cluster_seconds;
+                finish(std::move(run));
+            }
+        }
+    }
+
+    Clustering cluster(const ClustererConfig& k, const StridedPoints& obs, uint64_t seed) const {
+        if (k.kind == ClustererConfig::Kind::kmeans) {
+            KMeansOptions o = k.kmeans;
+            o.seed = seed;
+            o.k = static_cast<int32_t>(std::min<int64_t>(o.k, obs.rows));
+            return Clustering::fit_kmeans(obs, o, k.standardize, "clusterer");
+        }
+        CutRequest cut = k.cut;
+        if (cut.n_clusters > obs.rows) cut.n_clusters = obs.rows;
+        return Clustering::fit_agglomerative(obs, k.agglomerative, k.standardize, cut, "clusterer");
+    }
+
+    void finish(RunRecord run) {
+        r_.runs.push_back(std::move(run));
+        report();
+    }
+
+    // Trains the learner on `data` (of `all`), records its curve and final score.
+    RunRecord train(const std::string& clusterer, const std::string& pruner, uint64_t seed, const Dataset& all,
+                    const Dataset& data) {
+        RunRecord r;
+        r.clusterer = clusterer;
+        r.pruner = pruner;
+        r.seed = seed;
+        r.transitions = all.size();
+        r.kept = data.size();
+        if (data.size() == 0) {
+            r.final_return = r.best_return = r.auc = std::nan("");
+            return r;
+        }
+        // Inner reports keep the terminal alive and carry a cancel through.
+        const Progress inner([this](const ProgressReport&) {
+            report();
+            return true;
+        });
+        const EvaluationConfig& e = c_.evaluation;
+        std::unique_ptr<Policy> policy;
+        if (c_.learner.kind == LearnerConfig::Kind::bc) {
+            BcOptions o = c_.learner.bc;
+            o.seed = seed;
+            o.eval_env = eval_env_.get();
+            o.eval_episodes = e.episodes;
+            o.eval_every = static_cast<int32_t>(std::min<int64_t>(e.every, INT32_MAX));
+            o.eval_seed = e.seed;
+            o.progress = Progress([&](const ProgressReport& p) {
+                if (p.n_metrics > 1) {
+                    r.curve.steps.push_back(p.done);
+                    r.curve.mean_returns.push_back(p.metric_values[1]);
+                }
+                report();
+                return true;
+            });
+            policy = train_bc(data, o, "learner");
+        } else {
+            QLearnerOptions* q = nullptr;
+            DqfdOptions dq = c_.learner.dqfd;
+            SqilOptions sq = c_.learner.sqil;
+            q = c_.learner.kind == LearnerConfig::Kind::dqfd ? static_cast<QLearnerOptions*>(&dq)
+                                                             : static_cast<QLearnerOptions*>(&sq);
+            q->seed = seed;
+            q->eval_env = eval_env_.get();
+            q->eval_episodes = e.episodes;
+            q->eval_every = e.every;
+            q->eval_seed = e.seed;
+            q->progress = inner;
+            QTrainingResult t = c_.learner.kind == LearnerConfig::Kind::dqfd ? train_dqfd(*env_, &data, dq, "learner")
+                                                                             : train_sqil(*env_, data, sq, "learner");
+            r.curve = t.curve;
+            policy = std::move(t.policy);
+        }
+        const EvalResult last = evaluate(*policy, *eval_env_, e.final_episodes, e.seed + kFinalEvalOffset);
+        r.final_return = last.mean_return;
+        r.final_stderr = last.stderr_return;
+        const std::vector<double>& v = r.curve.mean_returns;
+        r.best_return = v.empty() ? last.mean_return : *std::max_element(v.begin(), v.end());
+        r.auc = v.empty() ? last.mean_return : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+        return r;
+    }
+
+    const ExperimentConfig& c_;
+    const Progress& outer_;
+    std::unique_ptr<Env> env_;
+    std::unique_ptr<Env> eval_env_;
+    std::vector<std::unique_ptr<Policy>> policies_;
+    ExperimentResults r_;
+};
+
+}  // namespace
+
+ExperimentResults run_experiment(const ExperimentConfig& config, const Progress& progress) {
+    Experiment e(config, progress);
+    return e.run();
+}
+
+}  // namespace pidail
