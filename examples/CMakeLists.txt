@@ -47,9 +47,10 @@ add_executable(learn_with_demonstrations c/learn_with_demonstrations.c)
 target_link_libraries(learn_with_demonstrations PRIVATE pidail)
 target_compile_options(learn_with_demonstrations PRIVATE -Wall -Wextra -pedantic -Werror)
 if(PIDAIL_BUILD_TESTS)
-  # A short DQfD run on CartPole with 5 expert episodes: the greedy policy
-  # must reach the 200s within 3,000 environment steps.
-  add_test(NAME examples.learn_with_demonstrations COMMAND learn_with_demonstrations dqfd CartPole-v1 5 3000 1000 1)
+  # A short DQfD run on CartPole with 5 expert episodes and 2,000
+  # pretraining updates: the greedy policy must reach the 200s within 3,000
+  # environment steps.
+  add_test(NAME examples.learn_with_demonstrations COMMAND learn_with_demonstrations dqfd CartPole-v1 5 3000 1000 1 "" 2000)
   set_tests_properties(examples.learn_with_demonstrations PROPERTIES PASS_REGULAR_EXPRESSION
     "final policy over 100 episodes: (2[0-9][0-9]|3[0-9][0-9]|4[0-9][0-9]|500)[.]")
 endif()

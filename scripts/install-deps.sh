@@ -3,10 +3,11 @@
 # Safe to run again: a second run with everything present installs nothing and
 # does not touch the network.
 #
-#   scripts/install-deps.sh            build + test dependencies
+#   scripts/install-deps.sh            build + test dependencies, and
+#                                      matplotlib for the demo's plots
 #   scripts/install-deps.sh --extras   also the Python stacks the comparison
-#                                      scripts and plots use (scikit-learn,
-#                                      fastcluster, PyTorch, matplotlib)
+#                                      scripts use (scikit-learn, fastcluster,
+#                                      PyTorch)
 set -euo pipefail
 
 build_and_test=(
@@ -17,10 +18,10 @@ build_and_test=(
   nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
-  python3 python3-numpy python3-h5py
+  python3 python3-numpy python3-h5py python3-matplotlib
   doxygen binutils
 )
-extras=(python3-sklearn python3-fastcluster python3-torch python3-matplotlib)
+extras=(python3-sklearn python3-fastcluster python3-torch)
 
 wanted=("${build_and_test[@]}")
 for arg in "$@"; do

@@ -2,7 +2,7 @@
  * learn_with_demonstrations: DQfD, SQIL or plain DQN on a built-in discrete
  * environment, with demonstrations from its built-in expert.
  *
- *   learn_with_demonstrations ALGO [ENV_ID [DEMO_EPISODES [STEPS [EVAL_EVERY [SEED [CSV_PATH]]]]]]
+ *   learn_with_demonstrations ALGO [ENV_ID [DEMO_EPISODES [STEPS [EVAL_EVERY [SEED [CSV_PATH [PRETRAIN]]]]]]]
  *
  * ALGO is dqfd, sqil or dqn (DQfD's core without demonstrations). Collects
  * DEMO_EPISODES (default 10) expert episodes of ENV_ID (default CartPole-v1),
@@ -10,7 +10,9 @@
  * 100000), evaluating the greedy policy on 10 seeded episodes every
  * EVAL_EVERY steps (default 5000), prints the learning curve, writes it to
  * CSV_PATH when given (columns algo, env, seed, step, mean_return), and
- * scores the final policy over 100 episodes. Exits non-zero on any error.
+ * scores the final policy over 100 episodes. PRETRAIN overrides DQfD's
+ * pretraining updates (default 10000); CSV_PATH "" writes no file. Exits
+ * non-zero on any error.
  */
 #include <pidail/pidail.h>
 #include <stdio.h>
@@ -57,7 +59,8 @@ int main(int argc, char** argv) {
     const long long steps = argc > 4 ? atoll(argv[4]) : 100000;
     const long long eval_every = argc > 5 ? atoll(argv[5]) : 5000;
     const unsigned long long seed = argc > 6 ? strtoull(argv[6], NULL, 10) : 0;
-    const char* csv_path = argc > 7 ? argv[7] : NULL;
+    const char* csv_path = argc > 7 && argv[7][0] != '\0' ? argv[7] : NULL;
+    const long long pretrain = argc > 8 ? atoll(argv[8]) : -1;
     pidail_env* env = NULL;
     pidail_env* eval_env = NULL;
     pidail_policy* expert = NULL;
@@ -114,6 +117,7 @@ int main(int argc, char** argv) {
         def.eval.seed = 10000;
         def.progress = on_progress;
         def.user_data = &c;
+        if (pretrain >= 0) def.pretrain_steps = pretrain;
         c.offset = strcmp(algo, "dqn") == 0 ? 0 : def.pretrain_steps;
         if (strcmp(algo, "dqn") == 0) {
             /* Plain DQN explores from scratch. */

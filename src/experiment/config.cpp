@@ -14,6 +14,25 @@ namespace {
 
 using nlohmann::json;
 
+const char* metric_key(Metric m) {
+    switch (m) {
+        case Metric::l2: return "l2";
+        case Metric::l1: return "l1";
+        case Metric::cosine: return "cosine";
+    }
+    return "l2";
+}
+
+const char* linkage_key(Linkage l) {
+    switch (l) {
+        case Linkage::single: return "single";
+        case Linkage::complete: return "complete";
+        case Linkage::average: return "average";
+        case Linkage::ward: return "ward";
+    }
+    return "average";
+}
+
 // One JSON object being read: typed getters that check ranges and name the
 // path, and a final check that no field was misspelt.
 class Fields {
@@ -177,7 +196,7 @@ ClustererConfig read_clusterer(const json& j, const std::string& path) {
             f.integer("n_clusters", c.cut.n_clusters, 1, int64_t{1} << 40);
         }
         if (c.name.empty()) {
-            c.name = std::string("agglomerative ") + linkage_name(c.agglomerative.linkage) + " " +
+            c.name = std::string("agglomerative ") + linkage_key(c.agglomerative.linkage) + " " +
                      (c.cut.n_clusters > 0 ? "n=" + std::to_string(c.cut.n_clusters) : "threshold");
         }
     }
@@ -338,8 +357,8 @@ std::string experiment_config_json(const ExperimentConfig& c) {
                           {"tol", k.kmeans.tol}});
         } else {
             o.update(json{{"kind", "agglomerative"},
-                          {"linkage", linkage_name(k.agglomerative.linkage)},
-                          {"metric", metric_name(k.agglomerative.metric)}});
+                          {"linkage", linkage_key(k.agglomerative.linkage)},
+                          {"metric", metric_key(k.agglomerative.metric)}});
             if (k.cut.n_clusters > 0) {
                 o["n_clusters"] = k.cut.n_clusters;
             } else {

@@ -2,17 +2,29 @@
 set(_pidail $<TARGET_FILE:pidail_cli>)
 set(_out ${CMAKE_CURRENT_BINARY_DIR})
 
-add_test(NAME cli.demo COMMAND ${_pidail} demo --out ${_out}/demo --episodes 50 --seed 3)
+# The demo in its quick form (2 seeds, 5 episodes, 3 epochs): both
+# experiments finish every run, and the sample dataset is written.
+add_test(NAME cli.demo COMMAND ${_pidail} demo --quick --no-plots --out ${_out}/demo)
 set_tests_properties(cli.demo PROPERTIES
-  PASS_REGULAR_EXPRESSION "loaded it back: every column identical.*deviations removed +[0-9]+ +50 +0\\.0%"
+  PASS_REGULAR_EXPRESSION "cartpole-demonstrations.npz.*CartPole-v1, BC, 2 seeds; 18 of 18 runs finished.*\\| k-means k=50 \\| action_frequency \\|.*LunarLander-v3, BC, 2 seeds; 18 of 18 runs finished"
   FIXTURES_SETUP cli_demo_file)
 
-add_test(NAME cli.dataset_info COMMAND ${_pidail} dataset info ${_out}/demo/corridor-demos.npz)
+add_test(NAME cli.dataset_info COMMAND ${_pidail} dataset info ${_out}/demo/cartpole-demonstrations.npz)
 set_tests_properties(cli.dataset_info PROPERTIES
-  PASS_REGULAR_EXPRESSION "episodes +50 .*discrete, 2 choices.*ground truth known"
+  PASS_REGULAR_EXPRESSION "episodes +5 .*discrete, 2 choices.*ground truth known"
   FIXTURES_REQUIRED cli_demo_file)
 
-add_test(NAME cli.dataset_convert COMMAND ${_pidail} dataset convert ${_out}/demo/corridor-demos.npz ${_out}/converted.npz)
+# An experiment from a file, and a config with a bad field (named by its path).
+add_test(NAME cli.experiment COMMAND ${_pidail} experiment ${CMAKE_CURRENT_SOURCE_DIR}/small_experiment.json
+  --out ${_out}/experiment --no-plots)
+set_tests_properties(cli.experiment PROPERTIES
+  PASS_REGULAR_EXPRESSION "4 of 4 runs finished.*\\| k-means k=10 \\| outcome_dispersion \\|.*Results: .*experiment/")
+add_test(NAME cli.experiment_bad_config COMMAND ${_pidail} experiment ${CMAKE_CURRENT_SOURCE_DIR}/bad_experiment.json
+  --out ${_out}/bad)
+set_tests_properties(cli.experiment_bad_config PROPERTIES
+  PASS_REGULAR_EXPRESSION "config.learner.epochs is 0; expected an integer 1 .. 1000000")
+
+add_test(NAME cli.dataset_convert COMMAND ${_pidail} dataset convert ${_out}/demo/cartpole-demonstrations.npz ${_out}/converted.npz)
 set_tests_properties(cli.dataset_convert PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*converted.npz" FIXTURES_REQUIRED cli_demo_file)
 
@@ -24,8 +36,8 @@ set_tests_properties(cli.dataset_info_missing_file_message PROPERTIES
   PASS_REGULAR_EXPRESSION "no file '.*no-such-file.npz'.*not found")
 add_test(NAME cli.unknown_command COMMAND ${_pidail} frobnicate)
 set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
-add_test(NAME cli.demo_bad_episodes COMMAND ${_pidail} demo --episodes 0)
-set_tests_properties(cli.demo_bad_episodes PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.demo_bad_seeds COMMAND ${_pidail} demo --seeds 0)
+set_tests_properties(cli.demo_bad_seeds PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.version COMMAND ${_pidail} version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^pidail ${PROJECT_VERSION} \\(ABI [0-9]+\\)")
 

@@ -1,0 +1,84 @@
+// The experiment configuration: defaults for everything, every kind of bad
+// field rejected with its path, and the resolved configuration written back
+// as JSON that parses to the same experiment.
+#include "experiment/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "../data/expect_pidail_error.hpp"
+
+namespace pidail {
+namespace {
+
+TEST(ExperimentConfig, AnEmptyObjectIsTheDefaultExperiment) {
+    const ExperimentConfig c = parse_experiment_config("{}", "empty.json");
+    EXPECT_EQ(c.env_id, "CartPole-v1");
+    ASSERT_EQ(c.demonstrators.size(), 1u);
+    EXPECT_EQ(c.demonstrators[0].policy, "expert");
+    EXPECT_EQ(c.demonstrators[0].episodes, 20);
+    ASSERT_EQ(c.clusterers.size(), 1u);
+    EXPECT_EQ(c.clusterers[0].kmeans.k, 50);
+    EXPECT_EQ(c.clusterers[0].name, "k-means k=50");
+    ASSERT_EQ(c.pruners.size(), 1u);
+    EXPECT_EQ(c.pruners[0].options.method, PruneMethod::group_dispersion);
+    EXPECT_EQ(c.learner.kind, LearnerConfig::Kind::bc);
+    EXPECT_EQ(c.seeds, (std::vector<uint64_t>{0, 1, 2, 3, 4}));
+    EXPECT_EQ(c.evaluation.every, 1);  // BC: every epoch
+}
+
+TEST(ExperimentConfig, FieldsAreRead) {
+    const ExperimentConfig c = parse_experiment_config(R"({
+        "name": "lander", "env": {"id": "LunarLander-v3", "options": "continuous=0"},
+        "demonstrators": [{"episodes": 7, "seed": 3, "noise": {"kind": "indecisive", "epsilon": 0.7, "regions": 9,
+                           "region_fraction": 0.25}},
+                          {"policy": "clone.npz", "episodes": 2}],
+        "clusterers": [{"kind": "agglomerative", "linkage": "complete", "metric": "l1", "distance_threshold": 2.5}],
+        "pruners": [{"method": "action_value", "value_source": "fitted_q", "fitted_q_steps": 300, "percentile": 40}],
+        "learner": {"kind": "dqfd", "total_steps": 2000, "hidden": [32, 32], "n_step": 3},
+        "seeds": [4, 8],
+        "evaluation": {"episodes": 3, "every": 500, "final_episodes": 7, "seed": 9}})",
+                                                       "lander.json");
+    EXPECT_EQ(c.env_options, "continuous=0");
+    EXPECT_EQ(c.demonstrators[0].noise.kind, NoiseKind::indecisive);
+    EXPECT_EQ(c.demonstrators[0].noise.regions, 9);
+    EXPECT_EQ(c.demonstrators[1].policy, "clone.npz");
+    EXPECT_EQ(c.clusterers[0].agglomerative.linkage, Linkage::complete);
+    EXPECT_EQ(c.clusterers[0].agglomerative.metric, Metric::l1);
+    EXPECT_EQ(c.clusterers[0].cut.n_clusters, 0);
+    EXPECT_EQ(c.clusterers[0].cut.distance_threshold, 2.5);
+    EXPECT_EQ(c.pruners[0].fitted_q_steps, 300);
+    EXPECT_EQ(c.learner.kind, LearnerConfig::Kind::dqfd);
+    EXPECT_EQ(c.learner.dqfd.n_step, 3);
+    EXPECT_EQ(c.learner.dqfd.hidden, (std::vector<int32_t>{32, 32}));
+    EXPECT_EQ(c.seeds, (std::vector<uint64_t>{4, 8}));
+    EXPECT_EQ(c.evaluation.every, 500);
+
+    // Written back with its defaults, it reads as the same experiment.
+    const ExperimentConfig again = parse_experiment_config(experiment_config_json(c), "again");
+    EXPECT_EQ(experiment_config_json(again), experiment_config_json(c));
+}
+
+TEST(ExperimentConfig, BadFieldsNameTheirPath) {
+    auto rejects = [](const char* text, const char* message) {
+        EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, message, parse_experiment_config(text, "bad.json"));
+    };
+    rejects("{", "'bad.json' is not valid JSON");
+    rejects("[]", "config is []; expected an object");
+    rejects(R"({"seed": 3})", "config.seed is not a field here");
+    rejects(R"({"pruners": [{}, {"percentile": 120}]})", "config.pruners[1].percentile is 120; expected a number -1 .. 100");
+    rejects(R"({"pruners": [{"method": "best"}]})",
+            "config.pruners[0].method is \"best\"; expected one of action_frequency, action_value");
+    rejects(R"({"clusterers": [{"kind": "agglomerative", "n_clusters": 5, "distance_threshold": 1}]})",
+            "are both set");
+    rejects(R"({"clusterers": [{"kind": "kmeans", "linkage": "single"}]})", "config.clusterers[0].linkage is not a field here");
+    rejects(R"({"demonstrators": [{"noise": {"kind": "indecisive", "regions": 0}}]})",
+            "config.demonstrators[0].noise.regions is 0");
+    rejects(R"({"learner": {"kind": "bc", "total_steps": 5}})", "config.learner.total_steps is not a field here");
+    rejects(R"({"learner": {"kind": "sqil", "hidden": []}})", "config.learner.hidden is []");
+    rejects(R"({"seeds": 0})", "config.seeds is 0; expected a count 1 .. 10000 or a list of seeds");
+    rejects(R"({"demonstrators": []})", "config.demonstrators is []; expected a non-empty list");
+    rejects(R"({"evaluation": {"episodes": "ten"}})", "config.evaluation.episodes is \"ten\"");
+}
+
+}  // namespace
+}  // namespace pidail

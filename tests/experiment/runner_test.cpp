@@ -1,0 +1,101 @@
+// The experiment runner and its reports on a small CartPole experiment:
+// every planned run happens, pruned runs are paired with the seed's
+// baseline, the statistics match a hand computation from the runs, the
+// results folder holds what it should, and a cancel keeps what finished.
+#include "experiment/runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "experiment/report.hpp"
+
+namespace pidail {
+namespace {
+
+ExperimentConfig small() {
+    return parse_experiment_config(R"({
+        "demonstrators": [{"episodes": 4, "noise": {"kind": "indecisive", "epsilon": 0.8}}],
+        "clusterers": [{"kind": "kmeans", "k": 20}, {"kind": "agglomerative", "n_clusters": 20}],
+        "pruners": [{"method": "group_dispersion"}, {"method": "action_frequency", "percentile": 70}],
+        "learner": {"kind": "bc", "epochs": 2},
+        "seeds": 3,
+        "evaluation": {"episodes": 2, "final_episodes": 3}})",
+                                   "small");
+}
+
+TEST(ExperimentRunner, RunsEverySettingPairedWithItsSeedsBaseline) {
+    const ExperimentResults r = run_experiment(small(), Progress());
+    ASSERT_TRUE(r.complete);
+    ASSERT_EQ(r.planned, 3 * (1 + 2 * 2));
+    ASSERT_EQ(static_cast<int64_t>(r.runs.size()), r.planned);
+    for (const RunRecord& run : r.runs) {
+        EXPECT_EQ(run.curve.steps, (std::vector<int64_t>{1, 2}));  // BC: an evaluation per epoch
+        EXPECT_TRUE(std::isfinite(run.final_return));
+        EXPECT_GE(run.best_return, *std::min_element(run.curve.mean_returns.begin(), run.curve.mean_returns.end()));
+        if (run.baseline()) {
+            EXPECT_EQ(run.kept, run.transitions);
+        } else {
+            EXPECT_LE(run.kept, run.transitions);
+            EXPECT_GT(run.quality.true_pos + run.quality.false_pos + run.quality.true_neg + run.quality.false_neg, 0);
+        }
+    }
+    // The summary's paired difference, by hand for one setting.
+    const std::vector<SettingSummary> s = summarise(r);
+    ASSERT_EQ(s.size(), 4u);
+    std::vector<double> diffs;
+    for (const RunRecord& run : r.runs) {
+        if (run.clusterer != s[1].clusterer || run.pruner != s[1].pruner) continue;
+        for (const RunRecord& base : r.runs) {
+            if (base.baseline() && base.seed == run.seed) diffs.push_back(run.final_return - base.final_return);
+        }
+    }
+    ASSERT_EQ(diffs.size(), 3u);
+    const double mean = (diffs[0] + diffs[1] + diffs[2]) / 3.0;
+    double ss = 0.0;
+    for (const double d : diffs) ss += (d - mean) * (d - mean);
+    EXPECT_NEAR(s[1].final_difference.mean, mean, 1e-9);
+    EXPECT_NEAR(s[1].final_difference.se, std::sqrt(ss / 2.0) / std::sqrt(3.0), 1e-9);
+    EXPECT_FALSE(s[1].verdict.empty());
+
+    const std::string dir = ::testing::TempDir() + "pidail-experiment-test";
+    write_experiment_outputs(r, dir);
+    for (const char* file : {"config.json", "runs.csv", "curves.csv", "results.json", "summary.md"}) {
+        std::ifstream in(dir + "/" + file);
+        EXPECT_TRUE(in.good()) << file;
+    }
+    std::ifstream runs(dir + "/runs.csv");
+    int lines = 0;
+    for (std::string line; std::getline(runs, line);) ++lines;
+    EXPECT_EQ(lines, 1 + 15);
+    std::stringstream md;
+    md << std::ifstream(dir + "/summary.md").rdbuf();
+    EXPECT_NE(md.str().find("| k-means k=20 | action_frequency |"), std::string::npos);
+}
+
+TEST(ExperimentRunner, ACancelKeepsTheRunsThatFinished) {
+    int reports = 0;
+    int finished_seen = 0;
+    const Progress stop_soon([&](const ProgressReport& p) {
+        finished_seen = static_cast<int>(p.done);
+        return ++reports < 8 || p.done < 2;
+    });
+    const ExperimentResults r = run_experiment(small(), stop_soon);
+    EXPECT_FALSE(r.complete);
+    EXPECT_GE(r.runs.size(), 2u);
+    EXPECT_LT(static_cast<int64_t>(r.runs.size()), r.planned);
+    EXPECT_EQ(static_cast<int>(r.runs.size()), finished_seen);
+}
+
+TEST(MeanSe, SampleStandardErrorAndOneValue) {
+    const MeanSe m = mean_se({1.0, 2.0, 6.0});
+    EXPECT_DOUBLE_EQ(m.mean, 3.0);
+    EXPECT_NEAR(m.se, std::sqrt(7.0) / std::sqrt(3.0), 1e-12);  // sample variance (4 + 1 + 9) / 2
+    EXPECT_EQ(mean_se({5.0}).se, 0.0);
+    EXPECT_TRUE(std::isnan(mean_se({}).mean));
+}
+
+}  // namespace
+}  // namespace pidail
