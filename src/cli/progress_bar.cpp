@@ -1,5 +1,6 @@
 #include "cli/progress_bar.hpp"
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 
@@ -16,7 +17,7 @@ extern "C" void on_interrupt(int) {
 
 std::string duration(double seconds) {
     char buf[32];
-    const auto s = static_cast<long long>(seconds + 0.5);
+    const long long s = std::llround(seconds);
     if (s >= 3600) {
         std::snprintf(buf, sizeof buf, "%lldh%02lldm", s / 3600, (s / 60) % 60);
     } else {

@@ -204,16 +204,19 @@ ClustererConfig read_clusterer(const json& j, const std::string& path) {
     return c;
 }
 
-const std::map<std::string, PruneMethod> kMethods{{"group_dispersion", PruneMethod::group_dispersion},
-                                                  {"outcome_dispersion", PruneMethod::outcome_dispersion},
-                                                  {"action_value", PruneMethod::action_value},
-                                                  {"action_frequency", PruneMethod::action_frequency}};
+const std::map<std::string, PruneMethod>& prune_methods() {
+    static const std::map<std::string, PruneMethod> methods{{"group_dispersion", PruneMethod::group_dispersion},
+                                                            {"outcome_dispersion", PruneMethod::outcome_dispersion},
+                                                            {"action_value", PruneMethod::action_value},
+                                                            {"action_frequency", PruneMethod::action_frequency}};
+    return methods;
+}
 
 PrunerConfig read_pruner(const json& j, const std::string& path) {
     PrunerConfig p;
     Fields f(j, path);
     f.text("name", p.name);
-    f.choice<PruneMethod>("method", p.options.method, kMethods);
+    f.choice<PruneMethod>("method", p.options.method, prune_methods());
     f.choice<Dispersion>("measure", p.options.measure,
                          {{"variance", Dispersion::variance}, {"entropy", Dispersion::entropy}});
     f.number("percentile", p.options.percentile, -1.0, 100.0);
@@ -232,7 +235,7 @@ PrunerConfig read_pruner(const json& j, const std::string& path) {
         f.integer("fitted_q_steps", p.fitted_q_steps, 1, int64_t{1} << 40);
     }
     if (p.name.empty()) {
-        for (const auto& [name, method] : kMethods) {
+        for (const auto& [name, method] : prune_methods()) {
             if (method == p.options.method) p.name = name;
         }
     }
@@ -376,7 +379,7 @@ std::string experiment_config_json(const ExperimentConfig& c) {
                {"gamma", p.options.gamma},
                {"gate_percentile", p.options.gate_percentile},
                {"value_source", p.fitted_q_steps > 0 ? "fitted_q" : "returns"}};
-        for (const auto& [name, method] : kMethods) {
+        for (const auto& [name, method] : prune_methods()) {
             if (method == p.options.method) o["method"] = name;
         }
         if (p.fitted_q_steps > 0) o["fitted_q_steps"] = p.fitted_q_steps;

@@ -134,7 +134,7 @@ private:
         }
         learner_.gather_next(buffer_, slots_, next1_);
         learner_.gather_next(buffer_, last_, next_n_);
-        next_.resize(next1_.rows(), 2 * b);
+        next_.resize(next1_.rows(), 2 * static_cast<Eigen::Index>(b));
         next_ << next1_, next_n_;
         const QLearner::Matrix q_online_next = learner_.online().forward(next_);
         const QLearner::Matrix& q_target_next = learner_.target().forward(next_);

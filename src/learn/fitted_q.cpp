@@ -16,11 +16,11 @@ namespace {
 
 constexpr int32_t kBatch = 64;
 constexpr int64_t kTargetUpdate = 500;
-const std::vector<int32_t> kHidden{64, 64};
+constexpr int32_t kWidth = 64;  // two hidden layers of this many ReLU units
 
 std::vector<double> discrete_values(const Dataset& ds, const FittedQOptions& o, const char* name) {
     DqfdOptions d;
-    d.hidden = kHidden;
+    d.hidden = {kWidth, kWidth};
     d.dueling = false;
     d.pretrain_steps = o.steps;
     d.batch_size = kBatch;
@@ -127,12 +127,7 @@ private:
         a.max_grad_norm = 10.0;
         return a;
     }
-    std::vector<int32_t> sizes() const {
-        std::vector<int32_t> s{obs_dim_ + act_dim_};
-        s.insert(s.end(), kHidden.begin(), kHidden.end());
-        s.push_back(1);
-        return s;
-    }
+    std::vector<int32_t> sizes() const { return {obs_dim_ + act_dim_, kWidth, kWidth, 1}; }
     const float* action_of(int64_t row) const {
         return &ds_.columns().continuous_actions[static_cast<size_t>(row * act_dim_)];
     }

@@ -70,7 +70,8 @@ void check_options(const TabularOptions& o, const char* name) {
     if (o.q_steps < 0) fail(ErrorKind::invalid_argument, name, ".q_steps is ", o.q_steps, "; expected >= 0");
 }
 
-std::shared_ptr<const Discretizer> discretizer(const Dataset& demos, std::shared_ptr<const Clustering> clustering,
+std::shared_ptr<const Discretizer> discretizer(const Dataset& demos,
+                                               const std::shared_ptr<const Clustering>& clustering,
                                                const TabularOptions& o, const char* name) {
     const int32_t d = demos.shape().obs_dim;
     if (o.grid_bins > 0) {

@@ -54,7 +54,7 @@ inline __attribute__((always_inline)) void power_of_two(f8* out, const i8& n) {
 inline __attribute__((always_inline)) void exp16(f8* v) {
     f8 y = *v;
     select(&y, y < -88.0f, f8{} - 88.0f, y);
-    Reduced red;
+    Reduced red{};
     reduce(&red, y);
     f8 scale;
     power_of_two(&scale, red.n);
@@ -86,7 +86,7 @@ inline __attribute__((always_inline)) void tanh16(f8* v) {
     f8 ax;
     std::memcpy(&ax, &abs_bits, sizeof ax);
     select(&ax, ax > 9.5f, f8{} + 9.5f, ax);
-    Reduced red;
+    Reduced red{};
     reduce(&red, -2.0f * ax);
     f8 scale;
     power_of_two(&scale, red.n);
@@ -183,17 +183,18 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
                                                                                             float* out) {
     // Each row's sum runs over the columns in order (the same bits in
     // every clone); four vectors of rows at a time hide the adds' latency.
+    constexpr int64_t kLanes64 = kLanes;
     int64_t i = 0;
-    for (; i + 4 * kLanes <= rows; i += 4 * kLanes) {
+    for (; i + 4 * kLanes64 <= rows; i += 4 * kLanes64) {
         f8 acc[4] = {};
         for (int64_t j = 0; j < cols; ++j) {
-            for (int q = 0; q < 4; ++q) {
+            for (int64_t q = 0; q < 4; ++q) {
                 f8 v;
-                simd::load(&v, m + j * rows + i + q * kLanes);
+                simd::load(&v, m + j * rows + i + q * kLanes64);
                 acc[q] += v;
             }
         }
-        for (int q = 0; q < 4; ++q) simd::store(out + i + q * kLanes, acc[q]);
+        for (int64_t q = 0; q < 4; ++q) simd::store(out + i + q * kLanes64, acc[q]);
     }
     for (; i + kLanes <= rows; i += kLanes) {
         f8 acc = {};
