@@ -6,6 +6,7 @@ seeds with a band of one standard error. Writes DIR/plots/<setting>.png and DIR/
 usage: plot_experiment.py DIR
 """
 import csv
+import json
 import os
 import re
 import sys
@@ -70,7 +71,13 @@ def main(argv):
     if not settings:
         print("no pruned runs to plot", file=sys.stderr)
         return 1
-    xlabel = "epoch or environment step"
+    xlabel = "epoch"
+    try:
+        with open(os.path.join(folder, "config.json")) as f:
+            if json.load(f)["learner"]["kind"] != "bc":
+                xlabel = "environment steps"
+    except (OSError, KeyError, ValueError):
+        xlabel = "epoch or environment step"
     out = os.path.join(folder, "plots")
     os.makedirs(out, exist_ok=True)
     for setting in settings:
