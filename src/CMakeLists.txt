@@ -105,6 +105,7 @@ add_library(pidail SHARED
   capi/barrier.cpp
   capi/base_api.cpp
   capi/callback_env.cpp
+  capi/callback_policy.cpp
   capi/cluster_api.cpp
   capi/cluster_options.cpp
   capi/prune_api.cpp

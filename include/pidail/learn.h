@@ -94,6 +94,32 @@ PIDAIL_API pidail_status pidail_policy_load(const char* path, pidail_policy** ou
 /** Release a policy; NULL is a no-op. */
 PIDAIL_API void pidail_policy_free(pidail_policy* p);
 
+/** A host's policy: what pidail_policy_create_custom() needs. */
+typedef struct pidail_policy_callbacks {
+    uint32_t struct_size;      /**< sizeof(pidail_policy_callbacks), set by the caller */
+    int32_t obs_dim;           /**< observation values the policy reads, 1 .. 2^20 */
+    pidail_space action_space; /**< copied at creation, bounds included */
+    /** Write the action for `obs` (obs_dim floats) into action_out (the space's size floats; discrete:
+        the index as a float); return ::PIDAIL_OK or an error status. May be called from several
+        threads at once only if the host's code allows it. */
+    pidail_status (*act)(void* user_data, const float* obs, float* action_out);
+    void (*destroy)(void* user_data); /**< called by pidail_policy_free(); may be NULL */
+    void* user_data;                  /**< passed to every callback */
+} pidail_policy_callbacks;
+
+/**
+ * Wrap a host's policy (a human interface, a game's AI, another library's
+ * agent) so that pidail_collect(), pidail_evaluate() and the rest can use it
+ * like a built-in one. A callback's error status comes back from the call
+ * that ran it, with a message naming the callback; a discrete action that is
+ * not an index of the space, or a non-finite box action, is ::PIDAIL_EINVAL.
+ * It cannot be saved (::PIDAIL_EUNSUPPORTED): it lives in the host.
+ *
+ * @param callbacks the spaces and callbacks; act is required
+ * @param out       receives the policy on success (on failure destroy is not called)
+ */
+PIDAIL_API pidail_status pidail_policy_create_custom(const pidail_policy_callbacks* callbacks, pidail_policy** out);
+
 /** Hidden-layer activation of a network. */
 typedef enum pidail_activation {
     PIDAIL_ACTIVATION_TANH = 0, /**< tanh (SB3's and imitation's default) */

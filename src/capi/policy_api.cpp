@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "capi/barrier.hpp"
+#include "capi/callback_policy.hpp"
 #include "capi/handles.hpp"
 #include "capi/outputs.hpp"
 #include "cluster/points.hpp"
@@ -112,6 +113,22 @@ PIDAIL_API pidail_status pidail_policy_load(const char* path, pidail_policy** ou
 
 PIDAIL_API void pidail_policy_free(pidail_policy* p) {
     delete p;
+}
+
+PIDAIL_API pidail_status pidail_policy_create_custom(const pidail_policy_callbacks* callbacks, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(callbacks, "callbacks");
+        require_non_null(out, "out");
+        if (callbacks->struct_size != sizeof(pidail_policy_callbacks)) {
+            fail(ErrorKind::bad_def, "callbacks->struct_size is ", callbacks->struct_size,
+                 "; set it to sizeof(pidail_policy_callbacks) (", sizeof(pidail_policy_callbacks), ")");
+        }
+        // The handle first: once the CallbackPolicy exists, freeing it calls
+        // the host's destroy, which a failed call must not do.
+        auto handle = std::make_unique<pidail_policy>(nullptr);
+        handle->value = std::make_unique<pidail::capi::CallbackPolicy>(*callbacks);
+        *out = handle.release();
+    });
 }
 
 }  // extern "C"

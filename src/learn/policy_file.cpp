@@ -303,8 +303,8 @@ void save_policy(const Policy& policy, const std::string& path) {
     if (const auto* mlp = dynamic_cast<const MlpPolicy*>(&policy)) return save_mlp(*mlp, path);
     if (const auto* table = dynamic_cast<const TabularPolicy*>(&policy)) return save_tabular(*table, path);
     fail(ErrorKind::unsupported,
-         "a built-in expert is not saved: it is made again by name with pidail_expert_make; trained networks and "
-         "tabular policies are");
+         "only trained networks and tabular policies are saved: a built-in expert is made again by name with "
+         "pidail_expert_make, and a host's policy lives in the host");
 }
 
 std::unique_ptr<Policy> load_policy(const std::string& path, const LoadOptions& options) {

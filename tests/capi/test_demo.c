@@ -190,10 +190,85 @@ static void test_noise_models(void) {
     pidail_env_free(lander);
 }
 
+/* A host's CartPole policy: push toward the side the pole falls to. Counts
+   its calls and its destroy. */
+typedef struct {
+    int calls;
+    int destroyed;
+    int misbehave; /* 1: an error status, 2: an action out of range */
+} host_policy;
+
+static pidail_status host_act(void* user_data, const float* obs, float* action_out) {
+    host_policy* h = (host_policy*)user_data;
+    ++h->calls;
+    if (h->misbehave == 1) return PIDAIL_EINVAL;
+    action_out[0] = h->misbehave == 2 ? 2.0f : (obs[2] + 0.5f * obs[3] > 0.0f ? 1.0f : 0.0f);
+    return PIDAIL_OK;
+}
+
+static void host_destroy(void* user_data) {
+    ((host_policy*)user_data)->destroyed += 1;
+}
+
+static void test_host_policy(void) {
+    host_policy h;
+    pidail_policy_callbacks cb;
+    pidail_policy* p = NULL;
+    pidail_env* env = NULL;
+    pidail_dataset* ds = NULL;
+    pidail_eval_result r;
+    pidail_noise_def noise;
+    memset(&h, 0, sizeof h);
+    memset(&cb, 0, sizeof cb);
+    cb.struct_size = sizeof cb;
+    cb.obs_dim = 4;
+    cb.action_space.struct_size = sizeof cb.action_space;
+    cb.action_space.kind = PIDAIL_SPACE_DISCRETE;
+    cb.action_space.n = 2;
+    cb.action_space.dim = 1;
+    cb.act = host_act;
+    cb.destroy = host_destroy;
+    cb.user_data = &h;
+    REQUIRE_STATUS(pidail_env_make("CartPole-v1", NULL, &env), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_policy_create_custom(&cb, &p), PIDAIL_OK);
+    memset(&r, 0, sizeof r);
+    r.struct_size = sizeof r;
+    REQUIRE_STATUS(pidail_evaluate(p, env, 5, 0, &r), PIDAIL_OK);
+    CHECK(r.mean_return > 100.0); /* the rule balances for a while; random play lasts about 22 steps */
+    REQUIRE_STATUS(PIDAIL_NOISE_DEF_INIT(&noise), PIDAIL_OK);
+    noise.kind = PIDAIL_NOISE_EPSILON;
+    noise.epsilon = 0.2;
+    REQUIRE_STATUS(pidail_collect(env, p, &noise, 3, 0, 7, &ds), PIDAIL_OK);
+    CHECK(h.calls > 300);
+    CHECK_STATUS(pidail_policy_save(p, "/tmp/pidail-host-policy.npz"), PIDAIL_EUNSUPPORTED);
+    CHECK_MESSAGE_HAS("a host's policy lives in the host");
+    h.misbehave = 1;
+    CHECK_STATUS(pidail_evaluate(p, env, 1, 0, &r), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("the policy's act callback returned");
+    h.misbehave = 2;
+    CHECK_STATUS(pidail_evaluate(p, env, 1, 0, &r), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("wrote action 2; expected an index 0 .. 1");
+    pidail_policy_free(p);
+    CHECK(h.destroyed == 1);
+
+    cb.act = NULL;
+    p = SENTINEL(pidail_policy);
+    CHECK_STATUS(pidail_policy_create_custom(&cb, &p), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("callbacks->act is NULL");
+    cb.act = host_act;
+    cb.struct_size = 8;
+    CHECK_STATUS(pidail_policy_create_custom(&cb, &p), PIDAIL_EDEF);
+    CHECK(p == SENTINEL(pidail_policy));
+    CHECK(h.destroyed == 1); /* failed creations never call destroy */
+    pidail_dataset_free(ds);
+    pidail_env_free(env);
+}
+
 int main(void) {
     RUN(test_expert_policy);
     RUN(test_collect_and_prune);
     RUN(test_mismatched_policy);
     RUN(test_noise_models);
+    RUN(test_host_policy);
     return check_summary();
 }
