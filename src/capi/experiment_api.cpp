@@ -15,7 +15,8 @@ extern "C" {
 PIDAIL_API pidail_status pidail_experiment_check(const char* config_json, const char* source) {
     return guarded(__func__, [&] {
         require_non_null(config_json, "config_json");
-        (void)pidail::parse_experiment_config(config_json, source != nullptr ? source : "config");
+        pidail::validate_experiment(
+            pidail::parse_experiment_config(config_json, source != nullptr ? source : "config"));
     });
 }
 

@@ -32,17 +32,42 @@ constexpr uint64_t kDemonstratorStride = 100003;
 // The final evaluation's episodes are not the curve's.
 constexpr uint64_t kFinalEvalOffset = 1000000;
 
+const char* options_of(const ExperimentConfig& c) {
+    return c.env_options.empty() ? nullptr : c.env_options.c_str();
+}
+
+// Runs `make`, prefixing any error's message with the configuration field it concerns.
+template <class Make>
+auto with_field(const std::string& field, const Make& make) {
+    try {
+        return make();
+    } catch (const Error& e) {
+        fail(e.kind(), field, ": ", e.what());
+    }
+}
+
+std::unique_ptr<Env> env_of(const ExperimentConfig& c) {
+    return with_field("config.env", [&] { return make_env(c.env_id, options_of(c)); });
+}
+
 class Experiment {
 public:
     Experiment(const ExperimentConfig& c, const Progress& progress)
-        : c_(c),
-          outer_(progress),
-          env_(make_env(c.env_id, c.env_options.empty() ? nullptr : c.env_options.c_str())),
-          eval_env_(make_env(c.env_id, c.env_options.empty() ? nullptr : c.env_options.c_str())) {
-        for (const DemonstratorConfig& d : c.demonstrators) {
-            policies_.push_back(d.policy == "expert"
-                                    ? make_expert(c.env_id, c.env_options.empty() ? nullptr : c.env_options.c_str())
-                                    : load_policy(d.policy));
+        : c_(c), outer_(progress), env_(env_of(c)), eval_env_(env_of(c)) {
+        for (size_t i = 0; i < c.demonstrators.size(); ++i) {
+            const std::string field = "config.demonstrators[" + std::to_string(i) + "]";
+            const DemonstratorConfig& d = c.demonstrators[i];
+            policies_.push_back(with_field(field + ".policy", [&] {
+                return d.policy == "expert" ? make_expert(c.env_id, options_of(c)) : load_policy(d.policy);
+            }));
+            with_field(field + ".noise", [&] {
+                check_noise(d.noise, env_->action_space(), "noise");
+                return 0;
+            });
+            with_field(field + ".policy", [&] {
+                check_policy_fits(*policies_.back(), *env_);
+                return 0;
+            });
         }
         r_.config = c;
         r_.planned = static_cast<int64_t>(c.seeds.size() * (1 + c.clusterers.size() * c.pruners.size()));
@@ -73,8 +98,9 @@ private:
             NoiseOptions noise = d.noise;
             noise.seed = d.noise.seed + seed;
             const uint64_t first = d.seed + seed * kSeedStride + i * kDemonstratorStride;
+            const std::string name = "config.demonstrators[" + std::to_string(i) + "].noise";
             return collect(*env_, *policies_[i], noise, d.episodes, first, static_cast<int32_t>(i), Progress(),
-                           "demonstrators[].noise");
+                           name.c_str());
         };
         Dataset all = one(0);
         for (size_t i = 1; i < c_.demonstrators.size(); ++i) all.append(one(i));
@@ -203,6 +229,10 @@ private:
 };
 
 }  // namespace
+
+void validate_experiment(const ExperimentConfig& config) {
+    const Experiment check(config, Progress());
+}
 
 ExperimentResults run_experiment(const ExperimentConfig& config, const Progress& progress) {
     Experiment e(config, progress);

@@ -45,4 +45,9 @@ struct ExperimentResults {
 // progress is abandoned, and the results so far come back (complete false).
 ExperimentResults run_experiment(const ExperimentConfig& config, const Progress& progress);
 
+// What can be checked before running: the environment exists, the
+// demonstrators' policies load and fit it, their noise suits its actions.
+// Errors name the configuration field ("config.env: ...").
+void validate_experiment(const ExperimentConfig& config);
+
 }  // namespace pidail

@@ -65,12 +65,13 @@ TEST(ExperimentConfig, BadFieldsNameTheirPath) {
     rejects("{", "'bad.json' is not valid JSON");
     rejects("[]", "config is []; expected an object");
     rejects(R"({"seed": 3})", "config.seed is not a field here");
-    rejects(R"({"pruners": [{}, {"percentile": 120}]})", "config.pruners[1].percentile is 120; expected a number -1 .. 100");
+    rejects(R"({"pruners": [{}, {"percentile": 120}]})",
+            "config.pruners[1].percentile is 120; expected a number -1 .. 100");
     rejects(R"({"pruners": [{"method": "best"}]})",
             "config.pruners[0].method is \"best\"; expected one of action_frequency, action_value");
-    rejects(R"({"clusterers": [{"kind": "agglomerative", "n_clusters": 5, "distance_threshold": 1}]})",
-            "are both set");
-    rejects(R"({"clusterers": [{"kind": "kmeans", "linkage": "single"}]})", "config.clusterers[0].linkage is not a field here");
+    rejects(R"({"clusterers": [{"kind": "agglomerative", "n_clusters": 5, "distance_threshold": 1}]})", "are both set");
+    rejects(R"({"clusterers": [{"kind": "kmeans", "linkage": "single"}]})",
+            "config.clusterers[0].linkage is not a field here");
     rejects(R"({"demonstrators": [{"noise": {"kind": "indecisive", "regions": 0}}]})",
             "config.demonstrators[0].noise.regions is 0");
     rejects(R"({"learner": {"kind": "bc", "total_steps": 5}})", "config.learner.total_steps is not a field here");

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../data/expect_pidail_error.hpp"
 #include "experiment/report.hpp"
 
 namespace pidail {
@@ -87,6 +88,18 @@ TEST(ExperimentRunner, ACancelKeepsTheRunsThatFinished) {
     EXPECT_GE(r.runs.size(), 2u);
     EXPECT_LT(static_cast<int64_t>(r.runs.size()), r.planned);
     EXPECT_EQ(static_cast<int>(r.runs.size()), finished_seen);
+}
+
+TEST(ExperimentRunner, WhatCannotRunIsFoundBeforeRunningWithItsField) {
+    auto rejects = [](const char* text, ErrorKind kind, const char* message) {
+        EXPECT_PIDAIL_ERROR(kind, message, validate_experiment(parse_experiment_config(text, "bad")));
+    };
+    rejects(R"({"env": {"id": "Pong-v5"}})", ErrorKind::not_found, "config.env: ");
+    rejects(R"({"demonstrators": [{"noise": {"kind": "gaussian"}}]})", ErrorKind::invalid_argument,
+            "config.demonstrators[0].noise: noise.kind is Gaussian noise, which needs continuous actions");
+    rejects(R"({"demonstrators": [{"policy": "/tmp/pidail-no-such-policy.npz"}]})", ErrorKind::not_found,
+            "config.demonstrators[0].policy: ");
+    validate_experiment(small());
 }
 
 TEST(MeanSe, SampleStandardErrorAndOneValue) {
