@@ -8,6 +8,10 @@ install(TARGETS pidail EXPORT pidailTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS pidail_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The plotting scripts `pidail experiment` and `pidail demo` run (found there
+# when the program is not run from a build tree).
+install(PROGRAMS scripts/plot_experiment.py scripts/plot_sweep.py scripts/plot_learning_curves.py
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/pidail)
 install(DIRECTORY include/pidail DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 
 install(EXPORT pidailTargets NAMESPACE pidail:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pidail)
