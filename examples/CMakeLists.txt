@@ -54,3 +54,19 @@ if(PIDAIL_BUILD_TESTS)
   set_tests_properties(examples.learn_with_demonstrations PROPERTIES PASS_REGULAR_EXPRESSION
     "final policy over 100 episodes: (2[0-9][0-9]|3[0-9][0-9]|4[0-9][0-9]|500)[.]")
 endif()
+
+# The dlopen host links nothing of pidail: it loads the library at run time.
+add_executable(dlopen_host dlopen_host/dlopen_host.c)
+target_include_directories(dlopen_host PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(dlopen_host PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(dlopen_host PRIVATE -Wall -Wextra -pedantic -Werror)
+if(PIDAIL_BUILD_TESTS)
+  # Right of x = 0.5 the host's demonstrator dithers: the most dispersed groups
+  # are there, so pruning removes nearly every deviated step.
+  add_test(NAME examples.dlopen_host COMMAND dlopen_host $<TARGET_FILE:pidail>)
+  set_tests_properties(examples.dlopen_host PROPERTIES PASS_REGULAR_EXPRESSION
+    "loaded .*ABI [0-9]+.*kept [0-9]+ of [0-9]+ transitions; of the deviated steps, recall (0[.]9[0-9]|1[.]00), precision 0[.][4-9][0-9]")
+  # It must really link nothing of pidail.
+  add_test(NAME examples.dlopen_host_links_nothing
+    COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:dlopen_host> -P ${CMAKE_CURRENT_SOURCE_DIR}/dlopen_host/check_no_pidail.cmake)
+endif()
