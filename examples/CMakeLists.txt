@@ -70,3 +70,23 @@ if(PIDAIL_BUILD_TESTS)
   add_test(NAME examples.dlopen_host_links_nothing
     COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:dlopen_host> -P ${CMAKE_CURRENT_SOURCE_DIR}/dlopen_host/check_no_pidail.cmake)
 endif()
+
+add_executable(quickstart c/quickstart.c)
+target_link_libraries(quickstart PRIVATE pidail)
+target_compile_options(quickstart PRIVATE -Wall -Wextra -pedantic -Werror)
+if(PIDAIL_BUILD_TESTS)
+  add_test(NAME examples.quickstart COMMAND quickstart 0)
+  set_tests_properties(examples.quickstart PROPERTIES PASS_REGULAR_EXPRESSION
+    "all +[0-9]+ +[0-9.]+ \\+- +[0-9.]+.*pruned +[0-9]+ +[0-9.]+ \\+- +[0-9.]+.*precision 0[.][0-9]+, recall 0[.][0-9]+")
+endif()
+
+add_executable(host_environment c/host_environment.c)
+target_link_libraries(host_environment PRIVATE pidail)
+target_compile_options(host_environment PRIVATE -Wall -Wextra -pedantic -Werror)
+if(PIDAIL_BUILD_TESTS)
+  # The host's demonstrator means "left" everywhere: the pruned clone walks
+  # to the goal in every episode.
+  add_test(NAME examples.host_environment COMMAND host_environment)
+  set_tests_properties(examples.host_environment PROPERTIES PASS_REGULAR_EXPRESSION
+    "action frequency kept [0-9]+ \\(removed: precision (0[.]9[0-9]|1[.]00).*, 1[.]00 from the pruned demonstrations")
+endif()
