@@ -50,7 +50,9 @@ int run_experiment_file(const std::string& config_path, const std::string& text,
         pidail_experiment_run(text.c_str(), config_path.c_str(), out_dir.c_str(), on_progress, &bar);
     bar.finish();
     if (s != PIDAIL_OK && s != PIDAIL_ECANCELLED) return report_failure("experiment", s);
-    if (s == PIDAIL_ECANCELLED) std::printf("Stopped: %s\n\n", pidail_last_error_message());
+    if (s == PIDAIL_ECANCELLED) {
+        std::printf("Stopped%s: %s\n\n", interrupt_requested() ? " by Ctrl-C" : "", pidail_last_error_message());
+    }
     std::ifstream summary(out_dir + "/summary.md");
     std::stringstream md;
     md << summary.rdbuf();

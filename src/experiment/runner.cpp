@@ -221,7 +221,7 @@ private:
     }
 
     const ExperimentConfig& c_;
-    const Progress& outer_;
+    Progress outer_;  // a copy: validate_experiment passes a temporary
     std::unique_ptr<Env> env_;
     std::unique_ptr<Env> eval_env_;
     std::vector<std::unique_ptr<Policy>> policies_;

@@ -2,8 +2,9 @@
 // and interaction: DQfD (Hester et al. 2018) on a double-DQN core with
 // optional dueling head, prioritised replay and n-step returns, which with
 // no demonstrations is plain DQN; and SQIL (Reddy et al. 2020) as real soft
-// Q-learning. Both train on one environment, built-in or a host's, and
-// hand back the greedy policy as a network policy.
+// Q-learning. Both train on one environment, built-in or a host's, or on
+// every copy of a vector env, and hand back the greedy policy as a network
+// policy.
 #pragma once
 
 #include <cstdint>
