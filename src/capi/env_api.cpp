@@ -135,10 +135,7 @@ PIDAIL_API pidail_status pidail_env_create_custom(const pidail_env_callbacks* ca
     return guarded(__func__, [&] {
         require_non_null(callbacks, "callbacks");
         require_non_null(out, "out");
-        if (callbacks->struct_size != sizeof(pidail_env_callbacks)) {
-            fail(ErrorKind::bad_def, "callbacks->struct_size is ", callbacks->struct_size,
-                 "; set it to sizeof(pidail_env_callbacks) (", sizeof(pidail_env_callbacks), ")");
-        }
+        pidail::capi::check_struct_size(callbacks, "callbacks", "pidail_env_callbacks");
         // The handle first: once the CallbackEnv exists, freeing it calls
         // the host's destroy, which a failed call must not do.
         auto handle = std::make_unique<pidail_env>(nullptr);

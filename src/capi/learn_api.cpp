@@ -14,6 +14,20 @@
 
 namespace pidail::capi {
 
+// The network and evaluation fields every learner def shares.
+template <class Def, class Options>
+void fill_network_and_eval(Def& d, const Options& o) {
+    d.network.n_hidden = static_cast<int32_t>(o.hidden.size());
+    for (size_t i = 0; i < o.hidden.size(); ++i) d.network.hidden[i] = o.hidden[i];
+    d.network.activation = o.activation == Activation::tanh ? PIDAIL_ACTIVATION_TANH : PIDAIL_ACTIVATION_RELU;
+    d.eval.env = nullptr;
+    d.eval.episodes = o.eval_episodes;
+    d.eval.every = o.eval_every;
+    d.eval.seed = o.eval_seed;
+    d.progress = nullptr;
+    d.user_data = nullptr;
+}
+
 template <>
 struct DefTraits<pidail_bc_def> {
     static constexpr const char* name = "pidail_bc_def";
@@ -22,9 +36,7 @@ struct DefTraits<pidail_bc_def> {
         const BcOptions o;
         pidail_bc_def d{};
         d.struct_size = sizeof d;
-        d.network.n_hidden = static_cast<int32_t>(o.hidden.size());
-        for (size_t i = 0; i < o.hidden.size(); ++i) d.network.hidden[i] = o.hidden[i];
-        d.network.activation = PIDAIL_ACTIVATION_TANH;
+        fill_network_and_eval(d, o);
         d.epochs = o.epochs;
         d.batch_size = o.batch_size;
         d.learning_rate = o.learning_rate;
@@ -32,12 +44,6 @@ struct DefTraits<pidail_bc_def> {
         d.l2_weight = o.l2_weight;
         d.normalize_observations = o.normalize_observations;
         d.seed = o.seed;
-        d.eval.env = nullptr;
-        d.eval.episodes = o.eval_episodes;
-        d.eval.every = o.eval_every;
-        d.eval.seed = o.eval_seed;
-        d.progress = nullptr;
-        d.user_data = nullptr;
         d.max_grad_norm = o.max_grad_norm;
         return d;
     }
@@ -62,20 +68,6 @@ struct DefTraits<pidail_tabular_def> {
         return d;
     }
 };
-
-// The network and evaluation fields every learner def shares.
-template <class Def, class Options>
-void fill_network_and_eval(Def& d, const Options& o) {
-    d.network.n_hidden = static_cast<int32_t>(o.hidden.size());
-    for (size_t i = 0; i < o.hidden.size(); ++i) d.network.hidden[i] = o.hidden[i];
-    d.network.activation = o.activation == Activation::tanh ? PIDAIL_ACTIVATION_TANH : PIDAIL_ACTIVATION_RELU;
-    d.eval.env = nullptr;
-    d.eval.episodes = o.eval_episodes;
-    d.eval.every = o.eval_every;
-    d.eval.seed = o.eval_seed;
-    d.progress = nullptr;
-    d.user_data = nullptr;
-}
 
 template <class Def>
 void fill_q_learner(Def& d, const QLearnerOptions& o) {

@@ -15,12 +15,19 @@ inline void check_capacity(size_t capacity, uint64_t needed, const char* what) {
     if (capacity < needed) fail(ErrorKind::shape, "capacity is ", capacity, " but ", what, " take ", needed);
 }
 
+// A struct the caller sized (an output, a callbacks table): its struct_size
+// must be this library's sizeof. `what` names the argument in the message.
+template <class S>
+inline void check_struct_size(const S* s, const char* what, const char* type) {
+    if (s->struct_size != sizeof(S)) {
+        fail(ErrorKind::bad_def, what, "->struct_size is ", s->struct_size, "; set it to sizeof(", type, ") (",
+             sizeof(S), ")");
+    }
+}
+
 template <class Out>
 inline void check_out_size(const Out* out, const char* type) {
-    if (out->struct_size != sizeof(Out)) {
-        fail(ErrorKind::bad_def, "out->struct_size is ", out->struct_size, "; set it to sizeof(", type, ") (",
-             sizeof(Out), ")");
-    }
+    check_struct_size(out, "out", type);
 }
 
 inline void describe(const Space& s, pidail_space* out) {

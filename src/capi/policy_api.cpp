@@ -119,10 +119,7 @@ PIDAIL_API pidail_status pidail_policy_create_custom(const pidail_policy_callbac
     return guarded(__func__, [&] {
         require_non_null(callbacks, "callbacks");
         require_non_null(out, "out");
-        if (callbacks->struct_size != sizeof(pidail_policy_callbacks)) {
-            fail(ErrorKind::bad_def, "callbacks->struct_size is ", callbacks->struct_size,
-                 "; set it to sizeof(pidail_policy_callbacks) (", sizeof(pidail_policy_callbacks), ")");
-        }
+        pidail::capi::check_struct_size(callbacks, "callbacks", "pidail_policy_callbacks");
         // The handle first: once the CallbackPolicy exists, freeing it calls
         // the host's destroy, which a failed call must not do.
         auto handle = std::make_unique<pidail_policy>(nullptr);

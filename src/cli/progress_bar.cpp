@@ -10,7 +10,7 @@ namespace {
 
 volatile std::sig_atomic_t g_interrupted = 0;
 
-extern "C" void on_interrupt(int) {
+void on_interrupt(int) {
     g_interrupted = 1;
     std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C stops at once
 }

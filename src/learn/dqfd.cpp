@@ -136,7 +136,7 @@ private:
         learner_.gather_next(buffer_, last_, next_n_);
         next_.resize(next1_.rows(), 2 * static_cast<Eigen::Index>(b));
         next_ << next1_, next_n_;
-        const QLearner::Matrix q_online_next = learner_.online().forward(next_);
+        q_online_next_ = learner_.online().forward(next_);  // kept: the online network is forwarded again below
         const QLearner::Matrix& q_target_next = learner_.target().forward(next_);
         actions_.resize(static_cast<size_t>(b));
         demo_.resize(static_cast<size_t>(b));
@@ -148,11 +148,11 @@ private:
             demo_[static_cast<size_t>(j)] = buffer_.is_demo(s) ? 1 : 0;
             const double boot1 = buffer_.terminated(s)
                                      ? 0.0
-                                     : double_q_value(q_online_next.col(j).data(), q_target_next.col(j).data(), a);
+                                     : double_q_value(q_online_next_.col(j).data(), q_target_next.col(j).data(), a);
             y1_[static_cast<size_t>(j)] = static_cast<double>(buffer_.reward(s)) + o_.gamma * boot1;
             const NStepWindow& w = windows_[static_cast<size_t>(j)];
             const double boot_n =
-                w.terminal ? 0.0 : double_q_value(q_online_next.col(b + j).data(), q_target_next.col(b + j).data(), a);
+                w.terminal ? 0.0 : double_q_value(q_online_next_.col(b + j).data(), q_target_next.col(b + j).data(), a);
             yn_[static_cast<size_t>(j)] = w.reward_sum + std::pow(o_.gamma, w.steps) * boot_n;
         }
         learner_.gather_obs(buffer_, slots_, obs_);
@@ -190,7 +190,7 @@ private:
     std::vector<int32_t> actions_;
     std::vector<uint8_t> demo_;
     std::vector<double> y1_, yn_, abs_td_;
-    QLearner::Matrix obs_, next1_, next_n_, next_, d_q_;
+    QLearner::Matrix obs_, next1_, next_n_, next_, d_q_, q_online_next_;
 };
 
 }  // namespace
