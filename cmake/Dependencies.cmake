@@ -28,3 +28,9 @@ find_program(PIDAIL_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT PIDAIL_PYTHON)
   find_program(PIDAIL_PYTHON NAMES python3)
 endif()
+
+# The language bindings' tests: cargo (rustup's, else Debian's `cargo`, which
+# scripts/install-deps.sh installs when none is on PATH) and, where one is
+# installed, julia. Without them those tests report themselves skipped.
+find_program(PIDAIL_CARGO NAMES cargo HINTS $ENV{HOME}/.cargo/bin)
+find_program(PIDAIL_JULIA NAMES julia)

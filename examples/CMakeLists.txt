@@ -90,3 +90,33 @@ if(PIDAIL_BUILD_TESTS)
   set_tests_properties(examples.host_environment PROPERTIES PASS_REGULAR_EXPRESSION
     "action frequency kept [0-9]+ \\(removed: precision (0[.]9[0-9]|1[.]00).*, 1[.]00 from the pruned demonstrations")
 endif()
+
+# The same quickstart in the languages of bindings/: each prints the C
+# quickstart's table. Not in sanitizer builds (see tests/bindings).
+if(PIDAIL_BUILD_TESTS AND NOT PIDAIL_SANITIZE)
+  set(_quickstart_table "all +[0-9]+ +[0-9.]+ \\+- +[0-9.]+.*pruned +[0-9]+ +[0-9.]+ \\+- +[0-9.]+.*precision 0[.][0-9]+, recall 0[.][0-9]+")
+  if(PIDAIL_PYTHON)
+    add_test(NAME examples.python_quickstart
+      COMMAND ${CMAKE_COMMAND} -E env PIDAIL_LIBRARY=$<TARGET_FILE:pidail>
+              PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python PYTHONDONTWRITEBYTECODE=1
+              ${PIDAIL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/quickstart.py 0)
+    set_tests_properties(examples.python_quickstart PROPERTIES PASS_REGULAR_EXPRESSION "${_quickstart_table}")
+  endif()
+  if(PIDAIL_CARGO)
+    # After bindings.rust has built the crates into the same target folder.
+    add_test(NAME examples.rust_quickstart
+      COMMAND ${CMAKE_COMMAND} -E env PIDAIL_LIB_DIR=$<TARGET_FILE_DIR:pidail>
+              CARGO_TARGET_DIR=${PROJECT_BINARY_DIR}/tests/bindings/rust-target
+              ${PIDAIL_CARGO} run --offline --quiet --manifest-path ${PROJECT_SOURCE_DIR}/bindings/rust/Cargo.toml
+              -p pidail --example quickstart -- 0)
+    set_tests_properties(examples.rust_quickstart PROPERTIES PASS_REGULAR_EXPRESSION "${_quickstart_table}"
+      FIXTURES_REQUIRED rust_built TIMEOUT 900)
+  endif()
+  if(PIDAIL_JULIA)
+    add_test(NAME examples.julia_quickstart
+      COMMAND ${CMAKE_COMMAND} -E env PIDAIL_LIBRARY=$<TARGET_FILE:pidail>
+              ${PIDAIL_JULIA} --project=${PROJECT_SOURCE_DIR}/bindings/julia/Pidail.jl
+              ${CMAKE_CURRENT_SOURCE_DIR}/julia/quickstart.jl 0)
+    set_tests_properties(examples.julia_quickstart PROPERTIES PASS_REGULAR_EXPRESSION "${_quickstart_table}")
+  endif()
+endif()

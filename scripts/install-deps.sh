@@ -5,6 +5,8 @@
 #
 #   scripts/install-deps.sh            build + test dependencies, and
 #                                      matplotlib for the demo's plots
+#                                      (and Debian's cargo when no cargo
+#                                      is installed)
 #   scripts/install-deps.sh --extras   also the Python stacks the comparison
 #                                      scripts use (scikit-learn, fastcluster,
 #                                      PyTorch)
@@ -24,10 +26,15 @@ build_and_test=(
 extras=(python3-sklearn python3-fastcluster python3-torch)
 
 wanted=("${build_and_test[@]}")
+# The Rust binding's tests need cargo: a rustup toolchain where one is
+# installed, else Debian's (Rust 1.63, which the crates support).
+if ! command -v cargo >/dev/null 2>&1 && [ ! -x "${HOME:-/root}/.cargo/bin/cargo" ]; then
+  wanted+=(cargo)
+fi
 for arg in "$@"; do
   case "$arg" in
     --extras) wanted+=("${extras[@]}") ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "install-deps.sh: unknown argument '$arg' (expected --extras)" >&2; exit 2 ;;
   esac
 done

@@ -1,0 +1,186 @@
+"""k-means and agglomerative clustering of observations (scikit-learn's and scipy's semantics).
+
+Input: any 2-D array of float32-compatible values. float32 arrays in C order,
+Fortran order, or strided views (a column slice, every other row) pass to the
+library through pidail_matrix_view's strides without a copy; other dtypes are
+converted once. Options are keywords over the library's defaults
+(docs/clustering.md); enum options take strings ("l2", "ward") or the
+IntEnum members.
+"""
+import ctypes
+
+import numpy as np
+
+from . import _arrays
+from . import _structs as S
+from ._call import Handle, call
+from ._lib import lib
+from ._options import integer, make_def, real, reject_unknown
+from .enums import KMeansAlgorithm, Linkage, Metric
+from .errors import InvalidArgumentError
+from .progress import guard_of, hook, install
+
+KMEANS_ENUMS = {"algorithm": KMeansAlgorithm}
+AGGLOMERATIVE_ENUMS = {"metric": Metric, "linkage": Linkage}
+
+
+class Clustering:
+    """Labels of clustered points, and what the clusterer knows about the clusters.
+
+    Attributes:
+        labels: (n,) int32 labels, 0 .. count - 1, read-only and borrowed from the library.
+        count: number of clusters.
+        inertia: sum of squared distances to the cluster centres, in the space clustered.
+        kind: "kmeans" or "agglomerative".
+    """
+
+    def __init__(self, ptr, cols, kind):
+        self._handle = Handle(ptr, lib.pidail_clustering_free)
+        self._cols = cols
+        self.kind = kind
+
+    def _ptr(self):
+        return self._handle.ptr
+
+    def __len__(self):
+        return int(lib.pidail_clustering_size(self._ptr()))
+
+    @property
+    def count(self):
+        return int(lib.pidail_clustering_count(self._ptr()))
+
+    @property
+    def labels(self):
+        return _arrays.borrow(self._handle, lib.pidail_clustering_labels(self._ptr()), (len(self),), np.int32)
+
+    @property
+    def inertia(self):
+        return float(lib.pidail_clustering_inertia(self._ptr()))
+
+    @property
+    def centers(self):
+        """(count, features) float32 copy: the k-means centres or the agglomerative cluster means."""
+        out = np.empty((self.count, self._cols), dtype=np.float32)
+        call(lib.pidail_clustering_centers, self._ptr(), out.ctypes.data, out.size)
+        return out
+
+    @property
+    def dendrogram(self):
+        """(n - 1, 4) float64 copy in scipy's linkage-matrix layout (agglomerative only).
+
+        k-means clusterings raise :class:`pidail.UnsupportedError`.
+        """
+        rows = max(len(self) - 1, 0)
+        out = np.empty((rows, 4), dtype=np.float64)
+        call(lib.pidail_clustering_dendrogram, self._ptr(), out.ctypes.data, out.size)
+        return out
+
+    def cut(self, threshold=None, n_clusters=None):
+        """A new Clustering from the same dendrogram, cut by distance `threshold` or into `n_clusters`."""
+        if (threshold is None) == (n_clusters is None):
+            raise InvalidArgumentError.here("cut() takes exactly one of threshold= and n_clusters=")
+        distance = 0.0 if threshold is None else real(threshold, "threshold")
+        count = 0 if n_clusters is None else integer(n_clusters, "n_clusters", ctypes.c_int32)
+        out = ctypes.c_void_p()
+        call(lib.pidail_clustering_cut, self._ptr(), distance, count, ctypes.byref(out))
+        return Clustering(out.value, self._cols, self.kind)
+
+    def predict(self, x):
+        """Labels of new points (same features): nearest centre, after the fit's standardisation."""
+        view, keep_alive = _arrays.matrix(x, "x")
+        out = np.empty(view.rows, dtype=np.int32)
+        call(lib.pidail_clustering_predict, self._ptr(), ctypes.byref(view), out.ctypes.data, out.size)
+        del keep_alive
+        return out
+
+    def __repr__(self):
+        return f"<pidail.Clustering ({self.kind}): {len(self)} points in {self.count} clusters>"
+
+
+def kmeans(x, k=None, *, progress=None, init=None, **options):
+    """k-means with k-means++ seeding and restarts (scikit-learn's KMeans).
+
+    Args:
+        x: (points, features) array.
+        k: clusters (library default 8; with `init`, its number of rows).
+        progress: optional callable, see :mod:`pidail.progress`.
+        init: optional (k, features) initial centres instead of k-means++.
+        **options: n_init (10), max_iter (300), tol (1e-4), seed (0),
+            standardize (False), threads (0: one per core), algorithm
+            ("auto", "lloyd", "hamerly").
+
+    Returns:
+        Clustering.
+    """
+    options["k"] = k
+    km_def, guards, keep = kmeans_def(options, progress, init, "kmeans")
+    view, array = _arrays.matrix(x, "x")
+    out = ctypes.c_void_p()
+    call(lib.pidail_kmeans_fit, ctypes.byref(view), ctypes.byref(km_def), ctypes.byref(out), guards=guards)
+    del array, keep
+    return Clustering(out.value, int(view.cols), "kmeans")
+
+
+def kmeans_def(options, progress, init, where):
+    """(pidail_kmeans_def, guards, objects to keep alive) from keywords."""
+    centres = None
+    if init is not None:
+        centres = _arrays.contiguous(init, np.float32, "init")
+        if options.get("k") is None and centres.ndim == 2:
+            options["k"] = centres.shape[0]  # k follows from the initial centres
+    km_def = make_def(S.KMeansDef, lib.pidail_kmeans_def_init, options, where, enums=KMEANS_ENUMS)
+    keep = []
+    if centres is not None:
+        if centres.ndim != 2:
+            raise InvalidArgumentError.here(f"init must be a 2-D (k, features) array, got shape {centres.shape}")
+        if centres.shape[0] != km_def.k:
+            raise InvalidArgumentError.here(f"init has {centres.shape[0]} centres but k is {km_def.k}")
+        km_def.init = centres.ctypes.data
+        keep.append(centres)
+    progress_hook = hook(progress)
+    install(km_def, progress_hook)
+    keep.append(progress_hook)
+    return km_def, [guard_of(progress_hook)], keep
+
+
+def agglomerative(x, *, n_clusters=None, distance_threshold=None, progress=None, **options):
+    """Agglomerative (hierarchical) clustering: the whole dendrogram, then a cut.
+
+    Args:
+        x: (points, features) array.
+        n_clusters: clusters to cut into (library default 2), or
+        distance_threshold: undo merges at or above this distance (then n_clusters is 0).
+        progress: optional callable, see :mod:`pidail.progress`.
+        **options: metric ("l2", "l1", "cosine"), linkage ("single",
+            "complete", "average", "ward"; Ward needs L2), standardize,
+            threads, memory_limit (bytes for the distance matrix of complete
+            and average linkage).
+
+    Returns:
+        Clustering (with a dendrogram and cut()).
+    """
+    agg_def, guards, keep = agglomerative_def(options, n_clusters, distance_threshold, progress, "agglomerative")
+    view, array = _arrays.matrix(x, "x")
+    out = ctypes.c_void_p()
+    call(lib.pidail_agglomerative_fit, ctypes.byref(view), ctypes.byref(agg_def), ctypes.byref(out), guards=guards)
+    del array, keep
+    return Clustering(out.value, int(view.cols), "agglomerative")
+
+
+def agglomerative_def(options, n_clusters, distance_threshold, progress, where):
+    """(pidail_agglomerative_def, guards, objects to keep alive) from keywords."""
+    reject_unknown(where, options, [f for f, _ in S.AgglomerativeDef._fields_ if f not in _HIDDEN_AGG])
+    agg_def = make_def(S.AgglomerativeDef, lib.pidail_agglomerative_def_init, options, where, enums=AGGLOMERATIVE_ENUMS)
+    if distance_threshold is not None:
+        # A threshold replaces the default cluster count, as the C API requires (exactly one is set).
+        agg_def.distance_threshold = real(distance_threshold, "distance_threshold")
+        agg_def.n_clusters = 0 if n_clusters is None else integer(n_clusters, "n_clusters", ctypes.c_int32)
+    elif n_clusters is not None:
+        agg_def.n_clusters = integer(n_clusters, "n_clusters", ctypes.c_int32)
+    progress_hook = hook(progress)
+    install(agg_def, progress_hook)
+    return agg_def, [guard_of(progress_hook)], [progress_hook]
+
+
+# Set through their own keywords, so not accepted among **options.
+_HIDDEN_AGG = {"struct_size", "progress", "user_data", "n_clusters", "distance_threshold"}

@@ -1,0 +1,52 @@
+"""JSON-configured experiments: learning with and without pruning (docs/experiments.md)."""
+import json
+import os
+import pathlib
+
+from . import _structs as S
+from ._call import call
+from ._lib import lib
+from .progress import guard_of, hook
+
+
+def _config_text(config):
+    """A config dict (serialised to JSON) or JSON text, as bytes for C."""
+    if isinstance(config, (bytes, bytearray)):
+        return bytes(config)
+    if isinstance(config, str):
+        return config.encode()
+    if isinstance(config, dict):
+        return json.dumps(config).encode()
+    raise TypeError(f"config must be a dict or JSON text, not {type(config).__name__}")
+
+
+def _source(source):
+    return None if source is None else str(source).encode()
+
+
+def check_experiment(config, source=None):
+    """Check a configuration without running it; InvalidArgumentError names the bad field's path.
+
+    `source` names the configuration in messages (a file name, say).
+    """
+    call(lib.pidail_experiment_check, _config_text(config), _source(source))
+
+
+def run_experiment(config, output_dir, progress=None, source=None):
+    """Run an experiment and write its results folder; returns the folder as a Path.
+
+    The folder gets config.json, runs.csv, curves.csv, results.json and
+    summary.md. `progress` sees stage "experiment" (done = runs finished);
+    cancelling writes the finished runs and raises CancelledError.
+    """
+    progress_hook = hook(progress)
+    call(
+        lib.pidail_experiment_run,
+        _config_text(config),
+        _source(source),
+        os.fsencode(os.fspath(output_dir)),
+        S.ProgressFn() if progress_hook is None else progress_hook.c_function,  # ProgressFn(): NULL
+        None,
+        guards=[guard_of(progress_hook)],
+    )
+    return pathlib.Path(output_dir)

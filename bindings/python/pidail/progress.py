@@ -1,0 +1,84 @@
+"""Progress callbacks of long calls.
+
+Every long call (clustering, pruning, training, collecting through a learner,
+experiments) takes ``progress=callable``. The callable receives a
+:class:`Progress` record and decides whether to go on:
+
+- returning ``None`` or ``False`` (any falsy value) continues;
+- returning ``True`` (any truthy value) stops the work: the call raises
+  :class:`pidail.CancelledError` and produces nothing;
+- raising an exception also stops the work, and the call re-raises that same
+  exception (so Ctrl-C during a long call, which Python delivers inside the
+  callback as KeyboardInterrupt, stops it cleanly).
+
+The record is a copy: keep it as long as you like.
+"""
+import dataclasses
+
+from ._call import Guard
+from ._structs import ProgressFn
+
+
+@dataclasses.dataclass(frozen=True)
+class Progress:
+    """What a long call reported.
+
+    Attributes:
+        stage: "kmeans", "agglomerative", "prune", "bc", "dqfd", "sqil", "tabular", "experiment", ...
+        done: units finished (iterations, epochs, steps, runs).
+        total: units planned; 0 when unknown.
+        metrics: named values, e.g. {"loss": 0.12, "eval_return": 500.0}.
+    """
+
+    stage: str
+    done: int
+    total: int
+    metrics: dict
+
+    @property
+    def fraction(self):
+        """done / total, or None when the total is unknown."""
+        return self.done / self.total if self.total > 0 else None
+
+
+def _record(p):
+    metrics = {}
+    for i in range(p.n_metrics):
+        name = p.metric_names[i]
+        metrics[name.decode("utf-8", "replace") if name else f"metric{i}"] = p.metric_values[i]
+    stage = p.stage.decode("utf-8", "replace") if p.stage else ""
+    return Progress(stage, int(p.done), int(p.total), metrics)
+
+
+class ProgressHook:
+    """A Python progress callable as a C pidail_progress_fn, with its Guard."""
+
+    def __init__(self, fn):
+        if not callable(fn):
+            raise TypeError(f"progress must be callable, not {type(fn).__name__}")
+        self.fn = fn
+        self.guard = Guard()
+        self.c_function = ProgressFn(self._trampoline)
+
+    def _trampoline(self, progress, user_data):
+        try:
+            return 1 if self.fn(_record(progress.contents)) else 0
+        except BaseException as exc:  # noqa: BLE001 - every exception must reach the caller, Ctrl-C included
+            self.guard.record(exc)
+            return 1
+
+
+def hook(fn):
+    """A ProgressHook for `fn`, or None when `fn` is None."""
+    return None if fn is None else ProgressHook(fn)
+
+
+def install(def_value, progress_hook):
+    """Point a def's progress field at the hook (left NULL without one)."""
+    if progress_hook is not None:
+        def_value.progress = progress_hook.c_function
+        def_value.user_data = None
+
+
+def guard_of(progress_hook):
+    return None if progress_hook is None else progress_hook.guard

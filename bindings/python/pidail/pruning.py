@@ -1,0 +1,239 @@
+"""The four PIDAIL pruners, their reports, and cluster + prune + select in one call.
+
+``prune(dataset, labels, method=..., ...)`` takes one group label per
+transition (a Clustering's labels, or your own) and returns a
+:class:`PruneReport`; ``prune_with_kmeans`` / ``prune_with_agglomerative``
+cluster the observations first and also return the kept transitions as a new
+Dataset. Options are keywords over the library's defaults (docs/pruning.md):
+method ("group_dispersion", "outcome_dispersion", "action_value",
+"action_frequency"), measure ("variance", "entropy"), percentile (80;
+negative: Otsu's automatic split), horizon (10), min_group_size (10),
+value_source ("returns", "fitted_q"), gamma (0.99), threads,
+gate_percentile (0), seed (0), fitted_q_steps (5000).
+"""
+import ctypes
+import dataclasses
+
+import numpy as np
+
+from . import _arrays
+from . import _structs as S
+from ._call import Handle, call, ptr_of
+from ._lib import lib
+from ._options import make_def
+from .cluster import Clustering, agglomerative_def, kmeans_def
+from .dataset import Dataset
+from .enums import Dispersion, GroupDecision, PruneMethod, ValueSource
+from .progress import guard_of, hook, install
+
+PRUNE_ENUMS = {"method": PruneMethod, "measure": Dispersion, "value_source": ValueSource}
+
+
+@dataclasses.dataclass(frozen=True)
+class PruneGroup:
+    """One group's line of a report (pidail_prune_group)."""
+
+    size: int
+    kept: int
+    score: float
+    pruned: bool
+    decision: GroupDecision
+    cut: float
+
+
+@dataclasses.dataclass(frozen=True)
+class PruneQuality:
+    """Removals scored against the ground truth; "positive" means removed."""
+
+    true_pos: int
+    false_pos: int
+    true_neg: int
+    false_neg: int
+    precision: float
+    recall: float
+    f1: float
+
+    @property
+    def removed(self):
+        return self.true_pos + self.false_pos
+
+    @property
+    def deviated(self):
+        return self.true_pos + self.false_neg
+
+
+class PruneReport:
+    """Which transitions a pruner keeps, and why, per group.
+
+    Attributes:
+        keep: (size,) bool mask, True = kept; read-only, borrowed from the library.
+        kept: number of transitions kept.
+        threshold: the removal threshold across groups (NaN when there was none).
+        groups: one PruneGroup per group id.
+    """
+
+    def __init__(self, ptr):
+        self._handle = Handle(ptr, lib.pidail_prune_report_free)
+
+    def _ptr(self):
+        return self._handle.ptr
+
+    def __len__(self):
+        return int(lib.pidail_prune_report_size(self._ptr()))
+
+    @property
+    def keep(self):
+        # The flags are 0 or 1 bytes, which is numpy's bool layout: viewed as bool, no copy.
+        return _arrays.borrow(self._handle, lib.pidail_prune_report_keep(self._ptr()), (len(self),), np.bool_)
+
+    @property
+    def kept(self):
+        return int(lib.pidail_prune_report_kept(self._ptr()))
+
+    @property
+    def removed(self):
+        return len(self) - self.kept
+
+    @property
+    def threshold(self):
+        return float(lib.pidail_prune_report_threshold(self._ptr()))
+
+    @property
+    def group_count(self):
+        return int(lib.pidail_prune_report_group_count(self._ptr()))
+
+    def group(self, g):
+        """The PruneGroup of group id `g`."""
+        out = S.sized(S.PruneGroup)
+        call(lib.pidail_prune_report_group, self._ptr(), int(g), ctypes.byref(out))
+        return PruneGroup(
+            int(out.size), int(out.kept), float(out.score), bool(out.pruned), GroupDecision(out.decision), float(out.cut)
+        )
+
+    @property
+    def groups(self):
+        """Every group's PruneGroup, indexed by group id."""
+        return [self.group(g) for g in range(self.group_count)]
+
+    def quality(self, dataset):
+        """Precision, recall and F1 of the removals against `dataset`'s deviated flags.
+
+        `dataset` must be the one that was pruned; a dataset without the flags
+        raises :class:`pidail.UnsupportedError`.
+        """
+        out = S.sized(S.PruneQuality)
+        call(lib.pidail_prune_report_quality, self._ptr(), ptr_of(dataset, Dataset, "dataset"), ctypes.byref(out))
+        return PruneQuality(
+            int(out.true_pos),
+            int(out.false_pos),
+            int(out.true_neg),
+            int(out.false_neg),
+            float(out.precision),
+            float(out.recall),
+            float(out.f1),
+        )
+
+    def __repr__(self):
+        return f"<pidail.PruneReport: kept {self.kept} of {len(self)} in {self.group_count} groups>"
+
+
+def _prune_def(options, progress_hook, where):
+    prune_def = make_def(S.PruneDef, lib.pidail_prune_def_init, options, where, enums=PRUNE_ENUMS)
+    install(prune_def, progress_hook)
+    return prune_def
+
+
+def prune(dataset, labels, *, progress=None, **options):
+    """Run a pruner over `dataset` grouped by `labels` (a Clustering or one int per transition)."""
+    if isinstance(labels, Clustering):
+        labels = labels.labels
+    groups = _arrays.integers(labels, np.int32, "labels").reshape(-1)
+    progress_hook = hook(progress)
+    prune_def = _prune_def(options, progress_hook, "prune")
+    out = ctypes.c_void_p()
+    call(
+        lib.pidail_prune,
+        ptr_of(dataset, Dataset, "dataset"),
+        groups.ctypes.data,
+        groups.size,
+        ctypes.byref(prune_def),
+        ctypes.byref(out),
+        guards=[guard_of(progress_hook)],
+    )
+    return PruneReport(out.value)
+
+
+def _pair(pruned, report):
+    return Dataset._from_handle(pruned.value), PruneReport(report.value)
+
+
+def prune_with_kmeans(dataset, *, kmeans=None, progress=None, **options):
+    """Cluster the observations with k-means, prune, and keep: (pruned Dataset, PruneReport).
+
+    Args:
+        kmeans: dict of k-means options (k, n_init, seed, standardize, ...; see
+            :func:`pidail.kmeans`), or None for the library's choice for this
+            call: k = 100 (the paper's), one cluster per transition below 100.
+            Note that ``{}`` means kmeans()'s defaults (k = 8) instead.
+        progress: optional callable; sees the "prune" stage, and the "kmeans"
+            one when `kmeans` is given (the library's own choice has no callback).
+        **options: pruner options, as for :func:`prune`.
+    """
+    progress_hook = hook(progress)
+    prune_def = _prune_def(options, progress_hook, "prune_with_kmeans")
+    km_ref, keep = None, None
+    if kmeans is not None:
+        km_options = dict(kmeans)
+        init = km_options.pop("init", None)
+        km_def, _, keep = kmeans_def(km_options, None, init, "prune_with_kmeans(kmeans=...)")
+        install(km_def, progress_hook)
+        km_ref = ctypes.byref(km_def)
+    pruned, report = ctypes.c_void_p(), ctypes.c_void_p()
+    call(
+        lib.pidail_prune_with_kmeans,
+        ptr_of(dataset, Dataset, "dataset"),
+        km_ref,
+        ctypes.byref(prune_def),
+        ctypes.byref(pruned),
+        ctypes.byref(report),
+        guards=[guard_of(progress_hook)],
+    )
+    del keep
+    return _pair(pruned, report)
+
+
+def prune_with_agglomerative(dataset, *, agglomerative=None, progress=None, **options):
+    """Cluster the observations agglomeratively, prune, and keep: (pruned Dataset, PruneReport).
+
+    Args:
+        agglomerative: dict of agglomerative options (metric, linkage,
+            n_clusters or distance_threshold, standardize, ...; see
+            :func:`pidail.agglomerative`), or None for the library's choice:
+            Ward linkage cut into 100 clusters (fewer below 100 transitions).
+        progress: optional callable; sees the "prune" stage, and the
+            "agglomerative" one when `agglomerative` is given.
+        **options: pruner options, as for :func:`prune`.
+    """
+    progress_hook = hook(progress)
+    prune_def = _prune_def(options, progress_hook, "prune_with_agglomerative")
+    agg_ref = None
+    if agglomerative is not None:
+        agg_options = dict(agglomerative)
+        n_clusters = agg_options.pop("n_clusters", None)
+        threshold = agg_options.pop("distance_threshold", None)
+        agg_def, _, _ = agglomerative_def(
+            agg_options, n_clusters, threshold, None, "prune_with_agglomerative(agglomerative=...)"
+        )
+        install(agg_def, progress_hook)
+        agg_ref = ctypes.byref(agg_def)
+    pruned, report = ctypes.c_void_p(), ctypes.c_void_p()
+    call(
+        lib.pidail_prune_with_agglomerative,
+        ptr_of(dataset, Dataset, "dataset"),
+        agg_ref,
+        ctypes.byref(prune_def),
+        ctypes.byref(pruned),
+        ctypes.byref(report),
+        guards=[guard_of(progress_hook)],
+    )
+    return _pair(pruned, report)

@@ -1,0 +1,1 @@
+"""unittest suite of the pidail Python bindings (run with `python3 -m unittest discover`)."""

@@ -1,0 +1,102 @@
+"""The public C API as the headers declare it: functions, structs, enums.
+
+A small parser for pidail's own headers (one declaration per statement,
+Doxygen comments), shared by the binding checks: they compare what a binding
+declares with what the headers and the built library export.
+"""
+import pathlib
+import re
+import subprocess
+
+HEADER_DIR = pathlib.Path(__file__).resolve().parents[2] / "include" / "pidail"
+
+
+def _strip_comments(text):
+    text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
+    return re.sub(r"//[^\n]*", " ", text)
+
+
+def _header_text():
+    return "\n".join(_strip_comments(p.read_text()) for p in sorted(HEADER_DIR.glob("*.h")))
+
+
+def _parse_param(text):
+    """'const float* obs' -> ('const float*', 'obs'); function pointers keep their whole text."""
+    text = " ".join(text.split())
+    pointer = re.match(r"^(.*)\(\s*\*\s*(\w+)\s*\)\s*\((.*)\)$", text)
+    if pointer:
+        return (text, pointer.group(2))
+    array = re.match(r"^(.*?)\s*(\w+)\s*\[(\d+)\]$", text)
+    if array:
+        return (f"{array.group(1)}[{array.group(3)}]", array.group(2))
+    m = re.match(r"^(.*?[\s*])(\w+)$", text)
+    if not m:
+        return (text, "")
+    return (" ".join(m.group(1).replace("*", " * ").split()).replace(" *", "*"), m.group(2))
+
+
+def functions():
+    """{name: (return type, [(type, name), ...])} for every PIDAIL_API function."""
+    out = {}
+    for m in re.finditer(r"PIDAIL_API\s+([^;(]*?)\b(pidail_\w+)\s*\(([^;]*?)\)\s*;", _header_text()):
+        ret = " ".join(m.group(1).replace("*", " * ").split()).replace(" *", "*")
+        params = [] if m.group(3).strip() in ("", "void") else [_parse_param(p) for p in _split_params(m.group(3))]
+        out[m.group(2)] = (ret, params)
+    return out
+
+
+def _split_params(text):
+    depth, current, parts = 0, "", []
+    for ch in text:
+        if ch == "," and depth == 0:
+            parts.append(current)
+            current = ""
+            continue
+        depth += ch == "("
+        depth -= ch == ")"
+        current += ch
+    parts.append(current)
+    return [p.strip() for p in parts]
+
+
+def structs():
+    """{name: [(type, field), ...]} for every typedef'd struct with a body, fields in order."""
+    out = {}
+    for m in re.finditer(r"typedef\s+struct\s+(\w+)\s*\{(.*?)\}\s*(\w+)\s*;", _header_text(), flags=re.S):
+        body = m.group(2)
+        out[m.group(3)] = [_parse_param(f) for f in body.split(";") if f.strip()]
+    return out
+
+
+def enums():
+    """{name: {constant: value}} for every enum in the headers."""
+    out = {}
+    for m in re.finditer(r"(?:typedef\s+)?enum\s+(\w+)\s*\{(.*?)\}", _header_text(), flags=re.S):
+        values = {}
+        for item in m.group(2).split(","):
+            item = item.strip()
+            if not item:
+                continue
+            name, _, value = item.partition("=")
+            values[name.strip()] = int(value.strip(), 0)
+        out[m.group(1)] = values
+    return out
+
+
+def exported_symbols(library):
+    """The dynamic symbols `library` defines, as `nm -D --defined-only` lists them."""
+    text = subprocess.run(["nm", "-D", "--defined-only", str(library)], check=True, capture_output=True, text=True)
+    return {line.split()[-1] for line in text.stdout.splitlines() if line.strip()}
+
+
+def struct_layout(tool):
+    """Sizes and field offsets from the struct_layout helper: ({struct: (size, align)}, {(struct, field): (offset, size)})."""
+    text = subprocess.run([str(tool)], check=True, capture_output=True, text=True).stdout
+    sizes, fields = {}, {}
+    for line in text.splitlines():
+        parts = line.split()
+        if parts[0] == "struct":
+            sizes[parts[1]] = (int(parts[2]), int(parts[3]))
+        else:
+            fields[(parts[1], parts[2])] = (int(parts[3]), int(parts[4]))
+    return sizes, fields
