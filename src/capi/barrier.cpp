@@ -16,6 +16,7 @@ pidail_status status_of(ErrorKind kind) noexcept {
         case ErrorKind::cancelled: return PIDAIL_ECANCELLED;
         case ErrorKind::numeric: return PIDAIL_ENUMERIC;
         case ErrorKind::internal: return PIDAIL_EINTERNAL;
+        case ErrorKind::host: return PIDAIL_ERROR;
     }
     return PIDAIL_EINTERNAL;
 }
@@ -33,7 +34,10 @@ ErrorKind kind_of(pidail_status status) noexcept {
         case PIDAIL_EUNSUPPORTED: return ErrorKind::unsupported;
         case PIDAIL_ECANCELLED: return ErrorKind::cancelled;
         case PIDAIL_ENUMERIC: return ErrorKind::numeric;
-        default: return ErrorKind::internal;  // PIDAIL_ERROR, EINTERNAL, anything unknown
+        case PIDAIL_EINTERNAL: return ErrorKind::internal;
+        // PIDAIL_ERROR, or a code pidail does not define: the host's failure,
+        // reported as the generic PIDAIL_ERROR rather than as a bug in pidail.
+        default: return ErrorKind::host;
     }
 }
 

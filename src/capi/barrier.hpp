@@ -20,8 +20,9 @@
 namespace pidail::capi {
 
 pidail_status status_of(ErrorKind kind) noexcept;
-// The other way, for statuses a host's callback returns; PIDAIL_ERROR and
-// unknown values become ErrorKind::internal (reported as PIDAIL_EINTERNAL).
+// The other way, for statuses a host's callback returns: each code as itself;
+// PIDAIL_ERROR and values pidail does not define become ErrorKind::host
+// (reported as PIDAIL_ERROR: the host failed, not pidail).
 ErrorKind kind_of(pidail_status status) noexcept;
 
 // Records `message` for `function` and returns `status`.

@@ -10,6 +10,7 @@
 #include "capi/callback_env.hpp"
 #include "capi/handles.hpp"
 #include "capi/outputs.hpp"
+#include "env/canvas.hpp"
 #include "env/registry.hpp"
 
 namespace pidail::capi {
@@ -118,8 +119,11 @@ PIDAIL_API pidail_status pidail_env_render(const pidail_env* env, uint8_t* rgb_o
     return guarded(__func__, [&] {
         require_non_null(env, "env");
         require_non_null(rgb_out, "rgb_out");
-        if (width < 1 || height < 1) {
-            fail(ErrorKind::invalid_argument, "width x height is ", width, " x ", height, "; each must be >= 1");
+        // The size is judged before the buffer, so a caller learns of a
+        // refused size without allocating for it.
+        if (width < 1 || width > pidail::kMaxCanvasSide || height < 1 || height > pidail::kMaxCanvasSide) {
+            fail(ErrorKind::invalid_argument, "width x height is ", width, " x ", height, "; each must be 1 .. ",
+                 pidail::kMaxCanvasSide);
         }
         pidail::capi::check_capacity(capacity, static_cast<uint64_t>(width) * static_cast<uint64_t>(height) * 3u,
                                      "width x height RGB pixels' bytes");

@@ -23,6 +23,7 @@ enum class ErrorKind {
     cancelled,         // a progress callback asked to stop
     numeric,           // divergence, NaN loss
     internal,          // a bug in pidail
+    host,              // a host's callback failed without saying how (PIDAIL_ERROR or a foreign code)
 };
 
 class Error : public std::runtime_error {

@@ -8,8 +8,6 @@ namespace pidail {
 
 namespace {
 
-constexpr int32_t kMaxSide = 8192;
-
 void set(cairo_t* cr, Rgb c) {
     cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
 }
@@ -32,8 +30,9 @@ struct Canvas::Impl {
 };
 
 Canvas::Canvas(int32_t width, int32_t height, double view_w, double view_h) : impl_(std::make_unique<Impl>()) {
-    if (width < 1 || width > kMaxSide || height < 1 || height > kMaxSide) {
-        fail(ErrorKind::invalid_argument, "width x height is ", width, " x ", height, "; each must be 1 .. ", kMaxSide);
+    if (width < 1 || width > kMaxCanvasSide || height < 1 || height > kMaxCanvasSide) {
+        fail(ErrorKind::invalid_argument, "width x height is ", width, " x ", height, "; each must be 1 .. ",
+             kMaxCanvasSide);
     }
     impl_->width = width;
     impl_->height = height;

@@ -8,6 +8,9 @@
 
 namespace pidail {
 
+// The largest width or height a canvas (and so a rendering) may have.
+constexpr int32_t kMaxCanvasSide = 8192;
+
 struct Rgb {
     double r = 0, g = 0, b = 0;  // 0 .. 255
 };

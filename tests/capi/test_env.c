@@ -117,7 +117,7 @@ static pidail_status walker_reset(void* user_data, uint64_t seed, float* obs_out
 
 static pidail_status walker_step(void* user_data, const float* action, float* obs_out, pidail_step_result* out) {
     walker* w = (walker*)user_data;
-    if (w->fail_next_step) return PIDAIL_EIO;
+    if (w->fail_next_step != 0) return (pidail_status)w->fail_next_step; /* the status to fail with */
     w->x += action[0] == 1.0f ? 1.0f : -1.0f;
     obs_out[0] = w->x;
     out->reward = -fabs((double)w->x);
@@ -177,11 +177,20 @@ static void test_custom_env(void) {
     CHECK(r.truncated && !r.terminated);
     /* A callback's error comes back with its status and ends the episode. */
     REQUIRE_STATUS(pidail_env_reset(env, 1, obs, 1), PIDAIL_OK);
-    w.fail_next_step = 1;
+    w.fail_next_step = PIDAIL_EIO;
     CHECK_STATUS(pidail_env_step_discrete(env, 0, obs, 1, &r), PIDAIL_EIO);
     CHECK_MESSAGE_HAS("step callback returned -7");
     w.fail_next_step = 0;
     CHECK_STATUS(pidail_env_step_discrete(env, 0, obs, 1, &r), PIDAIL_ESTATE);
+    /* A generic or foreign failure is the host's own PIDAIL_ERROR, not a pidail bug (EINTERNAL). */
+    REQUIRE_STATUS(pidail_env_reset(env, 1, obs, 1), PIDAIL_OK);
+    w.fail_next_step = PIDAIL_ERROR;
+    CHECK_STATUS(pidail_env_step_discrete(env, 0, obs, 1, &r), PIDAIL_ERROR);
+    REQUIRE_STATUS(pidail_env_reset(env, 1, obs, 1), PIDAIL_OK);
+    w.fail_next_step = 42;
+    CHECK_STATUS(pidail_env_step_discrete(env, 0, obs, 1, &r), PIDAIL_ERROR);
+    CHECK_MESSAGE_HAS("step callback returned 42");
+    w.fail_next_step = 0;
     CHECK_STATUS(pidail_env_get_state(env, NULL, 0, &len), PIDAIL_EUNSUPPORTED);
     {
         uint8_t rgb[12];
@@ -269,6 +278,9 @@ static void test_render(void) {
     CHECK_MESSAGE_HAS("capacity is 719999");
     CHECK_STATUS(pidail_env_render(env, rgb, sizeof rgb, 0, 400), PIDAIL_EINVAL);
     CHECK_STATUS(pidail_env_render(env, rgb, sizeof rgb, 9000, 10), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("each must be 1 .. 8192");
+    /* A refused size is refused as such, before the buffer is judged. */
+    CHECK_STATUS(pidail_env_render(env, rgb, 3, 9000, 9000), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("each must be 1 .. 8192");
     REQUIRE_STATUS(pidail_env_render(env, rgb, sizeof rgb, 60, 40), PIDAIL_OK);
     pidail_env_free(env);

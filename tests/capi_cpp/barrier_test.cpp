@@ -45,6 +45,7 @@ const std::vector<std::pair<ErrorKind, pidail_status>>& kind_table() {
         {ErrorKind::cancelled, PIDAIL_ECANCELLED},
         {ErrorKind::numeric, PIDAIL_ENUMERIC},
         {ErrorKind::internal, PIDAIL_EINTERNAL},
+        {ErrorKind::host, PIDAIL_ERROR},
     };
     return table;
 }
@@ -55,6 +56,16 @@ TEST(Barrier, StatusOfMapsEveryKind) {
     }
     // A value outside the enumeration is a bug, not a crash.
     EXPECT_EQ(status_of(static_cast<ErrorKind>(97)), PIDAIL_EINTERNAL);
+}
+
+TEST(Barrier, HostStatusesKeepTheirMeaning) {
+    // Each code a host's callback may return comes back as itself...
+    for (const auto& [kind, status] : kind_table()) EXPECT_EQ(status_of(kind_of(status)), status) << status;
+    // ...and a generic or foreign failure is the host's, not a bug in pidail.
+    EXPECT_EQ(kind_of(PIDAIL_ERROR), ErrorKind::host);
+    EXPECT_EQ(kind_of(1), ErrorKind::host);
+    EXPECT_EQ(kind_of(-1000), ErrorKind::host);
+    EXPECT_EQ(status_of(kind_of(-1000)), PIDAIL_ERROR);
 }
 
 TEST(Barrier, EveryErrorKindBecomesItsStatus) {

@@ -28,6 +28,7 @@ const std::vector<ErrorKind>& all_kinds() {
         ErrorKind::cancelled,
         ErrorKind::numeric,
         ErrorKind::internal,
+        ErrorKind::host,
     };
     return kinds;
 }

@@ -134,7 +134,8 @@ TEST(Collect, GaussianNoiseFlagsStepsFartherThanTheThreshold) {
             const float a = c.continuous_actions[static_cast<size_t>(i) * 2 + static_cast<size_t>(j)];
             EXPECT_GE(a, -1.0f);
             EXPECT_LE(a, 1.0f);
-            norm2 += (static_cast<double>(a) - clean[j]) * (static_cast<double>(a) - clean[j]);
+            norm2 += (static_cast<double>(a) - static_cast<double>(clean[j])) *
+                     (static_cast<double>(a) - static_cast<double>(clean[j]));
         }
         const bool off = std::sqrt(norm2) > 0.3 * std::sqrt(2.0);
         ASSERT_EQ(c.deviated[static_cast<size_t>(i)] != 0, off) << "step " << i;

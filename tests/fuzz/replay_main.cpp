@@ -62,6 +62,7 @@ const char* kind_name(pidail::ErrorKind kind) {
         case ErrorKind::cancelled: return "cancelled";
         case ErrorKind::numeric: return "numeric";
         case ErrorKind::internal: return "internal";
+        case ErrorKind::host: return "host";
     }
     return "unknown";
 }
