@@ -1,0 +1,25 @@
+//! Learners (behavior cloning, tabular, DQfD, SQIL) and evaluation.
+
+mod bc;
+mod dqfd;
+mod evaluation;
+mod network;
+mod sqil;
+mod tabular;
+
+pub use bc::{bc_train, Bc};
+pub use dqfd::{dqfd_train, dqfd_train_vec, Dqfd};
+pub use evaluation::{evaluate, EvalResult, Evaluation};
+pub use network::{Activation, Network};
+pub use sqil::{sqil_train, sqil_train_vec, Sqil};
+pub use tabular::{tabular_train, Tabular};
+
+use crate::error::Result;
+use crate::handle::out_handle;
+use crate::policy::Policy;
+use pidail_sys as sys;
+
+/// Runs a learner's C call and wraps the policy it produces.
+fn trained(call: impl FnOnce(*mut *mut sys::pidail_policy) -> i32) -> Result<Policy> {
+    Policy::from_raw(out_handle(call)?)
+}

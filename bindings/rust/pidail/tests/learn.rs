@@ -1,0 +1,220 @@
+//! Learners: behavior cloning, tabular, DQfD and SQIL (with their vector
+//! forms), evaluation, and what a trained policy can do.
+
+mod common;
+
+use pidail::{
+    Activation, Bc, Dqfd, Env, Evaluation, KMeans, Matrix, Network, Noise, Policy, Space, Sqil, Status, Tabular, VecEnv,
+};
+
+fn expert_demos(episodes: i32) -> pidail::Dataset {
+    common::cartpole_demos(episodes, &Noise::default())
+}
+
+#[test]
+fn bc_defaults_are_imitation_s() {
+    let d = Bc::default();
+    assert_eq!(d.network, Network { hidden: vec![32, 32], activation: Activation::Tanh });
+    assert_eq!((d.epochs, d.batch_size, d.learning_rate, d.ent_weight), (10, 32, 1e-3, 1e-3));
+    assert!(d.normalize_observations);
+    assert!(d.eval.is_none() && !d.progress.is_set());
+}
+
+#[test]
+fn bc_clones_the_cartpole_expert() {
+    let demos = expert_demos(4);
+    let mut losses = Vec::new();
+    let bc = Bc { epochs: 4, ..Default::default() }.with_progress(|p| {
+        assert_eq!(p.stage(), "bc");
+        assert_eq!(p.total(), 4);
+        losses.push(p.metric("loss").unwrap());
+        true
+    });
+    let policy = pidail::bc_train(&demos, &bc).unwrap();
+    drop(bc);
+    assert_eq!(losses.len(), 4);
+    assert!(losses.iter().all(|l| l.is_finite()));
+    assert!(losses[3] < losses[0], "the loss falls: {:?}", losses);
+    let mut env = Env::make("CartPole-v1", None).unwrap();
+    let r = pidail::evaluate(&policy, &mut env, 10, 1000).unwrap();
+    assert!(r.mean_return > 450.0, "BC from the expert scores {}", r.mean_return);
+    assert_eq!(policy.observation_dim(), 4);
+    assert_eq!(policy.action_space().unwrap(), Space::discrete(2));
+}
+
+#[test]
+fn bc_evaluates_during_training_and_can_be_cancelled() {
+    let demos = expert_demos(2);
+    let mut eval_env = Env::make("CartPole-v1", None).unwrap();
+    let mut eval_returns = Vec::new();
+    let bc = Bc {
+        epochs: 2,
+        eval: Some(Evaluation { env: &mut eval_env, episodes: 2, every: 1, seed: 0 }),
+        ..Default::default()
+    }
+    .with_progress(|p| {
+        eval_returns.push(p.metric("eval_return"));
+        true
+    });
+    pidail::bc_train(&demos, &bc).unwrap();
+    drop(bc);
+    assert_eq!(eval_returns.len(), 2);
+    assert!(eval_returns.iter().all(|r| r.map_or(false, |v| v > 0.0)), "{:?}", eval_returns);
+    // The evaluation env is usable again once the options are gone.
+    eval_env.reset(Some(0)).unwrap();
+
+    let bc = Bc { epochs: 5, ..Default::default() }.with_progress(|p| p.done() < 2);
+    let e = pidail::bc_train(&demos, &bc).unwrap_err();
+    assert_eq!(e.status, Status::Cancelled);
+    assert!(e.message.contains("2 of 5"), "{}", e.message);
+}
+
+#[test]
+fn bad_options_are_named() {
+    let demos = expert_demos(1);
+    let e = pidail::bc_train(&demos, &Bc { epochs: 0, ..Default::default() }).unwrap_err();
+    assert_eq!(e.status, Status::InvalidArgument);
+    assert!(e.message.contains("epochs"), "{}", e.message);
+    let deep = Network { hidden: vec![4; 9], activation: Activation::Relu };
+    let e = pidail::bc_train(&demos, &Bc { network: deep, ..Default::default() }).unwrap_err();
+    assert!(e.message.contains("network.hidden has 9 layers"), "{}", e.message);
+    let empty = pidail::Dataset::new(4, pidail::ActionKind::Discrete, 2).unwrap();
+    assert!(pidail::bc_train(&empty, &Bc::default()).is_err());
+}
+
+#[test]
+fn a_trained_policy_acts_in_batches_and_survives_save_and_load() {
+    let demos = expert_demos(2);
+    let bc =
+        Bc { epochs: 2, network: Network { hidden: vec![16], activation: Activation::Relu }, ..Default::default() };
+    let policy = pidail::bc_train(&demos, &bc).unwrap();
+    let view = demos.view().unwrap();
+    let rows = 50;
+    let x = Matrix::row_major(&view.obs[..rows * 4], rows, 4).unwrap();
+    let batch = policy.act_batch(&x).unwrap();
+    assert_eq!(batch.len(), rows);
+    for (i, a) in batch.iter().enumerate() {
+        assert_eq!(*a, policy.act(view.observation(i)).unwrap()[0]);
+        assert_eq!(*a as i32, policy.act_discrete(view.observation(i)).unwrap());
+    }
+    let values = x.to_row_major();
+    let columns = Matrix::column_major(&values, 4, rows).unwrap();
+    assert_eq!(policy.act_batch(&columns).unwrap_err().status, Status::Shape, "4 columns wanted, not 50");
+
+    let dir = common::scratch_dir("policy-roundtrip");
+    let path = dir.join("bc.npz");
+    policy.save(&path).unwrap();
+    let loaded = Policy::load(&path).unwrap();
+    assert_eq!(loaded.act_batch(&x).unwrap(), batch);
+    assert_eq!(Policy::load(dir.join("nothing.npz")).unwrap_err().status, Status::NotFound);
+    std::fs::write(dir.join("junk.npz"), b"not a zip").unwrap();
+    assert_eq!(Policy::load(dir.join("junk.npz")).unwrap_err().status, Status::Format);
+}
+
+#[test]
+fn bc_with_continuous_actions() {
+    let mut env = Env::make("LunarLander-v3", Some("continuous=1")).unwrap();
+    let expert = Policy::expert("LunarLander-v3", Some("continuous=1")).unwrap();
+    let demos = pidail::collect(&mut env, &expert, &Noise::default(), 2, 0, 0).unwrap();
+    let policy = pidail::bc_train(&demos, &Bc { epochs: 2, ..Default::default() }).unwrap();
+    let action = policy.act(demos.view().unwrap().observation(0)).unwrap();
+    assert_eq!(action.len(), 2);
+    assert_eq!(policy.act_discrete(&[0.0; 8]).unwrap_err().status, Status::Unsupported);
+}
+
+#[test]
+fn tabular_learners_over_clusters_and_grids() {
+    let demos = expert_demos(3);
+    let states =
+        pidail::kmeans(&demos.observations().unwrap(), &KMeans { k: 30, standardize: true, ..Default::default() })
+            .unwrap();
+    let mut env = Env::make("CartPole-v1", None).unwrap();
+    let from_clusters = pidail::tabular_train(&demos, Some(&states), &Tabular::default(), None).unwrap();
+    drop(states); // copied into the policy
+    let r = pidail::evaluate(&from_clusters, &mut env, 5, 0).unwrap();
+    // Random play lasts about 22 steps.
+    assert!(r.mean_return > 50.0, "tabular BC over 30 clusters scores {}", r.mean_return);
+
+    let grid = Tabular { grid_bins: 4, ..Default::default() };
+    let from_grid = pidail::tabular_train(&demos, None, &grid, None).unwrap();
+    assert!(pidail::evaluate(&from_grid, &mut env, 2, 0).is_ok());
+
+    let mut steps = 0;
+    let q = Tabular { grid_bins: 4, q_steps: 300, ..Default::default() }.with_progress(|p| {
+        steps = p.done();
+        true
+    });
+    let learned = pidail::tabular_train(&demos, None, &q, Some(&mut env)).unwrap();
+    drop(q);
+    assert_eq!(steps, 300);
+    let dir = common::scratch_dir("tabular");
+    learned.save(dir.join("table.npz")).unwrap();
+    assert!(Policy::load(dir.join("table.npz")).is_ok());
+    let e = pidail::tabular_train(&demos, None, &Tabular::default(), None).unwrap_err();
+    assert_eq!(e.status, Status::InvalidArgument, "neither clusters nor a grid: {}", e.message);
+}
+
+fn tiny_dqfd<'a>() -> Dqfd<'a> {
+    Dqfd {
+        network: Network { hidden: vec![32], activation: Activation::Relu },
+        total_steps: 500,
+        pretrain_steps: 100,
+        buffer_size: 1000,
+        ..Default::default()
+    }
+}
+
+fn tiny_sqil<'a>() -> Sqil<'a> {
+    Sqil { network: Network { hidden: vec![32], activation: Activation::Relu }, total_steps: 500, ..Default::default() }
+}
+
+#[test]
+fn dqfd_and_double_dqn_with_tiny_budgets() {
+    let demos = expert_demos(2);
+    let mut env = Env::make("CartPole-v1", None).unwrap();
+    let mut last = (String::new(), 0);
+    let dqfd = tiny_dqfd().with_progress(|p| {
+        last = (p.stage().to_string(), p.done());
+        true
+    });
+    let policy = pidail::dqfd_train(&mut env, Some(&demos), &dqfd).unwrap();
+    drop(dqfd);
+    assert_eq!(last.0, "dqfd");
+    assert!(last.1 > 0);
+    let r = pidail::evaluate(&policy, &mut env, 2, 0).unwrap();
+    assert!(r.mean_return >= 8.0, "{}", r.mean_return);
+    let dqn = pidail::dqfd_train(&mut env, None, &tiny_dqfd()).unwrap();
+    assert_eq!(dqn.action_space().unwrap(), Space::discrete(2));
+    let d = Dqfd::default();
+    assert_eq!((d.total_steps, d.pretrain_steps, d.n_step, d.margin), (100_000, 10_000, 10, 0.8));
+    assert!(d.dueling);
+    let mut lander = Env::make("LunarLander-v3", Some("continuous=1")).unwrap();
+    assert!(pidail::dqfd_train(&mut lander, None, &tiny_dqfd()).is_err(), "DQfD needs discrete actions");
+}
+
+#[test]
+fn sqil_with_a_tiny_budget() {
+    let demos = expert_demos(2);
+    let mut env = Env::make("CartPole-v1", None).unwrap();
+    let policy = pidail::sqil_train(&mut env, &demos, &tiny_sqil()).unwrap();
+    assert!(pidail::evaluate(&policy, &mut env, 2, 0).is_ok());
+    assert_eq!(Sqil::default().temperature, 1.0);
+    let empty = pidail::Dataset::new(4, pidail::ActionKind::Discrete, 2).unwrap();
+    assert!(pidail::sqil_train(&mut env, &empty, &tiny_sqil()).is_err());
+}
+
+#[test]
+fn the_vector_forms_train_in_every_copy() {
+    let demos = expert_demos(1);
+    let mut v = VecEnv::make("CartPole-v1", None, 4, 1).unwrap();
+    let mut eval_env = Env::make("CartPole-v1", None).unwrap();
+    let dqfd = Dqfd { eval: Some(Evaluation { env: &mut eval_env, episodes: 1, every: 250, seed: 0 }), ..tiny_dqfd() };
+    let policy = pidail::dqfd_train_vec(&mut v, Some(&demos), &dqfd).unwrap();
+    drop(dqfd);
+    assert!(pidail::evaluate(&policy, &mut eval_env, 1, 0).is_ok());
+    let policy = pidail::sqil_train_vec(&mut v, &demos, &tiny_sqil()).unwrap();
+    assert_eq!(policy.observation_dim(), 4);
+    let small_buffer = Dqfd { buffer_size: 4, ..tiny_dqfd() };
+    let e = pidail::dqfd_train_vec(&mut v, Some(&demos), &small_buffer).unwrap_err();
+    assert_eq!(e.status, Status::InvalidArgument, "the buffer must exceed the copies: {}", e.message);
+}
