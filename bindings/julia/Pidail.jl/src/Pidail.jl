@@ -1,0 +1,114 @@
+"""
+    Pidail
+
+Julia bindings of pidail, the library that prunes inconsistent demonstrations before imitation
+learning: demonstration datasets, k-means and agglomerative clustering, the four pruners,
+environments with Gymnasium's semantics (built-in, host-defined, vectorised), built-in experts and
+noisy demonstrators, behavior cloning, tabular learners, DQfD, SQIL, evaluation and experiments.
+
+Conventions at the Julia surface:
+
+- cluster labels, predicted labels and prune-report group numbers are 1-based (`1:nclusters(c)`);
+  labels handed to [`prune`](@ref) are 1-based too and converted back for the C library;
+- discrete *actions* are values of the action space, `0:n-1`, exactly as Gymnasium and the C
+  library define them, not indices (a CartPole action is 0 or 1);
+- matrices hold one point or observation per row (`size(x) == (points, features)`) and pass to C
+  without a copy when they are `Matrix{Float32}`, a strided view of one, or its `transpose`;
+- every failure of the library throws a [`PidailError`](@ref) carrying its [`Status`](@ref) and the
+  library's message; options are keyword arguments layered over the library's own defaults.
+
+Set `PIDAIL_LIBRARY` (a path to `libpidail.so`) or `PIDAIL_LIB_DIR` (its folder) before `using
+Pidail`, or install pidail where the system loader finds it.
+"""
+module Pidail
+
+# ----------------------------------------------------------------------------------------------
+# How this package calls C. Every call into libpidail is written in exactly one form:
+#
+#     ccall(cfn(:pidail_name), ReturnType, (ArgType1, ArgType2), arg1, arg2)
+#
+# `cfn(:pidail_name)` returns the function pointer that `__init__` looked up, once, with
+# `Libdl.dlsym` in the library it opened (src/library.jl), so each ccall is an indirect call through
+# a pointer. Why not `ccall((:pidail_name, libpidail), ...)`: on Julia 1.6 the library half of that
+# pair must be a constant when the method is compiled, but which file to load is only known when
+# the module initialises (PIDAIL_LIBRARY, PIDAIL_LIB_DIR or the loader's search). Calling through a
+# looked-up pointer works on every Julia release, needs no `@eval`, and lets `__init__` report every
+# missing symbol at once instead of failing later at a first call.
+#
+# Rules the structural checker (tests/bindings/check_julia.py) relies on and verifies:
+#   - no `@ccall` and no `(:name, lib)` pairs: only the form above, one C name per `cfn`;
+#   - the argument types are a literal tuple; a one-argument tuple keeps its trailing comma;
+#   - C types map to Julia as: int32_t/enum/pidail_status -> Int32, uint32_t -> UInt32,
+#     int64_t -> Int64, uint64_t -> UInt64, size_t -> Csize_t, double -> Float64, float -> Float32,
+#     bool -> Bool, const char* -> Cstring, T* -> Ptr{T} or Ref{T}, opaque handle -> Ptr{Cvoid},
+#     handle out-parameter -> Ref{Ptr{Cvoid}}, function pointer -> Ptr{Cvoid};
+#   - C structs are mirrored in src/structs.jl under their C names, field for field;
+#   - every name in `C_FUNCTIONS` (src/library.jl) is ccalled, and every ccalled name is listed.
+#
+# Memory: a handle passed as `Ptr{Cvoid}` is converted by `Base.unsafe_convert` (src/handles.jl), so
+# ccall keeps the Julia object alive for the duration of the call; Julia memory reached through a
+# pointer stored in a struct (a def's `init`, a space's bounds, a matrix view's data) is kept alive
+# with `GC.@preserve` around the ccall.
+# ----------------------------------------------------------------------------------------------
+
+import Libdl
+using LinearAlgebra: Adjoint, Transpose
+
+include("errors.jl")
+include("library.jl")
+include("structs.jl")
+include("options.jl")
+include("handles.jl")
+include("spaces.jl")
+include("callbacks.jl")
+include("matrices.jl")
+include("datasets.jl")
+include("clustering.jl")
+include("pruning.jl")
+include("envs.jl")
+include("policies.jl")
+include("demonstrators.jl")
+include("learners.jl")
+include("experiments.jl")
+
+# errors and the library
+export PidailError, Status, ClosedHandleError, status_string, last_error_message, clear_error
+export library_version, library_version_number, abi_version, library_path
+# enums of the C API (the values keep the C names without their PIDAIL_ prefix)
+export ActionKind, ACTION_DISCRETE, ACTION_CONTINUOUS
+export FileFormat, FORMAT_AUTO, FORMAT_NPZ, FORMAT_MINARI, FORMAT_D4RL
+export Metric, METRIC_L2, METRIC_L1, METRIC_COSINE
+export Linkage, LINKAGE_SINGLE, LINKAGE_COMPLETE, LINKAGE_AVERAGE, LINKAGE_WARD
+export KMeansAlgorithm, KMEANS_AUTO, KMEANS_LLOYD, KMEANS_HAMERLY
+export PruneMethod, PRUNE_GROUP_DISPERSION, PRUNE_OUTCOME_DISPERSION, PRUNE_ACTION_VALUE, PRUNE_ACTION_FREQUENCY
+export Dispersion, DISPERSION_VARIANCE, DISPERSION_ENTROPY
+export ValueSource, VALUE_RETURNS, VALUE_FITTED_Q
+export GroupDecision, GROUP_KEPT, GROUP_REMOVED, GROUP_THINNED, GROUP_TOO_SMALL, GROUP_EMPTY
+export SpaceKind, SPACE_DISCRETE, SPACE_BOX
+export NoiseKind, NOISE_NONE, NOISE_EPSILON, NOISE_GAUSSIAN, NOISE_INDECISIVE
+export Activation, ACTIVATION_TANH, ACTIVATION_RELU
+# handles and values
+export Dataset, Clustering, PruneReport, Env, VecEnv, Policy
+export Space, Discrete, Box, Progress, BorrowedArray, PruneGroup, PruneQuality, EvalResult
+# datasets
+export add_episode!, observations, next_observations, actions, rewards, terminated, truncated
+export episode_ids, time_steps, demonstrator_ids, deviated, episode_count, observation_dim
+export action_kind, action_dim, action_count, borrow, select_transitions, save_dataset, load_dataset
+# clustering
+export kmeans, agglomerative, labels, nclusters, inertia, centers, dendrogram, cut, predict
+# pruning
+export prune, prune_with_kmeans, prune_with_agglomerative, keep_mask, nkept, ngroups, threshold
+export group, groups, quality
+# environments and policies
+export reset!, step!, observation_space, action_space, get_state, set_state!, render, host_env
+export act, save_policy, load_policy, host_policy
+# demonstrators, learners, experiments
+export expert, collect_demonstrations, train_bc, train_tabular, train_dqfd, train_sqil, evaluate
+export check_experiment, run_experiment
+
+function __init__()
+    load_library!()
+    return nothing
+end
+
+end # module

@@ -1,0 +1,35 @@
+# The with/without-pruning experiment, configured by JSON (docs/experiments.md).
+
+"""
+    check_experiment(config_json; source = nothing)
+
+Check an experiment configuration (its JSON text) without running it; an invalid field throws a
+`PidailError` (`EINVAL`) whose message names the field's path, e.g.
+`config.pruners[0].horizon is 0`. `source` names the configuration in messages (a file name).
+"""
+function check_experiment(config_json::AbstractString; source::Union{Nothing,AbstractString} = nothing)
+    status = ccall(cfn(:pidail_experiment_check), Int32, (Cstring, Cstring),
+                   config_json, source === nothing ? C_NULL : source)
+    check(status, :pidail_experiment_check)
+    return nothing
+end
+
+"""
+    run_experiment(config_json, output_dir; source = nothing, progress = nothing) -> String
+
+Run an experiment and write its results folder (`config.json`, `runs.csv`, `curves.csv`,
+`results.json`, `summary.md`); returns `output_dir`. `progress` sees stage "experiment" with
+`done` runs of `total` (and each run's inner reports); returning `false` stops it, after the runs
+finished so far are written (the call then throws `ECANCELLED`).
+"""
+function run_experiment(config_json::AbstractString, output_dir::AbstractString;
+                        source::Union{Nothing,AbstractString} = nothing, progress = nothing)
+    box = progress_box(progress)
+    status = GC.@preserve box begin
+        ccall(cfn(:pidail_experiment_run), Int32, (Cstring, Cstring, Cstring, Ptr{Cvoid}, Ptr{Cvoid}),
+              config_json, source === nothing ? C_NULL : source, output_dir, progress_c_function(box), box_pointer(box))
+    end
+    rethrow_pending(box)
+    check(status, :pidail_experiment_run)
+    return String(output_dir)
+end

@@ -1,0 +1,214 @@
+# Learners (behavior cloning, tabular BC and Q-learning, DQfD, SQIL) and evaluation. Options are
+# keywords over pidail's defaults; three groups are spelled out rather than given as C structs:
+# the network (`hidden`, `activation`), evaluation during training (`eval_env`, `eval_episodes`,
+# `eval_every`, `eval_seed`) and the `progress` callback.
+
+"""What [`evaluate`](@ref) measured: episodes played and the undiscounted returns' statistics."""
+struct EvalResult
+    episodes::Int
+    mean_return::Float64
+    std_return::Float64      # population standard deviation
+    stderr_return::Float64   # std_return / sqrt(episodes)
+    mean_length::Float64
+end
+
+function bc_defaults()
+    def = Ref{pidail_bc_def}()
+    status = ccall(cfn(:pidail_bc_def_init), Int32, (Ptr{pidail_bc_def}, Csize_t), def, Csize_t(sizeof(pidail_bc_def)))
+    check(status, :pidail_bc_def_init)
+    return def[]
+end
+
+function tabular_defaults()
+    def = Ref{pidail_tabular_def}()
+    status = ccall(cfn(:pidail_tabular_def_init), Int32, (Ptr{pidail_tabular_def}, Csize_t),
+                   def, Csize_t(sizeof(pidail_tabular_def)))
+    check(status, :pidail_tabular_def_init)
+    return def[]
+end
+
+function dqfd_defaults()
+    def = Ref{pidail_dqfd_def}()
+    status = ccall(cfn(:pidail_dqfd_def_init), Int32, (Ptr{pidail_dqfd_def}, Csize_t),
+                   def, Csize_t(sizeof(pidail_dqfd_def)))
+    check(status, :pidail_dqfd_def_init)
+    return def[]
+end
+
+function sqil_defaults()
+    def = Ref{pidail_sqil_def}()
+    status = ccall(cfn(:pidail_sqil_def_init), Int32, (Ptr{pidail_sqil_def}, Csize_t),
+                   def, Csize_t(sizeof(pidail_sqil_def)))
+    check(status, :pidail_sqil_def_init)
+    return def[]
+end
+
+"""The evaluation def from the `eval_*` keywords; `eval_env` must stay alive during training."""
+function eval_with(e::pidail_eval_def, env, episodes, every, seed)
+    if env === nothing
+        if episodes !== nothing || every !== nothing || seed !== nothing
+            throw(ArgumentError("eval_episodes, eval_every and eval_seed need an eval_env"))
+        end
+        return e
+    end
+    env isa Env || throw(ArgumentError(string("eval_env must be an Env, not ", typeof(env))))
+    return pidail_eval_def(handle_pointer(env),
+                           episodes === nothing ? e.episodes : Int32(episodes),
+                           every === nothing ? e.every : Int64(every),
+                           seed === nothing ? e.seed : UInt64(seed))
+end
+
+"""A learner def with the network, evaluation and progress keywords applied."""
+function learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box)
+    changes = (network = network_with(def.network, hidden, activation),
+               eval = eval_with(def.eval, eval_env, eval_episodes, eval_every, eval_seed),
+               progress = progress_c_function(box), user_data = box_pointer(box))
+    return with_fields(def, changes)
+end
+
+"""
+    train_bc(demos; epochs = 10, batch_size = 32, learning_rate = 1e-3, ent_weight = 1e-3,
+             l2_weight = 0, normalize_observations = true, seed = 0, max_grad_norm = 0,
+             hidden = (32, 32), activation = ACTIVATION_TANH, eval_env = nothing,
+             eval_episodes = 10, eval_every = 1, eval_seed = 0, progress = nothing) -> Policy
+
+Behavior cloning with the `imitation` library's loss and defaults (a categorical policy for
+discrete actions, acting by argmax; a Gaussian for continuous ones, acting by its mean). With
+`eval_env`, the policy is evaluated every `eval_every` epochs and `progress` sees "eval_return".
+"""
+function train_bc(demos::Dataset; hidden = nothing, activation = nothing, eval_env = nothing, eval_episodes = nothing,
+                  eval_every = nothing, eval_seed = nothing, progress = nothing, options...)
+    box = progress_box(progress)
+    def = with_options(bc_defaults(), options, "train_bc")
+    def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
+    out = Ref{Ptr{Cvoid}}(C_NULL)
+    status = GC.@preserve box eval_env begin
+        ccall(cfn(:pidail_bc_train), Int32, (Ptr{Cvoid}, Ptr{pidail_bc_def}, Ref{Ptr{Cvoid}}), demos, def_ref, out)
+    end
+    rethrow_pending(box, eval_env)
+    check(status, :pidail_bc_train)
+    return Policy(take_pointer(out, :pidail_bc_train), nothing)
+end
+
+"""
+    train_tabular(demos; states = nothing, env = nothing, grid_bins = 0, learning_rate = 0.1,
+                  gamma = 0.99, epsilon = 0.1, q_steps = 0, seed = 0, progress = nothing) -> Policy
+
+Tabular learners over a discretisation of the observations: the clusters of `states` (a
+`Clustering` fitted to observations like the demonstrations'; copied into the policy) or, with
+`grid_bins > 0`, a uniform grid. `q_steps = 0` is tabular BC (each state's majority or mean
+action); `q_steps > 0` runs Q-learning with that many steps in `env`.
+"""
+function train_tabular(demos::Dataset; states::Union{Nothing,Clustering} = nothing, env::Union{Nothing,Env} = nothing,
+                       progress = nothing, options...)
+    box = progress_box(progress)
+    def_ref = Ref(with_progress(with_options(tabular_defaults(), options, "train_tabular"), box))
+    out = Ref{Ptr{Cvoid}}(C_NULL)
+    status = GC.@preserve box begin
+        ccall(cfn(:pidail_tabular_train), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{pidail_tabular_def}, Ptr{Cvoid}, Ref{Ptr{Cvoid}}),
+              demos, states === nothing ? C_NULL : states, def_ref, env === nothing ? C_NULL : env, out)
+    end
+    rethrow_pending(box, env)
+    check(status, :pidail_tabular_train)
+    return Policy(take_pointer(out, :pidail_tabular_train), nothing)
+end
+
+"""
+    train_dqfd(env, demos = nothing; total_steps = 100_000, pretrain_steps = 10_000, ...,
+               hidden = (256, 256), activation = ACTIVATION_RELU, eval_env = nothing,
+               progress = nothing) -> Policy
+
+Deep Q-learning from demonstrations (discrete actions) in `env`, an `Env` or a `VecEnv` (acting
+in every copy each step). `demos = nothing` is double DQN with the same options. Every field of
+`pidail_dqfd_def` is a keyword (`dueling`, `batch_size`, `learning_rate`, `gamma`, `n_step`,
+`margin`, `lambda_n`, `lambda_e`, `lambda_l2`, `target_update`, `target_tau`, `buffer_size`,
+`per_alpha`, `per_beta0`, `per_eps`, `demo_bonus`, `epsilon_start`, `epsilon_end`,
+`epsilon_decay_steps`, `train_every`, `seed`, `max_grad_norm`); `eval_env` must not be `env`.
+"""
+function train_dqfd(env::Env, demos::Union{Nothing,Dataset} = nothing; hidden = nothing, activation = nothing,
+                    eval_env = nothing, eval_episodes = nothing, eval_every = nothing, eval_seed = nothing,
+                    progress = nothing, options...)
+    box = progress_box(progress)
+    def = with_options(dqfd_defaults(), options, "train_dqfd")
+    def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
+    out = Ref{Ptr{Cvoid}}(C_NULL)
+    status = GC.@preserve box eval_env begin
+        ccall(cfn(:pidail_dqfd_train), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{pidail_dqfd_def}, Ref{Ptr{Cvoid}}),
+              env, demos === nothing ? C_NULL : demos, def_ref, out)
+    end
+    rethrow_pending(box, env, eval_env)
+    check(status, :pidail_dqfd_train)
+    return Policy(take_pointer(out, :pidail_dqfd_train), nothing)
+end
+
+function train_dqfd(env::VecEnv, demos::Union{Nothing,Dataset} = nothing; hidden = nothing, activation = nothing,
+                    eval_env = nothing, eval_episodes = nothing, eval_every = nothing, eval_seed = nothing,
+                    progress = nothing, options...)
+    box = progress_box(progress)
+    def = with_options(dqfd_defaults(), options, "train_dqfd")
+    def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
+    out = Ref{Ptr{Cvoid}}(C_NULL)
+    status = GC.@preserve box eval_env begin
+        ccall(cfn(:pidail_dqfd_train_vec), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{pidail_dqfd_def}, Ref{Ptr{Cvoid}}),
+              env, demos === nothing ? C_NULL : demos, def_ref, out)
+    end
+    rethrow_pending(box, eval_env)
+    check(status, :pidail_dqfd_train_vec)
+    return Policy(take_pointer(out, :pidail_dqfd_train_vec), nothing)
+end
+
+"""
+    train_sqil(env, demos; total_steps = 100_000, batch_size = 64, learning_rate = 5e-4,
+               gamma = 0.99, temperature = 1, ..., hidden = (256, 256), eval_env = nothing,
+               progress = nothing) -> Policy
+
+SQIL as soft Q-learning (discrete actions) in `env`, an `Env` or a `VecEnv`: reward 1 for
+demonstrated transitions, 0 for the agent's, Boltzmann exploration; the policy acts greedily.
+Every field of `pidail_sqil_def` is a keyword (`target_update`, `target_tau`, `buffer_size`,
+`train_every`, `seed`, `max_grad_norm`, ...).
+"""
+function train_sqil(env::Env, demos::Dataset; hidden = nothing, activation = nothing, eval_env = nothing,
+                    eval_episodes = nothing, eval_every = nothing, eval_seed = nothing, progress = nothing, options...)
+    box = progress_box(progress)
+    def = with_options(sqil_defaults(), options, "train_sqil")
+    def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
+    out = Ref{Ptr{Cvoid}}(C_NULL)
+    status = GC.@preserve box eval_env begin
+        ccall(cfn(:pidail_sqil_train), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{pidail_sqil_def}, Ref{Ptr{Cvoid}}),
+              env, demos, def_ref, out)
+    end
+    rethrow_pending(box, env, eval_env)
+    check(status, :pidail_sqil_train)
+    return Policy(take_pointer(out, :pidail_sqil_train), nothing)
+end
+
+function train_sqil(env::VecEnv, demos::Dataset; hidden = nothing, activation = nothing, eval_env = nothing,
+                    eval_episodes = nothing, eval_every = nothing, eval_seed = nothing, progress = nothing, options...)
+    box = progress_box(progress)
+    def = with_options(sqil_defaults(), options, "train_sqil")
+    def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
+    out = Ref{Ptr{Cvoid}}(C_NULL)
+    status = GC.@preserve box eval_env begin
+        ccall(cfn(:pidail_sqil_train_vec), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{pidail_sqil_def}, Ref{Ptr{Cvoid}}),
+              env, demos, def_ref, out)
+    end
+    rethrow_pending(box, eval_env)
+    check(status, :pidail_sqil_train_vec)
+    return Policy(take_pointer(out, :pidail_sqil_train_vec), nothing)
+end
+
+"""
+    evaluate(policy, env; episodes, seed = 0) -> EvalResult
+
+Play `episodes` episodes, episode i (1-based) from `reset!(env; seed = seed + i - 1)`, acting
+deterministically; the policy's spaces must match the environment's (else `ESHAPE`).
+"""
+function evaluate(p::Policy, env::Env; episodes::Integer, seed::Integer = 0)
+    out = output_ref(pidail_eval_result)
+    status = ccall(cfn(:pidail_evaluate), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Int32, UInt64, Ref{pidail_eval_result}),
+                   p, env, Int32(episodes), UInt64(seed), out)
+    rethrow_pending(p, env)
+    check(status, :pidail_evaluate)
+    r = out[]
+    return EvalResult(Int(r.episodes), r.mean_return, r.std_return, r.stderr_return, r.mean_length)
+end
