@@ -77,6 +77,10 @@ typedef struct pidail_progress {
 /**
  * Progress callback of long calls. Return 0 to continue; any other value stops
  * the work, and the call returns ::PIDAIL_ECANCELLED without producing output.
+ * Like every callback pidail takes (host environments and policies too), it is
+ * called only on the thread that made the call running it, never on one of
+ * pidail's worker threads, so hosts whose runtimes restrict foreign calls to
+ * their own threads may pass one.
  */
 typedef int32_t (*pidail_progress_fn)(const pidail_progress* progress, void* user_data);
 

@@ -149,6 +149,8 @@ PIDAIL_API pidail_status pidail_agglomerative_fit(const pidail_matrix_view* x, c
 /** Number of points clustered; 0 for NULL. */
 PIDAIL_API int64_t pidail_clustering_size(const pidail_clustering* c);
 
+/** Number of features (columns) of the points clustered, which centres and predict use; 0 for NULL. */
+PIDAIL_API int32_t pidail_clustering_dim(const pidail_clustering* c);
 /** Number of clusters; 0 for NULL. */
 PIDAIL_API int32_t pidail_clustering_count(const pidail_clustering* c);
 

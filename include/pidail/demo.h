@@ -19,10 +19,12 @@ PIDAIL_EXTERN_C_BEGIN
 
 /**
  * A built-in expert for an environment: "CartPole-v1" (a state-feedback
- * controller that balances to the 500-step limit).
+ * controller that balances to the 500-step limit) or "LunarLander-v3"
+ * (Gymnasium's heuristic lander; option `continuous=1` for the continuous
+ * action space, which must match the environment's).
  *
  * @param env_id  the environment's id
- * @param options expert options, or NULL (none exist yet)
+ * @param options expert options ("key=value" as for pidail_env_make()), or NULL
  * @param out     receives the policy
  * @return ::PIDAIL_ENOTFOUND for an id without an expert (the message lists those with one)
  */

@@ -216,6 +216,21 @@ PIDAIL_API pidail_status pidail_vec_env_make(const char* id, const char* options
 PIDAIL_API int32_t pidail_vec_env_size(const pidail_vec_env* v);
 
 /**
+ * Describe the copies' observation space (the same for every copy; bounds
+ * borrowed from `v`).
+ *
+ * @param v   the vector environment
+ * @param out receives the space; set out->struct_size first
+ */
+PIDAIL_API pidail_status pidail_vec_env_observation_space(const pidail_vec_env* v, pidail_space* out);
+/**
+ * Describe the copies' action space (bounds borrowed from `v`).
+ *
+ * @param v   the vector environment
+ * @param out receives the space; set out->struct_size first
+ */
+PIDAIL_API pidail_status pidail_vec_env_action_space(const pidail_vec_env* v, pidail_space* out);
+/**
  * Reset every copy: copy i with `seed + i` (Gymnasium's vector seeding), or
  * all with ::PIDAIL_SEED_NONE. The last copy's seed must stay below
  * ::PIDAIL_SEED_NONE (else ::PIDAIL_EINVAL).

@@ -177,7 +177,9 @@ PIDAIL_API void pidail_prune_report_free(pidail_prune_report* r);
  *
  * @param ds         the demonstrations (not empty)
  * @param kmeans     clusterer options, or NULL for the defaults with k = 100
- *                   (the paper's), or one cluster per transition below 100
+ *                   (the paper's), or one cluster per transition below 100;
+ *                   k = 0 in a def asks for that same k (so that a def can set
+ *                   a seed or a progress callback and keep it)
  * @param prune      pruner options, or NULL for defaults
  * @param pruned_out receives the kept transitions (episode ids and steps kept)
  * @param report_out receives the report, or NULL when not wanted
@@ -192,7 +194,8 @@ PIDAIL_API pidail_status pidail_prune_with_kmeans(const pidail_dataset* ds, cons
  *
  * @param ds            the demonstrations (not empty)
  * @param agglomerative clusterer options, or NULL for Ward linkage cut into 100 clusters
- *                      (fewer below 100 transitions)
+ *                      (fewer below 100 transitions); a def with n_clusters = 0 and
+ *                      distance_threshold = 0 is cut into that same count
  * @param prune         pruner options, or NULL for defaults
  * @param pruned_out    receives the kept transitions
  * @param report_out    receives the report, or NULL when not wanted

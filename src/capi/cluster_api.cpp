@@ -81,6 +81,10 @@ PIDAIL_API int64_t pidail_clustering_size(const pidail_clustering* c) {
     return c == nullptr ? 0 : c->value.size();
 }
 
+PIDAIL_API int32_t pidail_clustering_dim(const pidail_clustering* c) {
+    return c == nullptr ? 0 : c->value.cols();
+}
+
 PIDAIL_API int32_t pidail_clustering_count(const pidail_clustering* c) {
     return c == nullptr ? 0 : c->value.count();
 }

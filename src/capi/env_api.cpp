@@ -167,6 +167,20 @@ PIDAIL_API int32_t pidail_vec_env_size(const pidail_vec_env* v) {
     return v == nullptr ? 0 : v->value->size();
 }
 
+PIDAIL_API pidail_status pidail_vec_env_observation_space(const pidail_vec_env* v, pidail_space* out) {
+    return guarded(__func__, [&] {
+        require_non_null(v, "v");
+        pidail::capi::describe(v->value->env(0).observation_space(), out);
+    });
+}
+
+PIDAIL_API pidail_status pidail_vec_env_action_space(const pidail_vec_env* v, pidail_space* out) {
+    return guarded(__func__, [&] {
+        require_non_null(v, "v");
+        pidail::capi::describe(v->value->env(0).action_space(), out);
+    });
+}
+
 PIDAIL_API pidail_status pidail_vec_env_reset(pidail_vec_env* v, uint64_t seed, float* obs_out, size_t capacity) {
     return guarded(__func__, [&] {
         require_non_null(v, "v");

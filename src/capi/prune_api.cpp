@@ -229,8 +229,13 @@ PIDAIL_API pidail_status pidail_prune_with_kmeans(const pidail_dataset* ds, cons
         require_non_null(ds, "ds");
         require_non_null(pruned_out, "pruned_out");
         pidail_kmeans_def d = pidail::capi::read_def(kmeans);
-        if (kmeans == nullptr) d.k = pidail::default_pipeline_clusters(ds->value.size());
-        const char* name = kmeans == nullptr ? "kmeans (NULL, so the default with k = 100)" : "kmeans";
+        // k = 0 asks for the pipeline's own k, so that a def carrying a
+        // progress callback or a seed can still have it.
+        const bool auto_k = kmeans == nullptr || d.k == 0;
+        if (auto_k) d.k = pidail::default_pipeline_clusters(ds->value.size());
+        const char* name = kmeans == nullptr ? "kmeans (NULL, so the default with k = 100)"
+                           : auto_k          ? "kmeans (k = 0, so k = 100)"
+                                             : "kmeans";
         const pidail::Clusterer cluster = [&](const pidail::StridedPoints& points) {
             pidail::KMeansOptions o = pidail::capi::kmeans_options(d, points.rows, points.cols);
             return pidail::Clustering::fit_kmeans(points, std::move(o), d.standardize, name);
@@ -247,9 +252,12 @@ PIDAIL_API pidail_status pidail_prune_with_agglomerative(const pidail_dataset* d
         require_non_null(ds, "ds");
         require_non_null(pruned_out, "pruned_out");
         pidail_agglomerative_def d = pidail::capi::read_def(agglomerative);
-        if (agglomerative == nullptr) d.n_clusters = pidail::default_pipeline_clusters(ds->value.size());
-        const char* name =
-            agglomerative == nullptr ? "agglomerative (NULL, so Ward into 100 clusters)" : "agglomerative";
+        // Neither cut given asks for the pipeline's own count, as NULL does.
+        const bool auto_cut = agglomerative == nullptr || (d.n_clusters == 0 && d.distance_threshold == 0.0);
+        if (auto_cut) d.n_clusters = pidail::default_pipeline_clusters(ds->value.size());
+        const char* name = agglomerative == nullptr ? "agglomerative (NULL, so Ward into 100 clusters)"
+                           : auto_cut               ? "agglomerative (no cut given, so 100 clusters)"
+                                                    : "agglomerative";
         const pidail::AgglomerativeOptions o = pidail::capi::agglomerative_options(d);
         pidail::CutRequest cut;
         cut.distance_threshold = d.distance_threshold;

@@ -164,12 +164,14 @@ static void test_null_def_means_defaults(void) {
     /* k-means: k = 8 = the number of points, so every point alone. */
     REQUIRE_STATUS(pidail_kmeans_fit(&x, NULL, &c), PIDAIL_OK);
     CHECK(pidail_clustering_count(c) == 8);
+    CHECK(pidail_clustering_dim(c) == x.cols);
     CHECK(pidail_clustering_inertia(c) == 0.0);
     pidail_clustering_free(c);
     /* Agglomerative: Ward, 2 clusters. */
     c = NULL;
     REQUIRE_STATUS(pidail_agglomerative_fit(&x, NULL, &c), PIDAIL_OK);
     CHECK(pidail_clustering_count(c) == 2);
+    CHECK(pidail_clustering_dim(c) == x.cols);
     CHECK(pidail_clustering_size(c) == N_POINTS);
     pidail_clustering_free(c);
 }
@@ -530,6 +532,7 @@ static void test_null_handles(void) {
     pidail_matrix_view x = points_view();
     CHECK(pidail_clustering_size(NULL) == 0);
     CHECK(pidail_clustering_count(NULL) == 0);
+    CHECK(pidail_clustering_dim(NULL) == 0);
     CHECK(pidail_clustering_labels(NULL) == NULL);
     CHECK(isnan(pidail_clustering_inertia(NULL)));
     pidail_clustering_free(NULL);

@@ -211,6 +211,19 @@ static void test_vector_env_matches_single_envs(void) {
     int i, t, mismatches = 0, resets = 0;
     REQUIRE_STATUS(pidail_vec_env_make("CartPole-v1", NULL, N, 2, &v), PIDAIL_OK);
     CHECK(pidail_vec_env_size(v) == N);
+    {
+        /* The copies' spaces, as a single CartPole's. */
+        pidail_space s;
+        s.struct_size = sizeof s;
+        REQUIRE_STATUS(pidail_vec_env_observation_space(v, &s), PIDAIL_OK);
+        CHECK(s.kind == PIDAIL_SPACE_BOX && s.dim == 4 && s.low != NULL && s.high[0] == 4.8f);
+        REQUIRE_STATUS(pidail_vec_env_action_space(v, &s), PIDAIL_OK);
+        CHECK(s.kind == PIDAIL_SPACE_DISCRETE && s.n == 2 && s.low == NULL);
+        CHECK_STATUS(pidail_vec_env_action_space(NULL, &s), PIDAIL_EINVAL);
+        CHECK_MESSAGE_HAS("v is NULL");
+        s.struct_size = 3;
+        CHECK_STATUS(pidail_vec_env_observation_space(v, &s), PIDAIL_EDEF);
+    }
     CHECK_STATUS(pidail_vec_env_step(v, actions, N, vobs, N * 4, rewards, term, trunc, N), PIDAIL_ESTATE);
     REQUIRE_STATUS(pidail_vec_env_reset(v, 100, vobs, N * 4), PIDAIL_OK);
     for (i = 0; i < N; ++i) {

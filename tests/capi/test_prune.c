@@ -298,6 +298,30 @@ static void test_pipelines(void) {
     REQUIRE_STATUS(pidail_prune_with_agglomerative(ds, NULL, NULL, &pruned, NULL), PIDAIL_OK);
     pidail_dataset_free(pruned);
 
+    /* A def asking for no particular k or cut (here with a seed of its own)
+       gets the same clusters as NULL: one per transition. */
+    {
+        pidail_kmeans_def auto_km;
+        pidail_agglomerative_def auto_ag;
+        REQUIRE_STATUS(PIDAIL_KMEANS_DEF_INIT(&auto_km), PIDAIL_OK);
+        auto_km.k = 0;
+        auto_km.seed = 5;
+        pruned = NULL;
+        r = NULL;
+        REQUIRE_STATUS(pidail_prune_with_kmeans(ds, &auto_km, NULL, &pruned, &r), PIDAIL_OK);
+        CHECK(pidail_prune_report_group_count(r) == 12 && pidail_prune_report_kept(r) == 12);
+        pidail_prune_report_free(r);
+        pidail_dataset_free(pruned);
+        REQUIRE_STATUS(PIDAIL_AGGLOMERATIVE_DEF_INIT(&auto_ag), PIDAIL_OK);
+        auto_ag.n_clusters = 0;
+        pruned = NULL;
+        r = NULL;
+        REQUIRE_STATUS(pidail_prune_with_agglomerative(ds, &auto_ag, NULL, &pruned, &r), PIDAIL_OK);
+        CHECK(pidail_prune_report_group_count(r) == 12);
+        pidail_prune_report_free(r);
+        pidail_dataset_free(pruned);
+    }
+
     /* Failures leave both outputs alone. */
     pruned = SENTINEL(pidail_dataset);
     r = SENTINEL(pidail_prune_report);

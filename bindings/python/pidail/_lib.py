@@ -58,6 +58,7 @@ PROTOTYPES = {
     "pidail_agglomerative_fit": (_status, [POINTER(S.MatrixView), POINTER(S.AgglomerativeDef), _handle_out]),
     "pidail_clustering_size": (c_int64, [c_void_p]),
     "pidail_clustering_count": (c_int32, [c_void_p]),
+    "pidail_clustering_dim": (c_int32, [c_void_p]),
     "pidail_clustering_labels": (c_void_p, [c_void_p]),
     "pidail_clustering_inertia": (c_double, [c_void_p]),
     "pidail_clustering_centers": (_status, [c_void_p, c_void_p, c_size_t]),
@@ -99,6 +100,8 @@ PROTOTYPES = {
     "pidail_env_create_custom": (_status, [POINTER(S.EnvCallbacks), _handle_out]),
     "pidail_vec_env_make": (_status, [c_char_p, c_char_p, c_int32, c_int32, _handle_out]),
     "pidail_vec_env_size": (c_int32, [c_void_p]),
+    "pidail_vec_env_observation_space": (_status, [c_void_p, POINTER(S.Space)]),
+    "pidail_vec_env_action_space": (_status, [c_void_p, POINTER(S.Space)]),
     "pidail_vec_env_reset": (_status, [c_void_p, c_uint64, c_void_p, c_size_t]),
     "pidail_vec_env_step": (
         _status,

@@ -30,13 +30,13 @@ class Clustering:
     Attributes:
         labels: (n,) int32 labels, 0 .. count - 1, read-only and borrowed from the library.
         count: number of clusters.
+        dim: number of features of the points clustered.
         inertia: sum of squared distances to the cluster centres, in the space clustered.
         kind: "kmeans" or "agglomerative".
     """
 
-    def __init__(self, ptr, cols, kind):
+    def __init__(self, ptr, kind):
         self._handle = Handle(ptr, lib.pidail_clustering_free)
-        self._cols = cols
         self.kind = kind
 
     def _ptr(self):
@@ -50,6 +50,11 @@ class Clustering:
         return int(lib.pidail_clustering_count(self._ptr()))
 
     @property
+    def dim(self):
+        """Number of features of the points clustered (and of the points predict takes)."""
+        return int(lib.pidail_clustering_dim(self._ptr()))
+
+    @property
     def labels(self):
         return _arrays.borrow(self._handle, lib.pidail_clustering_labels(self._ptr()), (len(self),), np.int32)
 
@@ -60,7 +65,7 @@ class Clustering:
     @property
     def centers(self):
         """(count, features) float32 copy: the k-means centres or the agglomerative cluster means."""
-        out = np.empty((self.count, self._cols), dtype=np.float32)
+        out = np.empty((self.count, self.dim), dtype=np.float32)
         call(lib.pidail_clustering_centers, self._ptr(), out.ctypes.data, out.size)
         return out
 
@@ -83,7 +88,7 @@ class Clustering:
         count = 0 if n_clusters is None else integer(n_clusters, "n_clusters", ctypes.c_int32)
         out = ctypes.c_void_p()
         call(lib.pidail_clustering_cut, self._ptr(), distance, count, ctypes.byref(out))
-        return Clustering(out.value, self._cols, self.kind)
+        return Clustering(out.value, self.kind)
 
     def predict(self, x):
         """Labels of new points (same features): nearest centre, after the fit's standardisation."""
@@ -118,7 +123,7 @@ def kmeans(x, k=None, *, progress=None, init=None, **options):
     out = ctypes.c_void_p()
     call(lib.pidail_kmeans_fit, ctypes.byref(view), ctypes.byref(km_def), ctypes.byref(out), guards=guards)
     del array, keep
-    return Clustering(out.value, int(view.cols), "kmeans")
+    return Clustering(out.value, "kmeans")
 
 
 def kmeans_def(options, progress, init, where):
@@ -164,7 +169,7 @@ def agglomerative(x, *, n_clusters=None, distance_threshold=None, progress=None,
     out = ctypes.c_void_p()
     call(lib.pidail_agglomerative_fit, ctypes.byref(view), ctypes.byref(agg_def), ctypes.byref(out), guards=guards)
     del array, keep
-    return Clustering(out.value, int(view.cols), "agglomerative")
+    return Clustering(out.value, "agglomerative")
 
 
 def agglomerative_def(options, n_clusters, distance_threshold, progress, where):

@@ -334,12 +334,15 @@ class VecEnv:
         self._handle = Handle(out.value, lib.pidail_vec_env_free)
         self.id = id
         self.num_envs = int(lib.pidail_vec_env_size(self._ptr()))
-        # The vector handle does not describe its spaces; one copy made alike does.
-        with Env(id, **options) as single:
-            self.single_observation_space = single.observation_space
-            self.single_action_space = single.action_space
+        self.single_observation_space = self._space(lib.pidail_vec_env_observation_space)
+        self.single_action_space = self._space(lib.pidail_vec_env_action_space)
         self._obs_dim = spaces.flat_size(self.single_observation_space)
         self._action_len = spaces.flat_size(self.single_action_space)
+
+    def _space(self, getter):
+        out = S.sized(S.Space)
+        call(getter, self._ptr(), ctypes.byref(out))
+        return spaces.from_c(out)
 
     def _ptr(self):
         if self._handle.closed:

@@ -173,26 +173,24 @@ def prune_with_kmeans(dataset, *, kmeans=None, progress=None, **options):
     Args:
         kmeans: dict of k-means options (k, n_init, seed, standardize, ...; see
             :func:`pidail.kmeans`), or None for the library's choice for this
-            call: k = 100 (the paper's), one cluster per transition below 100.
-            Note that ``{}`` means kmeans()'s defaults (k = 8) instead.
-        progress: optional callable; sees the "prune" stage, and the "kmeans"
-            one when `kmeans` is given (the library's own choice has no callback).
+            call: k = 100 (the paper's), one cluster per transition below 100;
+            ``k=0`` in the dict asks for that same k. Note that ``{}`` means
+            kmeans()'s defaults (k = 8) instead.
+        progress: optional callable; sees the "kmeans" and "prune" stages.
         **options: pruner options, as for :func:`prune`.
     """
     progress_hook = hook(progress)
     prune_def = _prune_def(options, progress_hook, "prune_with_kmeans")
-    km_ref, keep = None, None
-    if kmeans is not None:
-        km_options = dict(kmeans)
-        init = km_options.pop("init", None)
-        km_def, _, keep = kmeans_def(km_options, None, init, "prune_with_kmeans(kmeans=...)")
-        install(km_def, progress_hook)
-        km_ref = ctypes.byref(km_def)
+    # k = 0 is the library's choice, the same as no def, but keeps the callback.
+    km_options = {"k": 0} if kmeans is None else dict(kmeans)
+    init = km_options.pop("init", None)
+    km_def, _, keep = kmeans_def(km_options, None, init, "prune_with_kmeans(kmeans=...)")
+    install(km_def, progress_hook)
     pruned, report = ctypes.c_void_p(), ctypes.c_void_p()
     call(
         lib.pidail_prune_with_kmeans,
         ptr_of(dataset, Dataset, "dataset"),
-        km_ref,
+        ctypes.byref(km_def),
         ctypes.byref(prune_def),
         ctypes.byref(pruned),
         ctypes.byref(report),
@@ -210,27 +208,27 @@ def prune_with_agglomerative(dataset, *, agglomerative=None, progress=None, **op
             n_clusters or distance_threshold, standardize, ...; see
             :func:`pidail.agglomerative`), or None for the library's choice:
             Ward linkage cut into 100 clusters (fewer below 100 transitions).
-        progress: optional callable; sees the "prune" stage, and the
-            "agglomerative" one when `agglomerative` is given.
+        progress: optional callable; sees the "agglomerative" and "prune" stages.
         **options: pruner options, as for :func:`prune`.
     """
     progress_hook = hook(progress)
     prune_def = _prune_def(options, progress_hook, "prune_with_agglomerative")
-    agg_ref = None
-    if agglomerative is not None:
-        agg_options = dict(agglomerative)
-        n_clusters = agg_options.pop("n_clusters", None)
-        threshold = agg_options.pop("distance_threshold", None)
-        agg_def, _, _ = agglomerative_def(
-            agg_options, n_clusters, threshold, None, "prune_with_agglomerative(agglomerative=...)"
-        )
-        install(agg_def, progress_hook)
-        agg_ref = ctypes.byref(agg_def)
+    agg_options = {} if agglomerative is None else dict(agglomerative)
+    n_clusters = agg_options.pop("n_clusters", None)
+    threshold = agg_options.pop("distance_threshold", None)
+    agg_def, _, _ = agglomerative_def(
+        agg_options, n_clusters, threshold, None, "prune_with_agglomerative(agglomerative=...)"
+    )
+    if agglomerative is None:
+        # Neither cut is the library's choice, the same as no def, but keeps the callback.
+        agg_def.n_clusters = 0
+        agg_def.distance_threshold = 0.0
+    install(agg_def, progress_hook)
     pruned, report = ctypes.c_void_p(), ctypes.c_void_p()
     call(
         lib.pidail_prune_with_agglomerative,
         ptr_of(dataset, Dataset, "dataset"),
-        agg_ref,
+        ctypes.byref(agg_def),
         ctypes.byref(prune_def),
         ctypes.byref(pruned),
         ctypes.byref(report),

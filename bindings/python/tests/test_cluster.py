@@ -80,6 +80,7 @@ class KMeansTest(unittest.TestCase):
         self.assertFalse(labels.flags.writeable)
         self.assertEqual(labels.ctypes.data, lib.pidail_clustering_labels(c._ptr()))
         self.assertEqual(c.centers.shape, (3, 2))
+        self.assertEqual(c.dim, 2, "the clustering knows its features")
         self.assertEqual(c.centers.dtype, np.float32)
         np.testing.assert_array_equal(c.predict(x), labels)
         inertia = sum(float(np.sum((x[labels == j] - c.centers[j]) ** 2)) for j in range(3))

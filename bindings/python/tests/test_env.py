@@ -183,11 +183,19 @@ class StateAndRenderTest(unittest.TestCase):
 
 
 class VecEnvTest(unittest.TestCase):
+    def test_spaces_come_from_the_vector_env(self):
+        with pidail.VecEnv("LunarLander-v3", 2, continuous=1) as vec:
+            with pidail.make("LunarLander-v3", continuous=1) as single:
+                self.assertEqual(vec.single_observation_space, single.observation_space)
+                self.assertEqual(vec.single_action_space, single.action_space)
+            self.assertEqual(vec.single_action_space.shape, (2,))
+
     def test_shapes_and_agreement_with_single_copies(self):
         n = 4
         with pidail.VecEnv("CartPole-v1", n) as vec:
             self.assertEqual(vec.num_envs, n)
             self.assertEqual(vec.single_action_space, pidail.Discrete(2))
+            self.assertEqual(vec.single_observation_space.shape, (4,))
             obs, info = vec.reset(seed=10)
             self.assertEqual((obs.shape, obs.dtype), ((n, 4), np.float32))
             self.assertEqual(info, {})

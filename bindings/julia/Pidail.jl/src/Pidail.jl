@@ -95,7 +95,7 @@ export add_episode!, observations, next_observations, actions, rewards, terminat
 export episode_ids, time_steps, demonstrator_ids, deviated, episode_count, observation_dim
 export action_kind, action_dim, action_count, borrow, select_transitions, save_dataset, load_dataset
 # clustering
-export kmeans, agglomerative, labels, nclusters, inertia, centers, dendrogram, cut, predict
+export kmeans, agglomerative, labels, nclusters, nfeatures, inertia, centers, dendrogram, cut, predict
 # pruning
 export prune, prune_with_kmeans, prune_with_agglomerative, keep_mask, nkept, ngroups, threshold
 export group, groups, quality

@@ -11,8 +11,7 @@ the number of points; see [`labels`](@ref), [`nclusters`](@ref), [`inertia`](@re
 """
 mutable struct Clustering <: Handle
     ptr::Ptr{Cvoid}
-    cols::Int   # features per point: the width of `centers` and of the points `predict` takes
-    Clustering(ptr::Ptr{Cvoid}, cols::Integer) = owned(new(ptr, Int(cols)))
+    Clustering(ptr::Ptr{Cvoid}) = owned(new(ptr))
 end
 
 free_handle(::Clustering, p::Ptr{Cvoid}) = ccall(cfn(:pidail_clustering_free), Cvoid, (Ptr{Cvoid},), p)
@@ -86,7 +85,7 @@ function fit_kmeans(view::pidail_matrix_view, root, init, progress, options)
     end
     rethrow_pending(box)
     check(status, :pidail_kmeans_fit)
-    return Clustering(take_pointer(out, :pidail_kmeans_fit), view.cols)
+    return Clustering(take_pointer(out, :pidail_kmeans_fit))
 end
 
 """
@@ -119,7 +118,7 @@ function fit_agglomerative(view::pidail_matrix_view, root, progress, options)
     end
     rethrow_pending(box)
     check(status, :pidail_agglomerative_fit)
-    return Clustering(take_pointer(out, :pidail_agglomerative_fit), view.cols)
+    return Clustering(take_pointer(out, :pidail_agglomerative_fit))
 end
 
 """`length(c)`: the number of points clustered."""
@@ -131,6 +130,14 @@ Base.length(c::Clustering) = Int(ccall(cfn(:pidail_clustering_size), Int64, (Ptr
 The number of clusters.
 """
 nclusters(c::Clustering) = Int(ccall(cfn(:pidail_clustering_count), Int32, (Ptr{Cvoid},), c))
+
+"""
+    nfeatures(c) -> Int
+
+The number of features of the points clustered: the width of [`centers`](@ref) and of the points
+[`predict`](@ref) takes.
+"""
+nfeatures(c::Clustering) = Int(ccall(cfn(:pidail_clustering_dim), Int32, (Ptr{Cvoid},), c))
 
 """
     labels(c) -> Vector{Int}
@@ -162,11 +169,11 @@ The cluster centres, one per row (row `l` belongs to label `l`), in the input's 
 """
 function centers(c::Clustering)
     count = nclusters(c)
-    buffer = Vector{Float32}(undef, count * c.cols)
+    buffer = Vector{Float32}(undef, count * nfeatures(c))
     status = ccall(cfn(:pidail_clustering_centers), Int32, (Ptr{Cvoid}, Ptr{Float32}, Csize_t),
                    c, buffer, Csize_t(length(buffer)))
     check(status, :pidail_clustering_centers)
-    return from_row_major(buffer, count, c.cols)
+    return from_row_major(buffer, count, nfeatures(c))
 end
 
 """
@@ -198,7 +205,7 @@ function cut(c::Clustering; distance_threshold::Real = 0.0, n_clusters::Integer 
     status = ccall(cfn(:pidail_clustering_cut), Int32, (Ptr{Cvoid}, Float64, Int32, Ref{Ptr{Cvoid}}),
                    c, Float64(distance_threshold), Int32(n_clusters), out)
     check(status, :pidail_clustering_cut)
-    return Clustering(take_pointer(out, :pidail_clustering_cut), c.cols)
+    return Clustering(take_pointer(out, :pidail_clustering_cut))
 end
 
 """
@@ -227,6 +234,6 @@ function Base.show(io::IO, c::Clustering)
         print(io, "Clustering(closed)")
         return nothing
     end
-    print(io, "Clustering(", length(c), " points of ", c.cols, " features in ", nclusters(c), " clusters)")
+    print(io, "Clustering(", length(c), " points of ", nfeatures(c), " features in ", nclusters(c), " clusters)")
     return nothing
 end

@@ -239,17 +239,34 @@ function VecEnv(id::AbstractString; n::Integer, threads::Integer = 0, options...
                    id, options_string(options), Int32(n), Int32(threads), out)
     check(status, :pidail_vec_env_make)
     v = VecEnv(take_pointer(out, :pidail_vec_env_make), String(id), Box(0), Discrete(0))
-    # The C API describes no vector environment's spaces: one copy made alone has the same ones.
     try
-        probe = Env(id; options...)
-        v.observation_space = probe.observation_space
-        v.action_space = probe.action_space
-        close(probe)
+        v.observation_space = read_vec_observation_space(v)
+        v.action_space = read_vec_action_space(v)
     catch
         close(v)
         rethrow()
     end
     return v
+end
+
+function read_vec_observation_space(v::VecEnv)
+    out = output_ref(pidail_space)
+    space = GC.@preserve v begin
+        status = ccall(cfn(:pidail_vec_env_observation_space), Int32, (Ptr{Cvoid}, Ref{pidail_space}), v, out)
+        check(status, :pidail_vec_env_observation_space)
+        space_from_c(out[])
+    end
+    return space
+end
+
+function read_vec_action_space(v::VecEnv)
+    out = output_ref(pidail_space)
+    space = GC.@preserve v begin
+        status = ccall(cfn(:pidail_vec_env_action_space), Int32, (Ptr{Cvoid}, Ref{pidail_space}), v, out)
+        check(status, :pidail_vec_env_action_space)
+        space_from_c(out[])
+    end
+    return space
 end
 
 """`length(v)`: the number of copies."""

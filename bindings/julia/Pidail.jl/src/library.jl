@@ -20,7 +20,7 @@ const FUNCTION_POINTERS = Dict{Symbol,Ptr{Cvoid}}()
 # initialises; the structural checker verifies this list equals the set of ccalled names.
 const C_FUNCTIONS = (
     :pidail_kmeans_def_init, :pidail_agglomerative_def_init, :pidail_kmeans_fit,
-    :pidail_agglomerative_fit, :pidail_clustering_size, :pidail_clustering_count,
+    :pidail_agglomerative_fit, :pidail_clustering_size, :pidail_clustering_count, :pidail_clustering_dim,
     :pidail_clustering_labels, :pidail_clustering_inertia, :pidail_clustering_centers,
     :pidail_clustering_dendrogram, :pidail_clustering_cut, :pidail_clustering_predict,
     :pidail_clustering_free, :pidail_dataset_observations, :pidail_dataset_create,
@@ -30,7 +30,7 @@ const C_FUNCTIONS = (
     :pidail_noise_def_init, :pidail_collect, :pidail_env_make, :pidail_env_observation_space,
     :pidail_env_action_space, :pidail_env_reset, :pidail_env_step, :pidail_env_step_discrete,
     :pidail_env_get_state, :pidail_env_set_state, :pidail_env_render, :pidail_env_free,
-    :pidail_env_create_custom, :pidail_vec_env_make, :pidail_vec_env_size, :pidail_vec_env_reset,
+    :pidail_env_create_custom, :pidail_vec_env_make, :pidail_vec_env_size, :pidail_vec_env_observation_space, :pidail_vec_env_action_space, :pidail_vec_env_reset,
     :pidail_vec_env_step, :pidail_vec_env_free, :pidail_last_error_message, :pidail_clear_error,
     :pidail_status_string, :pidail_experiment_check, :pidail_experiment_run,
     :pidail_policy_observation_dim, :pidail_policy_action_space, :pidail_policy_act,

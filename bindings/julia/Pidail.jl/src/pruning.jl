@@ -173,13 +173,14 @@ end
 The whole method in one call: k-means of `ds`'s observations, a pruner, and the kept transitions
 copied into a new dataset. `kmeans` and `prune` are NamedTuples of the options of
 [`kmeans`](@ref) and [`prune`](@ref), e.g. `kmeans = (k = 50, standardize = true)`; `nothing`
-keeps pidail's choice (for k-means: k = 100, or one cluster per transition below 100).
-`progress` follows the clustering (when `kmeans` options are given) and the pruner.
+keeps pidail's choice (for k-means: k = 100, or one cluster per transition below 100; `k = 0`
+asks for the same). `progress` follows the clustering and the pruner.
 """
 function prune_with_kmeans(ds::Dataset; kmeans = nothing, prune = nothing, progress = nothing, report::Bool = true)
     box = progress_box(progress)
-    kmeans_ref = kmeans === nothing ? C_NULL :
-                 Ref(with_progress(with_options(kmeans_defaults(), kmeans, "prune_with_kmeans(kmeans = ...)"), box))
+    # k = 0 is the library's own choice, as no options are, and keeps the progress callback.
+    kmeans_options = kmeans === nothing ? (k = 0,) : kmeans
+    kmeans_ref = Ref(with_progress(with_options(kmeans_defaults(), kmeans_options, "prune_with_kmeans(kmeans = ...)"), box))
     prune_ref = prune_def_ref(prune, box, "prune_with_kmeans(prune = ...)")
     kept_out = Ref{Ptr{Cvoid}}(C_NULL)
     report_out = Ref{Ptr{Cvoid}}(C_NULL)
@@ -203,8 +204,9 @@ linkage cut into 100 clusters (fewer below 100 transitions).
 function prune_with_agglomerative(ds::Dataset; agglomerative = nothing, prune = nothing, progress = nothing,
                                   report::Bool = true)
     box = progress_box(progress)
-    agglomerative_ref = agglomerative === nothing ? C_NULL :
-                        Ref(with_progress(with_options(agglomerative_defaults(), agglomerative,
+    # Neither cut is the library's own choice, as no options are, and keeps the progress callback.
+    agglomerative_options = agglomerative === nothing ? (n_clusters = 0, distance_threshold = 0.0) : agglomerative
+    agglomerative_ref = Ref(with_progress(with_options(agglomerative_defaults(), agglomerative_options,
                                                        "prune_with_agglomerative(agglomerative = ...)"), box))
     prune_ref = prune_def_ref(prune, box, "prune_with_agglomerative(prune = ...)")
     kept_out = Ref{Ptr{Cvoid}}(C_NULL)

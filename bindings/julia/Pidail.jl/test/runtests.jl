@@ -197,7 +197,7 @@ end
     x = blobs()
     c = kmeans(x; k = 3, seed = 1)
     l = labels(c)
-    @test length(c) == 90 && nclusters(c) == 3 && length(l) == 90
+    @test length(c) == 90 && nclusters(c) == 3 && length(l) == 90 && nfeatures(c) == 2
     @test all(label -> 1 <= label <= 3, l) && sort(unique(l)) == [1, 2, 3]
     @test all(==(l[1]), l[1:30]) && all(==(l[31]), l[31:60]) && all(==(l[61]), l[61:90])
     # The same points held other ways give the same labels: a transposed row-major copy, a
@@ -412,6 +412,11 @@ end
     @test caught(() -> step!(v, [0, 1])) isa DimensionMismatch
     expect_pidail_error(() -> step!(v, [0, 7, 0]), Pidail.EINVAL, "actions[1 ..]")
     expect_pidail_error(() -> VecEnv("CartPole-v1"; n = 0), Pidail.EINVAL)
+    # The copies' spaces come from the vector environment itself.
+    lunar = VecEnv("LunarLander-v3"; n = 2, continuous = 1)
+    @test action_space(lunar) == action_space(Env("LunarLander-v3"; continuous = 1))
+    @test observation_dim(lunar) == 8
+    close(lunar)
 end
 
 @testset "behavior cloning and evaluation" begin

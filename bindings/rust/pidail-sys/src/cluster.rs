@@ -87,6 +87,7 @@ extern "C" {
         out: *mut *mut pidail_clustering,
     ) -> pidail_status;
     pub fn pidail_clustering_size(c: *const pidail_clustering) -> i64;
+    pub fn pidail_clustering_dim(c: *const pidail_clustering) -> i32;
     pub fn pidail_clustering_count(c: *const pidail_clustering) -> i32;
     pub fn pidail_clustering_labels(c: *const pidail_clustering) -> *const i32;
     pub fn pidail_clustering_inertia(c: *const pidail_clustering) -> f64;

@@ -109,6 +109,8 @@ extern "C" {
         out: *mut *mut pidail_vec_env,
     ) -> pidail_status;
     pub fn pidail_vec_env_size(v: *const pidail_vec_env) -> i32;
+    pub fn pidail_vec_env_observation_space(v: *const pidail_vec_env, out: *mut pidail_space) -> pidail_status;
+    pub fn pidail_vec_env_action_space(v: *const pidail_vec_env, out: *mut pidail_space) -> pidail_status;
     pub fn pidail_vec_env_reset(v: *mut pidail_vec_env, seed: u64, obs_out: *mut f32, capacity: usize)
         -> pidail_status;
     pub fn pidail_vec_env_step(

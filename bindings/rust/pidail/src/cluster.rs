@@ -219,7 +219,7 @@ pub fn kmeans(x: &Matrix<'_>, options: &KMeans<'_>) -> Result<Clustering> {
         // SAFETY: the view was checked by Matrix, the def is complete.
         out_handle(|out| unsafe { sys::pidail_kmeans_fit(&view, &def, out) })
     })??;
-    Ok(Clustering::from_raw(raw, x.cols()))
+    Ok(Clustering::from_raw(raw))
 }
 
 /// Agglomerative clustering: the whole dendrogram, cut by threshold or count.
@@ -232,7 +232,7 @@ pub fn agglomerative(x: &Matrix<'_>, options: &Agglomerative<'_>) -> Result<Clus
         // SAFETY: the view was checked by Matrix, the def is complete.
         out_handle(|out| unsafe { sys::pidail_agglomerative_fit(&view, &def, out) })
     })??;
-    Ok(Clustering::from_raw(raw, x.cols()))
+    Ok(Clustering::from_raw(raw))
 }
 
 /// How [`Clustering::cut`] cuts the dendrogram again.
@@ -249,7 +249,6 @@ pub enum Cut {
 /// needs, so the data it was fitted on may be dropped first.
 pub struct Clustering {
     raw: NonNull<sys::pidail_clustering>,
-    cols: usize,
 }
 
 // SAFETY: handles may move between threads and be freed on any; every
@@ -258,8 +257,8 @@ unsafe impl Send for Clustering {}
 unsafe impl Sync for Clustering {}
 
 impl Clustering {
-    fn from_raw(raw: NonNull<sys::pidail_clustering>, cols: usize) -> Clustering {
-        Clustering { raw, cols }
+    fn from_raw(raw: NonNull<sys::pidail_clustering>) -> Clustering {
+        Clustering { raw }
     }
 
     pub(crate) fn as_ptr(&self) -> *const sys::pidail_clustering {
@@ -283,9 +282,11 @@ impl Clustering {
         usize::try_from(unsafe { sys::pidail_clustering_count(self.as_ptr()) }).unwrap_or(0)
     }
 
-    /// Features per point of the data it was fitted on.
+    /// Features per point of the data it was fitted on (and of the points
+    /// `predict` takes).
     pub fn cols(&self) -> usize {
-        self.cols
+        // SAFETY: a valid handle.
+        usize::try_from(unsafe { sys::pidail_clustering_dim(self.as_ptr()) }).unwrap_or(0)
     }
 
     /// One label per point, in `0 .. count()`.
@@ -304,7 +305,7 @@ impl Clustering {
     /// The `count() x cols()` centres (k-means) or cluster means
     /// (agglomerative), row-major, in the input's feature space.
     pub fn centers(&self) -> Result<Vec<f32>> {
-        let mut out = vec![0.0f32; self.count() * self.cols];
+        let mut out = vec![0.0f32; self.count() * self.cols()];
         // SAFETY: out holds the capacity passed.
         check(unsafe { sys::pidail_clustering_centers(self.as_ptr(), out.as_mut_ptr(), out.len()) })?;
         Ok(out)
@@ -332,7 +333,7 @@ impl Clustering {
         };
         // SAFETY: a valid handle and out-parameter.
         let raw = out_handle(|out| unsafe { sys::pidail_clustering_cut(self.as_ptr(), threshold, n, out) })?;
-        Ok(Clustering::from_raw(raw, self.cols))
+        Ok(Clustering::from_raw(raw))
     }
 
     /// The label of each row of `x`: the nearest centre (k-means) or cluster
@@ -360,7 +361,7 @@ impl fmt::Debug for Clustering {
         f.debug_struct("Clustering")
             .field("points", &self.len())
             .field("clusters", &self.count())
-            .field("cols", &self.cols)
+            .field("cols", &self.cols())
             .field("inertia", &self.inertia())
             .finish()
     }

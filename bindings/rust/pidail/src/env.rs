@@ -268,18 +268,24 @@ impl VecEnv {
         })?;
         // SAFETY: a valid handle.
         let n = usize::try_from(unsafe { sys::pidail_vec_env_size(raw.as_ptr()) }).unwrap_or(0);
-        // The C API has no space queries for vector environments; one copy
-        // made alone has the same spaces. Free the handle if this fails.
-        let probe = Env::make(id, options);
-        let (observation_space, action_space) =
-            match probe.and_then(|p| Ok((p.observation_space()?, p.action_space()?))) {
-                Ok(spaces) => spaces,
-                Err(e) => {
-                    // SAFETY: owned, freed once.
-                    unsafe { sys::pidail_vec_env_free(raw.as_ptr()) };
-                    return Err(e);
-                }
-            };
+        // Free the handle if describing its spaces fails.
+        let spaces = (|| -> Result<(Space, Space)> {
+            let mut obs = Space::raw_out();
+            let mut act = Space::raw_out();
+            // SAFETY: a valid handle; raw outputs have their struct_size set and
+            // their bounds are copied at once.
+            check(unsafe { sys::pidail_vec_env_observation_space(raw.as_ptr(), &mut obs) })?;
+            check(unsafe { sys::pidail_vec_env_action_space(raw.as_ptr(), &mut act) })?;
+            Ok(unsafe { (Space::from_raw(&obs), Space::from_raw(&act)) })
+        })();
+        let (observation_space, action_space) = match spaces {
+            Ok(spaces) => spaces,
+            Err(e) => {
+                // SAFETY: owned, freed once.
+                unsafe { sys::pidail_vec_env_free(raw.as_ptr()) };
+                return Err(e);
+            }
+        };
         Ok(VecEnv { raw, n, observation_space, action_space })
     }
 

@@ -159,7 +159,9 @@ pub fn prune(ds: &Dataset, labels: &[i32], options: &Prune<'_>) -> Result<PruneR
 /// Cluster `ds`'s observations with k-means, prune, and select what is kept:
 /// the whole method in one call. `None` for `kmeans` means the library's
 /// choice for this call (k = 100, or one cluster per transition below 100),
-/// not [`KMeans::default`]; `None` for `prune` means the pruner's defaults.
+/// not [`KMeans::default`]; options with `k: 0` ask for the same k while
+/// setting the rest (a seed, a progress closure). `None` for `prune` means
+/// the pruner's defaults.
 pub fn prune_with_kmeans(
     ds: &Dataset,
     kmeans: Option<&KMeans<'_>>,
@@ -189,7 +191,7 @@ pub fn prune_with_kmeans(
 
 /// [`prune_with_kmeans`] with agglomerative clustering; `None` for
 /// `agglomerative` is Ward linkage cut into 100 clusters (fewer below 100
-/// transitions).
+/// transitions), as are options with `n_clusters: 0` and `distance_threshold: 0.0`.
 pub fn prune_with_agglomerative(
     ds: &Dataset,
     agglomerative: Option<&Agglomerative<'_>>,

@@ -107,6 +107,15 @@ fn rendering() {
 }
 
 #[test]
+fn vector_environments_describe_their_copies_spaces() {
+    let v = VecEnv::make("LunarLander-v3", Some("continuous=1"), 2, 1).unwrap();
+    let single = Env::make("LunarLander-v3", Some("continuous=1")).unwrap();
+    assert_eq!(v.observation_space(), &single.observation_space().unwrap());
+    assert_eq!(v.action_space(), &single.action_space().unwrap());
+    assert_eq!(v.action_space().size(), 2);
+}
+
+#[test]
 fn vector_environments_seed_each_copy_and_reset_themselves() {
     let mut v = VecEnv::make("CartPole-v1", None, 3, 1).unwrap();
     assert_eq!(v.len(), 3);
