@@ -39,8 +39,6 @@ const char* def_name(const void* def) {
 }  // namespace pidail::capi
 
 using pidail::Clustering;
-using pidail::ErrorKind;
-using pidail::fail;
 using pidail::capi::guarded;
 using pidail::capi::require_non_null;
 

@@ -2,6 +2,8 @@
 
 #include <cairo.h>
 
+#include <cstddef>
+
 #include "core/error.hpp"
 
 namespace pidail {
@@ -15,7 +17,7 @@ void set(cairo_t* cr, Rgb c) {
 void path(cairo_t* cr, const double* xy, int n) {
     cairo_new_path(cr);
     cairo_move_to(cr, xy[0], xy[1]);
-    for (int i = 1; i < n; ++i) cairo_line_to(cr, xy[2 * i], xy[2 * i + 1]);
+    for (ptrdiff_t i = 1; i < n; ++i) cairo_line_to(cr, xy[2 * i], xy[2 * i + 1]);
     cairo_close_path(cr);
 }
 
