@@ -234,7 +234,7 @@ PIDAIL_API pidail_status pidail_prune_with_kmeans(const pidail_dataset* ds, cons
         const bool auto_k = kmeans == nullptr || d.k == 0;
         if (auto_k) d.k = pidail::default_pipeline_clusters(ds->value.size());
         const char* name = kmeans == nullptr ? "kmeans (NULL, so the default with k = 100)"
-                           : auto_k          ? "kmeans (k = 0, so k = 100)"
+                           : auto_k          ? "kmeans (k = 0, so the pipeline's k)"
                                              : "kmeans";
         const pidail::Clusterer cluster = [&](const pidail::StridedPoints& points) {
             pidail::KMeansOptions o = pidail::capi::kmeans_options(d, points.rows, points.cols);
