@@ -32,6 +32,18 @@ function agglomerative_defaults()
     return def[]
 end
 
+"""
+The agglomerative defaults with `options` applied. A `distance_threshold` given without
+`n_clusters` cuts by distance alone (the default `n_clusters = 2` is cleared), as in scikit-learn.
+"""
+function agglomerative_def_with(options, context::AbstractString)
+    def = agglomerative_defaults()
+    if haskey(options, :distance_threshold) && !haskey(options, :n_clusters)
+        def = with_fields(def, (n_clusters = 0,))
+    end
+    return with_options(def, options, context)
+end
+
 """A def with its progress callback fields pointing at `box` (cleared without one)."""
 with_progress(def, box) = with_fields(def, (progress = progress_c_function(box), user_data = box_pointer(box)))
 
@@ -95,8 +107,8 @@ end
     agglomerative(ds::Dataset; ...)
 
 Hierarchical clustering of the rows of `x` (or of a dataset's observations) with scikit-learn's
-semantics, cut into `n_clusters` or where linkage distances reach `distance_threshold` (set
-`n_clusters = 0` with it). The whole dendrogram is kept: see [`dendrogram`](@ref), [`cut`](@ref).
+semantics, cut into `n_clusters` or where linkage distances reach `distance_threshold` (given
+alone, it replaces the default `n_clusters = 2`; both at once is an error, as in scikit-learn). The whole dendrogram is kept: see [`dendrogram`](@ref), [`cut`](@ref).
 """
 function agglomerative(x::AbstractMatrix; progress = nothing, options...)
     view, root = matrix_view(x)
@@ -109,7 +121,7 @@ end
 
 function fit_agglomerative(view::pidail_matrix_view, root, progress, options)
     box = progress_box(progress)
-    def_ref = Ref(with_progress(with_options(agglomerative_defaults(), options, "agglomerative"), box))
+    def_ref = Ref(with_progress(agglomerative_def_with(options, "agglomerative"), box))
     view_ref = Ref(view)
     out = Ref{Ptr{Cvoid}}(C_NULL)
     status = GC.@preserve root box begin

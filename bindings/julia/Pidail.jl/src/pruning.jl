@@ -206,8 +206,8 @@ function prune_with_agglomerative(ds::Dataset; agglomerative = nothing, prune = 
     box = progress_box(progress)
     # Neither cut is the library's own choice, as no options are, and keeps the progress callback.
     agglomerative_options = agglomerative === nothing ? (n_clusters = 0, distance_threshold = 0.0) : agglomerative
-    agglomerative_ref = Ref(with_progress(with_options(agglomerative_defaults(), agglomerative_options,
-                                                       "prune_with_agglomerative(agglomerative = ...)"), box))
+    agglomerative_ref = Ref(with_progress(agglomerative_def_with(agglomerative_options,
+                                                                 "prune_with_agglomerative(agglomerative = ...)"), box))
     prune_ref = prune_def_ref(prune, box, "prune_with_agglomerative(prune = ...)")
     kept_out = Ref{Ptr{Cvoid}}(C_NULL)
     report_out = Ref{Ptr{Cvoid}}(C_NULL)

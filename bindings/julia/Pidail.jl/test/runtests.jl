@@ -198,6 +198,9 @@ end
     c = kmeans(x; k = 3, seed = 1)
     l = labels(c)
     @test length(c) == 90 && nclusters(c) == 3 && length(l) == 90 && nfeatures(c) == 2
+    # A distance threshold alone cuts by distance; with a count as well it is refused.
+    @test nclusters(agglomerative(x; distance_threshold = 1.0e6)) == 1
+    expect_pidail_error(() -> agglomerative(x; n_clusters = 3, distance_threshold = 1.0), Pidail.EINVAL)
     @test all(label -> 1 <= label <= 3, l) && sort(unique(l)) == [1, 2, 3]
     @test all(==(l[1]), l[1:30]) && all(==(l[31]), l[31:60]) && all(==(l[61]), l[61:90])
     # The same points held other ways give the same labels: a transposed row-major copy, a
