@@ -15,7 +15,13 @@
 #include <stdio.h>
 
 /* The alignment of T, in C99: the offset of a T after one char. */
-#define ALIGN_OF(T) offsetof(struct { char c; T t; }, t)
+#define ALIGN_OF(T) \
+    offsetof(       \
+        struct {    \
+            char c; \
+            T t;    \
+        },          \
+        t)
 #define STRUCT(T) printf("struct %s %zu %zu\n", #T, sizeof(T), ALIGN_OF(T))
 #define FIELD(T, f) printf("field %s %s %zu %zu\n", #T, #f, offsetof(T, f), sizeof(((T*)0)->f))
 
