@@ -120,6 +120,13 @@ class _HostEnv:
             return Status.ERROR
 
 
+def _read_space(getter, ptr):
+    """A space described by `getter` (an env's or a vector env's observation or action space)."""
+    out = S.sized(S.Space)
+    call(getter, ptr, ctypes.byref(out))
+    return spaces.from_c(out)
+
+
 class Env:
     """A pidail environment with Gymnasium's interface.
 
@@ -195,9 +202,7 @@ class Env:
         self._action_len = spaces.flat_size(self.action_space)
 
     def _space(self, getter):
-        out = S.sized(S.Space)
-        call(getter, self._ptr(), ctypes.byref(out))
-        return spaces.from_c(out)
+        return _read_space(getter, self._ptr())
 
     def _ptr(self):
         if self._handle.closed:
@@ -340,9 +345,7 @@ class VecEnv:
         self._action_len = spaces.flat_size(self.single_action_space)
 
     def _space(self, getter):
-        out = S.sized(S.Space)
-        call(getter, self._ptr(), ctypes.byref(out))
-        return spaces.from_c(out)
+        return _read_space(getter, self._ptr())
 
     def _ptr(self):
         if self._handle.closed:

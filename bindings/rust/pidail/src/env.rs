@@ -103,18 +103,14 @@ impl Env {
 
     /// The observation space (a box).
     pub fn observation_space(&self) -> Result<Space> {
-        let mut raw = Space::raw_out();
-        // SAFETY: raw has its struct_size set; the bounds are copied at once.
-        check(unsafe { sys::pidail_env_observation_space(self.as_ptr(), &mut raw) })?;
-        Ok(unsafe { Space::from_raw(&raw) })
+        // SAFETY: a valid handle and an output struct with its size set.
+        Space::described_by(|raw| unsafe { sys::pidail_env_observation_space(self.as_ptr(), raw) })
     }
 
     /// The action space.
     pub fn action_space(&self) -> Result<Space> {
-        let mut raw = Space::raw_out();
-        // SAFETY: raw has its struct_size set; the bounds are copied at once.
-        check(unsafe { sys::pidail_env_action_space(self.as_ptr(), &mut raw) })?;
-        Ok(unsafe { Space::from_raw(&raw) })
+        // SAFETY: a valid handle and an output struct with its size set.
+        Space::described_by(|raw| unsafe { sys::pidail_env_action_space(self.as_ptr(), raw) })
     }
 
     /// Floats per observation.
@@ -269,15 +265,12 @@ impl VecEnv {
         // SAFETY: a valid handle.
         let n = usize::try_from(unsafe { sys::pidail_vec_env_size(raw.as_ptr()) }).unwrap_or(0);
         // Free the handle if describing its spaces fails.
-        let spaces = (|| -> Result<(Space, Space)> {
-            let mut obs = Space::raw_out();
-            let mut act = Space::raw_out();
-            // SAFETY: a valid handle; raw outputs have their struct_size set and
-            // their bounds are copied at once.
-            check(unsafe { sys::pidail_vec_env_observation_space(raw.as_ptr(), &mut obs) })?;
-            check(unsafe { sys::pidail_vec_env_action_space(raw.as_ptr(), &mut act) })?;
-            Ok(unsafe { (Space::from_raw(&obs), Space::from_raw(&act)) })
-        })();
+        // SAFETY: a valid handle and output structs with their size set.
+        let spaces = Space::described_by(|out| unsafe { sys::pidail_vec_env_observation_space(raw.as_ptr(), out) })
+            .and_then(|obs| {
+                let act = Space::described_by(|out| unsafe { sys::pidail_vec_env_action_space(raw.as_ptr(), out) })?;
+                Ok((obs, act))
+            });
         let (observation_space, action_space) = match spaces {
             Ok(spaces) => spaces,
             Err(e) => {

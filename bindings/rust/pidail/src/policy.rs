@@ -64,10 +64,8 @@ impl Policy {
 
     /// The action space.
     pub fn action_space(&self) -> Result<Space> {
-        let mut raw = Space::raw_out();
-        // SAFETY: raw has its struct_size set; the bounds are copied at once.
-        check(unsafe { sys::pidail_policy_action_space(self.as_ptr(), &mut raw) })?;
-        Ok(unsafe { Space::from_raw(&raw) })
+        // SAFETY: a valid handle and an output struct with its size set.
+        Space::described_by(|raw| unsafe { sys::pidail_policy_action_space(self.as_ptr(), raw) })
     }
 
     /// The action for `obs`, as floats (a discrete action's index as one float).

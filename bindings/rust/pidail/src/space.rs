@@ -1,6 +1,6 @@
 //! Observation and action spaces, as Gymnasium describes them.
 
-use crate::error::{invalid, Result};
+use crate::error::{check, invalid, Result};
 use crate::handle::borrowed_slice;
 use pidail_sys as sys;
 use std::mem::size_of;
@@ -58,6 +58,16 @@ impl Space {
         }
         let dim = usize::try_from(raw.dim).unwrap_or(0);
         Space::Box { low: borrowed_slice(raw.low, dim).to_vec(), high: borrowed_slice(raw.high, dim).to_vec() }
+    }
+
+    /// The space a library call describes: `describe` fills the struct it is
+    /// given (its struct_size set) and returns the call's status.
+    pub(crate) fn described_by(describe: impl FnOnce(&mut sys::pidail_space) -> sys::pidail_status) -> Result<Space> {
+        let mut raw = Space::raw_out();
+        check(describe(&mut raw))?;
+        // SAFETY: on success the library set a box's bounds to `dim` floats,
+        // which are copied at once.
+        Ok(unsafe { Space::from_raw(&raw) })
     }
 
     /// An empty struct for the library to fill, with its struct_size set.

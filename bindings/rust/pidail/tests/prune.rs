@@ -103,8 +103,8 @@ fn prune_with_agglomerative_and_library_chosen_clusterers() {
     let (_, report) = pidail::prune_with_agglomerative(&demos, None, None).unwrap();
     assert_eq!(report.group_count(), 100);
     // k = 0 asks for the same choice while the options carry a seed of their own.
-    let (_, report) = pidail::prune_with_kmeans(&demos, Some(&KMeans { k: 0, seed: 3, ..Default::default() }), None)
-        .unwrap();
+    let (_, report) =
+        pidail::prune_with_kmeans(&demos, Some(&KMeans { k: 0, seed: 3, ..Default::default() }), None).unwrap();
     assert_eq!(report.group_count(), 100);
     let no_cut = Agglomerative { n_clusters: 0, distance_threshold: 0.0, ..Default::default() };
     let (_, report) = pidail::prune_with_agglomerative(&demos, Some(&no_cut), None).unwrap();
