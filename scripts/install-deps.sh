@@ -21,6 +21,7 @@ build_and_test=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   python3 python3-numpy python3-h5py python3-matplotlib
+  python3-cffi python3-pycparser bindgen
   doxygen binutils
 )
 extras=(python3-sklearn python3-fastcluster python3-torch)
