@@ -84,6 +84,21 @@ typedef struct pidail_progress {
  */
 typedef int32_t (*pidail_progress_fn)(const pidail_progress* progress, void* user_data);
 
+/**
+ * A borrowed read-only matrix of floats. Element (i, j) is
+ * `data[i * row_stride + j * col_stride]`; strides count elements, not bytes,
+ * so a C array has `row_stride = cols, col_stride = 1` and a Julia
+ * (column-major) array `row_stride = 1, col_stride = rows`. Strides must be
+ * at least 1 and the rows must not overlap one another.
+ */
+typedef struct pidail_matrix_view {
+    const float* data;  /**< element (0, 0) */
+    int64_t rows;       /**< number of points */
+    int64_t cols;       /**< features per point */
+    int64_t row_stride; /**< elements from (i, j) to (i + 1, j) */
+    int64_t col_stride; /**< elements from (i, j) to (i, j + 1) */
+} pidail_matrix_view;
+
 PIDAIL_EXTERN_C_END
 
 #endif /* PIDAIL_BASE_H */

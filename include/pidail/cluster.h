@@ -16,24 +16,8 @@
 #define PIDAIL_CLUSTER_H
 
 #include "pidail/base.h"
-#include "pidail/dataset.h"
 
 PIDAIL_EXTERN_C_BEGIN
-
-/**
- * A borrowed read-only matrix of floats. Element (i, j) is
- * `data[i * row_stride + j * col_stride]`; strides count elements, not bytes,
- * so a C array has `row_stride = cols, col_stride = 1` and a Julia
- * (column-major) array `row_stride = 1, col_stride = rows`. Strides must be
- * at least 1 and the rows must not overlap one another.
- */
-typedef struct pidail_matrix_view {
-    const float* data;  /**< element (0, 0) */
-    int64_t rows;       /**< number of points */
-    int64_t cols;       /**< features per point */
-    int64_t row_stride; /**< elements from (i, j) to (i + 1, j) */
-    int64_t col_stride; /**< elements from (i, j) to (i, j + 1) */
-} pidail_matrix_view;
 
 /** Distance between two points, for agglomerative clustering. */
 typedef enum pidail_metric {
@@ -221,12 +205,6 @@ PIDAIL_API pidail_status pidail_clustering_predict(const pidail_clustering* c, c
 
 /** Release a clustering; NULL is a no-op. */
 PIDAIL_API void pidail_clustering_free(pidail_clustering* c);
-
-/**
- * A row-major view of the dataset's observations s_t (size rows, obs_dim
- * columns), borrowed: valid until `ds` is changed or freed.
- */
-PIDAIL_API pidail_status pidail_dataset_observations(const pidail_dataset* ds, pidail_matrix_view* out);
 
 PIDAIL_EXTERN_C_END
 

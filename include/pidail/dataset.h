@@ -133,7 +133,7 @@ PIDAIL_API pidail_status pidail_dataset_append(pidail_dataset* dst, const pidail
  */
 PIDAIL_API pidail_status pidail_dataset_save(const pidail_dataset* ds, const char* path);
 
-/** File formats pidail_dataset_load_ex() reads. */
+/** File formats pidail_dataset_load() reads. */
 typedef enum pidail_file_format {
     PIDAIL_FORMAT_AUTO = 0,   /**< decide from the file's first bytes and structure */
     PIDAIL_FORMAT_NPZ = 1,    /**< pidail's `.npz` layout (docs/formats.md) */
@@ -141,7 +141,7 @@ typedef enum pidail_file_format {
     PIDAIL_FORMAT_D4RL = 3    /**< a flat D4RL HDF5 file */
 } pidail_file_format;
 
-/** Options of pidail_dataset_load_ex(). */
+/** Options of pidail_dataset_load(). */
 typedef struct pidail_dataset_load_def {
     uint32_t struct_size;      /**< set by pidail_dataset_load_def_init() */
     pidail_file_format format; /**< default ::PIDAIL_FORMAT_AUTO */
@@ -169,11 +169,15 @@ PIDAIL_API pidail_status pidail_dataset_load_def_init(pidail_dataset_load_def* d
  * beyond the memory limit ::PIDAIL_ENOMEM; every value is checked as
  * pidail_dataset_add_episode() checks it.
  */
-PIDAIL_API pidail_status pidail_dataset_load_ex(const char* path, const pidail_dataset_load_def* def,
-                                                pidail_dataset** out);
+PIDAIL_API pidail_status pidail_dataset_load(const char* path, const pidail_dataset_load_def* def,
+                                             pidail_dataset** out);
 
-/** pidail_dataset_load_ex() with all defaults. */
-PIDAIL_API pidail_status pidail_dataset_load(const char* path, pidail_dataset** out);
+/**
+ * A row-major view of the dataset's observations s_t (size rows, obs_dim
+ * columns), borrowed: valid until `ds` is changed or freed. Clusterers
+ * (cluster.h) and batch acting (pidail_policy_act_batch()) take it as is.
+ */
+PIDAIL_API pidail_status pidail_dataset_observations(const pidail_dataset* ds, pidail_matrix_view* out);
 
 /** Release a dataset. NULL is a no-op. */
 PIDAIL_API void pidail_dataset_free(pidail_dataset* ds);

@@ -13,7 +13,7 @@
 #include "pidail/base.h"
 #include "pidail/dataset.h"
 #include "pidail/env.h"
-#include "pidail/learn.h"
+#include "pidail/policy.h"
 
 PIDAIL_EXTERN_C_BEGIN
 

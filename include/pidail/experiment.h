@@ -9,9 +9,19 @@
  * each seed the learner is trained on all demonstrations and, from the
  * same seed, on what each clusterer x pruner keeps; the results folder gets
  * config.json, runs.csv, curves.csv, results.json and summary.md.
+ *
+ * This header is pidail's experimental tier (docs/design.md, "Stability"):
+ * its functions and the configuration's fields may change in any minor
+ * release, and PIDAIL_ABI_VERSION does not cover them. Define
+ * PIDAIL_EXPERIMENTAL before including it (or pidail.h) to say you accept
+ * that.
  */
 #ifndef PIDAIL_EXPERIMENT_H
 #define PIDAIL_EXPERIMENT_H
+
+#ifndef PIDAIL_EXPERIMENTAL
+#error "pidail/experiment.h is the experimental tier: define PIDAIL_EXPERIMENTAL before including it (docs/design.md)"
+#endif
 
 #include "pidail/base.h"
 

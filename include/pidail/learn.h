@@ -1,124 +1,29 @@
 /**
  * @file learn.h
- * @brief Policies: whatever acts in an environment.
+ * @brief Learners: behavior cloning, tabular learners, DQfD and SQIL.
  *
- * A ::pidail_policy maps an observation to an action: a built-in expert
- * (pidail_expert_make() in demo.h) or a network trained by behavior cloning
- * (pidail_bc_train()). A policy never changes once made, so one may act from
- * several threads at once. pidail_evaluate() scores a policy over seeded
- * episodes.
+ * Each learner takes demonstrations (and, when it interacts, an
+ * environment) and hands back a ::pidail_policy (policy.h). Options come in
+ * defs built from shared parts: ::pidail_network_def, ::pidail_eval_def, and
+ * for the learners that learn from a replay of transitions
+ * ::pidail_off_policy_def (network, optimiser, replay, target network,
+ * schedule, evaluation), so that every such learner reads its common options
+ * from the same place. The nested parts never grow; new options are
+ * appended to the outer def.
  */
 #ifndef PIDAIL_LEARN_H
 #define PIDAIL_LEARN_H
 
 #include "pidail/base.h"
-#include "pidail/cluster.h"
 #include "pidail/dataset.h"
 #include "pidail/env.h"
+#include "pidail/policy.h"
 
 PIDAIL_EXTERN_C_BEGIN
 
-/** Opaque policy; release with pidail_policy_free(). */
-typedef struct pidail_policy pidail_policy;
-
-/** Values per observation the policy takes; 0 for NULL. */
-PIDAIL_API int32_t pidail_policy_observation_dim(const pidail_policy* p);
-
-/**
- * Describe the policy's action space (bounds borrowed from `p`).
- *
- * @param p   the policy
- * @param out receives the space; set out->struct_size first
- */
-PIDAIL_API pidail_status pidail_policy_action_space(const pidail_policy* p, pidail_space* out);
-
-/**
- * The action for one observation, as floats: a box action's dim values, or a
- * discrete action's index as one float.
- *
- * @param p          the policy
- * @param obs        the observation (finite values, else ::PIDAIL_EINVAL)
- * @param obs_len    floats in `obs` (must be the policy's observation dim)
- * @param action_out receives the action
- * @param capacity   floats `action_out` can hold
- */
-PIDAIL_API pidail_status pidail_policy_act(const pidail_policy* p, const float* obs, size_t obs_len, float* action_out,
-                                           size_t capacity);
-
-/**
- * The action index for one observation, for discrete action spaces
- * (::PIDAIL_EUNSUPPORTED for a box).
- *
- * @param p          the policy
- * @param obs        the observation
- * @param obs_len    floats in `obs`
- * @param action_out receives the index
- */
-PIDAIL_API pidail_status pidail_policy_act_discrete(const pidail_policy* p, const float* obs, size_t obs_len,
-                                                    int32_t* action_out);
-
-/**
- * Actions for many observations: row i of `obs` gives actions_out's i-th
- * action (its size floats, discrete: the index as a float).
- *
- * @param p           the policy
- * @param obs         rows x (the policy's observation dim), any strides
- * @param actions_out receives rows actions, one after another
- * @param capacity    floats `actions_out` can hold
- */
-PIDAIL_API pidail_status pidail_policy_act_batch(const pidail_policy* p, const pidail_matrix_view* obs,
-                                                 float* actions_out, size_t capacity);
-
-/**
- * Save a trained policy as an .npz that numpy reads (docs/formats.md has the
- * layout), atomically: the file is replaced whole or not at all.
- *
- * @param p    a trained policy: a network (pidail_bc_train()) or a table
- *             (pidail_tabular_train(), saved with its discretisation: the
- *             grid, or the cluster centres, scaling and metric); a built-in
- *             expert is ::PIDAIL_EUNSUPPORTED (make it again by name)
- * @param path where to write
- */
-PIDAIL_API pidail_status pidail_policy_save(const pidail_policy* p, const char* path);
-
-/**
- * Load a policy saved with pidail_policy_save().
- *
- * @param path the file
- * @param out  receives the policy
- * @return ::PIDAIL_ENOTFOUND for a missing file; ::PIDAIL_EFORMAT for a damaged,
- *         foreign or inconsistent one (the message names the member)
- */
-PIDAIL_API pidail_status pidail_policy_load(const char* path, pidail_policy** out);
-
-/** Release a policy; NULL is a no-op. */
-PIDAIL_API void pidail_policy_free(pidail_policy* p);
-
-/** A host's policy: what pidail_policy_create_custom() needs. */
-typedef struct pidail_policy_callbacks {
-    uint32_t struct_size;      /**< sizeof(pidail_policy_callbacks), set by the caller */
-    int32_t obs_dim;           /**< observation values the policy reads, 1 .. 2^20 */
-    pidail_space action_space; /**< copied at creation, bounds included */
-    /** Write the action for `obs` (obs_dim floats) into action_out (the space's size floats; discrete:
-        the index as a float); return ::PIDAIL_OK or an error status. May be called from several
-        threads at once only if the host's code allows it. */
-    pidail_status (*act)(void* user_data, const float* obs, float* action_out);
-    void (*destroy)(void* user_data); /**< called by pidail_policy_free(); may be NULL */
-    void* user_data;                  /**< passed to every callback */
-} pidail_policy_callbacks;
-
-/**
- * Wrap a host's policy (a human interface, a game's AI, another library's
- * agent) so that pidail_collect(), pidail_evaluate() and the rest can use it
- * like a built-in one. A callback's error status comes back from the call
- * that ran it, with a message naming the callback; a discrete action that is
- * not an index of the space, or a non-finite box action, is ::PIDAIL_EINVAL.
- * It cannot be saved (::PIDAIL_EUNSUPPORTED): it lives in the host.
- *
- * @param callbacks the spaces and callbacks; act is required
- * @param out       receives the policy on success (on failure destroy is not called)
- */
-PIDAIL_API pidail_status pidail_policy_create_custom(const pidail_policy_callbacks* callbacks, pidail_policy** out);
+/* The tabular learner's states are a clustering (cluster.h); a pointer to
+   one needs only the struct's name. */
+struct pidail_clustering;
 
 /** Hidden-layer activation of a network. */
 typedef enum pidail_activation {
@@ -141,13 +46,19 @@ typedef struct pidail_eval_def {
     uint64_t seed;    /**< episode i of each evaluation starts from reset(seed + i) */
 } pidail_eval_def;
 
+/** Adam's step and gradient clipping, embedded in learner defs. */
+typedef struct pidail_optimizer_def {
+    double learning_rate; /**< Adam's step size, > 0 */
+    double max_grad_norm; /**< clip the gradients' global L2 norm to this, >= 0; 0: no clipping */
+} pidail_optimizer_def;
+
 /** Options of pidail_bc_train(); fill with pidail_bc_def_init(). Defaults are imitation's. */
 typedef struct pidail_bc_def {
     uint32_t struct_size;        /**< set by pidail_bc_def_init() */
     pidail_network_def network;  /**< default 2 x 32 tanh (FeedForward32Policy) */
     int32_t epochs;              /**< passes over the demonstrations, >= 1; default 10 */
     int32_t batch_size;          /**< >= 1; default 32 */
-    double learning_rate;        /**< Adam's, > 0; default 1e-3 */
+    pidail_optimizer_def optimizer; /**< Adam: default step 1e-3, no gradient clipping */
     double ent_weight;           /**< weight of the entropy bonus, >= 0; default 1e-3 */
     double l2_weight;            /**< weight of ||theta||^2 / 2, >= 0; default 0 */
     bool normalize_observations; /**< standardise inputs with the demonstrations' mean and std
@@ -157,7 +68,6 @@ typedef struct pidail_bc_def {
     pidail_progress_fn progress; /**< optional; stage "bc", done = epochs, metrics "loss" and, when
                                       evaluating, "eval_return" */
     void* user_data;             /**< passed to progress */
-    double max_grad_norm;        /**< clip the gradients' global L2 norm; 0 (default): no clipping */
 } pidail_bc_def;
 
 /** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
@@ -216,8 +126,46 @@ PIDAIL_API pidail_status pidail_tabular_def_init(pidail_tabular_def* def, size_t
  * @param env    for Q-learning, and for continuous actions the action bounds; may be NULL for BC
  * @param out    receives the policy
  */
-PIDAIL_API pidail_status pidail_tabular_train(const pidail_dataset* demos, const pidail_clustering* states,
+PIDAIL_API pidail_status pidail_tabular_train(const pidail_dataset* demos, const struct pidail_clustering* states,
                                               const pidail_tabular_def* def, pidail_env* env, pidail_policy** out);
+
+/** A replay of transitions and the batches drawn from it, embedded in learner defs. */
+typedef struct pidail_replay_def {
+    int64_t buffer_size; /**< the agent's transitions kept (demonstrations are kept apart), 1 .. 2^32 */
+    int32_t batch_size;  /**< transitions per gradient step, 2 .. 65536 */
+} pidail_replay_def;
+
+/** A target network that trails the online one, embedded in learner defs. */
+typedef struct pidail_target_def {
+    int64_t update_every; /**< gradient steps between target updates, >= 1 */
+    double tau;           /**< target <- tau online + (1 - tau) target, (0, 1]; 1: a copy */
+} pidail_target_def;
+
+/** How long a learner interacts and how often it learns, embedded in learner defs. */
+typedef struct pidail_schedule_def {
+    int64_t total_steps; /**< environment steps, >= 0 */
+    int32_t train_every; /**< environment steps per gradient step, >= 1 */
+} pidail_schedule_def;
+
+/**
+ * What every learner that learns from a replay of transitions (DQfD, SQIL;
+ * the continuous learners to come) shares, embedded as `off_policy` in its
+ * def.
+ */
+typedef struct pidail_off_policy_def {
+    pidail_network_def network;     /**< the Q network's hidden layers */
+    pidail_optimizer_def optimizer; /**< Adam */
+    pidail_replay_def replay;       /**< the agent's buffer and the batch size */
+    pidail_target_def target;       /**< the target network */
+    pidail_schedule_def schedule;   /**< interaction budget and training frequency */
+    double gamma;                   /**< discount, 0 .. 1 */
+    uint64_t seed;                  /**< weights, sampling, exploration and the first reset */
+    pidail_eval_def eval;           /**< optional greedy evaluation every eval.every environment steps
+                                         (eval.env must not be the training env) */
+    pidail_progress_fn progress;    /**< optional; done counts environment steps (DQfD: pretraining
+                                         updates first); metrics "loss" and, once evaluated, "eval_return" */
+    void* user_data;                /**< passed to progress */
+} pidail_off_policy_def;
 
 /**
  * Options of pidail_dqfd_train(); fill with pidail_dqfd_def_init(). The
@@ -226,38 +174,25 @@ PIDAIL_API pidail_status pidail_tabular_train(const pidail_dataset* demos, const
  * CartPole and LunarLander (2 x 256 ReLU).
  */
 typedef struct pidail_dqfd_def {
-    uint32_t struct_size;        /**< set by pidail_dqfd_def_init() */
-    pidail_network_def network;  /**< default 2 x 256 ReLU */
-    bool dueling;                /**< a dueling head, Q = V + A - mean(A); default true */
-    int64_t total_steps;         /**< environment steps, >= 0; default 100,000 */
-    int64_t pretrain_steps;      /**< gradient steps on the demonstrations alone first, >= 0; default 10,000 */
-    int32_t batch_size;          /**< 2 .. 65536; default 64 */
-    double learning_rate;        /**< Adam's, > 0; default 5e-4 */
-    double gamma;                /**< discount, 0 .. 1; default 0.99 */
-    int32_t n_step;              /**< n of the n-step return, 1 .. 1000; default 10 */
-    double margin;               /**< large-margin loss's margin, >= 0; default 0.8 */
-    double lambda_n;             /**< weight of the n-step loss, >= 0; default 1 */
-    double lambda_e;             /**< weight of the large-margin loss, >= 0; default 1 */
-    double lambda_l2;            /**< L2 on the weights (Adam's weight decay), 0 .. 1; default 1e-5 */
-    int64_t target_update;       /**< gradient steps between target updates, >= 1; default 500 */
-    double target_tau;           /**< target <- tau online + (1 - tau) target, (0, 1]; default 1 (a copy) */
-    int64_t buffer_size;         /**< agent transitions kept (demonstrations are kept apart), 1 .. 2^32;
-                                      default 100,000 */
-    double per_alpha;            /**< priority exponent, 0 .. 1 (0: uniform replay); default 0.4 */
-    double per_beta0;            /**< importance-weight exponent at the start, annealed to 1; default 0.6 */
-    double per_eps;              /**< priority floor, > 0; default 1e-3 */
-    double demo_bonus;           /**< priority bonus of demonstrations, >= 0; default 1 */
-    double epsilon_start;        /**< epsilon-greedy exploration at the first step, 0 .. 1; default 0.1 */
-    double epsilon_end;          /**< ... and after epsilon_decay_steps (linear); default 0.01 */
-    int64_t epsilon_decay_steps; /**< >= 0; default 10,000 */
-    int32_t train_every;         /**< environment steps per gradient step, >= 1; default 1 */
-    uint64_t seed;               /**< weights, sampling, exploration and the first reset; default 0 */
-    pidail_eval_def eval;        /**< optional greedy evaluation every eval.every environment steps
-                                      (eval.env must not be the training env); default none */
-    pidail_progress_fn progress; /**< optional; stage "dqfd", done counts pretraining updates then
-                                      environment steps; metrics "loss" and, once evaluated, "eval_return" */
-    void* user_data;             /**< passed to progress */
-    double max_grad_norm;        /**< clip the gradients' global L2 norm, >= 0 (0: none); default 10 */
+    uint32_t struct_size;            /**< set by pidail_dqfd_def_init() */
+    pidail_off_policy_def off_policy; /**< defaults: 2 x 256 ReLU; Adam 5e-4, gradients clipped to 10;
+                                          buffer 100,000, batch 64; target copied every 500 steps;
+                                          100,000 environment steps, one gradient step each; gamma
+                                          0.99; seed 0; no evaluation; stage "dqfd" */
+    bool dueling;                    /**< a dueling head, Q = V + A - mean(A); default true */
+    int64_t pretrain_steps;          /**< gradient steps on the demonstrations alone first, >= 0; default 10,000 */
+    int32_t n_step;                  /**< n of the n-step return, 1 .. 1000; default 10 */
+    double margin;                   /**< large-margin loss's margin, >= 0; default 0.8 */
+    double lambda_n;                 /**< weight of the n-step loss, >= 0; default 1 */
+    double lambda_e;                 /**< weight of the large-margin loss, >= 0; default 1 */
+    double lambda_l2;                /**< L2 on the weights (Adam's weight decay), 0 .. 1; default 1e-5 */
+    double per_alpha;                /**< priority exponent, 0 .. 1 (0: uniform replay); default 0.4 */
+    double per_beta0;                /**< importance-weight exponent at the start, annealed to 1; default 0.6 */
+    double per_eps;                  /**< priority floor, > 0; default 1e-3 */
+    double demo_bonus;               /**< priority bonus of demonstrations, >= 0; default 1 */
+    double epsilon_start;            /**< epsilon-greedy exploration at the first step, 0 .. 1; default 0.1 */
+    double epsilon_end;              /**< ... and after epsilon_decay_steps (linear); default 0.01 */
+    int64_t epsilon_decay_steps;     /**< >= 0; default 10,000 */
 } pidail_dqfd_def;
 
 /** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
@@ -289,23 +224,11 @@ PIDAIL_API pidail_status pidail_dqfd_train(pidail_env* env, const pidail_dataset
 
 /** Options of pidail_sqil_train(); fill with pidail_sqil_def_init(). */
 typedef struct pidail_sqil_def {
-    uint32_t struct_size;        /**< set by pidail_sqil_def_init() */
-    pidail_network_def network;  /**< default 2 x 256 ReLU */
-    int64_t total_steps;         /**< environment steps, >= 0; default 100,000 */
-    int32_t batch_size;          /**< half demonstrations, half agent transitions, 2 .. 65536; default 64 */
-    double learning_rate;        /**< Adam's, > 0; default 5e-4 */
-    double gamma;                /**< discount, 0 .. 1; default 0.99 */
-    double temperature;          /**< alpha of the soft value alpha log sum exp(Q / alpha) and of the
-                                      Boltzmann exploration, > 0; default 1 */
-    int64_t target_update;       /**< gradient steps between target updates, >= 1; default 500 */
-    double target_tau;           /**< (0, 1]; default 1 (a copy) */
-    int64_t buffer_size;         /**< agent transitions kept, 1 .. 2^32; default 100,000 */
-    int32_t train_every;         /**< environment steps per gradient step, >= 1; default 1 */
-    uint64_t seed;               /**< weights, sampling, exploration and the first reset; default 0 */
-    pidail_eval_def eval;        /**< optional greedy evaluation every eval.every environment steps */
-    pidail_progress_fn progress; /**< optional; stage "sqil", done = environment steps; metrics as DQfD's */
-    void* user_data;             /**< passed to progress */
-    double max_grad_norm;        /**< >= 0 (0: none); default 10 */
+    uint32_t struct_size;            /**< set by pidail_sqil_def_init() */
+    pidail_off_policy_def off_policy; /**< defaults as DQfD's (the batch is half demonstrations, half
+                                          agent transitions); stage "sqil" */
+    double temperature;              /**< alpha of the soft value alpha log sum exp(Q / alpha) and of the
+                                          Boltzmann exploration, > 0; default 1 */
 } pidail_sqil_def;
 
 /** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
@@ -343,30 +266,6 @@ PIDAIL_API pidail_status pidail_dqfd_train_vec(pidail_vec_env* env, const pidail
 /** pidail_sqil_train() acting in every copy of a vector environment; see pidail_dqfd_train_vec(). */
 PIDAIL_API pidail_status pidail_sqil_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
                                                const pidail_sqil_def* def, pidail_policy** out);
-
-/** What pidail_evaluate() measured. */
-typedef struct pidail_eval_result {
-    uint32_t struct_size; /**< sizeof(pidail_eval_result), set by the caller */
-    int32_t episodes;     /**< episodes played */
-    double mean_return;   /**< mean undiscounted return */
-    double std_return;    /**< population standard deviation of the returns */
-    double stderr_return; /**< std_return / sqrt(episodes) */
-    double mean_length;   /**< mean episode length in steps */
-} pidail_eval_result;
-
-/**
- * Play `episodes` episodes, episode i from pidail_env_reset(env, seed + i),
- * acting deterministically (seed + episodes - 1 must stay below
- * ::PIDAIL_SEED_NONE).
- *
- * @param p        the policy (its spaces must match the env's, else ::PIDAIL_ESHAPE)
- * @param env      an environment with a time limit
- * @param episodes >= 1
- * @param seed     the first episode's seed
- * @param out      receives the result; set out->struct_size first
- */
-PIDAIL_API pidail_status pidail_evaluate(const pidail_policy* p, pidail_env* env, int32_t episodes, uint64_t seed,
-                                         pidail_eval_result* out);
 
 PIDAIL_EXTERN_C_END
 

@@ -15,9 +15,14 @@
 #include "pidail/demo.h"
 #include "pidail/env.h"
 #include "pidail/errors.h"
-#include "pidail/experiment.h"
 #include "pidail/learn.h"
+#include "pidail/policy.h"
 #include "pidail/prune.h"
 #include "pidail/version.h"
+
+/* The experimental tier, only when asked for (docs/design.md, "Stability"). */
+#ifdef PIDAIL_EXPERIMENTAL
+#include "pidail/experiment.h"
+#endif
 
 #endif /* PIDAIL_PIDAIL_H */

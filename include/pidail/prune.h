@@ -43,30 +43,62 @@ typedef enum pidail_value_source {
                                    for continuous ones (docs/pruning.md) */
 } pidail_value_source;
 
-/** Options of pidail_prune(); fill with pidail_prune_def_init(). */
+/** How a pruner chooses its cut. */
+typedef enum pidail_threshold {
+    PIDAIL_THRESHOLD_PERCENTILE = 0, /**< the fixed share in remove_above_percentile or keep_percent */
+    PIDAIL_THRESHOLD_OTSU = 1        /**< automatic: Otsu's split of what the pruner compares (group scores;
+                                          a group's action counts, Q values or distances to its mean
+                                          action), needing no share from the caller */
+} pidail_threshold;
+
+/**
+ * Options of pidail_prune(); fill with pidail_prune_def_init().
+ *
+ * Which pruner reads which field:
+ *
+ * | field                     | group disp. | outcome disp. | action value          | action frequency |
+ * |---------------------------|-------------|---------------|-----------------------|------------------|
+ * | measure                   | yes         | yes           | gate only             | gate only        |
+ * | threshold                 | yes         | yes           | continuous only       | yes              |
+ * | remove_above_percentile   | yes         | yes           | -                     | -                |
+ * | keep_percent              | -           | -             | continuous only       | yes              |
+ * | gate_percentile           | -           | -             | yes                   | yes              |
+ * | horizon                   | -           | yes           | -                     | -                |
+ * | value_source, gamma       | -           | -             | yes                   | -                |
+ * | seed, fitted_q_steps      | -           | -             | fitted Q only         | -                |
+ *
+ * Every pruner reads min_group_size, threads and progress. Discrete action value keeps each group's best action and reads no share.
+ * Every field is checked whichever pruner runs, so a bad value never waits
+ * for the day another pruner reads it.
+ */
 typedef struct pidail_prune_def {
     uint32_t struct_size;             /**< set by pidail_prune_def_init() */
     pidail_prune_method method;       /**< default ::PIDAIL_PRUNE_GROUP_DISPERSION */
     pidail_dispersion measure;        /**< default ::PIDAIL_DISPERSION_VARIANCE */
-    double percentile;                /**< X, 0 .. 100, default 80. Group and outcome dispersion: remove
-                                           groups scoring above the X-th percentile of the scored groups'
-                                           scores. Action value and frequency: keep about X percent of
-                                           each group (0 keeps only the best). Negative: automatic,
-                                           from Otsu's split of the scores */
+    pidail_threshold threshold;       /**< default ::PIDAIL_THRESHOLD_PERCENTILE */
+    double remove_above_percentile;   /**< group and outcome dispersion with ::PIDAIL_THRESHOLD_PERCENTILE:
+                                           remove the groups scoring above this percentile of the scored
+                                           groups' scores, 0 .. 100; default 80 (about a fifth removed) */
+    double keep_percent;              /**< action frequency, and continuous action value, with
+                                           ::PIDAIL_THRESHOLD_PERCENTILE: keep about this percent of each
+                                           thinned group (its most common actions, its highest Q values, its
+                                           actions nearest the mean), 0 .. 100; 0 keeps only the best;
+                                           default 80 */
+    double gate_percentile;           /**< action value and frequency: thin only the groups whose action
+                                           dispersion is above this percentile of the scored groups'
+                                           (the research code's gate), 0 .. 100; 0 (default) thins every group */
     int32_t horizon;                  /**< outcome dispersion: steps ahead, >= 1; default 10 */
     int32_t min_group_size;           /**< groups with fewer transitions are kept whole and not scored;
                                            >= 1, default 10 */
     pidail_value_source value_source; /**< action value: default ::PIDAIL_VALUE_RETURNS */
-    double gamma;                     /**< action value: discount of the returns, 0 .. 1; default 0.99 */
-    int32_t threads;                  /**< 0 (default): one per core, at most 256; results do not depend on it */
-    pidail_progress_fn progress;      /**< optional; stage "prune", done and total count group steps */
-    void* user_data;                  /**< passed to progress */
-    double gate_percentile;           /**< action value and frequency: thin only the groups whose action
-                                           dispersion is above this percentile of the scored groups'
-                                           (the research code's gate); 0 (default) thins every group */
+    double gamma;                     /**< action value: discount of the returns or of the fitted Q, 0 .. 1;
+                                           default 0.99 */
     uint64_t seed;                    /**< ::PIDAIL_VALUE_FITTED_Q: the fit's weights and batches; default 0 */
     int64_t fitted_q_steps;           /**< ::PIDAIL_VALUE_FITTED_Q: gradient steps of the fit, >= 1;
                                            default 5,000 */
+    int32_t threads;                  /**< 0 (default): one per core, at most 256; results do not depend on it */
+    pidail_progress_fn progress;      /**< optional; stage "prune", done and total count group steps */
+    void* user_data;                  /**< passed to progress */
 } pidail_prune_def;
 
 /** What happened to one group. */
@@ -142,7 +174,7 @@ PIDAIL_API int32_t pidail_prune_report_group_count(const pidail_prune_report* r)
 
 /**
  * The threshold across groups: the removal threshold of group and outcome
- * dispersion (a percentile or Otsu's split of the scores), the gate of action
+ * dispersion (the percentile or Otsu's split of the scores), the gate of action
  * value and frequency; NaN when there was none (no scored group, no gate, or
  * no Otsu split) or for NULL.
  */

@@ -15,11 +15,11 @@
 /** Major version of these headers. */
 #define PIDAIL_VERSION_MAJOR 0
 /** Minor version of these headers. */
-#define PIDAIL_VERSION_MINOR 1
+#define PIDAIL_VERSION_MINOR 2
 /** Patch version of these headers. */
 #define PIDAIL_VERSION_PATCH 0
 /** The version of these headers as "MAJOR.MINOR.PATCH". */
-#define PIDAIL_VERSION_STRING "0.1.0"
+#define PIDAIL_VERSION_STRING "0.2.0"
 
 /** MAJOR * 10000 + MINOR * 100 + PATCH, e.g. 100 for 0.1.0. */
 #define PIDAIL_VERSION_NUMBER (PIDAIL_VERSION_MAJOR * 10000 + PIDAIL_VERSION_MINOR * 100 + PIDAIL_VERSION_PATCH)

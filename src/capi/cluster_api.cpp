@@ -9,6 +9,7 @@
 #include "capi/cluster_options.hpp"
 #include "capi/defs.hpp"
 #include "capi/handles.hpp"
+#include "capi/matrix_views.hpp"
 #include "capi/outputs.hpp"
 #include "capi/progress_adapter.hpp"
 #include "pidail/cluster.h"
@@ -16,11 +17,6 @@
 namespace pidail::capi {
 
 namespace {
-
-StridedPoints points_from(const pidail_matrix_view* x, const char* name) {
-    require_non_null(x, name);
-    return StridedPoints{x->data, x->rows, x->cols, x->row_stride, x->col_stride};
-}
 
 const Clustering& agglomerative(const pidail_clustering* c, const char* what) {
     require_non_null(c, "c");
@@ -42,8 +38,8 @@ using pidail::Clustering;
 using pidail::capi::guarded;
 using pidail::capi::require_non_null;
 
-PIDAIL_DEFINE_DEF_INIT(kmeans)
-PIDAIL_DEFINE_DEF_INIT(agglomerative)
+PIDAIL_DEFINE_DEF_INIT(kmeans);
+PIDAIL_DEFINE_DEF_INIT(agglomerative);
 
 extern "C" {
 
@@ -149,21 +145,6 @@ PIDAIL_API pidail_status pidail_clustering_predict(const pidail_clustering* c, c
 
 PIDAIL_API void pidail_clustering_free(pidail_clustering* c) {
     delete c;
-}
-
-PIDAIL_API pidail_status pidail_dataset_observations(const pidail_dataset* ds, pidail_matrix_view* out) {
-    return guarded(__func__, [&] {
-        require_non_null(ds, "ds");
-        require_non_null(out, "out");
-        const pidail::Dataset& d = ds->value;
-        pidail_matrix_view v{};
-        v.data = d.columns().obs.data();
-        v.rows = d.size();
-        v.cols = d.shape().obs_dim;
-        v.row_stride = d.shape().obs_dim;
-        v.col_stride = 1;
-        *out = v;
-    });
 }
 
 }  // extern "C"

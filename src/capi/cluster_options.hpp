@@ -13,7 +13,6 @@ namespace pidail::capi {
 template <>
 struct DefTraits<pidail_kmeans_def> {
     static constexpr const char* name = "pidail_kmeans_def";
-    static constexpr size_t min_size = sizeof(pidail_kmeans_def);  // layout of 0.1
     static pidail_kmeans_def defaults() {
         const KMeansOptions o;
         pidail_kmeans_def d{};
@@ -36,7 +35,6 @@ struct DefTraits<pidail_kmeans_def> {
 template <>
 struct DefTraits<pidail_agglomerative_def> {
     static constexpr const char* name = "pidail_agglomerative_def";
-    static constexpr size_t min_size = sizeof(pidail_agglomerative_def);  // layout of 0.1
     static pidail_agglomerative_def defaults() {
         const AgglomerativeOptions o;
         const CutRequest cut;

@@ -6,6 +6,7 @@
 #include "capi/barrier.hpp"
 #include "capi/defs.hpp"
 #include "capi/handles.hpp"
+#include "capi/matrix_views.hpp"
 #include "capi/outputs.hpp"
 #include "data/load.hpp"
 #include "data/npz.hpp"
@@ -16,7 +17,6 @@ namespace pidail::capi {
 template <>
 struct DefTraits<pidail_dataset_load_def> {
     static constexpr const char* name = "pidail_dataset_load_def";
-    static constexpr size_t min_size = sizeof(pidail_dataset_load_def);  // layout of 0.1
     static pidail_dataset_load_def defaults() {
         const LoadOptions o;
         pidail_dataset_load_def d{};
@@ -50,13 +50,6 @@ LoadOptions to_options(const pidail_dataset_load_def& d) {
     return o;
 }
 
-// Shared by pidail_dataset_load and _load_ex, so each reports its own name.
-void load_into(const char* path, const pidail_dataset_load_def* def, pidail_dataset** out) {
-    const std::string p = require_path(path, "path");
-    require_non_null(out, "out");
-    const LoadOptions options = to_options(read_def(def));
-    *out = new pidail_dataset(load_dataset(p, options));
-}
 
 }  // namespace
 }  // namespace pidail::capi
@@ -66,7 +59,7 @@ using pidail::fail;
 using pidail::capi::guarded;
 using pidail::capi::require_non_null;
 
-PIDAIL_DEFINE_DEF_INIT(dataset_load)
+PIDAIL_DEFINE_DEF_INIT(dataset_load);
 
 extern "C" {
 
@@ -124,14 +117,11 @@ PIDAIL_API pidail_status pidail_dataset_view_get(const pidail_dataset* ds, pidai
     return guarded(__func__, [&] {
         require_non_null(ds, "ds");
         require_non_null(out, "out");
-        // The view is an output struct, so its size comes from the caller;
-        // only one layout has been released so far, so only its size is valid.
         pidail::capi::check_out_size(out, "pidail_dataset_view");
         const pidail::Dataset& d = ds->value;
         const auto& c = d.columns();
         const bool discrete = d.shape().kind == pidail::ActionKind::discrete;
         pidail_dataset_view v{};
-        v.struct_size = out->struct_size;
         v.size = d.size();
         v.obs_dim = d.shape().obs_dim;
         v.action_dim = d.shape().action_dim;
@@ -149,7 +139,7 @@ PIDAIL_API pidail_status pidail_dataset_view_get(const pidail_dataset* ds, pidai
         v.demonstrator = c.demonstrator.data();
         v.deviated = d.has_deviated() ? c.deviated.data() : nullptr;
         v.episode_count = d.episode_count();
-        std::memcpy(static_cast<void*>(out), &v, out->struct_size);
+        pidail::capi::write_out(out, v);
     });
 }
 
@@ -178,13 +168,22 @@ PIDAIL_API pidail_status pidail_dataset_save(const pidail_dataset* ds, const cha
     });
 }
 
-PIDAIL_API pidail_status pidail_dataset_load_ex(const char* path, const pidail_dataset_load_def* def,
-                                                pidail_dataset** out) {
-    return guarded(__func__, [&] { pidail::capi::load_into(path, def, out); });
+PIDAIL_API pidail_status pidail_dataset_load(const char* path, const pidail_dataset_load_def* def,
+                                             pidail_dataset** out) {
+    return guarded(__func__, [&] {
+        const std::string p = pidail::capi::require_path(path, "path");
+        require_non_null(out, "out");
+        const pidail::LoadOptions options = pidail::capi::to_options(pidail::capi::read_def(def));
+        *out = new pidail_dataset(pidail::load_dataset(p, options));
+    });
 }
 
-PIDAIL_API pidail_status pidail_dataset_load(const char* path, pidail_dataset** out) {
-    return guarded(__func__, [&] { pidail::capi::load_into(path, nullptr, out); });
+PIDAIL_API pidail_status pidail_dataset_observations(const pidail_dataset* ds, pidail_matrix_view* out) {
+    return guarded(__func__, [&] {
+        require_non_null(ds, "ds");
+        require_non_null(out, "out");
+        *out = pidail::capi::view_of(ds->value.observations());
+    });
 }
 
 PIDAIL_API void pidail_dataset_free(pidail_dataset* ds) {

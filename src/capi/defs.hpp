@@ -3,37 +3,27 @@
 // the library (DefTraits<Def>::defaults()), and the struct may only grow by
 // appending fields. So:
 // - pidail_<x>_def_init(def, size) accepts any size from the first released
-//   layout (DefTraits<Def>::min_size) up to the current one, and fills that
-//   many bytes with defaults;
+//   layout (kFirstReleasedSize<Def>, struct_sizes.hpp) up to the current
+//   one, and fills that many bytes with defaults;
 // - read_def() takes a caller's def (or NULL), checks struct_size the same way,
 //   and returns a full current struct whose missing tail holds the defaults.
 // Adding a def therefore takes a DefTraits specialisation and one
-// PIDAIL_DEFINE_DEF_INIT line.
+// PIDAIL_DEFINE_DEF_INIT(x); statement.
 #pragma once
 
 #include <cstring>
 
 #include "capi/barrier.hpp"
-#include "pidail/version.h"
+#include "capi/struct_sizes.hpp"
 
 namespace pidail::capi {
 
 template <class Def>
-struct DefTraits;  // static const char* name; static constexpr size_t min_size; static Def defaults();
+struct DefTraits;  // static const char* name; static Def defaults();
 
 template <class Def>
 void check_def_size(uint64_t size, const char* what) {
-    using T = DefTraits<Def>;
-    if (size >= T::min_size && size <= sizeof(Def)) return;
-    if (size == 0) {
-        fail(ErrorKind::bad_def, what, " is 0: initialise the ", T::name, " with ", T::name, "_init()");
-    }
-    if (size > sizeof(Def)) {
-        fail(ErrorKind::bad_def, what, " is ", size, " but pidail ", PIDAIL_VERSION_STRING, " knows ", T::name,
-             " structs of at most ", sizeof(Def), " bytes: the header is newer than the library");
-    }
-    fail(ErrorKind::bad_def, what, " is ", size, "; a ", T::name, " has ", T::min_size, " to ", sizeof(Def),
-         " bytes (uninitialised? use ", T::name, "_init())");
+    check_struct_size<Def>(size, what, DefTraits<Def>::name);
 }
 
 template <class Def>
@@ -60,8 +50,10 @@ Def read_def(const Def* user) {
 
 }  // namespace pidail::capi
 
-// Defines the exported pidail_<x>_def_init() for the struct pidail_<x>_def.
+// Defines the exported pidail_<x>_def_init() for the struct pidail_<x>_def;
+// used as a statement, with a semicolon after it.
 #define PIDAIL_DEFINE_DEF_INIT(x)                                                                   \
     extern "C" PIDAIL_API pidail_status pidail_##x##_def_init(pidail_##x##_def* def, size_t size) { \
         return pidail::capi::def_init("pidail_" #x "_def_init", def, size);                         \
-    }
+    }                                                                                               \
+    static_assert(sizeof(pidail_##x##_def) > 0, "needs the trailing semicolon")

@@ -13,7 +13,6 @@ namespace pidail::capi {
 template <>
 struct DefTraits<pidail_noise_def> {
     static constexpr const char* name = "pidail_noise_def";
-    static constexpr size_t min_size = sizeof(pidail_noise_def);  // layout of 0.1
     static pidail_noise_def defaults() {
         const NoiseOptions o;
         pidail_noise_def d{};
@@ -60,7 +59,7 @@ NoiseOptions noise_options(const pidail_noise_def& d) {
 using pidail::capi::guarded;
 using pidail::capi::require_non_null;
 
-PIDAIL_DEFINE_DEF_INIT(noise)
+PIDAIL_DEFINE_DEF_INIT(noise);
 
 extern "C" {
 

@@ -5,6 +5,7 @@
 #include "experiment/config.hpp"
 #include "experiment/report.hpp"
 #include "experiment/runner.hpp"
+#define PIDAIL_EXPERIMENTAL  // this file implements the experimental tier
 #include "pidail/experiment.h"
 
 using pidail::capi::guarded;

@@ -1,5 +1,5 @@
 // C shims for the learners of pidail/learn.h: behavior cloning, tabular
-// learners, DQfD, SQIL and evaluation.
+// learners, DQfD and SQIL.
 #include <memory>
 
 #include "capi/barrier.hpp"
@@ -8,18 +8,20 @@
 #include "capi/outputs.hpp"
 #include "capi/progress_adapter.hpp"
 #include "learn/bc.hpp"
-#include "learn/evaluate.hpp"
 #include "learn/tabular.hpp"
 #include "learn/value_learners.hpp"
 
 namespace pidail::capi {
 
-// The network and evaluation fields every learner def shares.
-template <class Def, class Options>
-void fill_network_and_eval(Def& d, const Options& o) {
+// The network, optimiser and evaluation parts every learner def shares
+// (BC's at its top level, the off-policy learners' in off_policy).
+template <class Part, class Options>
+void fill_network_and_eval(Part& d, const Options& o) {
     d.network.n_hidden = static_cast<int32_t>(o.hidden.size());
     for (size_t i = 0; i < o.hidden.size(); ++i) d.network.hidden[i] = o.hidden[i];
     d.network.activation = o.activation == Activation::tanh ? PIDAIL_ACTIVATION_TANH : PIDAIL_ACTIVATION_RELU;
+    d.optimizer.learning_rate = o.learning_rate;
+    d.optimizer.max_grad_norm = o.max_grad_norm;
     d.eval.env = nullptr;
     d.eval.episodes = o.eval_episodes;
     d.eval.every = o.eval_every;
@@ -31,7 +33,6 @@ void fill_network_and_eval(Def& d, const Options& o) {
 template <>
 struct DefTraits<pidail_bc_def> {
     static constexpr const char* name = "pidail_bc_def";
-    static constexpr size_t min_size = sizeof(pidail_bc_def);  // layout of 0.1
     static pidail_bc_def defaults() {
         const BcOptions o;
         pidail_bc_def d{};
@@ -39,12 +40,10 @@ struct DefTraits<pidail_bc_def> {
         fill_network_and_eval(d, o);
         d.epochs = o.epochs;
         d.batch_size = o.batch_size;
-        d.learning_rate = o.learning_rate;
         d.ent_weight = o.ent_weight;
         d.l2_weight = o.l2_weight;
         d.normalize_observations = o.normalize_observations;
         d.seed = o.seed;
-        d.max_grad_norm = o.max_grad_norm;
         return d;
     }
 };
@@ -52,7 +51,6 @@ struct DefTraits<pidail_bc_def> {
 template <>
 struct DefTraits<pidail_tabular_def> {
     static constexpr const char* name = "pidail_tabular_def";
-    static constexpr size_t min_size = sizeof(pidail_tabular_def);  // layout of 0.1
     static pidail_tabular_def defaults() {
         const TabularOptions o;
         pidail_tabular_def d{};
@@ -69,30 +67,29 @@ struct DefTraits<pidail_tabular_def> {
     }
 };
 
-template <class Def>
-void fill_q_learner(Def& d, const QLearnerOptions& o) {
+// The defaults of the part every off-policy learner's def shares.
+pidail_off_policy_def off_policy_defaults(const QLearnerOptions& o) {
+    pidail_off_policy_def d{};
     fill_network_and_eval(d, o);
-    d.total_steps = o.total_steps;
-    d.batch_size = o.batch_size;
-    d.learning_rate = o.learning_rate;
+    d.replay.buffer_size = o.buffer_size;
+    d.replay.batch_size = o.batch_size;
+    d.target.update_every = o.target_update;
+    d.target.tau = o.target_tau;
+    d.schedule.total_steps = o.total_steps;
+    d.schedule.train_every = o.train_every;
     d.gamma = o.gamma;
-    d.target_update = o.target_update;
-    d.target_tau = o.target_tau;
-    d.buffer_size = o.buffer_size;
-    d.train_every = o.train_every;
     d.seed = o.seed;
-    d.max_grad_norm = o.max_grad_norm;
+    return d;
 }
 
 template <>
 struct DefTraits<pidail_dqfd_def> {
     static constexpr const char* name = "pidail_dqfd_def";
-    static constexpr size_t min_size = sizeof(pidail_dqfd_def);  // layout of 0.1
     static pidail_dqfd_def defaults() {
         const DqfdOptions o;
         pidail_dqfd_def d{};
         d.struct_size = sizeof d;
-        fill_q_learner(d, o);
+        d.off_policy = off_policy_defaults(o);
         d.dueling = o.dueling;
         d.pretrain_steps = o.pretrain_steps;
         d.n_step = o.n_step;
@@ -114,12 +111,11 @@ struct DefTraits<pidail_dqfd_def> {
 template <>
 struct DefTraits<pidail_sqil_def> {
     static constexpr const char* name = "pidail_sqil_def";
-    static constexpr size_t min_size = sizeof(pidail_sqil_def);  // layout of 0.1
     static pidail_sqil_def defaults() {
         const SqilOptions o;
         pidail_sqil_def d{};
         d.struct_size = sizeof d;
-        fill_q_learner(d, o);
+        d.off_policy = off_policy_defaults(o);
         d.temperature = o.temperature;
         return d;
     }
@@ -127,15 +123,17 @@ struct DefTraits<pidail_sqil_def> {
 
 namespace {
 
-// The network fields of a def, checked.
-void read_network(const pidail_network_def& n, std::vector<int32_t>* hidden, Activation* activation) {
+// The network fields of a def, checked; `path` names the network field
+// ("def->network", "def->off_policy.network").
+void read_network(const pidail_network_def& n, const char* path, std::vector<int32_t>* hidden,
+                  Activation* activation) {
     if (n.n_hidden < 1 || n.n_hidden > 8) {
-        fail(ErrorKind::invalid_argument, "def->network.n_hidden is ", n.n_hidden, "; expected 1 .. 8");
+        fail(ErrorKind::invalid_argument, path, ".n_hidden is ", n.n_hidden, "; expected 1 .. 8");
     }
     hidden->assign(n.hidden, n.hidden + n.n_hidden);
     for (int32_t i = 0; i < n.n_hidden; ++i) {
         if (n.hidden[i] < 1 || n.hidden[i] > (1 << 16)) {
-            fail(ErrorKind::invalid_argument, "def->network.hidden[", i, "] is ", n.hidden[i], "; expected 1 .. 65536");
+            fail(ErrorKind::invalid_argument, path, ".hidden[", i, "] is ", n.hidden[i], "; expected 1 .. 65536");
         }
     }
     const int32_t a = enum_value(n.activation);
@@ -143,22 +141,22 @@ void read_network(const pidail_network_def& n, std::vector<int32_t>* hidden, Act
         case PIDAIL_ACTIVATION_TANH: *activation = Activation::tanh; break;
         case PIDAIL_ACTIVATION_RELU: *activation = Activation::relu; break;
         default:
-            fail(ErrorKind::invalid_argument, "def->network.activation is ", a,
+            fail(ErrorKind::invalid_argument, path, ".activation is ", a,
                  "; expected PIDAIL_ACTIVATION_TANH or _RELU (0..1)");
     }
 }
 
 BcOptions bc_options(const pidail_bc_def& d) {
     BcOptions o;
-    read_network(d.network, &o.hidden, &o.activation);
+    read_network(d.network, "def->network", &o.hidden, &o.activation);
     o.epochs = d.epochs;
     o.batch_size = d.batch_size;
-    o.learning_rate = d.learning_rate;
+    o.learning_rate = d.optimizer.learning_rate;
+    o.max_grad_norm = d.optimizer.max_grad_norm;
     o.ent_weight = d.ent_weight;
     o.l2_weight = d.l2_weight;
     o.normalize_observations = d.normalize_observations;
     o.seed = d.seed;
-    o.max_grad_norm = d.max_grad_norm;
     if (d.eval.env != nullptr) {
         o.eval_env = d.eval.env->value.get();
         o.eval_episodes = d.eval.episodes;
@@ -172,19 +170,19 @@ BcOptions bc_options(const pidail_bc_def& d) {
     return o;
 }
 
-template <class Def>
-void read_q_learner(const Def& d, QLearnerOptions& o) {
-    read_network(d.network, &o.hidden, &o.activation);
-    o.total_steps = d.total_steps;
-    o.batch_size = d.batch_size;
-    o.learning_rate = d.learning_rate;
+// The off-policy part of a def, into the options every such learner shares.
+void read_off_policy(const pidail_off_policy_def& d, QLearnerOptions& o) {
+    read_network(d.network, "def->off_policy.network", &o.hidden, &o.activation);
+    o.learning_rate = d.optimizer.learning_rate;
+    o.max_grad_norm = d.optimizer.max_grad_norm;
+    o.buffer_size = d.replay.buffer_size;
+    o.batch_size = d.replay.batch_size;
+    o.target_update = d.target.update_every;
+    o.target_tau = d.target.tau;
+    o.total_steps = d.schedule.total_steps;
+    o.train_every = d.schedule.train_every;
     o.gamma = d.gamma;
-    o.target_update = d.target_update;
-    o.target_tau = d.target_tau;
-    o.buffer_size = d.buffer_size;
-    o.train_every = d.train_every;
     o.seed = d.seed;
-    o.max_grad_norm = d.max_grad_norm;
     if (d.eval.env != nullptr) {
         o.eval_env = d.eval.env->value.get();
         o.eval_episodes = d.eval.episodes;
@@ -196,7 +194,7 @@ void read_q_learner(const Def& d, QLearnerOptions& o) {
 
 DqfdOptions dqfd_options(const pidail_dqfd_def& d) {
     DqfdOptions o;
-    read_q_learner(d, o);
+    read_off_policy(d.off_policy, o);
     o.dueling = d.dueling;
     o.pretrain_steps = d.pretrain_steps;
     o.n_step = d.n_step;
@@ -216,7 +214,7 @@ DqfdOptions dqfd_options(const pidail_dqfd_def& d) {
 
 SqilOptions sqil_options(const pidail_sqil_def& d) {
     SqilOptions o;
-    read_q_learner(d, o);
+    read_off_policy(d.off_policy, o);
     o.temperature = d.temperature;
     return o;
 }
@@ -238,10 +236,10 @@ void train_value_learner(const Def* def, pidail_policy** out, Options (*to_optio
 using pidail::capi::guarded;
 using pidail::capi::require_non_null;
 
-PIDAIL_DEFINE_DEF_INIT(bc)
-PIDAIL_DEFINE_DEF_INIT(tabular)
-PIDAIL_DEFINE_DEF_INIT(dqfd)
-PIDAIL_DEFINE_DEF_INIT(sqil)
+PIDAIL_DEFINE_DEF_INIT(bc);
+PIDAIL_DEFINE_DEF_INIT(tabular);
+PIDAIL_DEFINE_DEF_INIT(dqfd);
+PIDAIL_DEFINE_DEF_INIT(sqil);
 
 extern "C" {
 
@@ -320,25 +318,6 @@ PIDAIL_API pidail_status pidail_tabular_train(const pidail_dataset* demos, const
             pidail::train_tabular(demos->value, std::move(clustering), o, env == nullptr ? nullptr : env->value.get(),
                                   def == nullptr ? "def (NULL, so the default)" : "def"));
         *out = policy.release();
-    });
-}
-
-PIDAIL_API pidail_status pidail_evaluate(const pidail_policy* p, pidail_env* env, int32_t episodes, uint64_t seed,
-                                         pidail_eval_result* out) {
-    return guarded(__func__, [&] {
-        require_non_null(p, "p");
-        require_non_null(env, "env");
-        require_non_null(out, "out");
-        pidail::capi::check_out_size(out, "pidail_eval_result");
-        const pidail::EvalResult r = pidail::evaluate(*p->value, *env->value, episodes, seed);
-        pidail_eval_result v{};
-        v.struct_size = out->struct_size;
-        v.episodes = r.episodes;
-        v.mean_return = r.mean_return;
-        v.std_return = r.std_return;
-        v.stderr_return = r.stderr_return;
-        v.mean_length = r.mean_length;
-        *out = v;
     });
 }
 

@@ -1,4 +1,4 @@
-// C shims for the policy part of pidail/learn.h.
+// C shims for pidail/policy.h: acting, policy files, host policies, evaluation.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -7,8 +7,10 @@
 #include "capi/barrier.hpp"
 #include "capi/callback_policy.hpp"
 #include "capi/handles.hpp"
+#include "capi/matrix_views.hpp"
 #include "capi/outputs.hpp"
 #include "cluster/points.hpp"
+#include "learn/evaluate.hpp"
 #include "learn/policy_file.hpp"
 
 namespace pidail::capi {
@@ -78,9 +80,8 @@ PIDAIL_API pidail_status pidail_policy_act_batch(const pidail_policy* p, const p
                                                  float* actions_out, size_t capacity) {
     return guarded(__func__, [&] {
         const pidail::Policy& policy = pidail::capi::policy_of(p);
-        require_non_null(obs, "obs");
+        const pidail::StridedPoints points = pidail::capi::points_from(obs, "obs");
         require_non_null(actions_out, "actions_out");
-        const pidail::StridedPoints points{obs->data, obs->rows, obs->cols, obs->row_stride, obs->col_stride};
         pidail::check_strided_points(points, "obs");
         if (points.cols != policy.obs_dim()) {
             fail(ErrorKind::shape, "obs->cols is ", points.cols, " but the policy takes observations of ",
@@ -119,12 +120,30 @@ PIDAIL_API pidail_status pidail_policy_create_custom(const pidail_policy_callbac
     return guarded(__func__, [&] {
         require_non_null(callbacks, "callbacks");
         require_non_null(out, "out");
-        pidail::capi::check_struct_size(callbacks, "callbacks", "pidail_policy_callbacks");
+        const pidail_policy_callbacks table = pidail::capi::read_caller_struct(callbacks, "callbacks", "pidail_policy_callbacks");
         // The handle first: once the CallbackPolicy exists, freeing it calls
         // the host's destroy, which a failed call must not do.
         auto handle = std::make_unique<pidail_policy>(nullptr);
-        handle->value = std::make_unique<pidail::capi::CallbackPolicy>(*callbacks);
+        handle->value = std::make_unique<pidail::capi::CallbackPolicy>(table);
         *out = handle.release();
+    });
+}
+
+PIDAIL_API pidail_status pidail_evaluate(const pidail_policy* p, pidail_env* env, int32_t episodes, uint64_t seed,
+                                         pidail_eval_result* out) {
+    return guarded(__func__, [&] {
+        require_non_null(p, "p");
+        require_non_null(env, "env");
+        require_non_null(out, "out");
+        pidail::capi::check_out_size(out, "pidail_eval_result");
+        const pidail::EvalResult r = pidail::evaluate(*p->value, *env->value, episodes, seed);
+        pidail_eval_result v{};
+        v.episodes = r.episodes;
+        v.mean_return = r.mean_return;
+        v.std_return = r.std_return;
+        v.stderr_return = r.stderr_return;
+        v.mean_length = r.mean_length;
+        pidail::capi::write_out(out, v);
     });
 }
 

@@ -21,16 +21,15 @@ namespace pidail::capi {
 template <>
 struct DefTraits<pidail_prune_def> {
     static constexpr const char* name = "pidail_prune_def";
-    // Callers built before the fitted-Q fields (seed, fitted_q_steps) pass
-    // the shorter struct; those fields then take their defaults.
-    static constexpr size_t min_size = offsetof(pidail_prune_def, seed);
     static pidail_prune_def defaults() {
         const PruneOptions o;
         pidail_prune_def d{};
         d.struct_size = sizeof d;
         d.method = PIDAIL_PRUNE_GROUP_DISPERSION;
         d.measure = PIDAIL_DISPERSION_VARIANCE;
-        d.percentile = o.percentile;
+        d.threshold = PIDAIL_THRESHOLD_PERCENTILE;
+        d.remove_above_percentile = o.remove_above_percentile;
+        d.keep_percent = o.keep_percent;
         d.horizon = o.horizon;
         d.min_group_size = o.min_group_size;
         d.value_source = PIDAIL_VALUE_RETURNS;
@@ -39,7 +38,7 @@ struct DefTraits<pidail_prune_def> {
         d.progress = nullptr;
         d.user_data = nullptr;
         d.gate_percentile = o.gate_percentile;
-        const FittedQOptions q;
+        const FittedQOptions q;  // the fit's defaults live there
         d.seed = q.seed;
         d.fitted_q_steps = q.steps;
         return d;
@@ -69,12 +68,24 @@ PruneOptions prune_options(const pidail_prune_def& d) {
             fail(ErrorKind::invalid_argument, "def->measure is ", measure,
                  "; expected PIDAIL_DISPERSION_VARIANCE or _ENTROPY (0..1)");
     }
-    const int32_t source = enum_value(d.value_source);
-    if (source != PIDAIL_VALUE_RETURNS && source != PIDAIL_VALUE_FITTED_Q) {
-        fail(ErrorKind::invalid_argument, "def->value_source is ", source,
-             "; expected PIDAIL_VALUE_RETURNS or _FITTED_Q (0..1)");
+    const int32_t threshold = enum_value(d.threshold);
+    switch (threshold) {
+        case PIDAIL_THRESHOLD_PERCENTILE: o.threshold = Threshold::percentile; break;
+        case PIDAIL_THRESHOLD_OTSU: o.threshold = Threshold::otsu; break;
+        default:
+            fail(ErrorKind::invalid_argument, "def->threshold is ", threshold,
+                 "; expected PIDAIL_THRESHOLD_PERCENTILE or _OTSU (0..1)");
     }
-    o.percentile = d.percentile;
+    const int32_t source = enum_value(d.value_source);
+    switch (source) {
+        case PIDAIL_VALUE_RETURNS: break;
+        case PIDAIL_VALUE_FITTED_Q: o.values = fitted_q_action_values(d.fitted_q_steps, d.seed); break;
+        default:
+            fail(ErrorKind::invalid_argument, "def->value_source is ", source,
+                 "; expected PIDAIL_VALUE_RETURNS or _FITTED_Q (0..1)");
+    }
+    o.remove_above_percentile = d.remove_above_percentile;
+    o.keep_percent = d.keep_percent;
     o.horizon = d.horizon;
     o.min_group_size = d.min_group_size;
     o.gamma = d.gamma;
@@ -95,20 +106,6 @@ pidail_group_decision decision_code(GroupDecision d) {
     return PIDAIL_GROUP_KEPT;
 }
 
-// The action-value pruner with a fitted Q: the values, fitted to `ds` once
-// the options are known good, into `storage`, which `options` then points to.
-void fit_values_if_asked(const pidail_prune_def& d, const Dataset& ds, const char* name, PruneOptions& options,
-                         std::vector<double>& storage) {
-    if (options.method != PruneMethod::action_value || enum_value(d.value_source) != PIDAIL_VALUE_FITTED_Q) return;
-    check_prune_options(options, name);
-    FittedQOptions q;
-    q.steps = d.fitted_q_steps;
-    q.gamma = d.gamma;
-    q.seed = d.seed;
-    storage = fitted_q_values(ds, q, name);
-    options.values = &storage;
-}
-
 const char* prune_def_name(const pidail_prune_def* def) {
     return def == nullptr ? "prune (NULL, so the default)" : "prune";
 }
@@ -117,10 +114,7 @@ const char* prune_def_name(const pidail_prune_def* def) {
 // given clusterer and hand out what the caller asked for.
 void run_pipeline(const pidail_dataset* ds, const Clusterer& cluster, const pidail_prune_def* prune_def,
                   pidail_dataset** pruned_out, pidail_prune_report** report_out) {
-    const pidail_prune_def d = read_def(prune_def);
-    PruneOptions options = prune_options(d);
-    std::vector<double> values;
-    fit_values_if_asked(d, ds->value, prune_def_name(prune_def), options, values);
+    const PruneOptions options = prune_options(read_def(prune_def));
     PrunedDataset result = cluster_and_prune(ds->value, cluster, options, prune_def_name(prune_def));
     auto pruned = std::make_unique<pidail_dataset>(std::move(result.data));
     std::unique_ptr<pidail_prune_report> report;
@@ -137,7 +131,7 @@ using pidail::fail;
 using pidail::capi::guarded;
 using pidail::capi::require_non_null;
 
-PIDAIL_DEFINE_DEF_INIT(prune)
+PIDAIL_DEFINE_DEF_INIT(prune);
 
 extern "C" {
 
@@ -146,11 +140,8 @@ PIDAIL_API pidail_status pidail_prune(const pidail_dataset* ds, const int32_t* l
     return guarded(__func__, [&] {
         require_non_null(ds, "ds");
         require_non_null(out, "out");
-        const pidail_prune_def d = pidail::capi::read_def(def);
-        pidail::PruneOptions options = pidail::capi::prune_options(d);
+        const pidail::PruneOptions options = pidail::capi::prune_options(pidail::capi::read_def(def));
         const char* name = def == nullptr ? "def (NULL, so the default)" : "def";
-        std::vector<double> values;
-        pidail::capi::fit_values_if_asked(d, ds->value, name, options, values);
         *out = new pidail_prune_report(pidail::prune(ds->value, labels, n, options, name));
     });
 }
@@ -186,14 +177,13 @@ PIDAIL_API pidail_status pidail_prune_report_group(const pidail_prune_report* r,
         }
         const pidail::GroupReport& group = r->value.groups[static_cast<size_t>(g)];
         pidail_prune_group v{};
-        v.struct_size = out->struct_size;
         v.size = group.size;
         v.kept = group.kept;
         v.score = group.score;
         v.pruned = group.kept < group.size;
         v.decision = pidail::capi::decision_code(group.decision);
         v.cut = group.cut;
-        *out = v;
+        pidail::capi::write_out(out, v);
     });
 }
 
@@ -206,7 +196,6 @@ PIDAIL_API pidail_status pidail_prune_report_quality(const pidail_prune_report* 
         pidail::capi::check_out_size(out, "pidail_prune_quality");
         const pidail::PruneQuality q = pidail::prune_quality(r->value, ds->value);
         pidail_prune_quality v{};
-        v.struct_size = out->struct_size;
         v.true_pos = q.true_pos;
         v.false_pos = q.false_pos;
         v.true_neg = q.true_neg;
@@ -214,7 +203,7 @@ PIDAIL_API pidail_status pidail_prune_report_quality(const pidail_prune_report* 
         v.precision = q.precision;
         v.recall = q.recall;
         v.f1 = q.f1;
-        *out = v;
+        pidail::capi::write_out(out, v);
     });
 }
 

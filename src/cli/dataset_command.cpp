@@ -47,7 +47,7 @@ void describe(const char* path, const pidail_dataset_view& v) {
 int run_dataset(const Args& args) {
     if (args.size() == 2 && args[0] == "info") {
         pidail_dataset* ds = nullptr;
-        const pidail_status s = pidail_dataset_load(args[1].c_str(), &ds);
+        const pidail_status s = pidail_dataset_load(args[1].c_str(), NULL, &ds);
         if (s != PIDAIL_OK) return report_failure("dataset info", s);
         pidail_dataset_view v{};
         v.struct_size = sizeof v;
@@ -58,7 +58,7 @@ int run_dataset(const Args& args) {
     }
     if (args.size() == 3 && args[0] == "convert") {
         pidail_dataset* ds = nullptr;
-        pidail_status s = pidail_dataset_load(args[1].c_str(), &ds);
+        pidail_status s = pidail_dataset_load(args[1].c_str(), NULL, &ds);
         if (s != PIDAIL_OK) return report_failure("dataset convert", s);
         s = pidail_dataset_save(ds, args[2].c_str());
         pidail_dataset_free(ds);

@@ -32,10 +32,10 @@ std::string comparison(int k) {
     return R"("clusterers": [{"kind": "kmeans", "k": )" + n +
            R"(}, {"kind": "agglomerative", "linkage": "average", "n_clusters": )" + n +
            R"(}],
-  "pruners": [{"method": "group_dispersion", "percentile": 80},
-              {"method": "outcome_dispersion", "percentile": 80, "horizon": 10},
-              {"method": "action_value", "percentile": 0},
-              {"method": "action_frequency", "percentile": 80}])";
+  "pruners": [{"method": "group_dispersion", "remove_above_percentile": 80},
+              {"method": "outcome_dispersion", "remove_above_percentile": 80, "horizon": 10},
+              {"method": "action_value", "keep_percent": 0},
+              {"method": "action_frequency", "keep_percent": 80}])";
 }
 
 std::string config(const std::string& name, const std::string& env, double p, const DemoSettings& s) {

@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/progress_bar.hpp"
+#define PIDAIL_EXPERIMENTAL  // pidail experiment runs the experimental tier
 #include "pidail/pidail.h"
 
 namespace pidail::cli {

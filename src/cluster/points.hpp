@@ -7,15 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-namespace pidail {
+#include "core/strided_points.hpp"
 
-struct StridedPoints {
-    const float* data = nullptr;
-    int64_t rows = 0;
-    int64_t cols = 0;
-    int64_t row_stride = 0;
-    int64_t col_stride = 0;
-};
+namespace pidail {
 
 struct PointMatrix {
     int64_t rows = 0;

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "learn/fitted_q.hpp"
 
 namespace pidail {
 
@@ -219,7 +220,15 @@ PrunerConfig read_pruner(const json& j, const std::string& path) {
     f.choice<PruneMethod>("method", p.options.method, prune_methods());
     f.choice<Dispersion>("measure", p.options.measure,
                          {{"variance", Dispersion::variance}, {"entropy", Dispersion::entropy}});
-    f.number("percentile", p.options.percentile, -1.0, 100.0);
+    if (f.has("percentile")) {
+        fail(ErrorKind::invalid_argument, f.where("percentile"),
+             " was split in pidail 0.2: use remove_above_percentile (group and outcome dispersion), keep_percent "
+             "(action value and frequency), or \"threshold\": \"otsu\" for the automatic cut");
+    }
+    f.choice<Threshold>("threshold", p.options.threshold,
+                        {{"percentile", Threshold::percentile}, {"otsu", Threshold::otsu}});
+    f.number("remove_above_percentile", p.options.remove_above_percentile, 0.0, 100.0);
+    f.number("keep_percent", p.options.keep_percent, 0.0, 100.0);
     f.integer("horizon", p.options.horizon, 1, 1 << 20);
     f.integer("min_group_size", p.options.min_group_size, 1, int64_t{1} << 40);
     f.number("gamma", p.options.gamma, 0.0, 1.0);
@@ -231,7 +240,7 @@ PrunerConfig read_pruner(const json& j, const std::string& path) {
              "\"; expected returns or fitted_q");
     }
     if (source == "fitted_q") {
-        p.fitted_q_steps = 5000;
+        p.fitted_q_steps = FittedQOptions{}.steps;
         f.integer("fitted_q_steps", p.fitted_q_steps, 1, int64_t{1} << 40);
     }
     if (p.name.empty()) {
@@ -373,7 +382,9 @@ std::string experiment_config_json(const ExperimentConfig& c) {
     for (const PrunerConfig& p : c.pruners) {
         json o{{"name", p.name},
                {"measure", p.options.measure == Dispersion::variance ? "variance" : "entropy"},
-               {"percentile", p.options.percentile},
+               {"threshold", p.options.threshold == Threshold::otsu ? "otsu" : "percentile"},
+               {"remove_above_percentile", p.options.remove_above_percentile},
+               {"keep_percent", p.options.keep_percent},
                {"horizon", p.options.horizon},
                {"min_group_size", p.options.min_group_size},
                {"gamma", p.options.gamma},

@@ -113,8 +113,7 @@ private:
         RunRecord base = train("", "", seed, demos, demos);
         base.seconds = seconds_since(start);
         finish(std::move(base));
-        const int32_t d = demos.shape().obs_dim;
-        const StridedPoints obs{demos.columns().obs.data(), demos.size(), d, d, 1};
+        const StridedPoints obs = demos.observations();
         for (const ClustererConfig& k : c_.clusterers) {
             const Clock::time_point cluster_start = Clock::now();
             const Clustering groups = cluster(k, obs, seed);
@@ -122,15 +121,7 @@ private:
             for (const PrunerConfig& p : c_.pruners) {
                 start = Clock::now();
                 PruneOptions o = p.options;
-                std::vector<double> values;
-                if (p.fitted_q_steps > 0 && o.method == PruneMethod::action_value) {
-                    FittedQOptions q;
-                    q.steps = p.fitted_q_steps;
-                    q.gamma = o.gamma;
-                    q.seed = seed;
-                    values = fitted_q_values(demos, q, "pruner");
-                    o.values = &values;
-                }
+                if (p.fitted_q_steps > 0) o.values = fitted_q_action_values(p.fitted_q_steps, seed);
                 const PruneReport report = prune(demos, groups.labels().data(), groups.labels().size(), o, "pruner");
                 const Dataset kept = demos.select(report.keep.data(), report.keep.size());
                 RunRecord run = train(k.name, p.name, seed, demos, kept);

@@ -20,7 +20,7 @@ void check_options(const BcOptions& o, const char* name) {
     if (o.epochs < 1) fail(ErrorKind::invalid_argument, name, ".epochs is ", o.epochs, "; expected >= 1");
     if (o.batch_size < 1) fail(ErrorKind::invalid_argument, name, ".batch_size is ", o.batch_size, "; expected >= 1");
     if (!(o.learning_rate > 0.0) || !std::isfinite(o.learning_rate)) {
-        fail(ErrorKind::invalid_argument, name, ".learning_rate is ", o.learning_rate, "; expected > 0");
+        fail(ErrorKind::invalid_argument, name, ".optimizer.learning_rate is ", o.learning_rate, "; expected > 0");
     }
     if (!(o.ent_weight >= 0.0) || !std::isfinite(o.ent_weight)) {
         fail(ErrorKind::invalid_argument, name, ".ent_weight is ", o.ent_weight, "; expected >= 0");
@@ -29,7 +29,7 @@ void check_options(const BcOptions& o, const char* name) {
         fail(ErrorKind::invalid_argument, name, ".l2_weight is ", o.l2_weight, "; expected >= 0");
     }
     if (!(o.max_grad_norm >= 0.0) || !std::isfinite(o.max_grad_norm)) {
-        fail(ErrorKind::invalid_argument, name, ".max_grad_norm is ", o.max_grad_norm, "; expected >= 0");
+        fail(ErrorKind::invalid_argument, name, ".optimizer.max_grad_norm is ", o.max_grad_norm, "; expected >= 0");
     }
     if (o.eval_env != nullptr && (o.eval_episodes < 1 || o.eval_every < 1)) {
         fail(ErrorKind::invalid_argument, name, ".eval episodes and every are ", o.eval_episodes, " and ", o.eval_every,

@@ -161,4 +161,33 @@ std::vector<double> fitted_q_values(const Dataset& ds, const FittedQOptions& o, 
     return fqe.run();
 }
 
+namespace {
+
+class FittedQActionValues final : public ActionValues {
+public:
+    FittedQActionValues(int64_t steps, uint64_t seed) : steps_(steps), seed_(seed) {}
+
+    void check(const char* name) const override {
+        if (steps_ < 1) fail(ErrorKind::invalid_argument, name, ".fitted_q_steps is ", steps_, "; expected >= 1");
+    }
+
+    std::vector<double> values(const Dataset& ds, double gamma, const char* name) const override {
+        FittedQOptions o;
+        o.steps = steps_;
+        o.gamma = gamma;
+        o.seed = seed_;
+        return fitted_q_values(ds, o, name);
+    }
+
+private:
+    int64_t steps_;
+    uint64_t seed_;
+};
+
+}  // namespace
+
+std::shared_ptr<const ActionValues> fitted_q_action_values(int64_t steps, uint64_t seed) {
+    return std::make_shared<FittedQActionValues>(steps, seed);
+}
+
 }  // namespace pidail

@@ -15,9 +15,11 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "data/dataset.hpp"
+#include "prune/action_values.hpp"
 
 namespace pidail {
 
@@ -30,5 +32,10 @@ struct FittedQOptions {
 // One value per transition. Error(invalid_argument) for an empty dataset
 // or steps < 1.
 std::vector<double> fitted_q_values(const Dataset& ds, const FittedQOptions& options, const char* name = "options");
+
+// The action value pruner's fitted-Q source (prune/action_values.hpp):
+// the one way the C API and the experiment runner ask for fitted values.
+// `steps` and `seed` are the fit's; the discount is the pruner's gamma.
+std::shared_ptr<const ActionValues> fitted_q_action_values(int64_t steps, uint64_t seed);
 
 }  // namespace pidail

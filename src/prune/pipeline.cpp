@@ -11,10 +11,8 @@ PrunedDataset cluster_and_prune(const Dataset& ds, const Clusterer& cluster, con
                                 const char* name) {
     check_prune_options(options, name);  // before the clustering's work, not after
     if (ds.size() == 0) fail(ErrorKind::invalid_argument, "ds is empty: there are no observations to cluster");
-    const DatasetShape& shape = ds.shape();
-    const StridedPoints observations{ds.columns().obs.data(), ds.size(), shape.obs_dim, shape.obs_dim, 1};
-    const Clustering clustering = cluster(observations);
-    PruneReport report = prune(ds, clustering.labels().data(), clustering.labels().size(), options, name);
+    const Clustering clustering = cluster(ds.observations());
+    PruneReport report = prune_checked(ds, clustering.labels().data(), clustering.labels().size(), options, name);
     Dataset kept = ds.select(report.keep.data(), report.keep.size());
     return PrunedDataset{std::move(kept), std::move(report), clustering.labels()};
 }

@@ -8,32 +8,38 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "core/progress.hpp"
 #include "data/dataset.hpp"
+#include "prune/action_values.hpp"
 #include "prune/dispersion.hpp"
 
 namespace pidail {
 
 enum class PruneMethod { group_dispersion, outcome_dispersion, action_value, action_frequency };
 
+// How a pruner places its cut: at the fixed share the options give, or at
+// Otsu's split of what it compares.
+enum class Threshold { percentile, otsu };
+
 struct PruneOptions {
     PruneMethod method = PruneMethod::group_dispersion;
     Dispersion measure = Dispersion::variance;
-    // Group pruners: remove groups scoring above this percentile of the
-    // scores. Within-group pruners: the share (percent) of a group kept.
-    // Negative: automatic, by Otsu's split of the scores.
-    double percentile = 80.0;
-    int32_t horizon = 10;         // outcome dispersion: steps ahead, >= 1
-    int32_t min_group_size = 10;  // smaller groups are always kept
-    double gamma = 0.99;          // action value: discount of the returns-to-go
-    // Action value: one value per transition to use instead of the
-    // returns-to-go (a fitted Q function's, say); null: the returns.
-    const std::vector<double>* values = nullptr;
+    Threshold threshold = Threshold::percentile;
+    // Group pruners: remove the groups scoring above this percentile.
+    double remove_above_percentile = 80.0;
+    // Action frequency and continuous action value: the percent of a group kept.
+    double keep_percent = 80.0;
     // Within-group pruners only: thin out only the groups whose action
     // dispersion lies above this percentile (0: every group).
     double gate_percentile = 0.0;
+    int32_t horizon = 10;         // outcome dispersion: steps ahead, >= 1
+    int32_t min_group_size = 10;  // smaller groups are always kept
+    double gamma = 0.99;          // action value: discount
+    // Action value: where Q comes from; null: the returns-to-go.
+    std::shared_ptr<const ActionValues> values;
     int32_t threads = 0;
     Progress progress;
 };
@@ -69,7 +75,8 @@ struct PruneReport {
 };
 
 // Error(invalid_argument) naming the field (as name.field) for an option
-// out of range.
+// out of range, the value source's own options included. Every field is
+// checked whichever pruner reads it.
 void check_prune_options(const PruneOptions& options, const char* name);
 
 // Checks the options (Error(invalid_argument) naming the field, with
@@ -78,6 +85,11 @@ void check_prune_options(const PruneOptions& options, const char* name);
 // the thread count.
 PruneReport prune(const Dataset& ds, const int32_t* labels, size_t n, const PruneOptions& options,
                   const char* name = "options");
+
+// prune() for options the caller has already checked with
+// check_prune_options() (the labels are still checked).
+PruneReport prune_checked(const Dataset& ds, const int32_t* labels, size_t n, const PruneOptions& options,
+                          const char* name);
 
 // "Positive" means removed: true positives are removed transitions that
 // deviated. Ratios with a zero denominator are 0.

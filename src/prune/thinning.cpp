@@ -21,12 +21,12 @@ double wanted_by_value(const int64_t* counts, const double* q_sums, int32_t acti
     return best;
 }
 
-double wanted_by_frequency(const int64_t* counts, int32_t actions, double percentile_kept, uint8_t* wanted) {
+double wanted_by_frequency(const int64_t* counts, int32_t actions, std::optional<double> keep_percent, uint8_t* wanted) {
     std::fill(wanted, wanted + actions, uint8_t{0});
     int64_t total = 0;
     for (int32_t a = 0; a < actions; ++a) total += counts[a];
     int64_t smallest_kept = 0;
-    if (percentile_kept < 0.0) {
+    if (!keep_percent) {
         std::vector<double> present;
         for (int32_t a = 0; a < actions; ++a) {
             if (counts[a] > 0) present.push_back(static_cast<double>(counts[a]));
@@ -44,7 +44,7 @@ double wanted_by_frequency(const int64_t* counts, int32_t actions, double percen
     std::vector<int32_t> order(static_cast<size_t>(actions));
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int32_t a, int32_t b) { return counts[a] > counts[b]; });
-    const double wanted_share = percentile_kept / 100.0;
+    const double wanted_share = *keep_percent / 100.0;
     int64_t taken = 0;
     for (size_t at = 0; at < order.size() && counts[order[at]] > 0;) {
         if (taken > 0 && static_cast<double>(taken) / static_cast<double>(total) >= wanted_share) break;
@@ -59,10 +59,10 @@ double wanted_by_frequency(const int64_t* counts, int32_t actions, double percen
 }
 
 double thin_continuous_by_value(const int64_t* members, int64_t count, const std::vector<double>& q,
-                                double percentile_kept, uint8_t* keep) {
+                                std::optional<double> keep_percent, uint8_t* keep) {
     std::vector<double> values(static_cast<size_t>(count));
     for (int64_t i = 0; i < count; ++i) values[static_cast<size_t>(i)] = q[static_cast<size_t>(members[i])];
-    if (percentile_kept < 0.0) {
+    if (!keep_percent) {
         const std::optional<double> split = otsu_threshold(values);
         if (!split) return std::numeric_limits<double>::quiet_NaN();
         for (int64_t i = 0; i < count; ++i) {
@@ -70,14 +70,14 @@ double thin_continuous_by_value(const int64_t* members, int64_t count, const std
         }
         return *split;
     }
-    const double cut = percentile(values, 100.0 - percentile_kept);
+    const double cut = percentile(values, 100.0 - *keep_percent);
     for (int64_t i = 0; i < count; ++i) {
         if (values[static_cast<size_t>(i)] < cut) keep[members[i]] = 0;
     }
     return cut;
 }
 
-double thin_continuous_by_frequency(const Dataset& ds, const int64_t* members, int64_t count, double percentile_kept,
+double thin_continuous_by_frequency(const Dataset& ds, const int64_t* members, int64_t count, std::optional<double> keep_percent,
                                     uint8_t* keep) {
     const int32_t dim = ds.shape().action_dim;
     const float* actions = ds.columns().continuous_actions.data();
@@ -97,12 +97,12 @@ double thin_continuous_by_frequency(const Dataset& ds, const int64_t* members, i
         distance[static_cast<size_t>(i)] = std::sqrt(s);
     }
     double cut = 0.0;
-    if (percentile_kept < 0.0) {
+    if (!keep_percent) {
         const std::optional<double> split = otsu_threshold(distance);
         if (!split) return *std::max_element(distance.begin(), distance.end());
         cut = *split;
     } else {
-        cut = percentile(distance, percentile_kept);
+        cut = percentile(distance, *keep_percent);
     }
     for (int64_t i = 0; i < count; ++i) {
         if (distance[static_cast<size_t>(i)] > cut) keep[members[i]] = 0;

@@ -1,6 +1,6 @@
 // The within-group pruners: which of a group's transitions stay (see
-// docs/pruning.md). percentile < 0 means automatic (Otsu) throughout; each
-// function returns the group's cut.
+// docs/pruning.md). keep_percent is the share kept, or none for automatic
+// (Otsu) throughout; each function returns the group's cut.
 //
 // Discrete actions are decided per action from the group's action counts
 // (and Q sums): the functions fill `wanted`, one flag per action, and the
@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "data/dataset.hpp"
@@ -22,22 +23,22 @@ namespace pidail {
 double wanted_by_value(const int64_t* counts, const double* q_sums, int32_t actions, uint8_t* wanted);
 
 // Action frequency, discrete: the most frequent actions until their share of
-// the group reaches `percentile` percent (the most frequent always; equally
+// the group reaches `keep_percent` percent (the most frequent always; equally
 // frequent actions together; automatic: the counts above Otsu's split of the
 // present actions' counts); cut = the smallest kept count.
-double wanted_by_frequency(const int64_t* counts, int32_t actions, double percentile, uint8_t* wanted);
+double wanted_by_frequency(const int64_t* counts, int32_t actions, std::optional<double> keep_percent, uint8_t* wanted);
 
-// Action value, continuous: keep the top `percentile` percent by q (q >= its
-// (100 - percentile)-th percentile; automatic: q above Otsu's split); cut =
+// Action value, continuous: keep the top `keep_percent` percent by q (q >= its
+// (100 - keep_percent)-th percentile; automatic: q above Otsu's split); cut =
 // the q threshold.
-double thin_continuous_by_value(const int64_t* members, int64_t count, const std::vector<double>& q, double percentile,
+double thin_continuous_by_value(const int64_t* members, int64_t count, const std::vector<double>& q, std::optional<double> keep_percent,
                                 uint8_t* keep);
 
 // Action frequency, continuous: keep the transitions whose action's L2
-// distance to the group's mean action is at most the `percentile`-th
+// distance to the group's mean action is at most the `keep_percent`-th
 // percentile of those distances (automatic: at most Otsu's split); cut =
 // that distance.
-double thin_continuous_by_frequency(const Dataset& ds, const int64_t* members, int64_t count, double percentile,
+double thin_continuous_by_frequency(const Dataset& ds, const int64_t* members, int64_t count, std::optional<double> keep_percent,
                                     uint8_t* keep);
 
 }  // namespace pidail
