@@ -31,6 +31,9 @@ _STAND_IN_HEADERS = {
         "typedef unsigned long uint64_t;\n#define UINT64_MAX 18446744073709551615UL\n"
     ),
 }
+# Headers of the experimental tier (docs/design.md, "Stability"): what they
+# declare may change in any minor release, and generated code says so.
+EXPERIMENTAL_HEADERS = {"experiment.h"}
 LIBC_TYPEDEFS = {"bool", "size_t", "int8_t", "int16_t", "int32_t", "int64_t",
                  "uint8_t", "uint16_t", "uint32_t", "uint64_t"}
 
@@ -77,13 +80,20 @@ class Model:
         self.order = []       # ("struct"|"enum"|"opaque"|"typedef"|"function", name) in header order
         self.headers = {}     # declaration name -> header file name it comes from
 
+    def experimental(self, name):
+        """Whether `name` belongs to the experimental tier."""
+        return self.headers.get(name) in EXPERIMENTAL_HEADERS
+
 
 def _preprocess(extra_cflags=()):
     with tempfile.TemporaryDirectory() as fake:
         for name, text in _STAND_IN_HEADERS.items():
             pathlib.Path(fake, name).write_text(text)
         cc = os.environ.get("CC", "cc")
-        base = [cc, "-E", "-nostdinc", "-U__GNUC__", "-std=c99", "-I", fake, "-I", str(INCLUDE_DIR), *extra_cflags]
+        # PIDAIL_EXPERIMENTAL: the bindings carry the experimental tier too,
+        # marked as such by the header it comes from (EXPERIMENTAL_HEADERS).
+        base = [cc, "-E", "-nostdinc", "-U__GNUC__", "-std=c99", "-DPIDAIL_EXPERIMENTAL", "-I", fake, "-I",
+                str(INCLUDE_DIR), *extra_cflags]
         src = f'#include "{UMBRELLA}"\n'
         code = subprocess.run(base + ["-"], input=src, capture_output=True, text=True, check=True).stdout
         macros = subprocess.run(base + ["-dM", "-"], input=src, capture_output=True, text=True, check=True).stdout
@@ -100,7 +110,7 @@ def _macro_values(base, macros):
     values, integers = {}, []
     for m in re.finditer(r"^#define (PIDAIL_\w+) (.*)$", macros, re.M):
         name, body = m.group(1), m.group(2).strip()
-        if name.endswith("_H") or name == "PIDAIL_API" or name.startswith("PIDAIL_EXTERN_C"):
+        if name.endswith("_H") or name in ("PIDAIL_API", "PIDAIL_EXPERIMENTAL") or name.startswith("PIDAIL_EXTERN_C"):
             continue
         if re.fullmatch(r'"[^"]*"', body):
             values[name] = body[1:-1]
@@ -114,7 +124,8 @@ def _macro_values(base, macros):
     with tempfile.TemporaryDirectory() as tmp:
         src, exe = pathlib.Path(tmp, "macros.c"), pathlib.Path(tmp, "macros")
         src.write_text(program)
-        subprocess.run([cc, "-std=c99", "-w", "-I", str(INCLUDE_DIR), str(src), "-o", str(exe)], check=True)
+        subprocess.run([cc, "-std=c99", "-w", "-DPIDAIL_EXPERIMENTAL", "-I", str(INCLUDE_DIR), str(src), "-o", str(exe)],
+                       check=True)
         out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
     for line in out.splitlines():
         name, value = line.split()

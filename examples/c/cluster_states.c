@@ -68,7 +68,7 @@ static void print_sizes(const char* what, const pidail_clustering* c) {
 int main(int argc, char** argv) {
     pidail_dataset* ds = NULL;
     if (argc > 1) {
-        CHECK(pidail_dataset_load(argv[1], &ds));
+        CHECK(pidail_dataset_load(argv[1], NULL, &ds));
     } else {
         CHECK(synthetic_dataset(&ds));
     }

@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
         printf("wrote %s (%s actions)\n", argv[3], argv[2]);
         return 0;
     }
-    s = pidail_dataset_load(argv[3], &ds);
+    s = pidail_dataset_load(argv[3], NULL, &ds);
     if (s != PIDAIL_OK) return fail("pidail_dataset_load", s);
     const int ok = matches(ds, continuous);
     pidail_dataset_free(ds);

@@ -120,7 +120,7 @@ int main(void) {
     km.k = 19; /* about one group per position */
     CHECK(PIDAIL_PRUNE_DEF_INIT(&pd));
     pd.method = PIDAIL_PRUNE_ACTION_FREQUENCY;
-    pd.percentile = 60.0;
+    pd.keep_percent = 60.0;
     CHECK(pidail_prune_with_kmeans(demos, &km, &pd, &kept, &report));
     q.struct_size = sizeof q;
     CHECK(pidail_prune_report_quality(report, demos, &q));

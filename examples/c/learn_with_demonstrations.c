@@ -97,26 +97,26 @@ int main(int argc, char** argv) {
     if (strcmp(algo, "sqil") == 0) {
         pidail_sqil_def def;
         CHECK(PIDAIL_SQIL_DEF_INIT(&def));
-        def.total_steps = steps;
-        def.seed = seed;
-        def.eval.env = eval_env;
-        def.eval.episodes = 10;
-        def.eval.every = eval_every;
-        def.eval.seed = 10000;
-        def.progress = on_progress;
-        def.user_data = &c;
+        def.off_policy.schedule.total_steps = steps;
+        def.off_policy.seed = seed;
+        def.off_policy.eval.env = eval_env;
+        def.off_policy.eval.episodes = 10;
+        def.off_policy.eval.every = eval_every;
+        def.off_policy.eval.seed = 10000;
+        def.off_policy.progress = on_progress;
+        def.off_policy.user_data = &c;
         CHECK(pidail_sqil_train(env, demos, &def, &learned));
     } else {
         pidail_dqfd_def def;
         CHECK(PIDAIL_DQFD_DEF_INIT(&def));
-        def.total_steps = steps;
-        def.seed = seed;
-        def.eval.env = eval_env;
-        def.eval.episodes = 10;
-        def.eval.every = eval_every;
-        def.eval.seed = 10000;
-        def.progress = on_progress;
-        def.user_data = &c;
+        def.off_policy.schedule.total_steps = steps;
+        def.off_policy.seed = seed;
+        def.off_policy.eval.env = eval_env;
+        def.off_policy.eval.episodes = 10;
+        def.off_policy.eval.every = eval_every;
+        def.off_policy.eval.seed = 10000;
+        def.off_policy.progress = on_progress;
+        def.off_policy.user_data = &c;
         if (pretrain >= 0) def.pretrain_steps = pretrain;
         c.offset = strcmp(algo, "dqn") == 0 ? 0 : def.pretrain_steps;
         if (strcmp(algo, "dqn") == 0) {

@@ -78,13 +78,14 @@ int main(void) {
     static const struct {
         const char* name;
         pidail_prune_method method;
-        double percentile;
+        pidail_threshold threshold;
+        double percent; /* removed above (group pruners) or kept (thinning pruners) */
     } pruners[] = {
-        {"group dispersion", PIDAIL_PRUNE_GROUP_DISPERSION, 80.0},
-        {"group dispersion, auto", PIDAIL_PRUNE_GROUP_DISPERSION, -1.0},
-        {"outcome dispersion", PIDAIL_PRUNE_OUTCOME_DISPERSION, 80.0},
-        {"action value", PIDAIL_PRUNE_ACTION_VALUE, 80.0},
-        {"action frequency", PIDAIL_PRUNE_ACTION_FREQUENCY, 50.0},
+        {"group dispersion", PIDAIL_PRUNE_GROUP_DISPERSION, PIDAIL_THRESHOLD_PERCENTILE, 80.0},
+        {"group dispersion, auto", PIDAIL_PRUNE_GROUP_DISPERSION, PIDAIL_THRESHOLD_OTSU, 0.0},
+        {"outcome dispersion", PIDAIL_PRUNE_OUTCOME_DISPERSION, PIDAIL_THRESHOLD_PERCENTILE, 80.0},
+        {"action value", PIDAIL_PRUNE_ACTION_VALUE, PIDAIL_THRESHOLD_PERCENTILE, 80.0},
+        {"action frequency", PIDAIL_PRUNE_ACTION_FREQUENCY, PIDAIL_THRESHOLD_PERCENTILE, 50.0},
     };
     pidail_dataset* ds = NULL;
     pidail_matrix_view states;
@@ -111,7 +112,11 @@ int main(void) {
         q.struct_size = sizeof q;
         PIDAIL_PRUNE_DEF_INIT(&def);
         def.method = pruners[i].method;
-        def.percentile = pruners[i].percentile;
+        def.threshold = pruners[i].threshold;
+        if (pruners[i].threshold == PIDAIL_THRESHOLD_PERCENTILE) {
+            def.remove_above_percentile = pruners[i].percent;
+            def.keep_percent = pruners[i].percent;
+        }
         def.gamma = 0.9;
         CHECK(pidail_prune(ds, pidail_clustering_labels(clusters), (size_t)size, &def, &report));
         CHECK(pidail_prune_report_quality(report, ds, &q));

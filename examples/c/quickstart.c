@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     km.standardize = true;
     CHECK(PIDAIL_PRUNE_DEF_INIT(&pd));
     pd.method = PIDAIL_PRUNE_GROUP_DISPERSION;
-    pd.percentile = 80.0;
+    pd.remove_above_percentile = 80.0;
     CHECK(pidail_prune_with_kmeans(demos, &km, &pd, &kept, &report));
     q.struct_size = sizeof q;
     CHECK(pidail_prune_report_quality(report, demos, &q));

@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     km.k = 11; /* one group per position */
     km.seed = 1;
     pd.method = PIDAIL_PRUNE_GROUP_DISPERSION;
-    pd.percentile = 50.0;
+    pd.remove_above_percentile = 50.0;
     if (p.prune_with_kmeans(ds, &km, &pd, &kept, &report) != PIDAIL_OK) {
         fprintf(stderr, "dlopen_host: %s\n", p.last_error());
         return 1;

@@ -15,15 +15,27 @@
 
 #include "capi/barrier.hpp"
 #include "capi/struct_sizes.hpp"
+#include "core/error.hpp"
 
 namespace pidail::capi {
 
 template <class Def>
 struct DefTraits;  // static const char* name; static Def defaults();
 
+// check_struct_size() for defs, whose messages point at their _init().
 template <class Def>
 void check_def_size(uint64_t size, const char* what) {
-    check_struct_size<Def>(size, what, DefTraits<Def>::name);
+    using T = DefTraits<Def>;
+    constexpr size_t first = kFirstReleasedSize<Def>;
+    if (size >= first && size <= sizeof(Def)) return;
+    if (size == 0) {
+        fail(ErrorKind::bad_def, what, " is 0: initialise the ", T::name, " with ", T::name, "_init()");
+    }
+    if (size < first) {
+        fail(ErrorKind::bad_def, what, " is ", size, "; a ", T::name, " has ", first, " to ", sizeof(Def),
+             " bytes (uninitialised? use ", T::name, "_init())");
+    }
+    check_struct_size<Def>(size, what, T::name);  // the header is newer than the library
 }
 
 template <class Def>

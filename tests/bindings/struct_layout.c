@@ -2,14 +2,15 @@
  * struct_layout: prints the size of every public struct and the offset and
  * size of each of its fields, as this C compiler lays them out.
  *
- * The language bindings declare these structs again in their own languages;
- * their layout tests run this program and compare, so a field added, moved or
- * mistyped in a binding fails a test instead of corrupting memory. Output, one
- * line each:
+ * Generated from the public headers by bindings/generate/generate.py: do not
+ * edit. The language bindings' layout tests run this program and compare, so
+ * a field added, moved or mistyped in a binding fails a test instead of
+ * corrupting memory. Output, one line each:
  *
  *   struct NAME SIZE ALIGN
  *   field NAME FIELD OFFSET SIZE
  */
+#define PIDAIL_EXPERIMENTAL
 #include <pidail/pidail.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -34,32 +35,6 @@ int main(void) {
     FIELD(pidail_progress, n_metrics);
     FIELD(pidail_progress, metric_names);
     FIELD(pidail_progress, metric_values);
-
-    STRUCT(pidail_dataset_view);
-    FIELD(pidail_dataset_view, struct_size);
-    FIELD(pidail_dataset_view, size);
-    FIELD(pidail_dataset_view, obs_dim);
-    FIELD(pidail_dataset_view, action_dim);
-    FIELD(pidail_dataset_view, action_count);
-    FIELD(pidail_dataset_view, kind);
-    FIELD(pidail_dataset_view, obs);
-    FIELD(pidail_dataset_view, next_obs);
-    FIELD(pidail_dataset_view, discrete_actions);
-    FIELD(pidail_dataset_view, continuous_actions);
-    FIELD(pidail_dataset_view, rewards);
-    FIELD(pidail_dataset_view, terminated);
-    FIELD(pidail_dataset_view, truncated);
-    FIELD(pidail_dataset_view, episode);
-    FIELD(pidail_dataset_view, step);
-    FIELD(pidail_dataset_view, demonstrator);
-    FIELD(pidail_dataset_view, deviated);
-    FIELD(pidail_dataset_view, episode_count);
-
-    STRUCT(pidail_dataset_load_def);
-    FIELD(pidail_dataset_load_def, struct_size);
-    FIELD(pidail_dataset_load_def, format);
-    FIELD(pidail_dataset_load_def, memory_limit);
-    FIELD(pidail_dataset_load_def, max_episode_steps);
 
     STRUCT(pidail_matrix_view);
     FIELD(pidail_matrix_view, data);
@@ -94,40 +69,31 @@ int main(void) {
     FIELD(pidail_agglomerative_def, user_data);
     FIELD(pidail_agglomerative_def, memory_limit);
 
-    STRUCT(pidail_prune_def);
-    FIELD(pidail_prune_def, struct_size);
-    FIELD(pidail_prune_def, method);
-    FIELD(pidail_prune_def, measure);
-    FIELD(pidail_prune_def, percentile);
-    FIELD(pidail_prune_def, horizon);
-    FIELD(pidail_prune_def, min_group_size);
-    FIELD(pidail_prune_def, value_source);
-    FIELD(pidail_prune_def, gamma);
-    FIELD(pidail_prune_def, threads);
-    FIELD(pidail_prune_def, progress);
-    FIELD(pidail_prune_def, user_data);
-    FIELD(pidail_prune_def, gate_percentile);
-    FIELD(pidail_prune_def, seed);
-    FIELD(pidail_prune_def, fitted_q_steps);
+    STRUCT(pidail_dataset_view);
+    FIELD(pidail_dataset_view, struct_size);
+    FIELD(pidail_dataset_view, size);
+    FIELD(pidail_dataset_view, obs_dim);
+    FIELD(pidail_dataset_view, action_dim);
+    FIELD(pidail_dataset_view, action_count);
+    FIELD(pidail_dataset_view, kind);
+    FIELD(pidail_dataset_view, obs);
+    FIELD(pidail_dataset_view, next_obs);
+    FIELD(pidail_dataset_view, discrete_actions);
+    FIELD(pidail_dataset_view, continuous_actions);
+    FIELD(pidail_dataset_view, rewards);
+    FIELD(pidail_dataset_view, terminated);
+    FIELD(pidail_dataset_view, truncated);
+    FIELD(pidail_dataset_view, episode);
+    FIELD(pidail_dataset_view, step);
+    FIELD(pidail_dataset_view, demonstrator);
+    FIELD(pidail_dataset_view, deviated);
+    FIELD(pidail_dataset_view, episode_count);
 
-    STRUCT(pidail_prune_group);
-    FIELD(pidail_prune_group, struct_size);
-    FIELD(pidail_prune_group, size);
-    FIELD(pidail_prune_group, kept);
-    FIELD(pidail_prune_group, score);
-    FIELD(pidail_prune_group, pruned);
-    FIELD(pidail_prune_group, decision);
-    FIELD(pidail_prune_group, cut);
-
-    STRUCT(pidail_prune_quality);
-    FIELD(pidail_prune_quality, struct_size);
-    FIELD(pidail_prune_quality, true_pos);
-    FIELD(pidail_prune_quality, false_pos);
-    FIELD(pidail_prune_quality, true_neg);
-    FIELD(pidail_prune_quality, false_neg);
-    FIELD(pidail_prune_quality, precision);
-    FIELD(pidail_prune_quality, recall);
-    FIELD(pidail_prune_quality, f1);
+    STRUCT(pidail_dataset_load_def);
+    FIELD(pidail_dataset_load_def, struct_size);
+    FIELD(pidail_dataset_load_def, format);
+    FIELD(pidail_dataset_load_def, memory_limit);
+    FIELD(pidail_dataset_load_def, max_episode_steps);
 
     STRUCT(pidail_space);
     FIELD(pidail_space, struct_size);
@@ -161,6 +127,14 @@ int main(void) {
     FIELD(pidail_policy_callbacks, destroy);
     FIELD(pidail_policy_callbacks, user_data);
 
+    STRUCT(pidail_eval_result);
+    FIELD(pidail_eval_result, struct_size);
+    FIELD(pidail_eval_result, episodes);
+    FIELD(pidail_eval_result, mean_return);
+    FIELD(pidail_eval_result, std_return);
+    FIELD(pidail_eval_result, stderr_return);
+    FIELD(pidail_eval_result, mean_length);
+
     STRUCT(pidail_noise_def);
     FIELD(pidail_noise_def, struct_size);
     FIELD(pidail_noise_def, kind);
@@ -183,12 +157,16 @@ int main(void) {
     FIELD(pidail_eval_def, every);
     FIELD(pidail_eval_def, seed);
 
+    STRUCT(pidail_optimizer_def);
+    FIELD(pidail_optimizer_def, learning_rate);
+    FIELD(pidail_optimizer_def, max_grad_norm);
+
     STRUCT(pidail_bc_def);
     FIELD(pidail_bc_def, struct_size);
     FIELD(pidail_bc_def, network);
     FIELD(pidail_bc_def, epochs);
     FIELD(pidail_bc_def, batch_size);
-    FIELD(pidail_bc_def, learning_rate);
+    FIELD(pidail_bc_def, optimizer);
     FIELD(pidail_bc_def, ent_weight);
     FIELD(pidail_bc_def, l2_weight);
     FIELD(pidail_bc_def, normalize_observations);
@@ -196,7 +174,6 @@ int main(void) {
     FIELD(pidail_bc_def, eval);
     FIELD(pidail_bc_def, progress);
     FIELD(pidail_bc_def, user_data);
-    FIELD(pidail_bc_def, max_grad_norm);
 
     STRUCT(pidail_tabular_def);
     FIELD(pidail_tabular_def, struct_size);
@@ -209,23 +186,40 @@ int main(void) {
     FIELD(pidail_tabular_def, progress);
     FIELD(pidail_tabular_def, user_data);
 
+    STRUCT(pidail_replay_def);
+    FIELD(pidail_replay_def, buffer_size);
+    FIELD(pidail_replay_def, batch_size);
+
+    STRUCT(pidail_target_def);
+    FIELD(pidail_target_def, update_every);
+    FIELD(pidail_target_def, tau);
+
+    STRUCT(pidail_schedule_def);
+    FIELD(pidail_schedule_def, total_steps);
+    FIELD(pidail_schedule_def, train_every);
+
+    STRUCT(pidail_off_policy_def);
+    FIELD(pidail_off_policy_def, network);
+    FIELD(pidail_off_policy_def, optimizer);
+    FIELD(pidail_off_policy_def, replay);
+    FIELD(pidail_off_policy_def, target);
+    FIELD(pidail_off_policy_def, schedule);
+    FIELD(pidail_off_policy_def, gamma);
+    FIELD(pidail_off_policy_def, seed);
+    FIELD(pidail_off_policy_def, eval);
+    FIELD(pidail_off_policy_def, progress);
+    FIELD(pidail_off_policy_def, user_data);
+
     STRUCT(pidail_dqfd_def);
     FIELD(pidail_dqfd_def, struct_size);
-    FIELD(pidail_dqfd_def, network);
+    FIELD(pidail_dqfd_def, off_policy);
     FIELD(pidail_dqfd_def, dueling);
-    FIELD(pidail_dqfd_def, total_steps);
     FIELD(pidail_dqfd_def, pretrain_steps);
-    FIELD(pidail_dqfd_def, batch_size);
-    FIELD(pidail_dqfd_def, learning_rate);
-    FIELD(pidail_dqfd_def, gamma);
     FIELD(pidail_dqfd_def, n_step);
     FIELD(pidail_dqfd_def, margin);
     FIELD(pidail_dqfd_def, lambda_n);
     FIELD(pidail_dqfd_def, lambda_e);
     FIELD(pidail_dqfd_def, lambda_l2);
-    FIELD(pidail_dqfd_def, target_update);
-    FIELD(pidail_dqfd_def, target_tau);
-    FIELD(pidail_dqfd_def, buffer_size);
     FIELD(pidail_dqfd_def, per_alpha);
     FIELD(pidail_dqfd_def, per_beta0);
     FIELD(pidail_dqfd_def, per_eps);
@@ -233,37 +227,47 @@ int main(void) {
     FIELD(pidail_dqfd_def, epsilon_start);
     FIELD(pidail_dqfd_def, epsilon_end);
     FIELD(pidail_dqfd_def, epsilon_decay_steps);
-    FIELD(pidail_dqfd_def, train_every);
-    FIELD(pidail_dqfd_def, seed);
-    FIELD(pidail_dqfd_def, eval);
-    FIELD(pidail_dqfd_def, progress);
-    FIELD(pidail_dqfd_def, user_data);
-    FIELD(pidail_dqfd_def, max_grad_norm);
 
     STRUCT(pidail_sqil_def);
     FIELD(pidail_sqil_def, struct_size);
-    FIELD(pidail_sqil_def, network);
-    FIELD(pidail_sqil_def, total_steps);
-    FIELD(pidail_sqil_def, batch_size);
-    FIELD(pidail_sqil_def, learning_rate);
-    FIELD(pidail_sqil_def, gamma);
+    FIELD(pidail_sqil_def, off_policy);
     FIELD(pidail_sqil_def, temperature);
-    FIELD(pidail_sqil_def, target_update);
-    FIELD(pidail_sqil_def, target_tau);
-    FIELD(pidail_sqil_def, buffer_size);
-    FIELD(pidail_sqil_def, train_every);
-    FIELD(pidail_sqil_def, seed);
-    FIELD(pidail_sqil_def, eval);
-    FIELD(pidail_sqil_def, progress);
-    FIELD(pidail_sqil_def, user_data);
-    FIELD(pidail_sqil_def, max_grad_norm);
 
-    STRUCT(pidail_eval_result);
-    FIELD(pidail_eval_result, struct_size);
-    FIELD(pidail_eval_result, episodes);
-    FIELD(pidail_eval_result, mean_return);
-    FIELD(pidail_eval_result, std_return);
-    FIELD(pidail_eval_result, stderr_return);
-    FIELD(pidail_eval_result, mean_length);
+    STRUCT(pidail_prune_def);
+    FIELD(pidail_prune_def, struct_size);
+    FIELD(pidail_prune_def, method);
+    FIELD(pidail_prune_def, measure);
+    FIELD(pidail_prune_def, threshold);
+    FIELD(pidail_prune_def, remove_above_percentile);
+    FIELD(pidail_prune_def, keep_percent);
+    FIELD(pidail_prune_def, gate_percentile);
+    FIELD(pidail_prune_def, horizon);
+    FIELD(pidail_prune_def, min_group_size);
+    FIELD(pidail_prune_def, value_source);
+    FIELD(pidail_prune_def, gamma);
+    FIELD(pidail_prune_def, seed);
+    FIELD(pidail_prune_def, fitted_q_steps);
+    FIELD(pidail_prune_def, threads);
+    FIELD(pidail_prune_def, progress);
+    FIELD(pidail_prune_def, user_data);
+
+    STRUCT(pidail_prune_group);
+    FIELD(pidail_prune_group, struct_size);
+    FIELD(pidail_prune_group, size);
+    FIELD(pidail_prune_group, kept);
+    FIELD(pidail_prune_group, score);
+    FIELD(pidail_prune_group, pruned);
+    FIELD(pidail_prune_group, decision);
+    FIELD(pidail_prune_group, cut);
+
+    STRUCT(pidail_prune_quality);
+    FIELD(pidail_prune_quality, struct_size);
+    FIELD(pidail_prune_quality, true_pos);
+    FIELD(pidail_prune_quality, false_pos);
+    FIELD(pidail_prune_quality, true_neg);
+    FIELD(pidail_prune_quality, false_neg);
+    FIELD(pidail_prune_quality, precision);
+    FIELD(pidail_prune_quality, recall);
+    FIELD(pidail_prune_quality, f1);
     return 0;
 }

@@ -3,8 +3,12 @@
 # includes only that header is compiled by both compilers. Headers are globbed
 # at test time, so a new header is covered without editing anything.
 #
+# The experimental tier's headers compile with PIDAIL_EXPERIMENTAL defined,
+# and must refuse to compile without it (their #error says how to opt in).
+#
 #   cmake -DC_COMPILER=cc -DCXX_COMPILER=c++ -DINCLUDE_DIR=<repo>/include
 #         -DWORK_DIR=<scratch dir> -P check_headers.cmake
+cmake_policy(SET CMP0057 NEW)  # if(IN_LIST)
 foreach(_var C_COMPILER CXX_COMPILER INCLUDE_DIR WORK_DIR)
   if(NOT DEFINED ${_var} OR "${${_var}}" STREQUAL "")
     message(FATAL_ERROR "check_headers.cmake: pass -D${_var}=...")
@@ -22,6 +26,7 @@ file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 
 set(_common -Wall -Wextra -pedantic -Werror -I${INCLUDE_DIR})
+set(_experimental pidail/experiment.h)
 set(_failures "")
 set(_passed 0)
 foreach(_header IN LISTS _headers)
@@ -36,7 +41,20 @@ foreach(_header IN LISTS _headers)
       set(_flags -x c++ -std=c++17)
       set(_src ${WORK_DIR}/${_stem}.cpp)
     endif()
-    file(WRITE ${_src} "#include \"${_header}\"\n")
+    set(_opt_in "")
+    if(_header IN_LIST _experimental)
+      file(WRITE ${_src} "#include \"${_header}\"\n")
+      execute_process(
+        COMMAND ${_compiler} ${_flags} ${_common} -c ${_src} -o ${_src}.o
+        RESULT_VARIABLE _rc
+        OUTPUT_VARIABLE _out
+        ERROR_VARIABLE _out)
+      if(_rc EQUAL 0 OR NOT _out MATCHES "define PIDAIL_EXPERIMENTAL")
+        string(APPEND _failures "\n==== ${_header} compiles as ${_lang} without PIDAIL_EXPERIMENTAL, or fails saying something else\n${_out}")
+      endif()
+      set(_opt_in "#define PIDAIL_EXPERIMENTAL\n")
+    endif()
+    file(WRITE ${_src} "${_opt_in}#include \"${_header}\"\n")
     execute_process(
       COMMAND ${_compiler} ${_flags} ${_common} -c ${_src} -o ${_src}.o
       RESULT_VARIABLE _rc

@@ -1,4 +1,4 @@
-/* Dataset files: pidail_dataset_save / _load / _load_ex round trips, error
+/* Dataset files: pidail_dataset_save / _load round trips (default and explicit defs), error
  * statuses for bad paths and contents, atomic replacement, and the
  * pidail_dataset_load_def options struct. */
 #define _POSIX_C_SOURCE 200809L
@@ -116,7 +116,7 @@ static const char* fresh_dir(char* buffer, size_t size, const char* name) {
 
 static pidail_dataset* load_ok(const char* path) {
     pidail_dataset* out = SENTINEL_DATASET;
-    REQUIRE_STATUS(pidail_dataset_load(path, &out), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_dataset_load(path, NULL, &out), PIDAIL_OK);
     REQUIRE(out != SENTINEL_DATASET && out != NULL);
     return out;
 }
@@ -139,7 +139,7 @@ static void round_trip(pidail_dataset* ds, const char* name) {
     pidail_dataset_free(loaded);
 
     loaded = SENTINEL_DATASET;
-    CHECK_STATUS(pidail_dataset_load_ex(path, NULL, &loaded), PIDAIL_OK);
+    CHECK_STATUS(pidail_dataset_load(path, NULL, &loaded), PIDAIL_OK);
     if (loaded != SENTINEL_DATASET) {
         CHECK(datasets_equal(ds, loaded));
         pidail_dataset_free(loaded);
@@ -148,7 +148,7 @@ static void round_trip(pidail_dataset* ds, const char* name) {
     REQUIRE_STATUS(PIDAIL_DATASET_LOAD_DEF_INIT(&def), PIDAIL_OK);
     def.format = PIDAIL_FORMAT_NPZ;
     loaded = SENTINEL_DATASET;
-    CHECK_STATUS(pidail_dataset_load_ex(path, &def, &loaded), PIDAIL_OK);
+    CHECK_STATUS(pidail_dataset_load(path, &def, &loaded), PIDAIL_OK);
     if (loaded != SENTINEL_DATASET) {
         CHECK(datasets_equal(ds, loaded));
         pidail_dataset_free(loaded);
@@ -261,19 +261,20 @@ static void test_relative_path(void) {
 
 /* ---- failed loads --------------------------------------------------------- */
 
-/* A load that must fail with `want`, through both entry points, leaving *out
- * alone and naming the path in its message. */
+/* A load that must fail with `want`, with the default def and with an
+ * explicit one, leaving *out alone and naming the path in its message. */
 static void expect_load_fails(const char* path, pidail_status want) {
     pidail_dataset* out = SENTINEL_DATASET;
+    pidail_dataset_load_def def;
     pidail_clear_error();
-    CHECK_STATUS(pidail_dataset_load(path, &out), want);
+    CHECK_STATUS(pidail_dataset_load(path, NULL, &out), want);
     CHECK(out == SENTINEL_DATASET);
     CHECK_MESSAGE_HAS("pidail_dataset_load");
     CHECK_MESSAGE_HAS(path);
     pidail_clear_error();
-    CHECK_STATUS(pidail_dataset_load_ex(path, NULL, &out), want);
+    CHECK(PIDAIL_DATASET_LOAD_DEF_INIT(&def) == PIDAIL_OK);
+    CHECK_STATUS(pidail_dataset_load(path, &def, &out), want);
     CHECK(out == SENTINEL_DATASET);
-    CHECK_MESSAGE_HAS("pidail_dataset_load_ex");
     CHECK_MESSAGE_HAS(path);
 }
 
@@ -322,13 +323,13 @@ static void test_load_malformed_files(void) {
     /* Forcing the .npz reader on a non-zip is a format error as well. */
     REQUIRE_STATUS(PIDAIL_DATASET_LOAD_DEF_INIT(&def), PIDAIL_OK);
     def.format = PIDAIL_FORMAT_NPZ;
-    CHECK_STATUS(pidail_dataset_load_ex(path, &def, &out), PIDAIL_EFORMAT);
+    CHECK_STATUS(pidail_dataset_load(path, &def, &out), PIDAIL_EFORMAT);
     CHECK_MESSAGE_HAS(path);
     CHECK(out == SENTINEL_DATASET);
 
     write_bytes(path_in(path, sizeof path, dir, "empty.npz"), "", 0);
     expect_load_fails(path, PIDAIL_EFORMAT);
-    CHECK_STATUS(pidail_dataset_load_ex(path, &def, &out), PIDAIL_EFORMAT);
+    CHECK_STATUS(pidail_dataset_load(path, &def, &out), PIDAIL_EFORMAT);
     CHECK(out == SENTINEL_DATASET);
 
     write_bytes(path_in(path, sizeof path, dir, "fake.npz"), fake_zip, sizeof fake_zip);
@@ -340,7 +341,7 @@ static void test_load_malformed_files(void) {
     REQUIRE(n > 100);
     write_bytes(path_in(path, sizeof path, dir, "half.npz"), bytes, n / 2);
     expect_load_fails(path, PIDAIL_EFORMAT);
-    CHECK_STATUS(pidail_dataset_load_ex(path, &def, &out), PIDAIL_EFORMAT);
+    CHECK_STATUS(pidail_dataset_load(path, &def, &out), PIDAIL_EFORMAT);
     CHECK(out == SENTINEL_DATASET);
     free(bytes);
     pidail_dataset_free(ds);
@@ -351,7 +352,7 @@ static pidail_status load_as(const char* path, int format, pidail_dataset** out)
     REQUIRE_STATUS(PIDAIL_DATASET_LOAD_DEF_INIT(&def), PIDAIL_OK);
     def.format = (pidail_file_format)format;
     pidail_clear_error();
-    return pidail_dataset_load_ex(path, &def, out);
+    return pidail_dataset_load(path, &def, out);
 }
 
 /* Forcing a format changes which reader runs, not what the statuses mean:
@@ -402,20 +403,20 @@ static void test_null_and_empty_paths(void) {
     path_in(path, sizeof path, g_root, "discrete/data.npz"); /* written by the round trip */
     REQUIRE(exists(path));
 
-    CHECK_STATUS(pidail_dataset_load(NULL, &out), PIDAIL_EINVAL);
+    CHECK_STATUS(pidail_dataset_load(NULL, NULL, &out), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("path is NULL");
-    CHECK_STATUS(pidail_dataset_load("", &out), PIDAIL_EINVAL);
+    CHECK_STATUS(pidail_dataset_load("", NULL, &out), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("path is an empty string");
     CHECK(out == SENTINEL_DATASET);
-    CHECK_STATUS(pidail_dataset_load(path, NULL), PIDAIL_EINVAL);
+    CHECK_STATUS(pidail_dataset_load(path, NULL, NULL), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("out is NULL");
 
-    CHECK_STATUS(pidail_dataset_load_ex(NULL, &def, &out), PIDAIL_EINVAL);
+    CHECK_STATUS(pidail_dataset_load(NULL, &def, &out), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("path is NULL");
-    CHECK_STATUS(pidail_dataset_load_ex("", NULL, &out), PIDAIL_EINVAL);
+    CHECK_STATUS(pidail_dataset_load("", NULL, &out), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("path");
     CHECK(out == SENTINEL_DATASET);
-    CHECK_STATUS(pidail_dataset_load_ex(path, &def, NULL), PIDAIL_EINVAL);
+    CHECK_STATUS(pidail_dataset_load(path, &def, NULL), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("out is NULL");
 
     CHECK_STATUS(pidail_dataset_save(NULL, path), PIDAIL_EINVAL);
@@ -607,17 +608,17 @@ static void test_def_init(void) {
     CHECK(def.max_episode_steps == 0);
 }
 
-static void expect_load_ex_fails(const char* path, const pidail_dataset_load_def* def, pidail_status want,
+static void expect_load_def_fails(const char* path, const pidail_dataset_load_def* def, pidail_status want,
                                  const char* fragment) {
     pidail_dataset* out = SENTINEL_DATASET;
     pidail_clear_error();
-    CHECK_STATUS(pidail_dataset_load_ex(path, def, &out), want);
-    CHECK_MESSAGE_HAS("pidail_dataset_load_ex");
+    CHECK_STATUS(pidail_dataset_load(path, def, &out), want);
+    CHECK_MESSAGE_HAS("pidail_dataset_load");
     CHECK_MESSAGE_HAS(fragment);
     CHECK(out == SENTINEL_DATASET);
 }
 
-static void test_load_ex_defs(void) {
+static void test_load_defs(void) {
     static const int64_t lengths[] = {4, 4};
     pidail_dataset* ds = dataset_make(3, PIDAIL_ACTION_DISCRETE, 2, lengths, 2, true, 1);
     pidail_dataset* empty = NULL;
@@ -629,49 +630,49 @@ static void test_load_ex_defs(void) {
 
     /* Uninitialised (zeroed) and garbage sizes. */
     memset(&def, 0, sizeof def);
-    expect_load_ex_fails(path, &def, PIDAIL_EDEF, "struct_size is 0");
+    expect_load_def_fails(path, &def, PIDAIL_EDEF, "struct_size is 0");
     REQUIRE_STATUS(PIDAIL_DATASET_LOAD_DEF_INIT(&def), PIDAIL_OK);
     def.struct_size = 3;
-    expect_load_ex_fails(path, &def, PIDAIL_EDEF, "struct_size is 3");
+    expect_load_def_fails(path, &def, PIDAIL_EDEF, "struct_size is 3");
     def.struct_size = (uint32_t)sizeof def + 8;
-    expect_load_ex_fails(path, &def, PIDAIL_EDEF, "struct_size");
+    expect_load_def_fails(path, &def, PIDAIL_EDEF, "struct_size");
     def.struct_size = 0xFFFFFFFFu;
-    expect_load_ex_fails(path, &def, PIDAIL_EDEF, "struct_size");
+    expect_load_def_fails(path, &def, PIDAIL_EDEF, "struct_size");
 
     /* Out-of-range fields. */
     REQUIRE_STATUS(PIDAIL_DATASET_LOAD_DEF_INIT(&def), PIDAIL_OK);
     def.format = (pidail_file_format)4;
-    expect_load_ex_fails(path, &def, PIDAIL_EINVAL, "format is 4");
+    expect_load_def_fails(path, &def, PIDAIL_EINVAL, "format is 4");
     def.format = (pidail_file_format)-1;
-    expect_load_ex_fails(path, &def, PIDAIL_EINVAL, "format is -1");
+    expect_load_def_fails(path, &def, PIDAIL_EINVAL, "format is -1");
     REQUIRE_STATUS(PIDAIL_DATASET_LOAD_DEF_INIT(&def), PIDAIL_OK);
     def.max_episode_steps = -1;
-    expect_load_ex_fails(path, &def, PIDAIL_EINVAL, "max_episode_steps is -1");
+    expect_load_def_fails(path, &def, PIDAIL_EINVAL, "max_episode_steps is -1");
     def.max_episode_steps = INT64_MIN;
-    expect_load_ex_fails(path, &def, PIDAIL_EINVAL, "max_episode_steps");
+    expect_load_def_fails(path, &def, PIDAIL_EINVAL, "max_episode_steps");
 
     /* NULL def and an initialised def are the defaults; a positive
        max_episode_steps is valid (it only matters for D4RL files). */
     out = NULL;
-    CHECK_STATUS(pidail_dataset_load_ex(path, NULL, &out), PIDAIL_OK);
+    CHECK_STATUS(pidail_dataset_load(path, NULL, &out), PIDAIL_OK);
     if (out != NULL) CHECK(datasets_equal(out, ds));
     pidail_dataset_free(out);
     REQUIRE_STATUS(PIDAIL_DATASET_LOAD_DEF_INIT(&def), PIDAIL_OK);
     def.max_episode_steps = 1000;
     out = NULL;
-    CHECK_STATUS(pidail_dataset_load_ex(path, &def, &out), PIDAIL_OK);
+    CHECK_STATUS(pidail_dataset_load(path, &def, &out), PIDAIL_OK);
     if (out != NULL) CHECK(datasets_equal(out, ds));
     pidail_dataset_free(out);
 
     /* Memory limit: 16 bytes cannot hold 8 transitions; a generous one can. */
     REQUIRE_STATUS(PIDAIL_DATASET_LOAD_DEF_INIT(&def), PIDAIL_OK);
     def.memory_limit = 16;
-    expect_load_ex_fails(path, &def, PIDAIL_ENOMEM, "memory limit");
+    expect_load_def_fails(path, &def, PIDAIL_ENOMEM, "memory limit");
     def.format = PIDAIL_FORMAT_NPZ;
-    expect_load_ex_fails(path, &def, PIDAIL_ENOMEM, "16");
+    expect_load_def_fails(path, &def, PIDAIL_ENOMEM, "16");
     def.memory_limit = (uint64_t)1 << 30;
     out = NULL;
-    CHECK_STATUS(pidail_dataset_load_ex(path, &def, &out), PIDAIL_OK);
+    CHECK_STATUS(pidail_dataset_load(path, &def, &out), PIDAIL_OK);
     if (out != NULL) CHECK(datasets_equal(out, ds));
     pidail_dataset_free(out);
     /* An empty dataset needs no memory at all. */
@@ -679,7 +680,7 @@ static void test_load_ex_defs(void) {
     REQUIRE_STATUS(pidail_dataset_save(empty, path_in(empty_path, sizeof empty_path, dir, "empty.npz")), PIDAIL_OK);
     def.memory_limit = 1;
     out = NULL;
-    CHECK_STATUS(pidail_dataset_load_ex(empty_path, &def, &out), PIDAIL_OK);
+    CHECK_STATUS(pidail_dataset_load(empty_path, &def, &out), PIDAIL_OK);
     if (out != NULL) CHECK(view_of(out).size == 0);
     pidail_dataset_free(out);
 
@@ -712,7 +713,7 @@ int main(void) {
     RUN(test_save_replaces_existing_file);
     RUN(test_failed_save_keeps_existing_file);
     RUN(test_def_init);
-    RUN(test_load_ex_defs);
+    RUN(test_load_defs);
     pidail_dataset_free(NULL); /* a no-op */
 
     status = check_summary();

@@ -71,7 +71,7 @@ static void test_collect_and_prune(void) {
     /* The whole method: cluster, prune by action frequency, score. */
     PIDAIL_PRUNE_DEF_INIT(&prune);
     prune.method = PIDAIL_PRUNE_ACTION_FREQUENCY;
-    prune.percentile = 0.0;
+    prune.keep_percent = 0.0;
     REQUIRE_STATUS(pidail_prune_with_kmeans(ds, NULL, &prune, &pruned, &report), PIDAIL_OK);
     memset(&q, 0, sizeof q);
     q.struct_size = sizeof q;

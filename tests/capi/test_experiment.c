@@ -4,6 +4,7 @@
  * headers only. */
 #define _POSIX_C_SOURCE 200809L
 
+#define PIDAIL_EXPERIMENTAL /* the experiment runner is the experimental tier */
 #include <pidail/pidail.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,7 +15,7 @@
 static const char* kConfig =
     "{\"demonstrators\": [{\"episodes\": 3, \"noise\": {\"kind\": \"epsilon\", \"epsilon\": 0.3}}],"
     " \"clusterers\": [{\"kind\": \"kmeans\", \"k\": 10}],"
-    " \"pruners\": [{\"method\": \"group_dispersion\"}, {\"method\": \"action_value\", \"percentile\": 50}],"
+    " \"pruners\": [{\"method\": \"group_dispersion\"}, {\"method\": \"action_value\", \"keep_percent\": 50}],"
     " \"learner\": {\"kind\": \"bc\", \"epochs\": 1}, \"seeds\": 2,"
     " \"evaluation\": {\"episodes\": 1, \"final_episodes\": 2}}";
 

@@ -48,7 +48,7 @@ static void test_clone_cartpole(void) {
     REQUIRE_STATUS(PIDAIL_BC_DEF_INIT(&def), PIDAIL_OK);
     CHECK(def.network.n_hidden == 2 && def.network.hidden[0] == 32 && def.network.hidden[1] == 32);
     CHECK(def.network.activation == PIDAIL_ACTIVATION_TANH);
-    CHECK(def.batch_size == 32 && def.learning_rate == 1e-3 && def.ent_weight == 1e-3 && def.l2_weight == 0.0);
+    CHECK(def.batch_size == 32 && def.optimizer.learning_rate == 1e-3 && def.ent_weight == 1e-3 && def.l2_weight == 0.0);
     CHECK(def.epochs == 10 && def.normalize_observations && def.eval.env == NULL);
     def.epochs = 6;
     def.seed = 5;
@@ -310,19 +310,19 @@ static void test_value_learners(void) {
 
     REQUIRE_STATUS(PIDAIL_DQFD_DEF_INIT(&dqfd), PIDAIL_OK);
     CHECK(dqfd.n_step == 10 && dqfd.margin == 0.8 && dqfd.lambda_n == 1.0 && dqfd.lambda_e == 1.0);
-    CHECK(dqfd.lambda_l2 == 1e-5 && dqfd.dueling && dqfd.demo_bonus == 1.0 && dqfd.network.n_hidden == 2);
-    CHECK(dqfd.network.hidden[0] == 256 && dqfd.network.activation == PIDAIL_ACTIVATION_RELU);
-    dqfd.network.hidden[0] = 64;
-    dqfd.network.hidden[1] = 64;
-    dqfd.total_steps = 3000;
+    CHECK(dqfd.lambda_l2 == 1e-5 && dqfd.dueling && dqfd.demo_bonus == 1.0 && dqfd.off_policy.network.n_hidden == 2);
+    CHECK(dqfd.off_policy.network.hidden[0] == 256 && dqfd.off_policy.network.activation == PIDAIL_ACTIVATION_RELU);
+    dqfd.off_policy.network.hidden[0] = 64;
+    dqfd.off_policy.network.hidden[1] = 64;
+    dqfd.off_policy.schedule.total_steps = 3000;
     dqfd.pretrain_steps = 2000;
-    dqfd.seed = 1;
-    dqfd.eval.env = eval_env;
-    dqfd.eval.episodes = 3;
-    dqfd.eval.every = 1000;
-    dqfd.progress = record_eval;
+    dqfd.off_policy.seed = 1;
+    dqfd.off_policy.eval.env = eval_env;
+    dqfd.off_policy.eval.episodes = 3;
+    dqfd.off_policy.eval.every = 1000;
+    dqfd.off_policy.progress = record_eval;
     memset(&seen, 0, sizeof seen);
-    dqfd.user_data = &seen;
+    dqfd.off_policy.user_data = &seen;
     REQUIRE_STATUS(pidail_dqfd_train(env, demos, &dqfd, &q), PIDAIL_OK);
     CHECK(seen.reports > 10 && seen.saw_eval);
     memset(&r, 0, sizeof r);
@@ -332,17 +332,17 @@ static void test_value_learners(void) {
     pidail_policy_free(q);
 
     /* Without demonstrations: double DQN, a short run that must only work. */
-    dqfd.total_steps = 500;
-    dqfd.eval.env = NULL;
+    dqfd.off_policy.schedule.total_steps = 500;
+    dqfd.off_policy.eval.env = NULL;
     REQUIRE_STATUS(pidail_dqfd_train(env, NULL, &dqfd, &q), PIDAIL_OK);
     pidail_policy_free(q);
 
     REQUIRE_STATUS(PIDAIL_SQIL_DEF_INIT(&sqil), PIDAIL_OK);
-    CHECK(sqil.temperature == 1.0 && sqil.batch_size == 64 && sqil.gamma == 0.99);
-    sqil.network.hidden[0] = 64;
-    sqil.network.hidden[1] = 64;
-    sqil.total_steps = 10000;
-    sqil.seed = 2;
+    CHECK(sqil.temperature == 1.0 && sqil.off_policy.replay.batch_size == 64 && sqil.off_policy.gamma == 0.99);
+    sqil.off_policy.network.hidden[0] = 64;
+    sqil.off_policy.network.hidden[1] = 64;
+    sqil.off_policy.schedule.total_steps = 10000;
+    sqil.off_policy.seed = 2;
     REQUIRE_STATUS(pidail_sqil_train(env, demos, &sqil, &q), PIDAIL_OK);
     REQUIRE_STATUS(pidail_evaluate(q, eval_env, 10, 1000, &r), PIDAIL_OK);
     CHECK(r.mean_return >= 100.0); /* random play: about 22 */
@@ -354,10 +354,10 @@ static void test_value_learners(void) {
     CHECK_STATUS(pidail_dqfd_train(env, demos, &dqfd, &q), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("def.n_step is 0");
     dqfd.n_step = 3;
-    dqfd.eval.env = env;
+    dqfd.off_policy.eval.env = env;
     CHECK_STATUS(pidail_dqfd_train(env, demos, &dqfd, &q), PIDAIL_EINVAL);
-    CHECK_MESSAGE_HAS("def.eval.env is the training env");
-    dqfd.eval.env = NULL;
+    CHECK_MESSAGE_HAS("def.off_policy.eval.env is the training env");
+    dqfd.off_policy.eval.env = NULL;
     dqfd.per_alpha = 1.5;
     CHECK_STATUS(pidail_dqfd_train(env, demos, &dqfd, &q), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("def.per_alpha is 1.5");
@@ -438,15 +438,15 @@ static void test_value_learners_elsewhere(void) {
     cb.user_data = &state;
     REQUIRE_STATUS(pidail_env_create_custom(&cb, &host), PIDAIL_OK);
     REQUIRE_STATUS(PIDAIL_DQFD_DEF_INIT(&def), PIDAIL_OK);
-    def.network.n_hidden = 1;
-    def.network.hidden[0] = 16;
-    def.total_steps = 3000;
+    def.off_policy.network.n_hidden = 1;
+    def.off_policy.network.hidden[0] = 16;
+    def.off_policy.schedule.total_steps = 3000;
     def.epsilon_start = 1.0;
     def.epsilon_end = 0.05;
     def.epsilon_decay_steps = 1000;
     def.n_step = 3;
-    def.target_update = 100;
-    def.seed = 5;
+    def.off_policy.target.update_every = 100;
+    def.off_policy.seed = 5;
     REQUIRE_STATUS(pidail_dqfd_train(host, NULL, &def, &q), PIDAIL_OK);
     for (int p = 1; p <= 5; ++p) {
         obs[0] = (float)p / 6.0f;
@@ -462,21 +462,21 @@ static void test_value_learners_elsewhere(void) {
     REQUIRE_STATUS(pidail_expert_make("CartPole-v1", NULL, &expert), PIDAIL_OK);
     REQUIRE_STATUS(pidail_collect(eval_env, expert, NULL, 5, 100, 0, &demos), PIDAIL_OK);
     REQUIRE_STATUS(PIDAIL_DQFD_DEF_INIT(&def), PIDAIL_OK);
-    def.network.hidden[0] = 64;
-    def.network.hidden[1] = 64;
-    def.total_steps = 4000;
+    def.off_policy.network.hidden[0] = 64;
+    def.off_policy.network.hidden[1] = 64;
+    def.off_policy.schedule.total_steps = 4000;
     def.pretrain_steps = 2000;
-    def.seed = 1;
+    def.off_policy.seed = 1;
     REQUIRE_STATUS(pidail_dqfd_train_vec(vec, demos, &def, &q), PIDAIL_OK);
     memset(&r, 0, sizeof r);
     r.struct_size = sizeof r;
     REQUIRE_STATUS(pidail_evaluate(q, eval_env, 10, 1000, &r), PIDAIL_OK);
     CHECK(r.mean_return >= 200.0);
     pidail_policy_free(q);
-    def.buffer_size = 4;
+    def.off_policy.replay.buffer_size = 4;
     q = SENTINEL(pidail_policy);
     CHECK_STATUS(pidail_dqfd_train_vec(vec, demos, &def, &q), PIDAIL_EINVAL);
-    CHECK_MESSAGE_HAS("def.buffer_size is 4 for 4 copies");
+    CHECK_MESSAGE_HAS("def.off_policy.replay.buffer_size is 4 for 4 copies");
     CHECK(q == SENTINEL(pidail_policy));
     pidail_vec_env_free(vec);
     pidail_env_free(eval_env);

@@ -40,7 +40,9 @@ static void test_def_init_and_defaults(void) {
     CHECK(def.struct_size == sizeof def);
     CHECK(def.method == PIDAIL_PRUNE_GROUP_DISPERSION);
     CHECK(def.measure == PIDAIL_DISPERSION_VARIANCE);
-    CHECK(def.percentile == 80.0);
+    CHECK(def.threshold == PIDAIL_THRESHOLD_PERCENTILE);
+    CHECK(def.remove_above_percentile == 80.0);
+    CHECK(def.keep_percent == 80.0);
     CHECK(def.horizon == 10);
     CHECK(def.min_group_size == 10);
     CHECK(def.value_source == PIDAIL_VALUE_RETURNS);
@@ -62,7 +64,7 @@ static void test_group_dispersion_report(void) {
     const uint8_t* keep;
     int t;
     PIDAIL_PRUNE_DEF_INIT(&def);
-    def.percentile = 50.0;
+    def.remove_above_percentile = 50.0;
     def.min_group_size = 1;
     REQUIRE_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_OK);
     CHECK(pidail_prune_report_size(r) == 12);
@@ -114,7 +116,8 @@ static void test_every_method_runs(void) {
             def.measure = (pidail_dispersion)measure;
             def.min_group_size = 1;
             def.horizon = 3;
-            def.percentile = 0.0;
+            def.remove_above_percentile = 0.0;
+            def.keep_percent = 0.0;
             r = NULL;
             REQUIRE_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_OK);
             CHECK(pidail_prune_report_size(r) == 12);
@@ -127,7 +130,7 @@ static void test_every_method_runs(void) {
     /* Action frequency at X = 0 keeps the mode of the mixed half: its four 0s. */
     PIDAIL_PRUNE_DEF_INIT(&def);
     def.method = PIDAIL_PRUNE_ACTION_FREQUENCY;
-    def.percentile = 0.0;
+    def.keep_percent = 0.0;
     def.min_group_size = 1;
     REQUIRE_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_OK);
     CHECK(pidail_prune_report_kept(r) == 10);
@@ -184,15 +187,15 @@ static void test_bad_inputs(void) {
     /* A short fit runs and thins the groups by its values. */
     def.fitted_q_steps = 200;
     def.min_group_size = 2;
-    def.percentile = 50.0;
+    def.keep_percent = 50.0;
     REQUIRE_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_OK);
     CHECK(pidail_prune_report_kept(r) > 0 && pidail_prune_report_kept(r) < 12);
     pidail_prune_report_free(r);
     r = SENTINEL(pidail_prune_report);
     PIDAIL_PRUNE_DEF_INIT(&def);
-    def.percentile = NAN;
+    def.remove_above_percentile = NAN;
     CHECK_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_EINVAL);
-    CHECK_MESSAGE_HAS("def.percentile is nan");
+    CHECK_MESSAGE_HAS("def.remove_above_percentile is nan");
     PIDAIL_PRUNE_DEF_INIT(&def);
     def.gamma = -0.1;
     CHECK_STATUS(pidail_prune(ds, kHalves, 12, &def, &r), PIDAIL_EINVAL);
@@ -267,7 +270,7 @@ static void test_pipelines(void) {
     PIDAIL_KMEANS_DEF_INIT(&km);
     km.k = 2;
     PIDAIL_PRUNE_DEF_INIT(&def);
-    def.percentile = 50.0;
+    def.remove_above_percentile = 50.0;
     def.min_group_size = 1;
     REQUIRE_STATUS(pidail_prune_with_kmeans(ds, &km, &def, &pruned, &r), PIDAIL_OK);
     CHECK(pidail_prune_report_kept(r) == 6);

@@ -29,10 +29,13 @@ typedef struct pidail_test_def {
 
 namespace pidail::capi {
 
+// A struct that grew after its first release declares that release's size.
+template <>
+constexpr size_t kFirstReleasedSize<pidail_test_def> = offsetof(pidail_test_def, a) + sizeof(int32_t);
+
 template <>
 struct DefTraits<pidail_test_def> {
     static constexpr const char* name = "pidail_test_def";
-    static constexpr size_t min_size = offsetof(pidail_test_def, a) + sizeof(int32_t);
     static pidail_test_def defaults() {
         pidail_test_def d{};
         d.struct_size = sizeof d;
@@ -45,14 +48,14 @@ struct DefTraits<pidail_test_def> {
 }  // namespace pidail::capi
 
 // The exported initialiser, as a real def defines it.
-PIDAIL_DEFINE_DEF_INIT(test)
+PIDAIL_DEFINE_DEF_INIT(test);
 
 namespace pidail::capi {
 namespace {
 
 using ::testing::HasSubstr;
 
-constexpr size_t kMin = DefTraits<pidail_test_def>::min_size;
+constexpr size_t kMin = kFirstReleasedSize<pidail_test_def>;
 constexpr size_t kFull = sizeof(pidail_test_def);
 constexpr unsigned char kGuard = 0xA5;
 

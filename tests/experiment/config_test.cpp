@@ -33,7 +33,8 @@ TEST(ExperimentConfig, FieldsAreRead) {
                            "region_fraction": 0.25}},
                           {"policy": "clone.npz", "episodes": 2}],
         "clusterers": [{"kind": "agglomerative", "linkage": "complete", "metric": "l1", "distance_threshold": 2.5}],
-        "pruners": [{"method": "action_value", "value_source": "fitted_q", "fitted_q_steps": 300, "percentile": 40}],
+        "pruners": [{"method": "action_value", "value_source": "fitted_q", "fitted_q_steps": 300, "keep_percent": 40,
+                     "threshold": "otsu"}],
         "learner": {"kind": "dqfd", "total_steps": 2000, "hidden": [32, 32], "n_step": 3},
         "seeds": [4, 8],
         "evaluation": {"episodes": 3, "every": 500, "final_episodes": 7, "seed": 9}})",
@@ -47,6 +48,8 @@ TEST(ExperimentConfig, FieldsAreRead) {
     EXPECT_EQ(c.clusterers[0].cut.n_clusters, 0);
     EXPECT_EQ(c.clusterers[0].cut.distance_threshold, 2.5);
     EXPECT_EQ(c.pruners[0].fitted_q_steps, 300);
+    EXPECT_EQ(c.pruners[0].options.keep_percent, 40.0);
+    EXPECT_EQ(c.pruners[0].options.threshold, Threshold::otsu);
     EXPECT_EQ(c.learner.kind, LearnerConfig::Kind::dqfd);
     EXPECT_EQ(c.learner.dqfd.n_step, 3);
     EXPECT_EQ(c.learner.dqfd.hidden, (std::vector<int32_t>{32, 32}));
@@ -65,8 +68,12 @@ TEST(ExperimentConfig, BadFieldsNameTheirPath) {
     rejects("{", "'bad.json' is not valid JSON");
     rejects("[]", "config is []; expected an object");
     rejects(R"({"seed": 3})", "config.seed is not a field here");
-    rejects(R"({"pruners": [{}, {"percentile": 120}]})",
-            "config.pruners[1].percentile is 120; expected a number -1 .. 100");
+    rejects(R"({"pruners": [{}, {"remove_above_percentile": 120}]})",
+            "config.pruners[1].remove_above_percentile is 120; expected a number 0 .. 100");
+    // 0.1's one field of three meanings is refused with the fields that replace it.
+    rejects(R"({"pruners": [{"percentile": 50}]})",
+            "config.pruners[0].percentile was split in pidail 0.2: use remove_above_percentile");
+    rejects(R"({"pruners": [{"threshold": "auto"}]})", "config.pruners[0].threshold");
     rejects(R"({"pruners": [{"method": "best"}]})",
             "config.pruners[0].method is \"best\"; expected one of action_frequency, action_value");
     rejects(R"({"clusterers": [{"kind": "agglomerative", "n_clusters": 5, "distance_threshold": 1}]})", "are both set");

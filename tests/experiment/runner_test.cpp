@@ -20,7 +20,7 @@ ExperimentConfig small() {
     return parse_experiment_config(R"({
         "demonstrators": [{"episodes": 4, "noise": {"kind": "indecisive", "epsilon": 0.8}}],
         "clusterers": [{"kind": "kmeans", "k": 20}, {"kind": "agglomerative", "n_clusters": 20}],
-        "pruners": [{"method": "group_dispersion"}, {"method": "action_frequency", "percentile": 70}],
+        "pruners": [{"method": "group_dispersion"}, {"method": "action_frequency", "keep_percent": 70}],
         "learner": {"kind": "bc", "epochs": 2},
         "seeds": 3,
         "evaluation": {"episodes": 2, "final_episodes": 3}})",

@@ -84,7 +84,7 @@ TEST(BehaviorCloning, BadOptionsAreClearErrors) {
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.epochs is 0", train_bc(demos, o));
     o = BcOptions{};
     o.learning_rate = -1;
-    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.learning_rate is -1", train_bc(demos, o));
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.optimizer.learning_rate is -1", train_bc(demos, o));
     o = BcOptions{};
     o.hidden = {};
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.hidden has 0 layers", train_bc(demos, o));

@@ -94,6 +94,13 @@ TEST(FittedQ, ContinuousValuesMatchMinusTheSquaredAction) {
     EXPECT_LT(worst, 0.05);
 }
 
+// A value source that answers with the wrong number of values.
+class WrongCount final : public ActionValues {
+public:
+    void check(const char*) const override {}
+    std::vector<double> values(const Dataset&, double, const char*) const override { return std::vector<double>(3); }
+};
+
 TEST(FittedQ, TheValuePrunerKeepsTheBestActionByFittedQ) {
     // One group (all of s0 and s1 labelled alike would mix states; label by
     // state): at s1 the fitted Q prefers action 1, so pruning at 0 % keeps
@@ -102,26 +109,28 @@ TEST(FittedQ, TheValuePrunerKeepsTheBestActionByFittedQ) {
     FittedQOptions fo;
     fo.steps = 3000;
     fo.gamma = 0.9;
-    const std::vector<double> v = fitted_q_values(ds, fo);
     std::vector<int32_t> labels(static_cast<size_t>(ds.size()));
     for (size_t i = 0; i < labels.size(); ++i) labels[i] = ds.columns().obs[2 * i] == 1.0f ? 0 : 1;
     PruneOptions o;
     o.method = PruneMethod::action_value;
-    o.percentile = 0.0;
-    o.values = &v;
+    o.gamma = fo.gamma;
+    o.values = fitted_q_action_values(fo.steps, fo.seed);
     const PruneReport r = prune(ds, labels.data(), labels.size(), o);
     for (size_t i = 0; i < labels.size(); ++i) {
         const int32_t a = ds.columns().discrete_actions[i];
         const bool best = labels[i] == 0 ? a == 0 : a == 1;
         EXPECT_EQ(r.keep[i] != 0, best) << "transition " << i;
     }
-    std::vector<double> wrong(3, 0.0);
-    o.values = &wrong;
+    o.values = std::make_shared<WrongCount>();
     EXPECT_PIDAIL_ERROR(ErrorKind::shape, "the action values are 3 for 120 transitions",
                         prune(ds, labels.data(), labels.size(), o));
     FittedQOptions bad;
     bad.steps = 0;
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.fitted_q_steps is 0", fitted_q_values(ds, bad));
+    // Through the pruner, a bad fit option is refused before any work.
+    o.values = fitted_q_action_values(0, 1);
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.fitted_q_steps is 0",
+                        prune(ds, labels.data(), labels.size(), o));
 }
 
 }  // namespace

@@ -102,7 +102,7 @@ TEST(Pipeline, ClustersPrunesAndSelects) {
     for (int t = 0; t <= 12; ++t) e.obs.push_back({t < 6 ? static_cast<float>(t) : 100.0f + static_cast<float>(t)});
     const Dataset ds = hand_dataset(discrete(2), {e});
     PruneOptions o;
-    o.percentile = 50.0;
+    o.remove_above_percentile = 50.0;
     o.min_group_size = 1;
     const Clusterer kmeans = [](const StridedPoints& p) {
         KMeansOptions k;

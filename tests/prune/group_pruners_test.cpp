@@ -25,10 +25,15 @@ struct ThreeGroups {
     std::vector<int32_t> labels{0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2};
 };
 
+// percentile < 0: the automatic (Otsu) cut.
 PruneOptions group_options(double percentile) {
     PruneOptions o;
     o.method = PruneMethod::group_dispersion;
-    o.percentile = percentile;
+    if (percentile < 0.0) {
+        o.threshold = Threshold::otsu;
+    } else {
+        o.remove_above_percentile = percentile;
+    }
     o.min_group_size = 1;
     return o;
 }
@@ -193,9 +198,9 @@ TEST(PruneChecks, BadLabelsAndOptionsAreClearErrors) {
     EXPECT_PIDAIL_ERROR(ErrorKind::shape, "n is 11 but the dataset holds 12",
                         prune(t.ds, t.labels.data(), 11, group_options(50)));
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "labels is NULL", prune(t.ds, nullptr, 12, group_options(50)));
-    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.percentile is nan",
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.remove_above_percentile is nan",
                         prune(t.ds, t.labels.data(), 12, group_options(std::nan(""))));
-    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.percentile is 100.5",
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.remove_above_percentile is 100.5",
                         prune(t.ds, t.labels.data(), 12, group_options(100.5)));
     PruneOptions o = group_options(50);
     o.horizon = 0;

@@ -20,10 +20,15 @@ using testing::discrete;
 using testing::hand_dataset;
 using testing::HandEpisode;
 
-PruneOptions within(PruneMethod method, double percentile) {
+// keep_percent < 0: the automatic (Otsu) cut.
+PruneOptions within(PruneMethod method, double keep_percent) {
     PruneOptions o;
     o.method = method;
-    o.percentile = percentile;
+    if (keep_percent < 0.0) {
+        o.threshold = Threshold::otsu;
+    } else {
+        o.keep_percent = keep_percent;
+    }
     o.min_group_size = 1;
     return o;
 }
@@ -148,9 +153,9 @@ TEST(ActionValue, ContinuousKeepsTheTopXPercentByQ) {
     const PruneReport r = prune(ds, labels.data(), 5, o);
     EXPECT_DOUBLE_EQ(r.groups[0].cut, 3.4);
     EXPECT_EQ(r.keep, (std::vector<uint8_t>{1, 1, 0, 0, 0}));
-    o.percentile = 0.0;  // the best only
+    o.keep_percent = 0.0;  // the best only
     EXPECT_EQ(keep_of(ds, labels, o), (std::vector<uint8_t>{1, 0, 0, 0, 0}));
-    o.percentile = 100.0;
+    o.keep_percent = 100.0;
     EXPECT_EQ(keep_of(ds, labels, o), (std::vector<uint8_t>{1, 1, 1, 1, 1}));
 }
 
