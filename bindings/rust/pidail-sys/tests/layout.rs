@@ -3,6 +3,8 @@
 //! (tests/bindings/struct_layout.c) prints them. A struct or field the helper
 //! reports that this file does not check fails the test, and so does one
 //! checked here that the helper does not know, so neither side can grow alone.
+//! The Rust side is bindgen's, generated from the headers; the C side is the C
+//! compiler's, on the machine that runs the test.
 //!
 //! The helper is the program named by PIDAIL_STRUCT_LAYOUT, or, without it,
 //! compiled here from the repository's source with `cc` (or $CC).
@@ -26,8 +28,8 @@ fn size_of_pointee<T>(_: *const T) -> usize {
 }
 
 /// The Rust layout of `$t`, listing its fields. The destructuring pattern
-/// does not compile unless it names every field of the struct, so a field
-/// added on the Rust side cannot be left out of the check.
+/// does not compile unless it names every field of the struct, so the list
+/// cannot fall behind the struct it measures.
 macro_rules! rust_layout {
     ($t:ident { $($f:ident),* $(,)? }) => {{
         #[allow(dead_code)]
@@ -50,189 +52,18 @@ macro_rules! rust_layout {
     }};
 }
 
+/// The layouts of the structs listed, by name.
+macro_rules! rust_layouts {
+    ($($t:ident { $($f:ident),* $(,)? }),* $(,)?) => {
+        vec![$(rust_layout!($t { $($f),* })),*].into_iter().collect::<BTreeMap<String, Layout>>()
+    };
+}
+
+/// Every struct of pidail-sys with every field: the list comes from the
+/// generator (bindings/generate/emit_rust.py), which writes it beside the
+/// bindings, so a struct the headers gain is measured without editing this file.
 fn rust_layouts() -> BTreeMap<String, Layout> {
-    vec![
-        rust_layout!(pidail_progress { struct_size, stage, done, total, n_metrics, metric_names, metric_values }),
-        rust_layout!(pidail_dataset_view {
-            struct_size,
-            size,
-            obs_dim,
-            action_dim,
-            action_count,
-            kind,
-            obs,
-            next_obs,
-            discrete_actions,
-            continuous_actions,
-            rewards,
-            terminated,
-            truncated,
-            episode,
-            step,
-            demonstrator,
-            deviated,
-            episode_count,
-        }),
-        rust_layout!(pidail_dataset_load_def { struct_size, format, memory_limit, max_episode_steps }),
-        rust_layout!(pidail_matrix_view { data, rows, cols, row_stride, col_stride }),
-        rust_layout!(pidail_kmeans_def {
-            struct_size,
-            k,
-            n_init,
-            max_iter,
-            tol,
-            seed,
-            standardize,
-            threads,
-            progress,
-            user_data,
-            algorithm,
-            init,
-        }),
-        rust_layout!(pidail_agglomerative_def {
-            struct_size,
-            metric,
-            linkage,
-            distance_threshold,
-            n_clusters,
-            standardize,
-            threads,
-            progress,
-            user_data,
-            memory_limit,
-        }),
-        rust_layout!(pidail_prune_def {
-            struct_size,
-            method,
-            measure,
-            percentile,
-            horizon,
-            min_group_size,
-            value_source,
-            gamma,
-            threads,
-            progress,
-            user_data,
-            gate_percentile,
-            seed,
-            fitted_q_steps,
-        }),
-        rust_layout!(pidail_prune_group { struct_size, size, kept, score, pruned, decision, cut }),
-        rust_layout!(pidail_prune_quality {
-            struct_size,
-            true_pos,
-            false_pos,
-            true_neg,
-            false_neg,
-            precision,
-            recall,
-            f1,
-        }),
-        rust_layout!(pidail_space { struct_size, kind, n, dim, low, high }),
-        rust_layout!(pidail_step_result { struct_size, reward, terminated, truncated }),
-        rust_layout!(pidail_env_callbacks {
-            struct_size,
-            observation_space,
-            action_space,
-            max_episode_steps,
-            reset,
-            step,
-            destroy,
-            user_data,
-        }),
-        rust_layout!(pidail_policy_callbacks { struct_size, obs_dim, action_space, act, destroy, user_data }),
-        rust_layout!(pidail_noise_def {
-            struct_size,
-            kind,
-            epsilon,
-            sigma,
-            region_fraction,
-            regions,
-            seed,
-            deviation_norm,
-            region_episodes,
-        }),
-        rust_layout!(pidail_network_def { n_hidden, hidden, activation }),
-        rust_layout!(pidail_eval_def { env, episodes, every, seed }),
-        rust_layout!(pidail_bc_def {
-            struct_size,
-            network,
-            epochs,
-            batch_size,
-            learning_rate,
-            ent_weight,
-            l2_weight,
-            normalize_observations,
-            seed,
-            eval,
-            progress,
-            user_data,
-            max_grad_norm,
-        }),
-        rust_layout!(pidail_tabular_def {
-            struct_size,
-            grid_bins,
-            learning_rate,
-            gamma,
-            epsilon,
-            q_steps,
-            seed,
-            progress,
-            user_data,
-        }),
-        rust_layout!(pidail_dqfd_def {
-            struct_size,
-            network,
-            dueling,
-            total_steps,
-            pretrain_steps,
-            batch_size,
-            learning_rate,
-            gamma,
-            n_step,
-            margin,
-            lambda_n,
-            lambda_e,
-            lambda_l2,
-            target_update,
-            target_tau,
-            buffer_size,
-            per_alpha,
-            per_beta0,
-            per_eps,
-            demo_bonus,
-            epsilon_start,
-            epsilon_end,
-            epsilon_decay_steps,
-            train_every,
-            seed,
-            eval,
-            progress,
-            user_data,
-            max_grad_norm,
-        }),
-        rust_layout!(pidail_sqil_def {
-            struct_size,
-            network,
-            total_steps,
-            batch_size,
-            learning_rate,
-            gamma,
-            temperature,
-            target_update,
-            target_tau,
-            buffer_size,
-            train_every,
-            seed,
-            eval,
-            progress,
-            user_data,
-            max_grad_norm,
-        }),
-        rust_layout!(pidail_eval_result { struct_size, episodes, mean_return, std_return, stderr_return, mean_length }),
-    ]
-    .into_iter()
-    .collect()
+    include!("generated/structs.rs")
 }
 
 /// The repository root: this crate is bindings/rust/pidail-sys.
@@ -340,4 +171,47 @@ fn c_bool_and_enums_have_the_sizes_the_bindings_assume() {
     assert_eq!(size_of::<bool>(), 1);
     assert_eq!(size_of::<pidail_action_kind>(), 4);
     assert_eq!(size_of::<pidail_progress_fn>(), size_of::<*const u8>());
+}
+
+/// What a type implements, as a constant: an inherent associated constant,
+/// which exists only where the bound holds, takes precedence over the trait's
+/// default, which exists for every type.
+struct Probe<T: ?Sized>(std::marker::PhantomData<T>);
+trait Fallback {
+    const SEND: bool = false;
+    const SYNC: bool = false;
+    const UNPIN: bool = false;
+}
+impl<T: ?Sized> Fallback for Probe<T> {}
+#[allow(dead_code)]
+impl<T: ?Sized + Send> Probe<T> {
+    const SEND: bool = true;
+}
+#[allow(dead_code)]
+impl<T: ?Sized + Sync> Probe<T> {
+    const SYNC: bool = true;
+}
+#[allow(dead_code)]
+impl<T: ?Sized + Unpin> Probe<T> {
+    const UNPIN: bool = true;
+}
+
+/// (name, size, Send, Sync, Unpin) of each handle listed.
+macro_rules! opaque_handles {
+    ($($t:ident),* $(,)?) => {
+        vec![$((stringify!($t), size_of::<$t>(), Probe::<$t>::SEND, Probe::<$t>::SYNC, Probe::<$t>::UNPIN)),*]
+    };
+}
+
+#[test]
+fn opaque_handles_are_only_ever_used_behind_pointers() {
+    // The generator adds the markers bindgen 0.60 cannot: a handle's thread
+    // rules are the C API's (base.h), which the safe crate states per type,
+    // and the library may keep pointers into it, so Rust must not move it.
+    let handles = include!("generated/handles.rs");
+    assert!(handles.len() >= 6, "only {} handles listed", handles.len());
+    assert!(Probe::<u8>::SEND && Probe::<u8>::SYNC && Probe::<u8>::UNPIN, "the probe itself works");
+    for (name, size, send, sync, unpin) in handles {
+        assert_eq!((size, send, sync, unpin), (0, false, false, false), "{}: (size, Send, Sync, Unpin)", name);
+    }
 }

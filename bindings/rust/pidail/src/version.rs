@@ -6,7 +6,7 @@ use pidail_sys as sys;
 use std::ffi::CStr;
 
 /// The headers' version, "MAJOR.MINOR.PATCH".
-pub const VERSION_STRING: &str = sys::PIDAIL_VERSION_STRING;
+pub const VERSION_STRING: &str = c_literal(sys::PIDAIL_VERSION_STRING);
 /// The headers' MAJOR * 10000 + MINOR * 100 + PATCH.
 pub const VERSION_NUMBER: u32 = sys::PIDAIL_VERSION_NUMBER;
 /// The headers' binary interface generation.
@@ -29,4 +29,18 @@ pub fn version_string() -> &'static str {
 pub fn abi_version() -> u32 {
     // SAFETY: no arguments, no preconditions.
     unsafe { sys::pidail_abi_version() }
+}
+
+/// The text of a C string macro, which pidail-sys has as NUL-terminated bytes.
+/// A `const fn`, so that the constant stays one (`str::from_utf8` is const
+/// from Rust 1.63; slice patterns strip the terminator).
+const fn c_literal(bytes: &'static [u8]) -> &'static str {
+    let text = match bytes {
+        [text @ .., 0] => text,
+        _ => panic!("a C string macro ends with its NUL"),
+    };
+    match std::str::from_utf8(text) {
+        Ok(text) => text,
+        Err(_) => panic!("a C string macro is ASCII"),
+    }
 }
