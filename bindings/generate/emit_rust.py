@@ -290,6 +290,11 @@ def _attribute(tokens, level, first_doc):
             # bindgen keeps its `<`.
             if first_doc and text.startswith("<"):
                 text = " " + text[1:].lstrip()
+            # A line starting with `>` ("> 0: ...") would be a Markdown quote.
+            text = re.sub(r"^(\s*)>", r"\1\\>", text)
+            # Continuation lines of a `/**< */` come without the space after `///`.
+            if text and not text.startswith(" "):
+                text = " " + text
             return INDENT * level + "///" + text.rstrip()
     return INDENT * level + "#" + _join(tokens)
 

@@ -219,10 +219,10 @@ pub struct pidail_dataset_load_def {
     /// default ::PIDAIL_FORMAT_AUTO
     pub format: pidail_file_format,
     /// most bytes the loaded arrays may take; 0 (default):
-    ///half of the machine's physical memory
+    /// half of the machine's physical memory
     pub memory_limit: u64,
     /// D4RL files without `timeouts`: also end an episode
-    ///after this many steps; 0 (default): only at terminals
+    /// after this many steps; 0 (default): only at terminals
     pub max_episode_steps: i64,
 }
 impl Default for pidail_dataset_load_def {
@@ -328,13 +328,13 @@ pub struct pidail_kmeans_def {
     /// iterations per run, at least 1; default 300
     pub max_iter: i32,
     /// stop when the squared centre movement summed over centres is at
-    ///most tol times the mean feature variance (scikit-learn's
-    ///meaning); >= 0, default 1e-4
+    /// most tol times the mean feature variance (scikit-learn's
+    /// meaning); >= 0, default 1e-4
     pub tol: f64,
     /// every random choice comes from it; default 0
     pub seed: u64,
     /// cluster z-scores of the features (constant features are only
-    ///centred); predict applies the same scaling; default false
+    /// centred); predict applies the same scaling; default false
     pub standardize: bool,
     /// 0 (default): one per core, at most 256; results do not depend on it
     pub threads: i32,
@@ -345,8 +345,8 @@ pub struct pidail_kmeans_def {
     /// default ::PIDAIL_KMEANS_AUTO
     pub algorithm: pidail_kmeans_algorithm,
     /// optional k x cols row-major initial centres in the input's
-    ///feature space, instead of k-means++ (n_init is then moot:
-    ///one run); default NULL
+    /// feature space, instead of k-means++ (n_init is then moot:
+    /// one run); default NULL
     pub init: *const f32,
 }
 impl Default for pidail_kmeans_def {
@@ -369,11 +369,11 @@ pub struct pidail_agglomerative_def {
     /// default ::PIDAIL_LINKAGE_WARD (Ward needs L2)
     pub linkage: pidail_linkage,
     /// cut where linkage distances reach this value (merges at
-    ///or above it are undone); > 0 with n_clusters = 0, or 0
-    ///(default) to cut by n_clusters
+    /// or above it are undone); > 0 with n_clusters = 0, or 0
+    /// (default) to cut by n_clusters
     pub distance_threshold: f64,
     /// clusters to cut into, 1 .. rows; default 2; 0 when
-    ///cutting by distance_threshold
+    /// cutting by distance_threshold
     pub n_clusters: i32,
     /// cluster z-scores of the features; default false
     pub standardize: bool,
@@ -384,7 +384,7 @@ pub struct pidail_agglomerative_def {
     /// passed to progress
     pub user_data: *mut ::std::os::raw::c_void,
     /// most bytes the distance matrix of complete and average
-    ///linkage may take; 0 (default): half the machine's memory
+    /// linkage may take; 0 (default): half the machine's memory
     pub memory_limit: u64,
 }
 impl Default for pidail_agglomerative_def {
@@ -953,8 +953,8 @@ pub struct pidail_policy_callbacks {
     /// copied at creation, bounds included
     pub action_space: pidail_space,
     /// Write the action for `obs` (obs_dim floats) into action_out (the space's size floats; discrete:
-    ///the index as a float); return ::PIDAIL_OK or an error status. May be called from several
-    ///threads at once only if the host's code allows it.
+    /// the index as a float); return ::PIDAIL_OK or an error status. May be called from several
+    /// threads at once only if the host's code allows it.
     pub act: ::std::option::Option<unsafe extern "C" fn(
         user_data: *mut ::std::os::raw::c_void,
         obs: *const f32,
@@ -1047,7 +1047,7 @@ pub struct pidail_bc_def {
     pub network: pidail_network_def,
     /// passes over the demonstrations, >= 1; default 10
     pub epochs: i32,
-    /// >= 1; default 32
+    /// \>= 1; default 32
     pub batch_size: i32,
     /// Adam's, > 0; default 1e-3
     pub learning_rate: f64,
@@ -1056,14 +1056,14 @@ pub struct pidail_bc_def {
     /// weight of ||theta||^2 / 2, >= 0; default 0
     pub l2_weight: f64,
     /// standardise inputs with the demonstrations' mean and std
-    ///(stored with the policy); default true
+    /// (stored with the policy); default true
     pub normalize_observations: bool,
     /// initial weights and batch order; default 0
     pub seed: u64,
     /// default: none
     pub eval: pidail_eval_def,
     /// optional; stage "bc", done = epochs, metrics "loss" and, when
-    ///evaluating, "eval_return"
+    /// evaluating, "eval_return"
     pub progress: pidail_progress_fn,
     /// passed to progress
     pub user_data: *mut ::std::os::raw::c_void,
@@ -1106,9 +1106,9 @@ extern "C" {
 pub struct pidail_tabular_def {
     /// set by pidail_tabular_def_init()
     pub struct_size: u32,
-    /// > 0: a uniform grid of this many bins per feature over the
-    ///demonstrations' range (at most 2^24 cells); 0 (default): the states
-    ///are the clusters of the clustering passed
+    /// \> 0: a uniform grid of this many bins per feature over the
+    /// demonstrations' range (at most 2^24 cells); 0 (default): the states
+    /// are the clusters of the clustering passed
     pub grid_bins: i32,
     /// Q-learning's step, (0, 1]; default 0.1
     pub learning_rate: f64,
@@ -1200,7 +1200,7 @@ pub struct pidail_dqfd_def {
     /// target <- tau online + (1 - tau) target, (0, 1]; default 1 (a copy)
     pub target_tau: f64,
     /// agent transitions kept (demonstrations are kept apart), 1 .. 2^32;
-    ///default 100,000
+    /// default 100,000
     pub buffer_size: i64,
     /// priority exponent, 0 .. 1 (0: uniform replay); default 0.4
     pub per_alpha: f64,
@@ -1214,17 +1214,17 @@ pub struct pidail_dqfd_def {
     pub epsilon_start: f64,
     /// ... and after epsilon_decay_steps (linear); default 0.01
     pub epsilon_end: f64,
-    /// >= 0; default 10,000
+    /// \>= 0; default 10,000
     pub epsilon_decay_steps: i64,
     /// environment steps per gradient step, >= 1; default 1
     pub train_every: i32,
     /// weights, sampling, exploration and the first reset; default 0
     pub seed: u64,
     /// optional greedy evaluation every eval.every environment steps
-    ///(eval.env must not be the training env); default none
+    /// (eval.env must not be the training env); default none
     pub eval: pidail_eval_def,
     /// optional; stage "dqfd", done counts pretraining updates then
-    ///environment steps; metrics "loss" and, once evaluated, "eval_return"
+    /// environment steps; metrics "loss" and, once evaluated, "eval_return"
     pub progress: pidail_progress_fn,
     /// passed to progress
     pub user_data: *mut ::std::os::raw::c_void,
@@ -1286,7 +1286,7 @@ pub struct pidail_sqil_def {
     /// discount, 0 .. 1; default 0.99
     pub gamma: f64,
     /// alpha of the soft value alpha log sum exp(Q / alpha) and of the
-    ///Boltzmann exploration, > 0; default 1
+    /// Boltzmann exploration, > 0; default 1
     pub temperature: f64,
     /// gradient steps between target updates, >= 1; default 500
     pub target_update: i64,
@@ -1304,7 +1304,7 @@ pub struct pidail_sqil_def {
     pub progress: pidail_progress_fn,
     /// passed to progress
     pub user_data: *mut ::std::os::raw::c_void,
-    /// >= 0 (0: none); default 10
+    /// \>= 0 (0: none); default 10
     pub max_grad_norm: f64,
 }
 impl Default for pidail_sqil_def {
@@ -1420,7 +1420,7 @@ pub const PIDAIL_NOISE_EPSILON: pidail_noise_kind = 1;
 /// continuous actions: a = clip(a* + N(0, sigma^2)) per dimension
 pub const PIDAIL_NOISE_GAUSSIAN: pidail_noise_kind = 2;
 /// the paper's indecisive demonstrator: random actions with probability
-///epsilon, but only in a fraction of the state space's regions
+/// epsilon, but only in a fraction of the state space's regions
 pub const PIDAIL_NOISE_INDECISIVE: pidail_noise_kind = 3;
 /// Which noise makes the demonstrator inconsistent (docs/demonstrators.md).
 pub type pidail_noise_kind = u32;
@@ -1437,19 +1437,19 @@ pub struct pidail_noise_def {
     /// GAUSSIAN: the noise's standard deviation, > 0; default 0.1
     pub sigma: f64,
     /// INDECISIVE: share of the regions where the demonstrator is unsure
-    ///(round(region_fraction * regions) of them, drawn by the seed), 0 .. 1;
-    ///default 0.5
+    /// (round(region_fraction * regions) of them, drawn by the seed), 0 .. 1;
+    /// default 0.5
     pub region_fraction: f64,
     /// INDECISIVE: k-means regions over the clean demonstrator's own states,
-    ///1 .. 65536; default 20
+    /// 1 .. 65536; default 20
     pub regions: i32,
     /// the noise's random streams (one per episode) and regions; default 0
     pub seed: u64,
     /// GAUSSIAN: a step counts as deviated when ||a - a*|| exceeds this, >= 0;
-    ///0 (default): sigma * sqrt(action dim)
+    /// 0 (default): sigma * sqrt(action dim)
     pub deviation_norm: f64,
     /// INDECISIVE: clean episodes whose states define the regions (reset seeds
-    ///seed, seed + 1, ...), 1 .. 100000; default 10
+    /// seed, seed + 1, ...), 1 .. 100000; default 10
     pub region_episodes: i32,
 }
 impl Default for pidail_noise_def {
@@ -1582,8 +1582,8 @@ pub type pidail_dispersion = u32;
 /// the discounted return-to-go along each recorded episode
 pub const PIDAIL_VALUE_RETURNS: pidail_value_source = 0;
 /// Q(s, a) of a Q function fitted to the dataset alone: offline double
-///DQN for discrete actions, fitted Q evaluation of the demonstrators
-///for continuous ones (docs/pruning.md)
+/// DQN for discrete actions, fitted Q evaluation of the demonstrators
+/// for continuous ones (docs/pruning.md)
 pub const PIDAIL_VALUE_FITTED_Q: pidail_value_source = 1;
 /// Where the action value pruner's Q comes from.
 pub type pidail_value_source = u32;
@@ -1598,15 +1598,15 @@ pub struct pidail_prune_def {
     /// default ::PIDAIL_DISPERSION_VARIANCE
     pub measure: pidail_dispersion,
     /// X, 0 .. 100, default 80. Group and outcome dispersion: remove
-    ///groups scoring above the X-th percentile of the scored groups'
-    ///scores. Action value and frequency: keep about X percent of
-    ///each group (0 keeps only the best). Negative: automatic,
-    ///from Otsu's split of the scores
+    /// groups scoring above the X-th percentile of the scored groups'
+    /// scores. Action value and frequency: keep about X percent of
+    /// each group (0 keeps only the best). Negative: automatic,
+    /// from Otsu's split of the scores
     pub percentile: f64,
     /// outcome dispersion: steps ahead, >= 1; default 10
     pub horizon: i32,
     /// groups with fewer transitions are kept whole and not scored;
-    ///>= 1, default 10
+    /// \>= 1, default 10
     pub min_group_size: i32,
     /// action value: default ::PIDAIL_VALUE_RETURNS
     pub value_source: pidail_value_source,
@@ -1619,13 +1619,13 @@ pub struct pidail_prune_def {
     /// passed to progress
     pub user_data: *mut ::std::os::raw::c_void,
     /// action value and frequency: thin only the groups whose action
-    ///dispersion is above this percentile of the scored groups'
-    ///(the research code's gate); 0 (default) thins every group
+    /// dispersion is above this percentile of the scored groups'
+    /// (the research code's gate); 0 (default) thins every group
     pub gate_percentile: f64,
     /// ::PIDAIL_VALUE_FITTED_Q: the fit's weights and batches; default 0
     pub seed: u64,
     /// ::PIDAIL_VALUE_FITTED_Q: gradient steps of the fit, >= 1;
-    ///default 5,000
+    /// default 5,000
     pub fitted_q_steps: i64,
 }
 impl Default for pidail_prune_def {
@@ -1660,16 +1660,16 @@ pub struct pidail_prune_group {
     /// of them kept
     pub kept: i64,
     /// group and outcome dispersion: the dispersion judged; action value
-    ///and frequency: the group's action dispersion; 0 when not scored
+    /// and frequency: the group's action dispersion; 0 when not scored
     pub score: f64,
     /// whether any of its transitions were removed
     pub pruned: bool,
     /// what happened, and why
     pub decision: pidail_group_decision,
     /// what its transitions were compared with (docs/pruning.md): the
-    ///removal threshold; the best action's mean Q or the Q threshold;
-    ///the smallest kept action count or the distance threshold; NaN
-    ///when nothing was compared
+    /// removal threshold; the best action's mean Q or the Q threshold;
+    /// the smallest kept action count or the distance threshold; NaN
+    /// when nothing was compared
     pub cut: f64,
 }
 impl Default for pidail_prune_group {

@@ -196,6 +196,9 @@ impl<T: ?Sized + Unpin> Probe<T> {
     const UNPIN: bool = true;
 }
 
+// The probe itself tells a type that is all three.
+const _: () = assert!(Probe::<u8>::SEND && Probe::<u8>::SYNC && Probe::<u8>::UNPIN);
+
 /// (name, size, Send, Sync, Unpin) of each handle listed.
 macro_rules! opaque_handles {
     ($($t:ident),* $(,)?) => {
@@ -210,7 +213,6 @@ fn opaque_handles_are_only_ever_used_behind_pointers() {
     // and the library may keep pointers into it, so Rust must not move it.
     let handles = include!("generated/handles.rs");
     assert!(handles.len() >= 6, "only {} handles listed", handles.len());
-    assert!(Probe::<u8>::SEND && Probe::<u8>::SYNC && Probe::<u8>::UNPIN, "the probe itself works");
     for (name, size, send, sync, unpin) in handles {
         assert_eq!((size, send, sync, unpin), (0, false, false, false), "{}: (size, Send, Sync, Unpin)", name);
     }
