@@ -1,6 +1,6 @@
 //! Grouping similar observations: k-means and agglomerative clustering.
 
-use crate::defs::{default_from_library, library_defaults};
+use crate::defs::{default_from_library, library_defaults, shared_fields};
 use crate::error::{check, shape, Result};
 use crate::handle::{borrowed_slice, out_handle, to_usize};
 use crate::matrix::Matrix;
@@ -46,27 +46,24 @@ pub struct KMeans<'a> {
     pub progress: ProgressFn<'a>,
 }
 
+shared_fields!(KMeans<'a>, sys::pidail_kmeans_def,
+    |d| {
+        algorithm: match d.algorithm {
+            sys::PIDAIL_KMEANS_LLOYD => KMeansAlgorithm::Lloyd,
+            sys::PIDAIL_KMEANS_HAMERLY => KMeansAlgorithm::Hamerly,
+            _ => KMeansAlgorithm::Auto,
+        },
+        init: None,
+        progress: ProgressFn::none(),
+    },
+    [k, n_init, max_iter, tol, seed, standardize, threads]
+);
+
 impl<'a> KMeans<'a> {
     /// The library's defaults, or its error if it refuses this crate's struct.
     pub fn try_default() -> Result<KMeans<'a>> {
-        // SAFETY: a plain C def struct and its def_init.
-        let d = unsafe { library_defaults(sys::pidail_kmeans_def_init) }?;
-        Ok(KMeans {
-            k: d.k,
-            n_init: d.n_init,
-            max_iter: d.max_iter,
-            tol: d.tol,
-            seed: d.seed,
-            standardize: d.standardize,
-            threads: d.threads,
-            algorithm: match d.algorithm {
-                sys::PIDAIL_KMEANS_LLOYD => KMeansAlgorithm::Lloyd,
-                sys::PIDAIL_KMEANS_HAMERLY => KMeansAlgorithm::Hamerly,
-                _ => KMeansAlgorithm::Auto,
-            },
-            init: None,
-            progress: ProgressFn::none(),
-        })
+        // SAFETY: the def and its own def_init.
+        Ok(KMeans::from_def(&unsafe { library_defaults(sys::pidail_kmeans_def_init) }?))
     }
 
     /// Set the progress closure.
@@ -78,15 +75,9 @@ impl<'a> KMeans<'a> {
     /// The C def, without its progress callback; `cols` is the data's width,
     /// which `init` must match.
     pub(crate) fn to_def(&self, cols: usize) -> Result<sys::pidail_kmeans_def> {
-        // SAFETY: a plain C def struct and its def_init.
+        // SAFETY: the def and its own def_init.
         let mut d = unsafe { library_defaults(sys::pidail_kmeans_def_init) }?;
-        d.k = self.k;
-        d.n_init = self.n_init;
-        d.max_iter = self.max_iter;
-        d.tol = self.tol;
-        d.seed = self.seed;
-        d.standardize = self.standardize;
-        d.threads = self.threads;
+        self.copy_shared(&mut d);
         d.algorithm = match self.algorithm {
             KMeansAlgorithm::Auto => sys::PIDAIL_KMEANS_AUTO,
             KMeansAlgorithm::Lloyd => sys::PIDAIL_KMEANS_LLOYD,
@@ -151,30 +142,29 @@ pub struct Agglomerative<'a> {
     pub progress: ProgressFn<'a>,
 }
 
+shared_fields!(Agglomerative<'a>, sys::pidail_agglomerative_def,
+    |d| {
+        metric: match d.metric {
+            sys::PIDAIL_METRIC_L1 => Metric::L1,
+            sys::PIDAIL_METRIC_COSINE => Metric::Cosine,
+            _ => Metric::L2,
+        },
+        linkage: match d.linkage {
+            sys::PIDAIL_LINKAGE_SINGLE => Linkage::Single,
+            sys::PIDAIL_LINKAGE_COMPLETE => Linkage::Complete,
+            sys::PIDAIL_LINKAGE_AVERAGE => Linkage::Average,
+            _ => Linkage::Ward,
+        },
+        progress: ProgressFn::none(),
+    },
+    [distance_threshold, n_clusters, standardize, threads, memory_limit]
+);
+
 impl<'a> Agglomerative<'a> {
     /// The library's defaults, or its error if it refuses this crate's struct.
     pub fn try_default() -> Result<Agglomerative<'a>> {
-        // SAFETY: a plain C def struct and its def_init.
-        let d = unsafe { library_defaults(sys::pidail_agglomerative_def_init) }?;
-        Ok(Agglomerative {
-            metric: match d.metric {
-                sys::PIDAIL_METRIC_L1 => Metric::L1,
-                sys::PIDAIL_METRIC_COSINE => Metric::Cosine,
-                _ => Metric::L2,
-            },
-            linkage: match d.linkage {
-                sys::PIDAIL_LINKAGE_SINGLE => Linkage::Single,
-                sys::PIDAIL_LINKAGE_COMPLETE => Linkage::Complete,
-                sys::PIDAIL_LINKAGE_AVERAGE => Linkage::Average,
-                _ => Linkage::Ward,
-            },
-            distance_threshold: d.distance_threshold,
-            n_clusters: d.n_clusters,
-            standardize: d.standardize,
-            threads: d.threads,
-            memory_limit: d.memory_limit,
-            progress: ProgressFn::none(),
-        })
+        // SAFETY: the def and its own def_init.
+        Ok(Agglomerative::from_def(&unsafe { library_defaults(sys::pidail_agglomerative_def_init) }?))
     }
 
     /// Set the progress closure.
@@ -185,8 +175,9 @@ impl<'a> Agglomerative<'a> {
 
     /// The C def, without its progress callback.
     pub(crate) fn to_def(&self) -> Result<sys::pidail_agglomerative_def> {
-        // SAFETY: a plain C def struct and its def_init.
+        // SAFETY: the def and its own def_init.
         let mut d = unsafe { library_defaults(sys::pidail_agglomerative_def_init) }?;
+        self.copy_shared(&mut d);
         d.metric = match self.metric {
             Metric::L2 => sys::PIDAIL_METRIC_L2,
             Metric::L1 => sys::PIDAIL_METRIC_L1,
@@ -198,11 +189,6 @@ impl<'a> Agglomerative<'a> {
             Linkage::Average => sys::PIDAIL_LINKAGE_AVERAGE,
             Linkage::Ward => sys::PIDAIL_LINKAGE_WARD,
         };
-        d.distance_threshold = self.distance_threshold;
-        d.n_clusters = self.n_clusters;
-        d.standardize = self.standardize;
-        d.threads = self.threads;
-        d.memory_limit = self.memory_limit;
         Ok(d)
     }
 }

@@ -202,7 +202,7 @@ impl Dataset {
     /// The observations s_t as a borrowed `len() x obs_dim` row-major matrix,
     /// ready for [`kmeans`](crate::kmeans) or [`agglomerative`](crate::agglomerative).
     pub fn observations(&self) -> Result<Matrix<'_>> {
-        let mut raw = sys::pidail_matrix_view { data: ptr::null(), rows: 0, cols: 0, row_stride: 0, col_stride: 0 };
+        let mut raw = sys::pidail_matrix_view::default();
         // SAFETY: raw is a valid out-parameter.
         check(unsafe { sys::pidail_dataset_observations(self.as_ptr(), &mut raw) })?;
         // SAFETY: the view borrows the dataset, which `&self` keeps unchanged.
@@ -235,26 +235,7 @@ impl fmt::Debug for Dataset {
 }
 
 fn raw_view() -> sys::pidail_dataset_view {
-    sys::pidail_dataset_view {
-        struct_size: size_of::<sys::pidail_dataset_view>() as u32,
-        size: 0,
-        obs_dim: 0,
-        action_dim: 0,
-        action_count: 0,
-        kind: 0,
-        obs: ptr::null(),
-        next_obs: ptr::null(),
-        discrete_actions: ptr::null(),
-        continuous_actions: ptr::null(),
-        rewards: ptr::null(),
-        terminated: ptr::null(),
-        truncated: ptr::null(),
-        episode: ptr::null(),
-        step: ptr::null(),
-        demonstrator: ptr::null(),
-        deviated: ptr::null(),
-        episode_count: 0,
-    }
+    sys::pidail_dataset_view { struct_size: size_of::<sys::pidail_dataset_view>() as u32, ..Default::default() }
 }
 
 /// A dataset's columns, borrowed: arrays are indexed by transition

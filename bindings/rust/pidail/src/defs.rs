@@ -1,19 +1,42 @@
-//! Filling the library's def structs with the library's own defaults.
+//! Filling the library's def structs with the library's own defaults, and
+//! moving the fields an option struct shares with its def.
 
 use crate::error::{check, Result};
-use std::mem::{size_of, MaybeUninit};
+use std::mem::size_of;
 
 /// Runs `pidail_<x>_def_init` on a fresh def of this crate's size.
 ///
 /// # Safety
-/// `T` must be a C def struct of pidail-sys for which all-zero bytes are a
-/// valid value (integers, floats, `bool`s, raw pointers and optional function
-/// pointers only), and `init` its def_init function.
-pub(crate) unsafe fn library_defaults<T>(init: unsafe extern "C" fn(*mut T, usize) -> i32) -> Result<T> {
-    let mut def = MaybeUninit::<T>::zeroed();
-    check(init(def.as_mut_ptr(), size_of::<T>()))?;
-    Ok(def.assume_init())
+/// `init` must be the def_init function of the def struct `T`.
+pub(crate) unsafe fn library_defaults<T: Default>(init: unsafe extern "C" fn(*mut T, usize) -> i32) -> Result<T> {
+    // pidail-sys's Default is all zeroes, which def_init overwrites.
+    let mut def = T::default();
+    check(init(&mut def, size_of::<T>()))?;
+    Ok(def)
 }
+
+/// The fields an option struct shares with its C def (same name, same
+/// type), listed once: `from_def` builds the option struct from a def, those
+/// fields copied and the others given as `|d| { field: expression, ... }`;
+/// `copy_shared` writes those fields into a def.
+macro_rules! shared_fields {
+    (
+        $name:ident $(<$lt:lifetime>)?, $def:ty,
+        |$d:ident| { $($other:ident: $value:expr),* $(,)? },
+        [$($field:ident),* $(,)?]
+    ) => {
+        impl$(<$lt>)? $name$(<$lt>)? {
+            fn from_def($d: &$def) -> Self {
+                $name { $($field: $d.$field,)* $($other: $value,)* }
+            }
+
+            fn copy_shared(&self, def: &mut $def) {
+                $(def.$field = self.$field;)*
+            }
+        }
+    };
+}
+pub(crate) use shared_fields;
 
 /// `Default` for an option struct: its `try_default`, or a panic with the
 /// library's message (which happens only with a library older than the

@@ -1,7 +1,7 @@
 //! Demonstrators: built-in experts, noise, and collecting demonstrations.
 
 use crate::dataset::Dataset;
-use crate::defs::{default_from_library, library_defaults};
+use crate::defs::{default_from_library, library_defaults, shared_fields};
 use crate::env::Env;
 use crate::error::Result;
 use crate::handle::out_handle;
@@ -57,44 +57,35 @@ pub struct Noise {
     pub region_episodes: i32,
 }
 
+shared_fields!(Noise, sys::pidail_noise_def,
+    |d| {
+        kind: match d.kind {
+            sys::PIDAIL_NOISE_EPSILON => NoiseKind::Epsilon,
+            sys::PIDAIL_NOISE_GAUSSIAN => NoiseKind::Gaussian,
+            sys::PIDAIL_NOISE_INDECISIVE => NoiseKind::Indecisive,
+            _ => NoiseKind::None,
+        },
+    },
+    [epsilon, sigma, region_fraction, regions, seed, deviation_norm, region_episodes]
+);
+
 impl Noise {
     /// The library's defaults, or its error if it refuses this crate's struct.
     pub fn try_default() -> Result<Noise> {
-        // SAFETY: a plain C def struct and its def_init.
-        let d = unsafe { library_defaults(sys::pidail_noise_def_init) }?;
-        Ok(Noise {
-            kind: match d.kind {
-                sys::PIDAIL_NOISE_EPSILON => NoiseKind::Epsilon,
-                sys::PIDAIL_NOISE_GAUSSIAN => NoiseKind::Gaussian,
-                sys::PIDAIL_NOISE_INDECISIVE => NoiseKind::Indecisive,
-                _ => NoiseKind::None,
-            },
-            epsilon: d.epsilon,
-            sigma: d.sigma,
-            region_fraction: d.region_fraction,
-            regions: d.regions,
-            seed: d.seed,
-            deviation_norm: d.deviation_norm,
-            region_episodes: d.region_episodes,
-        })
+        // SAFETY: the def and its own def_init.
+        Ok(Noise::from_def(&unsafe { library_defaults(sys::pidail_noise_def_init) }?))
     }
 
     fn to_def(&self) -> Result<sys::pidail_noise_def> {
-        // SAFETY: a plain C def struct and its def_init.
+        // SAFETY: the def and its own def_init.
         let mut d = unsafe { library_defaults(sys::pidail_noise_def_init) }?;
+        self.copy_shared(&mut d);
         d.kind = match self.kind {
             NoiseKind::None => sys::PIDAIL_NOISE_NONE,
             NoiseKind::Epsilon => sys::PIDAIL_NOISE_EPSILON,
             NoiseKind::Gaussian => sys::PIDAIL_NOISE_GAUSSIAN,
             NoiseKind::Indecisive => sys::PIDAIL_NOISE_INDECISIVE,
         };
-        d.epsilon = self.epsilon;
-        d.sigma = self.sigma;
-        d.region_fraction = self.region_fraction;
-        d.regions = self.regions;
-        d.seed = self.seed;
-        d.deviation_norm = self.deviation_norm;
-        d.region_episodes = self.region_episodes;
         Ok(d)
     }
 }

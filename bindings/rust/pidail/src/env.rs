@@ -31,12 +31,7 @@ impl StepResult {
     }
 
     pub(crate) fn raw_out() -> sys::pidail_step_result {
-        sys::pidail_step_result {
-            struct_size: size_of::<sys::pidail_step_result>() as u32,
-            reward: 0.0,
-            terminated: false,
-            truncated: false,
-        }
+        sys::pidail_step_result { struct_size: size_of::<sys::pidail_step_result>() as u32, ..Default::default() }
     }
 }
 

@@ -2,7 +2,7 @@
 
 use crate::cluster::{Agglomerative, KMeans};
 use crate::dataset::Dataset;
-use crate::defs::{default_from_library, library_defaults};
+use crate::defs::{default_from_library, library_defaults, shared_fields};
 use crate::error::{check, Result};
 use crate::handle::{borrowed_slice, out_handle, to_usize};
 use crate::progress::ProgressFn;
@@ -72,38 +72,30 @@ pub struct Prune<'a> {
     pub progress: ProgressFn<'a>,
 }
 
+shared_fields!(Prune<'a>, sys::pidail_prune_def,
+    |d| {
+        method: match d.method {
+            sys::PIDAIL_PRUNE_OUTCOME_DISPERSION => PruneMethod::OutcomeDispersion,
+            sys::PIDAIL_PRUNE_ACTION_VALUE => PruneMethod::ActionValue,
+            sys::PIDAIL_PRUNE_ACTION_FREQUENCY => PruneMethod::ActionFrequency,
+            _ => PruneMethod::GroupDispersion,
+        },
+        measure: if d.measure == sys::PIDAIL_DISPERSION_ENTROPY { Dispersion::Entropy } else { Dispersion::Variance },
+        value_source: if d.value_source == sys::PIDAIL_VALUE_FITTED_Q {
+            ValueSource::FittedQ
+        } else {
+            ValueSource::Returns
+        },
+        progress: ProgressFn::none(),
+    },
+    [percentile, horizon, min_group_size, gamma, threads, gate_percentile, seed, fitted_q_steps]
+);
+
 impl<'a> Prune<'a> {
     /// The library's defaults, or its error if it refuses this crate's struct.
     pub fn try_default() -> Result<Prune<'a>> {
-        // SAFETY: a plain C def struct and its def_init.
-        let d = unsafe { library_defaults(sys::pidail_prune_def_init) }?;
-        Ok(Prune {
-            method: match d.method {
-                sys::PIDAIL_PRUNE_OUTCOME_DISPERSION => PruneMethod::OutcomeDispersion,
-                sys::PIDAIL_PRUNE_ACTION_VALUE => PruneMethod::ActionValue,
-                sys::PIDAIL_PRUNE_ACTION_FREQUENCY => PruneMethod::ActionFrequency,
-                _ => PruneMethod::GroupDispersion,
-            },
-            measure: if d.measure == sys::PIDAIL_DISPERSION_ENTROPY {
-                Dispersion::Entropy
-            } else {
-                Dispersion::Variance
-            },
-            percentile: d.percentile,
-            horizon: d.horizon,
-            min_group_size: d.min_group_size,
-            value_source: if d.value_source == sys::PIDAIL_VALUE_FITTED_Q {
-                ValueSource::FittedQ
-            } else {
-                ValueSource::Returns
-            },
-            gamma: d.gamma,
-            threads: d.threads,
-            gate_percentile: d.gate_percentile,
-            seed: d.seed,
-            fitted_q_steps: d.fitted_q_steps,
-            progress: ProgressFn::none(),
-        })
+        // SAFETY: the def and its own def_init.
+        Ok(Prune::from_def(&unsafe { library_defaults(sys::pidail_prune_def_init) }?))
     }
 
     /// Set the progress closure.
@@ -113,8 +105,9 @@ impl<'a> Prune<'a> {
     }
 
     fn to_def(&self) -> Result<sys::pidail_prune_def> {
-        // SAFETY: a plain C def struct and its def_init.
+        // SAFETY: the def and its own def_init.
         let mut d = unsafe { library_defaults(sys::pidail_prune_def_init) }?;
+        self.copy_shared(&mut d);
         d.method = match self.method {
             PruneMethod::GroupDispersion => sys::PIDAIL_PRUNE_GROUP_DISPERSION,
             PruneMethod::OutcomeDispersion => sys::PIDAIL_PRUNE_OUTCOME_DISPERSION,
@@ -125,18 +118,10 @@ impl<'a> Prune<'a> {
             Dispersion::Variance => sys::PIDAIL_DISPERSION_VARIANCE,
             Dispersion::Entropy => sys::PIDAIL_DISPERSION_ENTROPY,
         };
-        d.percentile = self.percentile;
-        d.horizon = self.horizon;
-        d.min_group_size = self.min_group_size;
         d.value_source = match self.value_source {
             ValueSource::Returns => sys::PIDAIL_VALUE_RETURNS,
             ValueSource::FittedQ => sys::PIDAIL_VALUE_FITTED_Q,
         };
-        d.gamma = self.gamma;
-        d.threads = self.threads;
-        d.gate_percentile = self.gate_percentile;
-        d.seed = self.seed;
-        d.fitted_q_steps = self.fitted_q_steps;
         Ok(d)
     }
 }
@@ -351,15 +336,8 @@ impl PruneReport {
     /// Group `g`'s line, `0 <= g < group_count()`.
     pub fn group(&self, g: usize) -> Result<PruneGroup> {
         let g = i32::try_from(g).unwrap_or(i32::MAX);
-        let mut raw = sys::pidail_prune_group {
-            struct_size: size_of::<sys::pidail_prune_group>() as u32,
-            size: 0,
-            kept: 0,
-            score: 0.0,
-            pruned: false,
-            decision: 0,
-            cut: 0.0,
-        };
+        let mut raw =
+            sys::pidail_prune_group { struct_size: size_of::<sys::pidail_prune_group>() as u32, ..Default::default() };
         // SAFETY: raw has its struct_size set.
         check(unsafe { sys::pidail_prune_report_group(self.as_ptr(), g, &mut raw) })?;
         Ok(PruneGroup {
@@ -388,13 +366,7 @@ impl PruneReport {
     pub fn quality(&self, ds: &Dataset) -> Result<PruneQuality> {
         let mut raw = sys::pidail_prune_quality {
             struct_size: size_of::<sys::pidail_prune_quality>() as u32,
-            true_pos: 0,
-            false_pos: 0,
-            true_neg: 0,
-            false_neg: 0,
-            precision: 0.0,
-            recall: 0.0,
-            f1: 0.0,
+            ..Default::default()
         };
         // SAFETY: raw has its struct_size set.
         check(unsafe { sys::pidail_prune_report_quality(self.as_ptr(), ds.as_ptr(), &mut raw) })?;

@@ -72,14 +72,7 @@ impl Space {
 
     /// An empty struct for the library to fill, with its struct_size set.
     pub(crate) fn raw_out() -> sys::pidail_space {
-        sys::pidail_space {
-            struct_size: size_of::<sys::pidail_space>() as u32,
-            kind: 0,
-            n: 0,
-            dim: 0,
-            low: std::ptr::null(),
-            high: std::ptr::null(),
-        }
+        sys::pidail_space { struct_size: size_of::<sys::pidail_space>() as u32, ..Default::default() }
     }
 
     /// This space for the library; the pointers borrow `self`.

@@ -2,7 +2,7 @@
 
 use super::{trained, Evaluation, Network};
 use crate::dataset::Dataset;
-use crate::defs::{default_from_library, library_defaults};
+use crate::defs::{default_from_library, library_defaults, shared_fields};
 use crate::error::Result;
 use crate::policy::Policy;
 use crate::progress::ProgressFn;
@@ -36,24 +36,16 @@ pub struct Bc<'a> {
     pub max_grad_norm: f64,
 }
 
+shared_fields!(Bc<'a>, sys::pidail_bc_def,
+    |d| { network: Network::from_raw(&d.network), eval: None, progress: ProgressFn::none() },
+    [epochs, batch_size, learning_rate, ent_weight, l2_weight, normalize_observations, seed, max_grad_norm]
+);
+
 impl<'a> Bc<'a> {
     /// The library's defaults, or its error if it refuses this crate's struct.
     pub fn try_default() -> Result<Bc<'a>> {
-        // SAFETY: a plain C def struct and its def_init.
-        let d = unsafe { library_defaults(sys::pidail_bc_def_init) }?;
-        Ok(Bc {
-            network: Network::from_raw(&d.network),
-            epochs: d.epochs,
-            batch_size: d.batch_size,
-            learning_rate: d.learning_rate,
-            ent_weight: d.ent_weight,
-            l2_weight: d.l2_weight,
-            normalize_observations: d.normalize_observations,
-            seed: d.seed,
-            eval: None,
-            progress: ProgressFn::none(),
-            max_grad_norm: d.max_grad_norm,
-        })
+        // SAFETY: the def and its own def_init.
+        Ok(Bc::from_def(&unsafe { library_defaults(sys::pidail_bc_def_init) }?))
     }
 
     /// Set the progress closure.
@@ -63,18 +55,11 @@ impl<'a> Bc<'a> {
     }
 
     fn to_def(&self) -> Result<sys::pidail_bc_def> {
-        // SAFETY: a plain C def struct and its def_init.
+        // SAFETY: the def and its own def_init.
         let mut d = unsafe { library_defaults(sys::pidail_bc_def_init) }?;
+        self.copy_shared(&mut d);
         d.network = self.network.to_raw()?;
-        d.epochs = self.epochs;
-        d.batch_size = self.batch_size;
-        d.learning_rate = self.learning_rate;
-        d.ent_weight = self.ent_weight;
-        d.l2_weight = self.l2_weight;
-        d.normalize_observations = self.normalize_observations;
-        d.seed = self.seed;
         d.eval = Evaluation::raw(&self.eval, d.eval);
-        d.max_grad_norm = self.max_grad_norm;
         Ok(d)
     }
 }

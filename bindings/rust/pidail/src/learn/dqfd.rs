@@ -2,7 +2,7 @@
 
 use super::{trained, Evaluation, Network};
 use crate::dataset::Dataset;
-use crate::defs::{default_from_library, library_defaults};
+use crate::defs::{default_from_library, library_defaults, shared_fields};
 use crate::env::{Env, VecEnv};
 use crate::error::Result;
 use crate::policy::Policy;
@@ -70,40 +70,20 @@ pub struct Dqfd<'a> {
     pub max_grad_norm: f64,
 }
 
+shared_fields!(Dqfd<'a>, sys::pidail_dqfd_def,
+    |d| { network: Network::from_raw(&d.network), eval: None, progress: ProgressFn::none() },
+    [
+        dueling, total_steps, pretrain_steps, batch_size, learning_rate, gamma, n_step, margin, lambda_n, lambda_e,
+        lambda_l2, target_update, target_tau, buffer_size, per_alpha, per_beta0, per_eps, demo_bonus, epsilon_start,
+        epsilon_end, epsilon_decay_steps, train_every, seed, max_grad_norm,
+    ]
+);
+
 impl<'a> Dqfd<'a> {
     /// The library's defaults, or its error if it refuses this crate's struct.
     pub fn try_default() -> Result<Dqfd<'a>> {
-        // SAFETY: a plain C def struct and its def_init.
-        let d = unsafe { library_defaults(sys::pidail_dqfd_def_init) }?;
-        Ok(Dqfd {
-            network: Network::from_raw(&d.network),
-            dueling: d.dueling,
-            total_steps: d.total_steps,
-            pretrain_steps: d.pretrain_steps,
-            batch_size: d.batch_size,
-            learning_rate: d.learning_rate,
-            gamma: d.gamma,
-            n_step: d.n_step,
-            margin: d.margin,
-            lambda_n: d.lambda_n,
-            lambda_e: d.lambda_e,
-            lambda_l2: d.lambda_l2,
-            target_update: d.target_update,
-            target_tau: d.target_tau,
-            buffer_size: d.buffer_size,
-            per_alpha: d.per_alpha,
-            per_beta0: d.per_beta0,
-            per_eps: d.per_eps,
-            demo_bonus: d.demo_bonus,
-            epsilon_start: d.epsilon_start,
-            epsilon_end: d.epsilon_end,
-            epsilon_decay_steps: d.epsilon_decay_steps,
-            train_every: d.train_every,
-            seed: d.seed,
-            eval: None,
-            progress: ProgressFn::none(),
-            max_grad_norm: d.max_grad_norm,
-        })
+        // SAFETY: the def and its own def_init.
+        Ok(Dqfd::from_def(&unsafe { library_defaults(sys::pidail_dqfd_def_init) }?))
     }
 
     /// Set the progress closure.
@@ -113,34 +93,11 @@ impl<'a> Dqfd<'a> {
     }
 
     fn to_def(&self) -> Result<sys::pidail_dqfd_def> {
-        // SAFETY: a plain C def struct and its def_init.
+        // SAFETY: the def and its own def_init.
         let mut d = unsafe { library_defaults(sys::pidail_dqfd_def_init) }?;
+        self.copy_shared(&mut d);
         d.network = self.network.to_raw()?;
-        d.dueling = self.dueling;
-        d.total_steps = self.total_steps;
-        d.pretrain_steps = self.pretrain_steps;
-        d.batch_size = self.batch_size;
-        d.learning_rate = self.learning_rate;
-        d.gamma = self.gamma;
-        d.n_step = self.n_step;
-        d.margin = self.margin;
-        d.lambda_n = self.lambda_n;
-        d.lambda_e = self.lambda_e;
-        d.lambda_l2 = self.lambda_l2;
-        d.target_update = self.target_update;
-        d.target_tau = self.target_tau;
-        d.buffer_size = self.buffer_size;
-        d.per_alpha = self.per_alpha;
-        d.per_beta0 = self.per_beta0;
-        d.per_eps = self.per_eps;
-        d.demo_bonus = self.demo_bonus;
-        d.epsilon_start = self.epsilon_start;
-        d.epsilon_end = self.epsilon_end;
-        d.epsilon_decay_steps = self.epsilon_decay_steps;
-        d.train_every = self.train_every;
-        d.seed = self.seed;
         d.eval = Evaluation::raw(&self.eval, d.eval);
-        d.max_grad_norm = self.max_grad_norm;
         Ok(d)
     }
 

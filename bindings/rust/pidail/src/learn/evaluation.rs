@@ -52,14 +52,8 @@ pub struct EvalResult {
 /// Play `episodes` episodes of `policy` in `env`, episode i from
 /// `reset(seed + i)`, acting deterministically.
 pub fn evaluate(policy: &Policy, env: &mut Env, episodes: i32, seed: u64) -> Result<EvalResult> {
-    let mut raw = sys::pidail_eval_result {
-        struct_size: size_of::<sys::pidail_eval_result>() as u32,
-        episodes: 0,
-        mean_return: 0.0,
-        std_return: 0.0,
-        stderr_return: 0.0,
-        mean_length: 0.0,
-    };
+    let mut raw =
+        sys::pidail_eval_result { struct_size: size_of::<sys::pidail_eval_result>() as u32, ..Default::default() };
     // SAFETY: valid handles; raw has its struct_size set.
     check(unsafe { sys::pidail_evaluate(policy.as_ptr(), env.as_ptr(), episodes, seed, &mut raw) })?;
     Ok(EvalResult {

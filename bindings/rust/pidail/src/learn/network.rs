@@ -31,7 +31,7 @@ impl Network {
     }
 
     pub(crate) fn to_raw(&self) -> Result<sys::pidail_network_def> {
-        let mut raw = sys::pidail_network_def { n_hidden: 0, hidden: [0; 8], activation: 0 };
+        let mut raw = sys::pidail_network_def::default();
         if self.hidden.len() > raw.hidden.len() {
             return Err(invalid(format!(
                 "network.hidden has {} layers; at most {}",

@@ -2,7 +2,7 @@
 
 use super::{trained, Evaluation, Network};
 use crate::dataset::Dataset;
-use crate::defs::{default_from_library, library_defaults};
+use crate::defs::{default_from_library, library_defaults, shared_fields};
 use crate::env::{Env, VecEnv};
 use crate::error::Result;
 use crate::policy::Policy;
@@ -42,27 +42,19 @@ pub struct Sqil<'a> {
     pub max_grad_norm: f64,
 }
 
+shared_fields!(Sqil<'a>, sys::pidail_sqil_def,
+    |d| { network: Network::from_raw(&d.network), eval: None, progress: ProgressFn::none() },
+    [
+        total_steps, batch_size, learning_rate, gamma, temperature, target_update, target_tau, buffer_size,
+        train_every, seed, max_grad_norm,
+    ]
+);
+
 impl<'a> Sqil<'a> {
     /// The library's defaults, or its error if it refuses this crate's struct.
     pub fn try_default() -> Result<Sqil<'a>> {
-        // SAFETY: a plain C def struct and its def_init.
-        let d = unsafe { library_defaults(sys::pidail_sqil_def_init) }?;
-        Ok(Sqil {
-            network: Network::from_raw(&d.network),
-            total_steps: d.total_steps,
-            batch_size: d.batch_size,
-            learning_rate: d.learning_rate,
-            gamma: d.gamma,
-            temperature: d.temperature,
-            target_update: d.target_update,
-            target_tau: d.target_tau,
-            buffer_size: d.buffer_size,
-            train_every: d.train_every,
-            seed: d.seed,
-            eval: None,
-            progress: ProgressFn::none(),
-            max_grad_norm: d.max_grad_norm,
-        })
+        // SAFETY: the def and its own def_init.
+        Ok(Sqil::from_def(&unsafe { library_defaults(sys::pidail_sqil_def_init) }?))
     }
 
     /// Set the progress closure.
@@ -72,21 +64,11 @@ impl<'a> Sqil<'a> {
     }
 
     fn to_def(&self) -> Result<sys::pidail_sqil_def> {
-        // SAFETY: a plain C def struct and its def_init.
+        // SAFETY: the def and its own def_init.
         let mut d = unsafe { library_defaults(sys::pidail_sqil_def_init) }?;
+        self.copy_shared(&mut d);
         d.network = self.network.to_raw()?;
-        d.total_steps = self.total_steps;
-        d.batch_size = self.batch_size;
-        d.learning_rate = self.learning_rate;
-        d.gamma = self.gamma;
-        d.temperature = self.temperature;
-        d.target_update = self.target_update;
-        d.target_tau = self.target_tau;
-        d.buffer_size = self.buffer_size;
-        d.train_every = self.train_every;
-        d.seed = self.seed;
         d.eval = Evaluation::raw(&self.eval, d.eval);
-        d.max_grad_norm = self.max_grad_norm;
         Ok(d)
     }
 

@@ -3,7 +3,7 @@
 use super::trained;
 use crate::cluster::Clustering;
 use crate::dataset::Dataset;
-use crate::defs::{default_from_library, library_defaults};
+use crate::defs::{default_from_library, library_defaults, shared_fields};
 use crate::env::Env;
 use crate::error::Result;
 use crate::policy::Policy;
@@ -30,20 +30,16 @@ pub struct Tabular<'a> {
     pub progress: ProgressFn<'a>,
 }
 
+shared_fields!(Tabular<'a>, sys::pidail_tabular_def,
+    |d| { progress: ProgressFn::none() },
+    [grid_bins, learning_rate, gamma, epsilon, q_steps, seed]
+);
+
 impl<'a> Tabular<'a> {
     /// The library's defaults, or its error if it refuses this crate's struct.
     pub fn try_default() -> Result<Tabular<'a>> {
-        // SAFETY: a plain C def struct and its def_init.
-        let d = unsafe { library_defaults(sys::pidail_tabular_def_init) }?;
-        Ok(Tabular {
-            grid_bins: d.grid_bins,
-            learning_rate: d.learning_rate,
-            gamma: d.gamma,
-            epsilon: d.epsilon,
-            q_steps: d.q_steps,
-            seed: d.seed,
-            progress: ProgressFn::none(),
-        })
+        // SAFETY: the def and its own def_init.
+        Ok(Tabular::from_def(&unsafe { library_defaults(sys::pidail_tabular_def_init) }?))
     }
 
     /// Set the progress closure.
@@ -53,14 +49,9 @@ impl<'a> Tabular<'a> {
     }
 
     fn to_def(&self) -> Result<sys::pidail_tabular_def> {
-        // SAFETY: a plain C def struct and its def_init.
+        // SAFETY: the def and its own def_init.
         let mut d = unsafe { library_defaults(sys::pidail_tabular_def_init) }?;
-        d.grid_bins = self.grid_bins;
-        d.learning_rate = self.learning_rate;
-        d.gamma = self.gamma;
-        d.epsilon = self.epsilon;
-        d.q_steps = self.q_steps;
-        d.seed = self.seed;
+        self.copy_shared(&mut d);
         Ok(d)
     }
 }
