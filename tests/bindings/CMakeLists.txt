@@ -23,6 +23,12 @@ function(pidail_skipped_test name why)
 endfunction()
 
 if(PIDAIL_PYTHON)
+  # The raw layers (cffi declarations, pidail-sys, the Julia mirrors and
+  # ccalls, struct_layout.c) are generated from the headers; a header change
+  # without rerunning bindings/generate/generate.py fails here, naming the files.
+  add_test(NAME bindings.generated_fresh
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1
+            ${PIDAIL_PYTHON} ${_bindings}/generate/generate.py --check)
   add_test(NAME bindings.struct_layout_covers_headers
     COMMAND ${PIDAIL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_struct_layout.py --layout $<TARGET_FILE:struct_layout>)
 
