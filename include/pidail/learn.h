@@ -54,20 +54,20 @@ typedef struct pidail_optimizer_def {
 
 /** Options of pidail_bc_train(); fill with pidail_bc_def_init(). Defaults are imitation's. */
 typedef struct pidail_bc_def {
-    uint32_t struct_size;        /**< set by pidail_bc_def_init() */
-    pidail_network_def network;  /**< default 2 x 32 tanh (FeedForward32Policy) */
-    int32_t epochs;              /**< passes over the demonstrations, >= 1; default 10 */
-    int32_t batch_size;          /**< >= 1; default 32 */
+    uint32_t struct_size;           /**< set by pidail_bc_def_init() */
+    pidail_network_def network;     /**< default 2 x 32 tanh (FeedForward32Policy) */
+    int32_t epochs;                 /**< passes over the demonstrations, >= 1; default 10 */
+    int32_t batch_size;             /**< >= 1; default 32 */
     pidail_optimizer_def optimizer; /**< Adam: default step 1e-3, no gradient clipping */
-    double ent_weight;           /**< weight of the entropy bonus, >= 0; default 1e-3 */
-    double l2_weight;            /**< weight of ||theta||^2 / 2, >= 0; default 0 */
-    bool normalize_observations; /**< standardise inputs with the demonstrations' mean and std
-                                      (stored with the policy); default true */
-    uint64_t seed;               /**< initial weights and batch order; default 0 */
-    pidail_eval_def eval;        /**< default: none */
-    pidail_progress_fn progress; /**< optional; stage "bc", done = epochs, metrics "loss" and, when
-                                      evaluating, "eval_return" */
-    void* user_data;             /**< passed to progress */
+    double ent_weight;              /**< weight of the entropy bonus, >= 0; default 1e-3 */
+    double l2_weight;               /**< weight of ||theta||^2 / 2, >= 0; default 0 */
+    bool normalize_observations;    /**< standardise inputs with the demonstrations' mean and std
+                                         (stored with the policy); default true */
+    uint64_t seed;                  /**< initial weights and batch order; default 0 */
+    pidail_eval_def eval;           /**< default: none */
+    pidail_progress_fn progress;    /**< optional; stage "bc", done = epochs, metrics "loss" and, when
+                                         evaluating, "eval_return" */
+    void* user_data;                /**< passed to progress */
 } pidail_bc_def;
 
 /** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
@@ -174,25 +174,25 @@ typedef struct pidail_off_policy_def {
  * CartPole and LunarLander (2 x 256 ReLU).
  */
 typedef struct pidail_dqfd_def {
-    uint32_t struct_size;            /**< set by pidail_dqfd_def_init() */
+    uint32_t struct_size;             /**< set by pidail_dqfd_def_init() */
     pidail_off_policy_def off_policy; /**< defaults: 2 x 256 ReLU; Adam 5e-4, gradients clipped to 10;
                                           buffer 100,000, batch 64; target copied every 500 steps;
                                           100,000 environment steps, one gradient step each; gamma
                                           0.99; seed 0; no evaluation; stage "dqfd" */
-    bool dueling;                    /**< a dueling head, Q = V + A - mean(A); default true */
-    int64_t pretrain_steps;          /**< gradient steps on the demonstrations alone first, >= 0; default 10,000 */
-    int32_t n_step;                  /**< n of the n-step return, 1 .. 1000; default 10 */
-    double margin;                   /**< large-margin loss's margin, >= 0; default 0.8 */
-    double lambda_n;                 /**< weight of the n-step loss, >= 0; default 1 */
-    double lambda_e;                 /**< weight of the large-margin loss, >= 0; default 1 */
-    double lambda_l2;                /**< L2 on the weights (Adam's weight decay), 0 .. 1; default 1e-5 */
-    double per_alpha;                /**< priority exponent, 0 .. 1 (0: uniform replay); default 0.4 */
-    double per_beta0;                /**< importance-weight exponent at the start, annealed to 1; default 0.6 */
-    double per_eps;                  /**< priority floor, > 0; default 1e-3 */
-    double demo_bonus;               /**< priority bonus of demonstrations, >= 0; default 1 */
-    double epsilon_start;            /**< epsilon-greedy exploration at the first step, 0 .. 1; default 0.1 */
-    double epsilon_end;              /**< ... and after epsilon_decay_steps (linear); default 0.01 */
-    int64_t epsilon_decay_steps;     /**< >= 0; default 10,000 */
+    bool dueling;                     /**< a dueling head, Q = V + A - mean(A); default true */
+    int64_t pretrain_steps;           /**< gradient steps on the demonstrations alone first, >= 0; default 10,000 */
+    int32_t n_step;                   /**< n of the n-step return, 1 .. 1000; default 10 */
+    double margin;                    /**< large-margin loss's margin, >= 0; default 0.8 */
+    double lambda_n;                  /**< weight of the n-step loss, >= 0; default 1 */
+    double lambda_e;                  /**< weight of the large-margin loss, >= 0; default 1 */
+    double lambda_l2;                 /**< L2 on the weights (Adam's weight decay), 0 .. 1; default 1e-5 */
+    double per_alpha;                 /**< priority exponent, 0 .. 1 (0: uniform replay); default 0.4 */
+    double per_beta0;                 /**< importance-weight exponent at the start, annealed to 1; default 0.6 */
+    double per_eps;                   /**< priority floor, > 0; default 1e-3 */
+    double demo_bonus;                /**< priority bonus of demonstrations, >= 0; default 1 */
+    double epsilon_start;             /**< epsilon-greedy exploration at the first step, 0 .. 1; default 0.1 */
+    double epsilon_end;               /**< ... and after epsilon_decay_steps (linear); default 0.01 */
+    int64_t epsilon_decay_steps;      /**< >= 0; default 10,000 */
 } pidail_dqfd_def;
 
 /** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
@@ -224,11 +224,11 @@ PIDAIL_API pidail_status pidail_dqfd_train(pidail_env* env, const pidail_dataset
 
 /** Options of pidail_sqil_train(); fill with pidail_sqil_def_init(). */
 typedef struct pidail_sqil_def {
-    uint32_t struct_size;            /**< set by pidail_sqil_def_init() */
+    uint32_t struct_size;             /**< set by pidail_sqil_def_init() */
     pidail_off_policy_def off_policy; /**< defaults as DQfD's (the batch is half demonstrations, half
                                           agent transitions); stage "sqil" */
-    double temperature;              /**< alpha of the soft value alpha log sum exp(Q / alpha) and of the
-                                          Boltzmann exploration, > 0; default 1 */
+    double temperature;               /**< alpha of the soft value alpha log sum exp(Q / alpha) and of the
+                                           Boltzmann exploration, > 0; default 1 */
 } pidail_sqil_def;
 
 /** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */

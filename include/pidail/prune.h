@@ -67,9 +67,9 @@ typedef enum pidail_threshold {
  * | value_source, gamma       | -           | -             | yes                   | -                |
  * | seed, fitted_q_steps      | -           | -             | fitted Q only         | -                |
  *
- * Every pruner reads min_group_size, threads and progress. Discrete action value keeps each group's best action and reads no share.
- * Every field is checked whichever pruner runs, so a bad value never waits
- * for the day another pruner reads it.
+ * Every pruner reads min_group_size, threads and progress. Discrete action value keeps each group's best action and
+ * reads no share. Every field is checked whichever pruner runs, so a bad value never waits for the day another pruner
+ * reads it.
  */
 typedef struct pidail_prune_def {
     uint32_t struct_size;             /**< set by pidail_prune_def_init() */

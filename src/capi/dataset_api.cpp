@@ -50,7 +50,6 @@ LoadOptions to_options(const pidail_dataset_load_def& d) {
     return o;
 }
 
-
 }  // namespace
 }  // namespace pidail::capi
 

@@ -139,7 +139,8 @@ PIDAIL_API pidail_status pidail_env_create_custom(const pidail_env_callbacks* ca
     return guarded(__func__, [&] {
         require_non_null(callbacks, "callbacks");
         require_non_null(out, "out");
-        const pidail_env_callbacks table = pidail::capi::read_caller_struct(callbacks, "callbacks", "pidail_env_callbacks");
+        const pidail_env_callbacks table =
+            pidail::capi::read_caller_struct(callbacks, "callbacks", "pidail_env_callbacks");
         // The handle first: once the CallbackEnv exists, freeing it calls
         // the host's destroy, which a failed call must not do.
         auto handle = std::make_unique<pidail_env>(nullptr);

@@ -125,8 +125,7 @@ namespace {
 
 // The network fields of a def, checked; `path` names the network field
 // ("def->network", "def->off_policy.network").
-void read_network(const pidail_network_def& n, const char* path, std::vector<int32_t>* hidden,
-                  Activation* activation) {
+void read_network(const pidail_network_def& n, const char* path, std::vector<int32_t>* hidden, Activation* activation) {
     if (n.n_hidden < 1 || n.n_hidden > 8) {
         fail(ErrorKind::invalid_argument, path, ".n_hidden is ", n.n_hidden, "; expected 1 .. 8");
     }

@@ -120,7 +120,8 @@ PIDAIL_API pidail_status pidail_policy_create_custom(const pidail_policy_callbac
     return guarded(__func__, [&] {
         require_non_null(callbacks, "callbacks");
         require_non_null(out, "out");
-        const pidail_policy_callbacks table = pidail::capi::read_caller_struct(callbacks, "callbacks", "pidail_policy_callbacks");
+        const pidail_policy_callbacks table =
+            pidail::capi::read_caller_struct(callbacks, "callbacks", "pidail_policy_callbacks");
         // The handle first: once the CallbackPolicy exists, freeing it calls
         // the host's destroy, which a failed call must not do.
         auto handle = std::make_unique<pidail_policy>(nullptr);

@@ -87,9 +87,7 @@ public:
     const DatasetColumns& columns() const { return columns_; }
     // The observations s_t as a size() x obs_dim row-major view, borrowed
     // until the dataset changes.
-    StridedPoints observations() const {
-        return StridedPoints::row_major(columns_.obs.data(), size(), shape_.obs_dim);
-    }
+    StridedPoints observations() const { return StridedPoints::row_major(columns_.obs.data(), size(), shape_.obs_dim); }
     int64_t size() const { return static_cast<int64_t>(columns_.rewards.size()); }
     int64_t episode_count() const { return episode_count_; }
     bool has_deviated() const { return has_deviated_; }

@@ -35,7 +35,6 @@ struct Regions {
 Regions build_regions(Env& env, const Policy& demonstrator, const NoiseOptions& noise) {
     // The clean demonstrator's own states, from episodes of their own.
     const Dataset sample = collect(env, demonstrator, NoiseOptions{}, noise.region_episodes, noise.seed, 0);
-    const int32_t d = env.obs_dim();
     const StridedPoints states = sample.observations();
     KMeansOptions km;
     km.k = static_cast<int32_t>(std::min<int64_t>(noise.regions, sample.size()));

@@ -17,7 +17,8 @@ namespace pidail {
 namespace {
 
 void check_percent(double value, const char* name, const char* field) {
-    if (!(value >= 0.0 && value <= 100.0)) fail(ErrorKind::invalid_argument, name, ".", field, " is ", value, "; expected 0 .. 100");
+    if (!(value >= 0.0 && value <= 100.0))
+        fail(ErrorKind::invalid_argument, name, ".", field, " is ", value, "; expected 0 .. 100");
 }
 
 }  // namespace

@@ -609,7 +609,7 @@ static void test_def_init(void) {
 }
 
 static void expect_load_def_fails(const char* path, const pidail_dataset_load_def* def, pidail_status want,
-                                 const char* fragment) {
+                                  const char* fragment) {
     pidail_dataset* out = SENTINEL_DATASET;
     pidail_clear_error();
     CHECK_STATUS(pidail_dataset_load(path, def, &out), want);

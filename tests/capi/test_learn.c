@@ -48,7 +48,8 @@ static void test_clone_cartpole(void) {
     REQUIRE_STATUS(PIDAIL_BC_DEF_INIT(&def), PIDAIL_OK);
     CHECK(def.network.n_hidden == 2 && def.network.hidden[0] == 32 && def.network.hidden[1] == 32);
     CHECK(def.network.activation == PIDAIL_ACTIVATION_TANH);
-    CHECK(def.batch_size == 32 && def.optimizer.learning_rate == 1e-3 && def.ent_weight == 1e-3 && def.l2_weight == 0.0);
+    CHECK(def.batch_size == 32 && def.optimizer.learning_rate == 1e-3 && def.ent_weight == 1e-3 &&
+          def.l2_weight == 0.0);
     CHECK(def.epochs == 10 && def.normalize_observations && def.eval.env == NULL);
     def.epochs = 6;
     def.seed = 5;

@@ -154,13 +154,15 @@ TEST(ValueLearners, BadOptionsAndSpacesAreClearErrors) {
     const Dataset demos = collect(*t.env, *t.expert, NoiseOptions{}, 1, 0, 0);
     DqfdOptions o;
     o.batch_size = 1;
-    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.off_policy.replay.batch_size is 1", train_dqfd(*t.env, &demos, o));
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.off_policy.replay.batch_size is 1",
+                        train_dqfd(*t.env, &demos, o));
     o = DqfdOptions{};
     o.gamma = 1.5;
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.off_policy.gamma is 1.5", train_dqfd(*t.env, &demos, o));
     o = DqfdOptions{};
     o.target_tau = 0.0;
-    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.off_policy.target.tau is 0", train_dqfd(*t.env, &demos, o));
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.off_policy.target.tau is 0",
+                        train_dqfd(*t.env, &demos, o));
     o = DqfdOptions{};
     o.hidden = {};
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "0 hidden layers", train_dqfd(*t.env, &demos, o));
