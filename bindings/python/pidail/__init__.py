@@ -1,8 +1,9 @@
 """pidail: prune inconsistent demonstrations before imitation learning.
 
-Python bindings of libpidail's C API on ctypes and numpy. The shared library
-is found through ``PIDAIL_LIBRARY`` (its path), ``PIDAIL_LIB_DIR`` (its
-directory) or the system's loader search; see :mod:`pidail._lib`.
+Python bindings of libpidail's C API on cffi (ABI mode, over a cdef generated
+from the headers) and numpy. The shared library is found through
+``PIDAIL_LIBRARY`` (its path), ``PIDAIL_LIB_DIR`` (its directory) or the
+system's loader search; see :mod:`pidail._lib`.
 
 The pipeline::
 
@@ -15,26 +16,13 @@ The pipeline::
     policy = pidail.bc(kept)
     print(pidail.evaluate(policy, env, 50, seed=1000).mean_return)
 """
+from . import _cdef, _enums
+from ._cdata import string as _string
 from ._lib import ABI_VERSION
 from ._lib import lib as _clib
 from .cluster import Clustering, agglomerative, kmeans
 from .dataset import Dataset
 from .demo import Noise, collect
-from .enums import (
-    ActionKind,
-    Activation,
-    Dispersion,
-    FileFormat,
-    GroupDecision,
-    KMeansAlgorithm,
-    Linkage,
-    Metric,
-    NoiseKind,
-    PruneMethod,
-    SpaceKind,
-    Status,
-    ValueSource,
-)
 from .env import SEED_NONE, Env, VecEnv, make
 from .errors import (
     CancelledError,
@@ -59,13 +47,17 @@ from .progress import Progress
 from .pruning import PruneGroup, PruneQuality, PruneReport, prune, prune_with_agglomerative, prune_with_kmeans
 from .spaces import Box, Discrete
 
+# Every C enum as an IntEnum (Metric, Linkage, Status, ...; see _enums): an enum added to the
+# headers is exported here once the cdef is regenerated.
+globals().update(_enums.BY_PYTHON_NAME)
+
 #: The version of this package (the C API version it was written for).
-__version__ = "0.1.0"
+__version__ = _cdef.PIDAIL_VERSION_STRING
 
 
 def version():
     """The loaded library's version string, e.g. "0.1.0"."""
-    return _clib.pidail_version_string().decode()
+    return _string(_clib.pidail_version_string())
 
 
 def version_number():
@@ -87,51 +79,38 @@ def library_path():
 
 def status_string(status):
     """The library's short description of a status code, e.g. "invalid argument"."""
-    return _clib.pidail_status_string(int(status)).decode()
+    return _string(_clib.pidail_status_string(int(status)))
 
 
 __all__ = [
     "ABI_VERSION",
-    "ActionKind",
-    "Activation",
     "Box",
     "CancelledError",
     "Clustering",
     "Dataset",
     "DefError",
     "Discrete",
-    "Dispersion",
     "Env",
     "Error",
     "EvalResult",
-    "FileFormat",
     "FormatError",
-    "GroupDecision",
     "InputOutputError",
     "InternalError",
     "InvalidArgumentError",
-    "KMeansAlgorithm",
-    "Linkage",
-    "Metric",
     "MissingFileError",
     "NoMemoryError",
     "Noise",
-    "NoiseKind",
     "NotFoundError",
     "NumericError",
     "Policy",
     "Progress",
     "PruneGroup",
-    "PruneMethod",
     "PruneQuality",
     "PruneReport",
     "SEED_NONE",
     "ShapeError",
-    "SpaceKind",
     "StateError",
-    "Status",
     "UnsupportedError",
-    "ValueSource",
     "VecEnv",
     "__version__",
     "abi_version",
@@ -155,3 +134,4 @@ __all__ = [
     "version",
     "version_number",
 ]
+__all__ += sorted(_enums.BY_PYTHON_NAME)

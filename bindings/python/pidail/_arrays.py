@@ -1,45 +1,66 @@
 """numpy on both sides of the boundary: borrowed read-only views and caller arrays passed in.
 
-Borrowed views: a column a C handle owns becomes a numpy array on the same
-memory through a small owner object whose ``__array_interface__`` marks the
-memory read-only and which holds the handle, so the array (and every view of
-it) keeps the C memory alive whatever is freed first.
+Borrowed views: memory a C handle owns becomes a numpy array on the same bytes
+(``ffi.buffer`` + ``np.frombuffer``, through a read-only memoryview so that
+numpy refuses to make it writable). The buffer is taken over a cdata made by
+``ffi.gc`` whose destructor holds the handle: the array, and every view of it,
+keeps the C memory alive whatever is freed first, and the destructor lets go
+of the handle when the last of them is gone.
 
-Caller arrays: passed as they are when their dtype and layout already suit C,
-converted (one copy) otherwise.
+Caller arrays: passed as they are when their dtype and layout already suit C
+(``ffi.from_buffer``, no copy), converted (one copy) otherwise.
 """
 import numpy as np
 
-from ._structs import MatrixView
+from ._lib import ffi
 from .errors import InvalidArgumentError, ShapeError
+
+# The C element type of each numpy dtype the API exchanges (bool arrays travel as uint8 views).
+_C_TYPES = {
+    np.dtype(np.float32): "float",
+    np.dtype(np.float64): "double",
+    np.dtype(np.int32): "int32_t",
+    np.dtype(np.int64): "int64_t",
+    np.dtype(np.uint8): "uint8_t",
+}
 
 
 class Borrowed:
-    """Keeps a C handle alive for as long as numpy looks at memory it owns."""
+    """Holds a C handle while numpy looks at memory it owns; `tokens` sets of a handle count these."""
 
-    __slots__ = ("__array_interface__", "owner", "__weakref__")
+    __slots__ = ("owner", "__weakref__")
 
-    def __init__(self, owner, address, shape, dtype):
+    def __init__(self, owner):
         self.owner = owner
-        self.__array_interface__ = {
-            "version": 3,
-            "shape": tuple(shape),
-            "typestr": np.dtype(dtype).str,
-            "data": (address, True),  # True: read-only
-        }
+
+    def release(self, _pointer):
+        """ffi.gc's destructor: the last array over the memory is gone."""
+        self.owner = None
 
 
-def borrow(owner, address, shape, dtype, tokens=None):
-    """A read-only array over `address` that keeps `owner` alive; `tokens` (a WeakSet) learns of it."""
+def borrow(owner, pointer, shape, dtype, tokens=None):
+    """A read-only array over the cdata `pointer` that keeps `owner` alive; `tokens` (a WeakSet) learns of it."""
     shape = tuple(int(n) for n in shape)
-    if not address or any(n == 0 for n in shape):
+    dtype = np.dtype(dtype)
+    if not pointer or any(n == 0 for n in shape):
         empty = np.zeros(shape, dtype)
         empty.flags.writeable = False
         return empty
-    token = Borrowed(owner, address, shape, dtype)
+    token = Borrowed(owner)
     if tokens is not None:
         tokens.add(token)
-    return np.asarray(token)
+    anchor = ffi.gc(pointer, token.release)
+    memory = memoryview(ffi.buffer(anchor, dtype.itemsize * int(np.prod(shape)))).toreadonly()
+    return np.frombuffer(memory, dtype).reshape(shape)
+
+
+def pointer(array):
+    """A typed C pointer into a C-contiguous `array` (from contiguous(), vector() or np.empty), no copy.
+
+    Typed, so that cffi refuses an array of the wrong dtype for a parameter
+    instead of passing its bytes. The caller keeps `array` alive during the call.
+    """
+    return ffi.from_buffer(f"{_C_TYPES[array.dtype]}[]", array)
 
 
 def contiguous(value, dtype, name):
@@ -82,7 +103,7 @@ def _element_stride(byte_stride, length, other_extent):
 
 
 def matrix(value, name):
-    """(MatrixView, array to keep alive) for a 2-D float32-compatible array.
+    """(pidail_matrix_view pointer, array to keep alive) for a 2-D float32-compatible array.
 
     float32 arrays in C order, Fortran order or any positive-strided view pass
     without a copy, their numpy strides becoming element strides; other dtypes,
@@ -99,7 +120,11 @@ def matrix(value, name):
     if row_stride is None or col_stride is None or not array.flags.aligned:
         array = np.ascontiguousarray(array)
         row_stride, col_stride = max(cols, 1), 1
-    view = MatrixView(array.ctypes.data, rows, cols, row_stride, col_stride)
+    # A strided view is no contiguous buffer, so ffi.from_buffer cannot take it: its first
+    # element's address is cast instead, and the caller keeps `array` alive during the call.
+    data = ffi.cast("float *", array.__array_interface__["data"][0])
+    fields = {"data": data, "rows": rows, "cols": cols, "row_stride": row_stride, "col_stride": col_stride}
+    view = ffi.new("pidail_matrix_view *", fields)
     return view, array
 
 

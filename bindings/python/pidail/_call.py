@@ -1,18 +1,20 @@
 """Calling the library: status checks, owned handles, and errors raised inside callbacks.
 
 A Python callback that C calls (a progress function, a host environment, a
-host policy) must not let an exception escape into C: ctypes would print it
-and return garbage. Each callback therefore runs under a :class:`Guard` that
-stores the first exception and makes the callback return an error status; the
-library then fails the call that ran the callback, and :func:`call` re-raises
-the stored exception (the original object, with its traceback) instead of the
-library's generic error. The library's message is attached as a note.
+host policy) must not let an exception escape into C: cffi would print it and
+return a default value. Each callback therefore runs under a :class:`Guard`
+that stores the first exception and makes the callback return an error status;
+the library then fails the call that ran the callback, and :func:`call`
+re-raises the stored exception (the original object, with its traceback)
+instead of the library's generic error. The library's message is attached as a
+note.
 """
 import threading
 import weakref
 
-from ._lib import lib
-from .enums import Status
+from ._cdata import string
+from ._enums import Status
+from ._lib import function_name, lib
 from .errors import error_for
 
 
@@ -44,8 +46,7 @@ class Guard:
 
 def last_error_message():
     """The calling thread's last library error message."""
-    raw = lib.pidail_last_error_message()
-    return raw.decode("utf-8", "replace") if raw else ""
+    return string(lib.pidail_last_error_message())
 
 
 def call(fn, *args, guards=(), opens_file=False):
@@ -66,7 +67,7 @@ def call(fn, *args, guards=(), opens_file=False):
             pending = exc
     if pending is not None:
         if status != Status.OK and hasattr(pending, "add_note"):  # notes exist from Python 3.11 on
-            pending.add_note(f"(raised in a callback run by {fn.__name__}; pidail: {last_error_message()})")
+            pending.add_note(f"(raised in a callback run by {function_name(fn)}; pidail: {last_error_message()})")
         raise pending
     if status != Status.OK:
         raise error_for(status, last_error_message(), opens_file)
@@ -76,7 +77,7 @@ class Handle:
     """Owns one C handle and frees it exactly once: at close(), or when garbage collected.
 
     `keep` holds Python objects the C side needs while the handle lives (callback
-    contexts). weakref.finalize also runs at interpreter exit, while ctypes is
+    contexts). weakref.finalize also runs at interpreter exit, while cffi is
     still usable.
     """
 
@@ -97,6 +98,26 @@ class Handle:
     @property
     def closed(self):
         return self.ptr is None
+
+
+#: The Python class wrapping each C handle type, by the C name (pidail_env: Env), so that a def
+#: field pointing at a handle can take the Python object (see _options).
+HANDLE_CLASSES = {}
+
+
+def wraps_handle(c_name):
+    """Class decorator: the class wraps C handles of type `c_name` and has _ptr()."""
+
+    def register(cls):
+        HANDLE_CLASSES[c_name] = cls
+        return cls
+
+    return register
+
+
+def guards_of(objects):
+    """The Guards of host-defined objects among `objects` (an eval_env may run Python callbacks)."""
+    return [guard for obj in objects for guard in getattr(obj, "_guards", list)()]
 
 
 def ptr_of(value, types, name):

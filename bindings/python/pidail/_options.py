@@ -1,44 +1,64 @@
-"""Keyword options filled over the library's own defaults.
+"""Keyword options filled over the library's own defaults, with the keywords read from the cdef.
 
 Each def struct is first filled by its ``pidail_<x>_def_init`` (so every
 default lives in the library, in one place), then each keyword the caller
-gave is checked and written into its field. An unknown keyword is a
-TypeError naming it, as Python reports for functions; a value that cannot be
-represented in the field (a float for an int, a number beyond int32) is an
-InvalidArgumentError naming the option, instead of being silently wrapped by
-ctypes. Range checks beyond representability are the library's, with its
+gave is checked and written into its field. The keywords are the def's
+fields as the cdef declares them, so a field added to a C def is a keyword
+once the cdef is regenerated:
+
+- a number, bool or enum field is the keyword of its name; enums take what
+  :func:`pidail._enums.parse_enum` takes;
+- an array field with a count beside it (``hidden[8]`` and ``n_hidden``)
+  takes a sequence, and the count follows from its length;
+- a pointer to a handle (``pidail_env* env``) takes the Python object that
+  wraps one (an Env);
+- a nested struct's fields are keywords by their own names (``hidden``,
+  ``activation`` of ``network``), unless one of them is also the name of
+  another keyword of the def: then all of that struct's fields take its name
+  as a prefix (``eval_env``, ``eval_seed`` of ``eval``, since the def has a
+  ``seed`` of its own). A nested struct can also be given whole as a dict
+  (``eval={"episodes": 5}``).
+
+``struct_size``, callbacks and other raw pointers are no keywords; the
+callers set those. An unknown keyword is a TypeError naming it, as Python
+reports for functions; a value that cannot be represented in the field (a
+float for an int, a number beyond int32) is an InvalidArgumentError naming
+the option. Range checks beyond representability are the library's, with its
 messages. ``None`` means "the library's default".
 """
-import ctypes
+import collections.abc
+import functools
 import numbers
 import operator
 
 import numpy as np
 
-from ._call import call, ptr_of
-from .enums import Activation, parse_enum
+from . import _enums
+from ._call import HANDLE_CLASSES, call, ptr_of
+from ._lib import ffi, lib
 from .errors import InvalidArgumentError
 
-_INT_RANGES = {
-    ctypes.c_int32: (-(2**31), 2**31 - 1),
-    ctypes.c_int64: (-(2**63), 2**63 - 1),
-    ctypes.c_uint32: (0, 2**32 - 1),
-    ctypes.c_uint64: (0, 2**64 - 1),
-}
-
-# Fields no keyword sets directly: sizes, callbacks and embedded structs get their own keywords.
-_INTERNAL = {"struct_size", "progress", "user_data", "network", "eval", "init"}
+_REALS = {"float", "double"}
+_BOOLS = {"_Bool"}
 
 
-def integer(value, name, ctype=ctypes.c_int64):
-    """`value` as a Python int that fits `ctype`."""
+@functools.lru_cache(maxsize=None)
+def _int_range(cname):
+    """(lowest, highest) of a C integer type, from its size and sign as cffi knows them."""
+    bits = 8 * ffi.sizeof(cname)
+    signed = int(ffi.cast(cname, -1)) < 0
+    return (-(2 ** (bits - 1)), 2 ** (bits - 1) - 1) if signed else (0, 2**bits - 1)
+
+
+def integer(value, name, cname="int64_t"):
+    """`value` as a Python int that fits the C integer type `cname`."""
     if isinstance(value, (bool, np.bool_)):
         raise InvalidArgumentError.here(f"{name}={value!r} must be an integer, not a bool")
     try:
         number = operator.index(value)
     except TypeError:
         raise InvalidArgumentError.here(f"{name}={value!r} must be an integer") from None
-    low, high = _INT_RANGES[ctype]
+    low, high = _int_range(cname)
     if not low <= number <= high:
         raise InvalidArgumentError.here(f"{name}={number} is outside {low} .. {high}")
     return number
@@ -62,25 +82,95 @@ def boolean(value, name):
 
 def seed(value, name="seed"):
     """A uint64 seed."""
-    return integer(value, name, ctypes.c_uint64)
+    return integer(value, name, "uint64_t")
 
 
-def _convert(struct_type, field, value, enums):
-    if field in enums:
-        return int(parse_enum(enums[field], value, field))
-    ctype = dict(struct_type._fields_)[field]
-    if ctype is ctypes.c_bool:
-        return boolean(value, field)
-    if ctype is ctypes.c_double:
-        return real(value, field)
-    if ctype in _INT_RANGES:
-        return integer(value, field, ctype)
-    raise TypeError(f"pidail: option {field} cannot be set from Python")  # a binding bug: caught by tests
+def _scalar(ctype, value, name):
+    """`value` converted for a number, bool or enum field of type `ctype`."""
+    if ctype.kind == "enum":
+        return int(_enums.parse_enum(_enums.of_ctype(ctype), value, name))
+    if ctype.cname in _BOOLS:
+        return boolean(value, name)
+    if ctype.cname in _REALS:
+        return real(value, name)
+    return integer(value, name, ctype.cname)
 
 
-def option_names(struct_type, extra=()):
-    """The keywords a def accepts: its plain fields plus the binding's `extra` ones."""
-    return sorted({f for f, _ in struct_type._fields_ if f not in _INTERNAL} | set(extra))
+def _handle_class(ctype):
+    """The Python class for a pointer-to-handle field, or None for any other field."""
+    if ctype.kind != "pointer" or ctype.item.kind != "struct":
+        return None
+    return HANDLE_CLASSES.get(ctype.item.cname.replace("struct ", "", 1))
+
+
+def _counted(fields, name):
+    """Whether `name` is the count of an array field beside it (n_hidden of hidden[8])."""
+    return name.startswith("n_") and name[2:] in fields and fields[name[2:]].type.kind == "array"
+
+
+def _settable(fields, name, ctype):
+    if name == "struct_size" or _counted(fields, name):
+        return False
+    if ctype.kind in ("primitive", "enum"):
+        return True
+    if ctype.kind == "array":
+        return ctype.item.kind in ("primitive", "enum")
+    return _handle_class(ctype) is not None
+
+
+@functools.lru_cache(maxsize=None)
+def keywords(struct):
+    """{keyword: path of field names} for the cffi struct ctype `struct` (module docstring)."""
+    fields = dict(struct.fields)
+    table = {name: (name,) for name, f in struct.fields if f.type.kind != "struct" and _settable(fields, name, f.type)}
+    nested = {name: keywords(f.type) for name, f in struct.fields if f.type.kind == "struct"}
+    for name, inner in nested.items():
+        others = set(table).union(*(k for other, k in nested.items() if other != name))
+        prefixed = any(key in others for key in inner)
+        for key, path in inner.items():
+            keyword = f"{name}_{key}" if prefixed else key
+            if keyword in table:  # a header change made two fields one keyword: a binding bug, caught by tests
+                raise TypeError(f"pidail: {struct.cname} has two fields for the keyword {keyword}")
+            table[keyword] = (name,) + path
+    return table
+
+
+def _nested(struct):
+    """{field: struct ctype} of the structs `struct` holds, each of which takes a dict."""
+    return {name: f.type for name, f in struct.fields if f.type.kind == "struct"}
+
+
+def _field(struct, path):
+    """The cffi field type at `path` inside the struct ctype `struct`."""
+    for name in path[:-1]:
+        struct = dict(struct.fields)[name].type
+    return struct, dict(struct.fields)[path[-1]].type
+
+
+def _write(value, struct, path, given, name, referenced):
+    """Convert `given` for the field at `path` and store it; handles' owners go to `referenced`."""
+    holder_type, ctype = _field(struct, path)
+    holder = functools.reduce(getattr, path[:-1], value)
+    field = path[-1]
+    if ctype.kind == "array":
+        _write_array(holder, holder_type, field, ctype, given, name)
+    elif _handle_class(ctype) is not None:
+        setattr(holder, field, ptr_of(given, _handle_class(ctype), name))
+        referenced.append(given)
+    else:
+        setattr(holder, field, _scalar(ctype, given, name))
+
+
+def _write_array(holder, holder_type, field, ctype, given, name):
+    values = [given] if isinstance(given, numbers.Integral) else list(given)
+    counted = f"n_{field}" in dict(holder_type.fields)
+    if len(values) > ctype.length or (not counted and len(values) != ctype.length):
+        expected = f"at most {ctype.length}" if counted else f"exactly {ctype.length}"
+        raise InvalidArgumentError.here(f"{name}={tuple(values)!r} must list {expected} values")
+    converted = [_scalar(ctype.item, v, f"{name}[{i}]") for i, v in enumerate(values)]
+    setattr(holder, field, converted + [0] * (ctype.length - len(values)))
+    if counted:
+        setattr(holder, f"n_{field}", len(values))
 
 
 def reject_unknown(where, options, valid):
@@ -92,63 +182,56 @@ def reject_unknown(where, options, valid):
         raise TypeError(f"{where}() got unexpected keyword argument{plural} {names}; valid: {', '.join(sorted(valid))}")
 
 
-def make_def(struct_type, init, options, where, enums=None, extra=()):
-    """A def filled with the library's defaults, then with `options`.
-
-    `extra` names keywords the caller handles itself (they are accepted here
-    but not written).
-    """
-    enums = enums or {}
-    reject_unknown(where, options, option_names(struct_type, extra))
-    value = struct_type()
-    call(init, ctypes.byref(value), ctypes.sizeof(value))
-    for field, given in options.items():
-        if field in extra or given is None:
+def _fill(value, struct, options, where, prefix, referenced):
+    table, nested = keywords(struct), _nested(struct)
+    reject_unknown(where, options, set(table) | set(nested))
+    for key, given in options.items():
+        if given is None:
             continue
-        setattr(value, field, _convert(struct_type, field, given, enums))
-    return value
+        if key in table:
+            _write(value, struct, table[key], given, prefix + key, referenced)
+        elif isinstance(given, collections.abc.Mapping):
+            _fill(getattr(value, key), nested[key], given, f"{where}({key}=...)", f"{prefix}{key}.", referenced)
+        else:
+            valid = ", ".join(sorted(keywords(nested[key])))
+            raise InvalidArgumentError.here(f"{prefix}{key}={given!r} must be a dict of {valid}")
 
 
-def set_network(network, hidden=None, activation=None):
-    """Write ``hidden=(64, 64)`` and ``activation="relu"`` into an embedded pidail_network_def."""
-    if hidden is not None:
-        widths = [hidden] if isinstance(hidden, numbers.Integral) else list(hidden)
-        if not 1 <= len(widths) <= len(network.hidden):
-            raise InvalidArgumentError.here(
-                f"hidden={tuple(widths)!r} must list 1 .. {len(network.hidden)} layer widths"
-            )
-        network.n_hidden = len(widths)
-        for i in range(len(network.hidden)):
-            network.hidden[i] = integer(widths[i], f"hidden[{i}]", ctypes.c_int32) if i < len(widths) else 0
-    if activation is not None:
-        network.activation = int(parse_enum(Activation, activation, "activation"))
+def make_def(struct, options, where):
+    """(def, referenced): the def `struct` (a C type name) filled with the library's defaults, then `options`.
 
-
-def set_eval(eval_def, env=None, episodes=None, every=None, seed_value=None):
-    """Write the eval_* keywords into an embedded pidail_eval_def; `env` is an Env."""
-    if env is not None:
-        from .env import Env  # the env module imports this one
-
-        eval_def.env = ptr_of(env, Env, "eval_env")
-    if episodes is not None:
-        eval_def.episodes = integer(episodes, "eval_episodes", ctypes.c_int32)
-    if every is not None:
-        eval_def.every = integer(every, "eval_every", ctypes.c_int64)
-    if seed_value is not None:
-        eval_def.seed = seed(seed_value, "eval_seed")
-
-
-#: The keywords set_network and set_eval handle, for make_def's `extra`.
-NETWORK_KEYWORDS = ("hidden", "activation")
-EVAL_KEYWORDS = ("eval_env", "eval_episodes", "eval_every", "eval_seed")
+    `referenced` lists the Python objects whose handles the def now points at
+    (an eval_env): the caller keeps them alive during the call and gathers
+    their guards.
+    """
+    value = ffi.new(f"{struct} *")
+    referenced = []
+    call(getattr(lib, f"{struct}_init"), value, ffi.sizeof(struct))
+    _fill(value, ffi.typeof(struct), options, where, "", referenced)
+    return value, referenced
 
 
 def read_def(value):
-    """A def's plain fields as a dict (for repr and for tests of the defaults)."""
+    """A def's keyword fields as a dict (for repr and for tests of the defaults); handles are left out."""
+    struct = ffi.typeof(value).item
     out = {}
-    for field, _ in type(value)._fields_:
-        if field in _INTERNAL:
+    for keyword, path in keywords(struct).items():
+        _, ctype = _field(struct, path)
+        if _handle_class(ctype) is not None:
             continue
-        out[field] = getattr(value, field)
+        raw = functools.reduce(getattr, path, value)
+        if ctype.kind == "array":
+            count = getattr(functools.reduce(getattr, path[:-1], value), f"n_{path[-1]}", ctype.length)
+            out[keyword] = tuple(raw[i] for i in range(count))
+        elif ctype.kind == "enum":
+            out[keyword] = _enum_value(_enums.of_ctype(ctype), raw)
+        else:
+            out[keyword] = raw
     return out
 
+
+def _enum_value(enum_type, raw):
+    try:
+        return enum_type(raw)
+    except ValueError:  # a value newer than the cdef: still shown
+        return raw

@@ -4,26 +4,23 @@ Input: any 2-D array of float32-compatible values. float32 arrays in C order,
 Fortran order, or strided views (a column slice, every other row) pass to the
 library through pidail_matrix_view's strides without a copy; other dtypes are
 converted once. Options are keywords over the library's defaults
-(docs/clustering.md); enum options take strings ("l2", "ward") or the
+(docs/clustering.md), the fields of pidail_kmeans_def and
+pidail_agglomerative_def; enum options take strings ("l2", "ward") or the
 IntEnum members.
 """
-import ctypes
-
 import numpy as np
 
 from . import _arrays
-from . import _structs as S
-from ._call import Handle, call
+from ._arrays import pointer
+from ._call import Handle, call, wraps_handle
+from ._cdata import out_handle
 from ._lib import lib
-from ._options import integer, make_def, real, reject_unknown
-from .enums import KMeansAlgorithm, Linkage, Metric
+from ._options import integer, make_def, real
 from .errors import InvalidArgumentError
 from .progress import guard_of, hook, install
 
-KMEANS_ENUMS = {"algorithm": KMeansAlgorithm}
-AGGLOMERATIVE_ENUMS = {"metric": Metric, "linkage": Linkage}
 
-
+@wraps_handle("pidail_clustering")
 class Clustering:
     """Labels of clustered points, and what the clusterer knows about the clusters.
 
@@ -66,7 +63,7 @@ class Clustering:
     def centers(self):
         """(count, features) float32 copy: the k-means centres or the agglomerative cluster means."""
         out = np.empty((self.count, self.dim), dtype=np.float32)
-        call(lib.pidail_clustering_centers, self._ptr(), out.ctypes.data, out.size)
+        call(lib.pidail_clustering_centers, self._ptr(), pointer(out), out.size)
         return out
 
     @property
@@ -77,7 +74,7 @@ class Clustering:
         """
         rows = max(len(self) - 1, 0)
         out = np.empty((rows, 4), dtype=np.float64)
-        call(lib.pidail_clustering_dendrogram, self._ptr(), out.ctypes.data, out.size)
+        call(lib.pidail_clustering_dendrogram, self._ptr(), pointer(out), out.size)
         return out
 
     def cut(self, threshold=None, n_clusters=None):
@@ -85,16 +82,16 @@ class Clustering:
         if (threshold is None) == (n_clusters is None):
             raise InvalidArgumentError.here("cut() takes exactly one of threshold= and n_clusters=")
         distance = 0.0 if threshold is None else real(threshold, "threshold")
-        count = 0 if n_clusters is None else integer(n_clusters, "n_clusters", ctypes.c_int32)
-        out = ctypes.c_void_p()
-        call(lib.pidail_clustering_cut, self._ptr(), distance, count, ctypes.byref(out))
-        return Clustering(out.value, self.kind)
+        count = 0 if n_clusters is None else integer(n_clusters, "n_clusters", "int32_t")
+        out = out_handle("pidail_clustering")
+        call(lib.pidail_clustering_cut, self._ptr(), distance, count, out)
+        return Clustering(out[0], self.kind)
 
     def predict(self, x):
         """Labels of new points (same features): nearest centre, after the fit's standardisation."""
         view, keep_alive = _arrays.matrix(x, "x")
         out = np.empty(view.rows, dtype=np.int32)
-        call(lib.pidail_clustering_predict, self._ptr(), ctypes.byref(view), out.ctypes.data, out.size)
+        call(lib.pidail_clustering_predict, self._ptr(), view, pointer(out), out.size)
         del keep_alive
         return out
 
@@ -120,10 +117,10 @@ def kmeans(x, k=None, *, progress=None, init=None, **options):
     options["k"] = k
     km_def, guards, keep = kmeans_def(options, progress, init, "kmeans")
     view, array = _arrays.matrix(x, "x")
-    out = ctypes.c_void_p()
-    call(lib.pidail_kmeans_fit, ctypes.byref(view), ctypes.byref(km_def), ctypes.byref(out), guards=guards)
+    out = out_handle("pidail_clustering")
+    call(lib.pidail_kmeans_fit, view, km_def, out, guards=guards)
     del array, keep
-    return Clustering(out.value, "kmeans")
+    return Clustering(out[0], "kmeans")
 
 
 def kmeans_def(options, progress, init, where):
@@ -133,15 +130,15 @@ def kmeans_def(options, progress, init, where):
         centres = _arrays.contiguous(init, np.float32, "init")
         if options.get("k") is None and centres.ndim == 2:
             options["k"] = centres.shape[0]  # k follows from the initial centres
-    km_def = make_def(S.KMeansDef, lib.pidail_kmeans_def_init, options, where, enums=KMEANS_ENUMS)
-    keep = []
+    km_def, keep = make_def("pidail_kmeans_def", options, where)
     if centres is not None:
         if centres.ndim != 2:
             raise InvalidArgumentError.here(f"init must be a 2-D (k, features) array, got shape {centres.shape}")
         if centres.shape[0] != km_def.k:
             raise InvalidArgumentError.here(f"init has {centres.shape[0]} centres but k is {km_def.k}")
-        km_def.init = centres.ctypes.data
-        keep.append(centres)
+        centres_buffer = pointer(centres)  # the def holds a raw pointer: keep the buffer alive
+        km_def.init = centres_buffer
+        keep.append(centres_buffer)
     progress_hook = hook(progress)
     install(km_def, progress_hook)
     keep.append(progress_hook)
@@ -166,26 +163,22 @@ def agglomerative(x, *, n_clusters=None, distance_threshold=None, progress=None,
     """
     agg_def, guards, keep = agglomerative_def(options, n_clusters, distance_threshold, progress, "agglomerative")
     view, array = _arrays.matrix(x, "x")
-    out = ctypes.c_void_p()
-    call(lib.pidail_agglomerative_fit, ctypes.byref(view), ctypes.byref(agg_def), ctypes.byref(out), guards=guards)
+    out = out_handle("pidail_clustering")
+    call(lib.pidail_agglomerative_fit, view, agg_def, out, guards=guards)
     del array, keep
-    return Clustering(out.value, "agglomerative")
+    return Clustering(out[0], "agglomerative")
 
 
 def agglomerative_def(options, n_clusters, distance_threshold, progress, where):
     """(pidail_agglomerative_def, guards, objects to keep alive) from keywords."""
-    reject_unknown(where, options, [f for f, _ in S.AgglomerativeDef._fields_ if f not in _HIDDEN_AGG])
-    agg_def = make_def(S.AgglomerativeDef, lib.pidail_agglomerative_def_init, options, where, enums=AGGLOMERATIVE_ENUMS)
+    options = dict(options)
     if distance_threshold is not None:
         # A threshold replaces the default cluster count, as the C API requires (exactly one is set).
-        agg_def.distance_threshold = real(distance_threshold, "distance_threshold")
-        agg_def.n_clusters = 0 if n_clusters is None else integer(n_clusters, "n_clusters", ctypes.c_int32)
+        options["distance_threshold"] = distance_threshold
+        options["n_clusters"] = 0 if n_clusters is None else n_clusters
     elif n_clusters is not None:
-        agg_def.n_clusters = integer(n_clusters, "n_clusters", ctypes.c_int32)
+        options["n_clusters"] = n_clusters
+    agg_def, keep = make_def("pidail_agglomerative_def", options, where)
     progress_hook = hook(progress)
     install(agg_def, progress_hook)
-    return agg_def, [guard_of(progress_hook)], [progress_hook]
-
-
-# Set through their own keywords, so not accepted among **options.
-_HIDDEN_AGG = {"struct_size", "progress", "user_data", "n_clusters", "distance_threshold"}
+    return agg_def, [guard_of(progress_hook)], keep + [progress_hook]

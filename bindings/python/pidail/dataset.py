@@ -15,18 +15,18 @@ dangle and never change under you — and arrays taken after it show the new
 contents. The copy happens only when such arrays are alive; drop them before
 adding many episodes to avoid it.
 """
-import ctypes
 import os
 import weakref
 
 import numpy as np
 
 from . import _arrays
-from . import _structs as S
-from ._call import Handle, call, ptr_of
-from ._lib import lib
+from ._arrays import pointer
+from ._call import Handle, call, ptr_of, wraps_handle
+from ._cdata import out_handle, sized
+from ._enums import ActionKind
+from ._lib import ffi, lib
 from ._options import boolean, integer, make_def
-from .enums import ActionKind, FileFormat
 from .errors import InvalidArgumentError, ShapeError
 
 
@@ -34,6 +34,7 @@ def _path(path):
     return os.fsencode(os.fspath(path))
 
 
+@wraps_handle("pidail_dataset")
 class Dataset:
     """Transitions (s, a, r, s', terminated, truncated) grouped into episodes.
 
@@ -47,15 +48,15 @@ class Dataset:
         if actions is None:
             raise TypeError("Dataset() needs actions=: the number of discrete actions, or the continuous action length")
         kind = ActionKind.DISCRETE if discrete else ActionKind.CONTINUOUS
-        out = ctypes.c_void_p()
+        out = out_handle("pidail_dataset")
         call(
             lib.pidail_dataset_create,
-            ctypes.byref(out),
-            integer(obs_dim, "obs_dim", ctypes.c_int32),
+            out,
+            integer(obs_dim, "obs_dim", "int32_t"),
             int(kind),
-            integer(actions, "actions", ctypes.c_int32),
+            integer(actions, "actions", "int32_t"),
         )
-        self._adopt(out.value)
+        self._adopt(out[0])
 
     @classmethod
     def discrete(cls, obs_dim, action_count):
@@ -85,8 +86,8 @@ class Dataset:
 
     def _view(self):
         """The library's pidail_dataset_view of the current contents (borrowed pointers)."""
-        view = S.sized(S.DatasetView)
-        call(lib.pidail_dataset_view_get, self._ptr(), ctypes.byref(view))
+        view = sized("pidail_dataset_view")
+        call(lib.pidail_dataset_view_get, self._ptr(), view)
         return view
 
     def _column(self, address, shape, dtype):
@@ -231,9 +232,9 @@ class Dataset:
         if len(self._exports) == 0:
             return
         keep = np.ones(len(self), dtype=np.uint8)
-        out = ctypes.c_void_p()
-        call(lib.pidail_dataset_select, self._ptr(), keep.ctypes.data, keep.size, ctypes.byref(out))
-        self._adopt(out.value)  # the arrays keep the old handle alive through their owners
+        out = out_handle("pidail_dataset")
+        call(lib.pidail_dataset_select, self._ptr(), pointer(keep), keep.size, out)
+        self._adopt(out[0])  # the arrays keep the old handle alive through their owners
 
     def add_episode(self, obs, actions, rewards, terminated, demonstrator_id=0, deviated=None):
         """Append one episode of T steps.
@@ -279,12 +280,12 @@ class Dataset:
             lib.pidail_dataset_add_episode,
             self._ptr(),
             steps,
-            obs.ctypes.data,
-            acts.ctypes.data,
-            rews.ctypes.data,
+            pointer(obs),
+            pointer(acts),
+            pointer(rews),
             terminated,
-            integer(demonstrator_id, "demonstrator_id", ctypes.c_int32),
-            None if flags is None else flags.ctypes.data,
+            integer(demonstrator_id, "demonstrator_id", "int32_t"),
+            ffi.NULL if flags is None else pointer(flags),
         )
 
     def append(self, other):
@@ -301,9 +302,9 @@ class Dataset:
     def select(self, keep):
         """A new dataset of the transitions whose `keep` flag is set (bool or 0/1 array of len(self))."""
         mask = _arrays.flags(keep, "keep").reshape(-1)
-        out = ctypes.c_void_p()
-        call(lib.pidail_dataset_select, self._ptr(), mask.ctypes.data, mask.size, ctypes.byref(out))
-        return Dataset._from_handle(out.value)
+        out = out_handle("pidail_dataset")
+        call(lib.pidail_dataset_select, self._ptr(), pointer(mask), mask.size, out)
+        return Dataset._from_handle(out[0])
 
     def copy(self):
         """An independent copy."""
@@ -324,23 +325,20 @@ class Dataset:
         """
         if options:
             return cls.load_ex(path, **options)
-        out = ctypes.c_void_p()
-        call(lib.pidail_dataset_load, _path(path), ctypes.byref(out), opens_file=True)
-        return cls._from_handle(out.value)
+        out = out_handle("pidail_dataset")
+        call(lib.pidail_dataset_load, _path(path), out, opens_file=True)
+        return cls._from_handle(out[0])
 
     @classmethod
-    def load_ex(cls, path, format=None, memory_limit=None, max_episode_steps=None):
-        """:meth:`load` with options over the library's defaults.
+    def load_ex(cls, path, **options):
+        """:meth:`load` with options over the library's defaults (the fields of pidail_dataset_load_def).
 
-        Args:
+        Options:
             format: "auto" (default), "npz", "minari", "d4rl", or a FileFormat.
             memory_limit: most bytes the arrays may take (default: half the memory).
             max_episode_steps: D4RL files without timeouts: episode length cap (default: none).
         """
-        options = {"format": format, "memory_limit": memory_limit, "max_episode_steps": max_episode_steps}
-        load_def = make_def(
-            S.DatasetLoadDef, lib.pidail_dataset_load_def_init, options, "load_ex", enums={"format": FileFormat}
-        )
-        out = ctypes.c_void_p()
-        call(lib.pidail_dataset_load_ex, _path(path), ctypes.byref(load_def), ctypes.byref(out), opens_file=True)
-        return cls._from_handle(out.value)
+        load_def, _ = make_def("pidail_dataset_load_def", options, "load_ex")
+        out = out_handle("pidail_dataset")
+        call(lib.pidail_dataset_load_ex, _path(path), load_def, out, opens_file=True)
+        return cls._from_handle(out[0])

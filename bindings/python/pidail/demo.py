@@ -1,12 +1,10 @@
 """Demonstrators: noise that makes them inconsistent, and collecting their demonstrations."""
-import ctypes
-
-from . import _structs as S
 from ._call import call, ptr_of
-from ._lib import lib
+from ._cdata import out_handle
+from ._enums import NoiseKind
+from ._lib import ffi, lib
 from ._options import integer, make_def, read_def, seed as seed_value
 from .dataset import Dataset
-from .enums import NoiseKind
 from .env import Env
 from .policy import Policy
 
@@ -27,7 +25,8 @@ class Noise:
         self._def = self._build()  # names and types are checked now, not at collect time
 
     def _build(self):
-        return make_def(S.NoiseDef, lib.pidail_noise_def_init, self._options, "Noise", enums={"kind": NoiseKind})
+        value, _ = make_def("pidail_noise_def", self._options, "Noise")
+        return value
 
     @property
     def kind(self):
@@ -35,9 +34,7 @@ class Noise:
 
     def as_dict(self):
         """Every field of the noise, defaults included."""
-        values = read_def(self._def)
-        values["kind"] = NoiseKind(values["kind"])
-        return values
+        return read_def(self._def)
 
     def __repr__(self):
         fields = ", ".join(f"{k}={v!r}" for k, v in self.as_dict().items() if k != "kind")
@@ -55,17 +52,16 @@ def collect(env, policy, episodes, seed=0, noise=None, demonstrator_id=0):
         noise = Noise(**noise)
     if noise is not None and not isinstance(noise, Noise):
         raise TypeError(f"noise must be None, a Noise or a dict, not {type(noise).__name__}")
-    noise_ref = None if noise is None else ctypes.byref(noise._def)
-    out = ctypes.c_void_p()
+    out = out_handle("pidail_dataset")
     call(
         lib.pidail_collect,
         ptr_of(env, Env, "env"),
         ptr_of(policy, Policy, "policy"),
-        noise_ref,
-        integer(episodes, "episodes", ctypes.c_int32),
+        ffi.NULL if noise is None else noise._def,
+        integer(episodes, "episodes", "int32_t"),
         seed_value(seed),
-        integer(demonstrator_id, "demonstrator_id", ctypes.c_int32),
-        ctypes.byref(out),
+        integer(demonstrator_id, "demonstrator_id", "int32_t"),
+        out,
         guards=env._guards() + policy._guards(),
     )
-    return Dataset._from_handle(out.value)
+    return Dataset._from_handle(out[0])

@@ -10,23 +10,23 @@ callback tells the library it failed, and the exception is raised again from
 the pidail call that ran it (``env.step``, ``pidail.collect``,
 ``pidail.evaluate``, ...): nothing raised in a callback is lost.
 """
-import ctypes
 import itertools
 import operator
 
 import numpy as np
 
 from . import _arrays
-from . import _structs as S
 from . import spaces
-from ._call import Guard, Handle, call
-from ._lib import lib
+from ._arrays import pointer
+from ._call import Guard, Handle, call, wraps_handle
+from ._cdata import address, callback, out_handle, sized, text
+from ._enums import Status
+from ._lib import ffi, lib
 from ._options import integer, seed as seed_value
-from .enums import Status
 from .errors import InvalidArgumentError, StateError, UnsupportedError
 
 #: reset() without reseeding (PIDAIL_SEED_NONE).
-SEED_NONE = 2**64 - 1
+SEED_NONE = lib.PIDAIL_SEED_NONE
 
 
 def format_options(options):
@@ -62,17 +62,19 @@ _keys = itertools.count(1)  # next() on a count is atomic under the GIL: keys ar
 
 
 def register(context):
-    """Keep `context` alive until the library's destroy callback; returns its user_data key."""
+    """Keep `context` alive until the library's destroy callback; returns its user_data (the key as a pointer)."""
     key = next(_keys)
     LIVE_CALLBACKS[key] = context
-    return key
+    return ffi.cast("void *", key)
 
 
-def _destroy(user_data):
-    LIVE_CALLBACKS.pop(user_data, None)
+def unregister(user_data):
+    """Forget the context of `user_data`: the library's destroy callback, and the cleanup after a failed create."""
+    LIVE_CALLBACKS.pop(address(user_data), None)
 
 
-DESTROY = S.DestroyFn(_destroy)
+# Host environments and host policies share it: the two structs' destroy fields have one type.
+DESTROY = callback("pidail_env_callbacks", "destroy", unregister)
 
 
 class _HostEnv:
@@ -83,14 +85,15 @@ class _HostEnv:
         self.obs_dim = obs_dim
         self.action_space = action_space
         self.guard = Guard()
-        self.c_reset = S.EnvResetFn(self._reset)
-        self.c_step = S.EnvStepFn(self._step)
+        # Should a callback fail outside its own handler, C sees an error status.
+        self.c_reset = callback("pidail_env_callbacks", "reset", self._reset, Status.ERROR)
+        self.c_step = callback("pidail_env_callbacks", "step", self._step, Status.ERROR)
 
     def _write_obs(self, obs, out):
-        array = np.asarray(obs, dtype=np.float32).reshape(-1)
+        array = np.ascontiguousarray(obs, dtype=np.float32).reshape(-1)
         if array.size != self.obs_dim:
             raise ValueError(f"the host environment returned {array.size} observation values, expected {self.obs_dim}")
-        ctypes.memmove(out, array.ctypes.data, 4 * self.obs_dim)
+        ffi.memmove(out, array, 4 * self.obs_dim)
 
     def _reset(self, user_data, seed, obs_out):
         try:
@@ -103,17 +106,16 @@ class _HostEnv:
 
     def _step(self, user_data, action, obs_out, result):
         try:
-            values = (ctypes.c_float * spaces.flat_size(self.action_space)).from_address(action)
             if isinstance(self.action_space, spaces.Discrete):
-                act = int(values[0])
+                act = int(action[0])
             else:
-                act = np.array(values, dtype=np.float32).reshape(self.action_space.shape)
+                values = ffi.buffer(action, 4 * spaces.flat_size(self.action_space))
+                act = np.frombuffer(values, np.float32).reshape(self.action_space.shape).copy()
             obs, reward, terminated, truncated = tuple(self.obj.step(act))[:4]
             self._write_obs(obs, obs_out)
-            out = result.contents
-            out.reward = float(reward)
-            out.terminated = bool(terminated)
-            out.truncated = bool(truncated)
+            result.reward = float(reward)
+            result.terminated = bool(terminated)
+            result.truncated = bool(truncated)
             return Status.OK
         except BaseException as exc:  # noqa: BLE001
             self.guard.record(exc)
@@ -122,11 +124,12 @@ class _HostEnv:
 
 def _read_space(getter, ptr):
     """A space described by `getter` (an env's or a vector env's observation or action space)."""
-    out = S.sized(S.Space)
-    call(getter, ptr, ctypes.byref(out))
+    out = sized("pidail_space")
+    call(getter, ptr, out)
     return spaces.from_c(out)
 
 
+@wraps_handle("pidail_env")
 class Env:
     """A pidail environment with Gymnasium's interface.
 
@@ -140,10 +143,9 @@ class Env:
     render_mode = "rgb_array"
 
     def __init__(self, id, render_width=600, render_height=400, **options):
-        out = ctypes.c_void_p()
-        text = format_options(options)
-        call(lib.pidail_env_make, id.encode(), None if text is None else text.encode(), ctypes.byref(out))
-        self._setup(out.value, id, None)
+        out = out_handle("pidail_env")
+        call(lib.pidail_env_make, id.encode(), text(format_options(options)), out)
+        self._setup(out[0], id, None)
         self.render_width = render_width
         self.render_height = render_height
         self.options = dict(options)
@@ -170,24 +172,23 @@ class Env:
         obs_c, keep_obs = spaces.to_c(observation_space, "observation_space")
         act_c, keep_act = spaces.to_c(action_space, "action_space")
         host = _HostEnv(obj, int(obs_c.dim), spaces.from_c(act_c))
-        callbacks = S.sized(S.EnvCallbacks)
-        callbacks.observation_space = obs_c
-        callbacks.action_space = act_c
-        callbacks.max_episode_steps = integer(max_episode_steps, "max_episode_steps", ctypes.c_int32)
+        callbacks = sized("pidail_env_callbacks")
+        callbacks.observation_space = obs_c[0]
+        callbacks.action_space = act_c[0]
+        callbacks.max_episode_steps = integer(max_episode_steps, "max_episode_steps", "int32_t")
         callbacks.reset = host.c_reset
         callbacks.step = host.c_step
         callbacks.destroy = DESTROY
-        key = register(host)
-        callbacks.user_data = key
-        out = ctypes.c_void_p()
+        callbacks.user_data = register(host)
+        out = out_handle("pidail_env")
         try:
-            call(lib.pidail_env_create_custom, ctypes.byref(callbacks), ctypes.byref(out))
+            call(lib.pidail_env_create_custom, callbacks, out)
         except BaseException:
-            LIVE_CALLBACKS.pop(key, None)  # destroy is not called on failure
+            unregister(callbacks.user_data)  # destroy is not called on failure
             raise
         del keep_obs, keep_act
         self = cls.__new__(cls)
-        self._setup(out.value, getattr(getattr(obj, "spec", None), "id", None) or type(obj).__name__, host)
+        self._setup(out[0], getattr(getattr(obj, "spec", None), "id", None) or type(obj).__name__, host)
         self.render_width, self.render_height = 600, 400
         self.options = {}
         return self
@@ -228,22 +229,22 @@ class Env:
         """
         _no_reset_options(options)
         obs = np.empty(self._obs_dim, dtype=np.float32)
-        call(lib.pidail_env_reset, self._ptr(), reset_seed(seed), obs.ctypes.data, obs.size, guards=self._guards())
+        call(lib.pidail_env_reset, self._ptr(), reset_seed(seed), pointer(obs), obs.size, guards=self._guards())
         return obs, {}
 
     def step(self, action):
         """One step: (observation, reward float, terminated bool, truncated bool, info dict)."""
         obs = np.empty(self._obs_dim, dtype=np.float32)
-        result = S.sized(S.StepResult)
+        result = sized("pidail_step_result")
         if isinstance(self.action_space, spaces.Discrete):
             index = _discrete_action(action)
             call(
                 lib.pidail_env_step_discrete,
                 self._ptr(),
                 index,
-                obs.ctypes.data,
+                pointer(obs),
                 obs.size,
-                ctypes.byref(result),
+                result,
                 guards=self._guards(),
             )
         else:
@@ -251,37 +252,37 @@ class Env:
             call(
                 lib.pidail_env_step,
                 self._ptr(),
-                values.ctypes.data,
+                pointer(values),
                 values.size,
-                obs.ctypes.data,
+                pointer(obs),
                 obs.size,
-                ctypes.byref(result),
+                result,
                 guards=self._guards(),
             )
         return obs, float(result.reward), bool(result.terminated), bool(result.truncated), {}
 
     def render(self):
         """The current state as Gymnasium's rgb_array shows it: uint8 (render_height, render_width, 3)."""
-        width = integer(self.render_width, "render_width", ctypes.c_int32)
-        height = integer(self.render_height, "render_height", ctypes.c_int32)
+        width = integer(self.render_width, "render_width", "int32_t")
+        height = integer(self.render_height, "render_height", "int32_t")
         if width < 1 or height < 1:
             raise InvalidArgumentError.here(f"render size {width} x {height} must be positive")
         rgb = np.empty((height, width, 3), dtype=np.uint8)
-        call(lib.pidail_env_render, self._ptr(), rgb.ctypes.data, rgb.size, width, height)
+        call(lib.pidail_env_render, self._ptr(), pointer(rgb), rgb.size, width, height)
         return rgb
 
     def get_state(self):
         """The whole dynamic state as a float64 array (see docs/environments.md)."""
-        length = ctypes.c_size_t()
-        call(lib.pidail_env_get_state, self._ptr(), None, 0, ctypes.byref(length))
-        state = np.empty(length.value, dtype=np.float64)
-        call(lib.pidail_env_get_state, self._ptr(), state.ctypes.data, state.size, ctypes.byref(length))
-        return state[: length.value]
+        length = ffi.new("size_t *")
+        call(lib.pidail_env_get_state, self._ptr(), ffi.NULL, 0, length)
+        state = np.empty(length[0], dtype=np.float64)
+        call(lib.pidail_env_get_state, self._ptr(), pointer(state), state.size, length)
+        return state[: length[0]]
 
     def set_state(self, state):
         """Restore a state from get_state() of an environment with the same id and options."""
         values = _arrays.contiguous(state, np.float64, "state").reshape(-1)
-        call(lib.pidail_env_set_state, self._ptr(), values.ctypes.data, values.size)
+        call(lib.pidail_env_set_state, self._ptr(), pointer(values), values.size)
 
     def close(self):
         """Release the environment; calling it again does nothing."""
@@ -308,7 +309,7 @@ def _discrete_action(action):
     array = np.asarray(action)
     if isinstance(action, (bool, np.bool_)) or array.dtype.kind not in "iu" or array.size != 1:
         raise InvalidArgumentError.here(f"action={action!r} must be an integer index")
-    return integer(operator.index(array.reshape(())[()]), "action", ctypes.c_int32)
+    return integer(operator.index(array.reshape(())[()]), "action", "int32_t")
 
 
 def make(id, **options):
@@ -316,6 +317,7 @@ def make(id, **options):
     return Env(id, **options)
 
 
+@wraps_handle("pidail_vec_env")
 class VecEnv:
     """`num_envs` copies of a built-in environment, stepped together, resetting themselves.
 
@@ -325,18 +327,16 @@ class VecEnv:
     """
 
     def __init__(self, id, num_envs, threads=0, **options):
-        text = format_options(options)
-        encoded = None if text is None else text.encode()
-        out = ctypes.c_void_p()
+        out = out_handle("pidail_vec_env")
         call(
             lib.pidail_vec_env_make,
             id.encode(),
-            encoded,
-            integer(num_envs, "num_envs", ctypes.c_int32),
-            integer(threads, "threads", ctypes.c_int32),
-            ctypes.byref(out),
+            text(format_options(options)),
+            integer(num_envs, "num_envs", "int32_t"),
+            integer(threads, "threads", "int32_t"),
+            out,
         )
-        self._handle = Handle(out.value, lib.pidail_vec_env_free)
+        self._handle = Handle(out[0], lib.pidail_vec_env_free)
         self.id = id
         self.num_envs = int(lib.pidail_vec_env_size(self._ptr()))
         self.single_observation_space = self._space(lib.pidail_vec_env_observation_space)
@@ -359,7 +359,7 @@ class VecEnv:
         """Reset every copy (copy i with seed + i): (observations (num_envs, obs_dim), info dict)."""
         _no_reset_options(options)
         obs = np.empty((self.num_envs, self._obs_dim), dtype=np.float32)
-        call(lib.pidail_vec_env_reset, self._ptr(), reset_seed(seed), obs.ctypes.data, obs.size)
+        call(lib.pidail_vec_env_reset, self._ptr(), reset_seed(seed), pointer(obs), obs.size)
         return obs, {}
 
     def step(self, actions):
@@ -381,13 +381,13 @@ class VecEnv:
         call(
             lib.pidail_vec_env_step,
             self._ptr(),
-            flat.ctypes.data,
+            pointer(flat),
             flat.size,
-            obs.ctypes.data,
+            pointer(obs),
             obs.size,
-            rewards.ctypes.data,
-            terminated.ctypes.data,
-            truncated.ctypes.data,
+            pointer(rewards),
+            pointer(terminated.view(np.uint8)),  # the C flags are 0/1 bytes: numpy's bool layout
+            pointer(truncated.view(np.uint8)),
             n,
         )
         return obs, rewards, terminated, truncated, {}

@@ -12,7 +12,7 @@ the matching status, so a caller handles them alike.
 """
 import builtins
 
-from .enums import Status
+from ._enums import Status
 
 
 class Error(Exception):

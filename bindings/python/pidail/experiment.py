@@ -3,10 +3,9 @@ import json
 import os
 import pathlib
 
-from . import _structs as S
 from ._call import call
-from ._lib import lib
-from .progress import guard_of, hook
+from ._lib import ffi, lib
+from .progress import function_of, guard_of, hook
 
 
 def _config_text(config):
@@ -21,7 +20,7 @@ def _config_text(config):
 
 
 def _source(source):
-    return None if source is None else str(source).encode()
+    return ffi.NULL if source is None else str(source).encode()
 
 
 def check_experiment(config, source=None):
@@ -45,8 +44,8 @@ def run_experiment(config, output_dir, progress=None, source=None):
         _config_text(config),
         _source(source),
         os.fsencode(os.fspath(output_dir)),
-        S.ProgressFn() if progress_hook is None else progress_hook.c_function,  # ProgressFn(): NULL
-        None,
+        function_of(progress_hook),
+        ffi.NULL,
         guards=[guard_of(progress_hook)],
     )
     return pathlib.Path(output_dir)

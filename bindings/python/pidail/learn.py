@@ -9,15 +9,15 @@ Shared keywords:
   evaluation during training (reported to progress as "eval_return");
 - ``progress=callable``: see :mod:`pidail.progress`.
 
+The keywords are the fields of each learner's def (see :mod:`pidail._options`).
 Unknown keywords are a TypeError naming them.
 """
-import ctypes
 import dataclasses
 
-from . import _structs as S
-from ._call import call, ptr_of
-from ._lib import lib
-from ._options import EVAL_KEYWORDS, NETWORK_KEYWORDS, integer, make_def, seed as seed_value, set_eval, set_network
+from ._call import call, guards_of, ptr_of
+from ._cdata import out_handle, record, sized
+from ._lib import ffi, lib
+from ._options import integer, make_def, seed as seed_value
 from .cluster import Clustering
 from .dataset import Dataset
 from .env import Env, VecEnv
@@ -36,21 +36,12 @@ class EvalResult:
     mean_length: float
 
 
-def _learner_def(struct_type, init, options, where, network=True, evaluation=True):
-    """(def, progress hook, guards of the eval env) with the shared keywords applied."""
+def _learner_def(struct, options, where):
+    """(def, objects to keep alive during the call, guards) from the keywords, progress included."""
     progress_hook = hook(options.pop("progress", None))
-    extra = (NETWORK_KEYWORDS if network else ()) + (EVAL_KEYWORDS if evaluation else ())
-    value = make_def(struct_type, init, options, where, extra=extra)
-    guards = [guard_of(progress_hook)]
-    if network:
-        set_network(value.network, options.get("hidden"), options.get("activation"))
-    if evaluation:
-        eval_env = options.get("eval_env")
-        set_eval(value.eval, eval_env, options.get("eval_episodes"), options.get("eval_every"), options.get("eval_seed"))
-        if eval_env is not None:
-            guards += eval_env._guards()
+    value, referenced = make_def(struct, options, where)
     install(value, progress_hook)
-    return value, progress_hook, guards
+    return value, (progress_hook, referenced), [guard_of(progress_hook)] + guards_of(referenced)
 
 
 def bc(dataset, **options):
@@ -61,11 +52,11 @@ def bc(dataset, **options):
     normalize_observations True, seed 0, max_grad_norm 0, the eval_* keywords
     (eval_every counts epochs), progress.
     """
-    bc_def, progress_hook, guards = _learner_def(S.BCDef, lib.pidail_bc_def_init, options, "bc")
-    out = ctypes.c_void_p()
-    call(lib.pidail_bc_train, ptr_of(dataset, Dataset, "dataset"), ctypes.byref(bc_def), ctypes.byref(out), guards=guards)
-    del progress_hook
-    return Policy(out.value)
+    bc_def, keep, guards = _learner_def("pidail_bc_def", options, "bc")
+    out = out_handle("pidail_policy")
+    call(lib.pidail_bc_train, ptr_of(dataset, Dataset, "dataset"), bc_def, out, guards=guards)
+    del keep
+    return Policy(out[0])
 
 
 def tabular(dataset, states=None, env=None, **options):
@@ -80,23 +71,21 @@ def tabular(dataset, states=None, env=None, **options):
     """
     if states is not None and not isinstance(states, Clustering):
         raise TypeError(f"states must be a Clustering or None, not {type(states).__name__}")
-    tab_def, progress_hook, guards = _learner_def(
-        S.TabularDef, lib.pidail_tabular_def_init, options, "tabular", network=False, evaluation=False
-    )
+    tab_def, keep, guards = _learner_def("pidail_tabular_def", options, "tabular")
     if env is not None:
         guards += env._guards()
-    out = ctypes.c_void_p()
+    out = out_handle("pidail_policy")
     call(
         lib.pidail_tabular_train,
         ptr_of(dataset, Dataset, "dataset"),
-        None if states is None else states._ptr(),
-        ctypes.byref(tab_def),
-        None if env is None else ptr_of(env, Env, "env"),
-        ctypes.byref(out),
+        ffi.NULL if states is None else states._ptr(),
+        tab_def,
+        ffi.NULL if env is None else ptr_of(env, Env, "env"),
+        out,
         guards=guards,
     )
-    del progress_hook
-    return Policy(out.value)
+    del keep
+    return Policy(out[0])
 
 
 def dqfd(env, demos=None, **options):
@@ -111,19 +100,19 @@ def dqfd(env, demos=None, **options):
     0.01, epsilon_decay_steps 10000, train_every 1, seed 0, max_grad_norm 10,
     the eval_* keywords (eval_every counts environment steps), progress.
     """
-    dq_def, progress_hook, guards = _learner_def(S.DQfDDef, lib.pidail_dqfd_def_init, options, "dqfd")
+    dq_def, keep, guards = _learner_def("pidail_dqfd_def", options, "dqfd")
     train = lib.pidail_dqfd_train_vec if isinstance(env, VecEnv) else lib.pidail_dqfd_train
-    out = ctypes.c_void_p()
+    out = out_handle("pidail_policy")
     call(
         train,
         ptr_of(env, (Env, VecEnv), "env"),
-        None if demos is None else ptr_of(demos, Dataset, "demos"),
-        ctypes.byref(dq_def),
-        ctypes.byref(out),
+        ffi.NULL if demos is None else ptr_of(demos, Dataset, "demos"),
+        dq_def,
+        out,
         guards=guards + env._guards(),
     )
-    del progress_hook
-    return Policy(out.value)
+    del keep
+    return Policy(out[0])
 
 
 def sqil(env, demos, **options):
@@ -135,33 +124,31 @@ def sqil(env, demos, **options):
     buffer_size 100000, train_every 1, seed 0, max_grad_norm 10, the eval_*
     keywords, progress.
     """
-    sq_def, progress_hook, guards = _learner_def(S.SQILDef, lib.pidail_sqil_def_init, options, "sqil")
+    sq_def, keep, guards = _learner_def("pidail_sqil_def", options, "sqil")
     train = lib.pidail_sqil_train_vec if isinstance(env, VecEnv) else lib.pidail_sqil_train
-    out = ctypes.c_void_p()
+    out = out_handle("pidail_policy")
     call(
         train,
         ptr_of(env, (Env, VecEnv), "env"),
         ptr_of(demos, Dataset, "demos"),
-        ctypes.byref(sq_def),
-        ctypes.byref(out),
+        sq_def,
+        out,
         guards=guards + env._guards(),
     )
-    del progress_hook
-    return Policy(out.value)
+    del keep
+    return Policy(out[0])
 
 
 def evaluate(policy, env, episodes, seed=0):
     """Play `episodes` deterministic episodes, episode i from env.reset(seed + i): an EvalResult."""
-    out = S.sized(S.EvalResult)
+    out = sized("pidail_eval_result")
     call(
         lib.pidail_evaluate,
         ptr_of(policy, Policy, "policy"),
         ptr_of(env, Env, "env"),
-        integer(episodes, "episodes", ctypes.c_int32),
+        integer(episodes, "episodes", "int32_t"),
         seed_value(seed),
-        ctypes.byref(out),
+        out,
         guards=policy._guards() + env._guards(),
     )
-    return EvalResult(
-        int(out.episodes), float(out.mean_return), float(out.std_return), float(out.stderr_return), float(out.mean_length)
-    )
+    return record(EvalResult, out)

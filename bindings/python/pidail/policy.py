@@ -1,17 +1,17 @@
 """Policies: built-in experts, trained networks and tables, and host policies from Python callables."""
-import ctypes
 import os
 
 import numpy as np
 
 from . import _arrays
-from . import _structs as S
 from . import spaces
-from ._call import Guard, Handle, call
-from ._lib import lib
+from ._arrays import pointer
+from ._call import Guard, Handle, call, wraps_handle
+from ._cdata import callback, out_handle, sized, text
+from ._enums import Status
+from ._lib import ffi, lib
 from ._options import integer
-from .enums import Status
-from .env import DESTROY, LIVE_CALLBACKS, _discrete_action, format_options, register
+from .env import DESTROY, _discrete_action, format_options, register, unregister
 
 
 class _HostPolicy:
@@ -23,26 +23,27 @@ class _HostPolicy:
         self.action_space = action_space
         self.action_len = spaces.flat_size(action_space)
         self.guard = Guard()
-        self.c_act = S.PolicyActFn(self._act)
+        # Should the callback fail outside its own handler, C sees an error status.
+        self.c_act = callback("pidail_policy_callbacks", "act", self._act, Status.ERROR)
 
     def _act(self, user_data, obs, action_out):
         try:
-            observation = np.array((ctypes.c_float * self.obs_dim).from_address(obs), dtype=np.float32)
+            observation = np.frombuffer(ffi.buffer(obs, 4 * self.obs_dim), np.float32).copy()
             action = self.fn(observation)
-            out = (ctypes.c_float * self.action_len).from_address(action_out)
             if isinstance(self.action_space, spaces.Discrete):
-                out[0] = float(_discrete_action(action))
+                action_out[0] = float(_discrete_action(action))
             else:
-                values = np.asarray(action, dtype=np.float32).reshape(-1)
+                values = np.ascontiguousarray(action, dtype=np.float32).reshape(-1)
                 if values.size != self.action_len:
                     raise ValueError(f"the host policy returned {values.size} action values, expected {self.action_len}")
-                out[:] = values.tolist()
+                ffi.memmove(action_out, values, 4 * self.action_len)
             return Status.OK
         except BaseException as exc:  # noqa: BLE001 - re-raised by the call that ran the callback
             self.guard.record(exc)
             return Status.ERROR
 
 
+@wraps_handle("pidail_policy")
 class Policy:
     """Whatever acts: maps an observation to an action.
 
@@ -53,8 +54,8 @@ class Policy:
         self._handle = Handle(ptr, lib.pidail_policy_free)
         self._host = host
         self.observation_dim = int(lib.pidail_policy_observation_dim(ptr))
-        space = S.sized(S.Space)
-        call(lib.pidail_policy_action_space, ptr, ctypes.byref(space))
+        space = sized("pidail_space")
+        call(lib.pidail_policy_action_space, ptr, space)
         self.action_space = spaces.from_c(space)
         self._action_len = spaces.flat_size(self.action_space)
 
@@ -70,30 +71,29 @@ class Policy:
         if not callable(fn):
             raise TypeError(f"fn must be callable, not {type(fn).__name__}")
         act_c, keep = spaces.to_c(action_space, "action_space")
-        obs_dim = integer(observation_dim, "observation_dim", ctypes.c_int32)
+        obs_dim = integer(observation_dim, "observation_dim", "int32_t")
         host = _HostPolicy(fn, obs_dim, spaces.from_c(act_c))
-        callbacks = S.sized(S.PolicyCallbacks)
+        callbacks = sized("pidail_policy_callbacks")
         callbacks.obs_dim = obs_dim
-        callbacks.action_space = act_c
+        callbacks.action_space = act_c[0]
         callbacks.act = host.c_act
         callbacks.destroy = DESTROY
-        key = register(host)
-        callbacks.user_data = key
-        out = ctypes.c_void_p()
+        callbacks.user_data = register(host)
+        out = out_handle("pidail_policy")
         try:
-            call(lib.pidail_policy_create_custom, ctypes.byref(callbacks), ctypes.byref(out))
+            call(lib.pidail_policy_create_custom, callbacks, out)
         except BaseException:
-            LIVE_CALLBACKS.pop(key, None)
+            unregister(callbacks.user_data)  # destroy is not called on failure
             raise
         del keep
-        return cls(out.value, host)
+        return cls(out[0], host)
 
     @classmethod
     def load(cls, path):
         """A policy saved with :meth:`save`; a missing file raises MissingFileError."""
-        out = ctypes.c_void_p()
-        call(lib.pidail_policy_load, os.fsencode(os.fspath(path)), ctypes.byref(out), opens_file=True)
-        return cls(out.value)
+        out = out_handle("pidail_policy")
+        call(lib.pidail_policy_load, os.fsencode(os.fspath(path)), out, opens_file=True)
+        return cls(out[0])
 
     def _ptr(self):
         return self._handle.ptr
@@ -112,9 +112,9 @@ class Policy:
         call(
             lib.pidail_policy_act,
             self._ptr(),
-            values.ctypes.data,
+            pointer(values),
             values.size,
-            action.ctypes.data,
+            pointer(action),
             action.size,
             guards=self._guards(),
         )
@@ -130,8 +130,8 @@ class Policy:
         call(
             lib.pidail_policy_act_batch,
             self._ptr(),
-            ctypes.byref(view),
-            actions.ctypes.data,
+            view,
+            pointer(actions),
             actions.size,
             guards=self._guards(),
         )
@@ -156,7 +156,6 @@ class Policy:
 
 def expert(env_id, **options):
     """The built-in expert of an environment ("CartPole-v1", "LunarLander-v3", continuous=True)."""
-    out = ctypes.c_void_p()
-    text = format_options(options)
-    call(lib.pidail_expert_make, env_id.encode(), None if text is None else text.encode(), ctypes.byref(out))
-    return Policy(out.value)
+    out = out_handle("pidail_policy")
+    call(lib.pidail_expert_make, env_id.encode(), text(format_options(options)), out)
+    return Policy(out[0])

@@ -16,7 +16,8 @@ The record is a copy: keep it as long as you like.
 import dataclasses
 
 from ._call import Guard
-from ._structs import ProgressFn
+from ._cdata import string
+from ._lib import ffi
 
 
 @dataclasses.dataclass(frozen=True)
@@ -44,10 +45,8 @@ class Progress:
 def _record(p):
     metrics = {}
     for i in range(p.n_metrics):
-        name = p.metric_names[i]
-        metrics[name.decode("utf-8", "replace") if name else f"metric{i}"] = p.metric_values[i]
-    stage = p.stage.decode("utf-8", "replace") if p.stage else ""
-    return Progress(stage, int(p.done), int(p.total), metrics)
+        metrics[string(p.metric_names[i]) or f"metric{i}"] = p.metric_values[i]
+    return Progress(string(p.stage), int(p.done), int(p.total), metrics)
 
 
 class ProgressHook:
@@ -58,11 +57,13 @@ class ProgressHook:
             raise TypeError(f"progress must be callable, not {type(fn).__name__}")
         self.fn = fn
         self.guard = Guard()
-        self.c_function = ProgressFn(self._trampoline)
+        # Kept alive by this hook, which the caller holds until the call returns. Should the
+        # trampoline itself fail, C sees 1: stop.
+        self.c_function = ffi.callback("pidail_progress_fn", self._trampoline, 1)
 
     def _trampoline(self, progress, user_data):
         try:
-            return 1 if self.fn(_record(progress.contents)) else 0
+            return 1 if self.fn(_record(progress)) else 0
         except BaseException as exc:  # noqa: BLE001 - every exception must reach the caller, Ctrl-C included
             self.guard.record(exc)
             return 1
@@ -77,8 +78,13 @@ def install(def_value, progress_hook):
     """Point a def's progress field at the hook (left NULL without one)."""
     if progress_hook is not None:
         def_value.progress = progress_hook.c_function
-        def_value.user_data = None
+        def_value.user_data = ffi.NULL
 
 
 def guard_of(progress_hook):
     return None if progress_hook is None else progress_hook.guard
+
+
+def function_of(progress_hook):
+    """The C function to pass for a hook: NULL without one."""
+    return ffi.NULL if progress_hook is None else progress_hook.c_function

@@ -11,22 +11,20 @@ negative: Otsu's automatic split), horizon (10), min_group_size (10),
 value_source ("returns", "fitted_q"), gamma (0.99), threads,
 gate_percentile (0), seed (0), fitted_q_steps (5000).
 """
-import ctypes
 import dataclasses
 
 import numpy as np
 
 from . import _arrays
-from . import _structs as S
-from ._call import Handle, call, ptr_of
+from ._arrays import pointer
+from ._call import Handle, call, ptr_of, wraps_handle
+from ._cdata import out_handle, record, sized
+from ._enums import GroupDecision
 from ._lib import lib
-from ._options import make_def
+from ._options import integer, make_def
 from .cluster import Clustering, agglomerative_def, kmeans_def
 from .dataset import Dataset
-from .enums import Dispersion, GroupDecision, PruneMethod, ValueSource
 from .progress import guard_of, hook, install
-
-PRUNE_ENUMS = {"method": PruneMethod, "measure": Dispersion, "value_source": ValueSource}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -62,6 +60,7 @@ class PruneQuality:
         return self.true_pos + self.false_neg
 
 
+@wraps_handle("pidail_prune_report")
 class PruneReport:
     """Which transitions a pruner keeps, and why, per group.
 
@@ -104,11 +103,9 @@ class PruneReport:
 
     def group(self, g):
         """The PruneGroup of group id `g`."""
-        out = S.sized(S.PruneGroup)
-        call(lib.pidail_prune_report_group, self._ptr(), int(g), ctypes.byref(out))
-        return PruneGroup(
-            int(out.size), int(out.kept), float(out.score), bool(out.pruned), GroupDecision(out.decision), float(out.cut)
-        )
+        out = sized("pidail_prune_group")
+        call(lib.pidail_prune_report_group, self._ptr(), integer(g, "g", "int32_t"), out)
+        return record(PruneGroup, out)
 
     @property
     def groups(self):
@@ -121,24 +118,16 @@ class PruneReport:
         `dataset` must be the one that was pruned; a dataset without the flags
         raises :class:`pidail.UnsupportedError`.
         """
-        out = S.sized(S.PruneQuality)
-        call(lib.pidail_prune_report_quality, self._ptr(), ptr_of(dataset, Dataset, "dataset"), ctypes.byref(out))
-        return PruneQuality(
-            int(out.true_pos),
-            int(out.false_pos),
-            int(out.true_neg),
-            int(out.false_neg),
-            float(out.precision),
-            float(out.recall),
-            float(out.f1),
-        )
+        out = sized("pidail_prune_quality")
+        call(lib.pidail_prune_report_quality, self._ptr(), ptr_of(dataset, Dataset, "dataset"), out)
+        return record(PruneQuality, out)
 
     def __repr__(self):
         return f"<pidail.PruneReport: kept {self.kept} of {len(self)} in {self.group_count} groups>"
 
 
 def _prune_def(options, progress_hook, where):
-    prune_def = make_def(S.PruneDef, lib.pidail_prune_def_init, options, where, enums=PRUNE_ENUMS)
+    prune_def, _ = make_def("pidail_prune_def", options, where)
     install(prune_def, progress_hook)
     return prune_def
 
@@ -150,21 +139,26 @@ def prune(dataset, labels, *, progress=None, **options):
     groups = _arrays.integers(labels, np.int32, "labels").reshape(-1)
     progress_hook = hook(progress)
     prune_def = _prune_def(options, progress_hook, "prune")
-    out = ctypes.c_void_p()
+    out = out_handle("pidail_prune_report")
     call(
         lib.pidail_prune,
         ptr_of(dataset, Dataset, "dataset"),
-        groups.ctypes.data,
+        pointer(groups),
         groups.size,
-        ctypes.byref(prune_def),
-        ctypes.byref(out),
+        prune_def,
+        out,
         guards=[guard_of(progress_hook)],
     )
-    return PruneReport(out.value)
+    return PruneReport(out[0])
+
+
+def _outputs():
+    """Where the one-call pruners store the kept dataset and the report."""
+    return out_handle("pidail_dataset"), out_handle("pidail_prune_report")
 
 
 def _pair(pruned, report):
-    return Dataset._from_handle(pruned.value), PruneReport(report.value)
+    return Dataset._from_handle(pruned[0]), PruneReport(report[0])
 
 
 def prune_with_kmeans(dataset, *, kmeans=None, progress=None, **options):
@@ -186,14 +180,14 @@ def prune_with_kmeans(dataset, *, kmeans=None, progress=None, **options):
     init = km_options.pop("init", None)
     km_def, _, keep = kmeans_def(km_options, None, init, "prune_with_kmeans(kmeans=...)")
     install(km_def, progress_hook)
-    pruned, report = ctypes.c_void_p(), ctypes.c_void_p()
+    pruned, report = _outputs()
     call(
         lib.pidail_prune_with_kmeans,
         ptr_of(dataset, Dataset, "dataset"),
-        ctypes.byref(km_def),
-        ctypes.byref(prune_def),
-        ctypes.byref(pruned),
-        ctypes.byref(report),
+        km_def,
+        prune_def,
+        pruned,
+        report,
         guards=[guard_of(progress_hook)],
     )
     del keep
@@ -213,25 +207,24 @@ def prune_with_agglomerative(dataset, *, agglomerative=None, progress=None, **op
     """
     progress_hook = hook(progress)
     prune_def = _prune_def(options, progress_hook, "prune_with_agglomerative")
-    agg_options = {} if agglomerative is None else dict(agglomerative)
+    # Neither cut (n_clusters = 0, no threshold) is the library's choice, the same as no def,
+    # but keeps the callback.
+    agg_options = {"n_clusters": 0, "distance_threshold": 0.0} if agglomerative is None else dict(agglomerative)
     n_clusters = agg_options.pop("n_clusters", None)
     threshold = agg_options.pop("distance_threshold", None)
-    agg_def, _, _ = agglomerative_def(
+    agg_def, _, keep = agglomerative_def(
         agg_options, n_clusters, threshold, None, "prune_with_agglomerative(agglomerative=...)"
     )
-    if agglomerative is None:
-        # Neither cut is the library's choice, the same as no def, but keeps the callback.
-        agg_def.n_clusters = 0
-        agg_def.distance_threshold = 0.0
     install(agg_def, progress_hook)
-    pruned, report = ctypes.c_void_p(), ctypes.c_void_p()
+    pruned, report = _outputs()
     call(
         lib.pidail_prune_with_agglomerative,
         ptr_of(dataset, Dataset, "dataset"),
-        ctypes.byref(agg_def),
-        ctypes.byref(prune_def),
-        ctypes.byref(pruned),
-        ctypes.byref(report),
+        agg_def,
+        prune_def,
+        pruned,
+        report,
         guards=[guard_of(progress_hook)],
     )
+    del keep
     return _pair(pruned, report)

@@ -6,13 +6,14 @@ Small, dependency-free classes with Gymnasium's attribute names (``n``,
 space objects are accepted wherever a space is taken (duck-typed on ``n`` or
 ``low``/``high``).
 """
-import ctypes
 import operator
 
 import numpy as np
 
-from . import _structs as S
-from .enums import SpaceKind
+from ._arrays import pointer
+from ._cdata import sized
+from ._enums import SpaceKind
+from ._lib import ffi
 from .errors import InvalidArgumentError
 
 
@@ -118,19 +119,24 @@ class Box:
         return f"Box({bound(self.low)}, {bound(self.high)}, {self.shape}, {self.dtype.name})"
 
 
+def _bounds(values, dim, missing):
+    """A copy of `dim` borrowed float bounds, or `missing` everywhere for NULL."""
+    if not values:
+        return np.full(dim, missing, np.float32)
+    return np.frombuffer(ffi.buffer(values, 4 * dim), np.float32).copy()
+
+
 def from_c(space):
     """A Box or Discrete copied from a pidail_space (its bounds are borrowed, so copied here)."""
     if space.kind == SpaceKind.DISCRETE:
         return Discrete(space.n)
     dim = int(space.dim)
-    low = np.ctypeslib.as_array(space.low, (dim,)).copy() if space.low else np.full(dim, -np.inf, np.float32)
-    high = np.ctypeslib.as_array(space.high, (dim,)).copy() if space.high else np.full(dim, np.inf, np.float32)
-    return Box(low, high, (dim,))
+    return Box(_bounds(space.low, dim, -np.inf), _bounds(space.high, dim, np.inf), (dim,))
 
 
 def to_c(space, what):
-    """(pidail_space, arrays to keep alive while the C side copies it) for a Box, Discrete or Gymnasium space."""
-    c_space = S.sized(S.Space)
+    """(pidail_space pointer, buffers to keep alive while C copies it) for a Box, Discrete or Gymnasium space."""
+    c_space = sized("pidail_space")
     if hasattr(space, "n") and not hasattr(space, "low"):
         start = int(getattr(space, "start", 0))
         if start != 0:
@@ -147,9 +153,9 @@ def to_c(space, what):
         c_space.kind = int(SpaceKind.BOX)
         c_space.n = 0
         c_space.dim = low.size
-        c_space.low = low.ctypes.data_as(ctypes.POINTER(ctypes.c_float))
-        c_space.high = high.ctypes.data_as(ctypes.POINTER(ctypes.c_float))
-        return c_space, (low, high)
+        buffers = pointer(low), pointer(high)
+        c_space.low, c_space.high = buffers
+        return c_space, buffers
     raise TypeError(f"{what} must be a Box or Discrete space (or a Gymnasium one), not {type(space).__name__}")
 
 

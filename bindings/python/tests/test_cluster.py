@@ -6,6 +6,7 @@ import numpy as np
 
 import pidail
 from pidail import _arrays
+from pidail._cdata import address
 from pidail._lib import lib
 
 from . import _support
@@ -54,7 +55,7 @@ class MatrixViewTest(unittest.TestCase):
             with self.subTest(layout=name):
                 view, kept = _arrays.matrix(array, "x")
                 self.assertIs(kept, array, "no copy")
-                self.assertEqual(view.data, array.ctypes.data)
+                self.assertEqual(address(view.data), array.ctypes.data)
                 self.assertEqual((view.row_stride, view.col_stride), expected[name])
 
     def test_other_dtypes_and_negative_strides_are_copied_once(self):
@@ -78,7 +79,7 @@ class KMeansTest(unittest.TestCase):
         labels = c.labels
         self.assertEqual(labels.dtype, np.int32)
         self.assertFalse(labels.flags.writeable)
-        self.assertEqual(labels.ctypes.data, lib.pidail_clustering_labels(c._ptr()))
+        self.assertEqual(labels.ctypes.data, address(lib.pidail_clustering_labels(c._ptr())))
         self.assertEqual(c.centers.shape, (3, 2))
         self.assertEqual(c.dim, 2, "the clustering knows its features")
         self.assertEqual(c.centers.dtype, np.float32)

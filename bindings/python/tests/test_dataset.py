@@ -8,6 +8,7 @@ import numpy as np
 
 import pidail
 from pidail import _arrays
+from pidail._cdata import address
 
 from . import _support
 
@@ -103,12 +104,12 @@ class ZeroCopyViewTest(unittest.TestCase):
 
     def test_views_point_at_the_library_memory(self):
         view = self.ds._view()
-        self.assertEqual(self.ds.obs.ctypes.data, view.obs)
-        self.assertEqual(self.ds.next_obs.ctypes.data, view.next_obs)
-        self.assertEqual(self.ds.actions.ctypes.data, view.discrete_actions)
-        self.assertEqual(self.ds.rewards.ctypes.data, view.rewards)
-        self.assertEqual(self.ds.deviated.ctypes.data, view.deviated)
-        self.assertEqual(self.ds.episode.ctypes.data, view.episode)
+        self.assertEqual(self.ds.obs.ctypes.data, address(view.obs))
+        self.assertEqual(self.ds.next_obs.ctypes.data, address(view.next_obs))
+        self.assertEqual(self.ds.actions.ctypes.data, address(view.discrete_actions))
+        self.assertEqual(self.ds.rewards.ctypes.data, address(view.rewards))
+        self.assertEqual(self.ds.deviated.ctypes.data, address(view.deviated))
+        self.assertEqual(self.ds.episode.ctypes.data, address(view.episode))
         for key, array in self.ds.to_dict().items():
             with self.subTest(column=key):
                 self.assertFalse(array.flags.writeable)
@@ -145,7 +146,7 @@ class ZeroCopyViewTest(unittest.TestCase):
         after = self.ds.obs
         self.assertEqual(len(after), 6 + 20 * 50)
         np.testing.assert_array_equal(after[:6], snapshot)
-        self.assertEqual(after.ctypes.data, self.ds._view().obs)
+        self.assertEqual(after.ctypes.data, address(self.ds._view().obs))
 
     def test_no_copy_is_made_when_no_view_is_alive(self):
         handle = self.ds._handle

@@ -5,6 +5,7 @@ import unittest
 import numpy as np
 
 import pidail
+from pidail._cdata import address
 from pidail._lib import lib
 
 from . import _support
@@ -22,7 +23,7 @@ class PruneTest(unittest.TestCase):
         self.assertEqual(keep.dtype, np.bool_)
         self.assertEqual(keep.shape, (len(self.demos),))
         self.assertFalse(keep.flags.writeable)
-        self.assertEqual(keep.ctypes.data, lib.pidail_prune_report_keep(report._ptr()))
+        self.assertEqual(keep.ctypes.data, address(lib.pidail_prune_report_keep(report._ptr())))
         self.assertEqual(report.kept, int(keep.sum()))
         self.assertEqual(len(report), len(self.demos))
         groups = report.groups

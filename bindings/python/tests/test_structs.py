@@ -1,18 +1,53 @@
-"""The ctypes declarations against the C compiler's layout, the headers and the library's exports."""
-import ctypes
+"""The generated cdef against the C compiler's layout, the headers, and the library's exports.
+
+cffi lays out the cdef's structs itself (ABI mode compiles nothing), so a
+cdef that no longer matches the headers shows here as a size or an offset
+that differs from struct_layout's, before any call goes wrong.
+"""
 import os
 import pathlib
+import re
+import shutil
 import subprocess
+import sys
 import unittest
 
 import pidail
-from pidail import _lib, _structs, enums
+from pidail import _cdef, _enums, _lib
+from pidail._lib import ffi
 
 from . import _support
 
 
+def _complete_structs():
+    """{name: [(field, cffi field)]} of every struct the cdef defines a body for (handles have none)."""
+    out = {}
+    for name in ffi.list_types()[1]:
+        fields = ffi.typeof(f"struct {name}").fields
+        if fields is not None:
+            out[name] = fields
+    return out
+
+
+def _struct_layout(tool):
+    """struct_layout's ({struct: (size, align)}, {(struct, field): (offset, size)})."""
+    api = _support.c_api()
+    if api is not None:
+        return api.struct_layout(tool)
+    # Outside a checkout: the helper's line format, read directly.
+    text = subprocess.run([tool], check=True, capture_output=True, text=True).stdout
+    sizes, fields = {}, {}
+    for line in text.splitlines():
+        parts = line.split()
+        if parts[0] == "struct":
+            sizes[parts[1]] = (int(parts[2]), int(parts[3]))
+        else:
+            fields[(parts[1], parts[2])] = (int(parts[3]), int(parts[4]))
+    return sizes, fields
+
+
 class StructLayoutTest(unittest.TestCase):
-    """Every Structure's size and field offsets equal what struct_layout prints."""
+    """Every struct of the cdef has, under cffi, the size, alignment and field offsets struct_layout prints."""
 
     @classmethod
     def setUpClass(cls):
@@ -21,47 +56,35 @@ class StructLayoutTest(unittest.TestCase):
             raise unittest.SkipTest("PIDAIL_STRUCT_LAYOUT is not set: no struct_layout helper to compare with")
         if not pathlib.Path(tool).exists():
             raise AssertionError(f"PIDAIL_STRUCT_LAYOUT={tool} does not exist")
-        api = _support.c_api()
-        if api is not None:
-            cls.sizes, cls.fields = api.struct_layout(tool)
-        else:  # outside a checkout: the helper's line format, read directly
-            text = subprocess.run([tool], check=True, capture_output=True, text=True).stdout
-            cls.sizes, cls.fields = {}, {}
-            for line in text.splitlines():
-                parts = line.split()
-                if parts[0] == "struct":
-                    cls.sizes[parts[1]] = (int(parts[2]), int(parts[3]))
-                else:
-                    cls.fields[(parts[1], parts[2])] = (int(parts[3]), int(parts[4]))
+        cls.sizes, cls.fields = _struct_layout(tool)
+        cls.structs = _complete_structs()
 
-    def test_every_struct_the_helper_lists_is_defined_with_its_size_and_alignment(self):
+    def test_every_struct_the_helper_lists_has_its_size_and_alignment(self):
         self.assertGreaterEqual(len(self.sizes), 21)
         for name, (size, align) in self.sizes.items():
             with self.subTest(struct=name):
-                self.assertIn(name, _structs.STRUCTS, f"{name} is not defined by the package")
-                cls = _structs.STRUCTS[name]
-                self.assertEqual(ctypes.sizeof(cls), size)
-                self.assertEqual(ctypes.alignment(cls), align)
+                self.assertIn(name, self.structs, f"{name} is not defined by the cdef")
+                self.assertEqual(ffi.sizeof(name), size)
+                self.assertEqual(ffi.alignof(name), align)
 
     def test_every_field_the_helper_lists_has_its_offset_and_size(self):
         for (struct, field), (offset, size) in self.fields.items():
             with self.subTest(struct=struct, field=field):
-                cls = _structs.STRUCTS.get(struct)
-                self.assertIsNotNone(cls, f"{struct} is not defined by the package")
-                descriptor = getattr(cls, field, None)
-                self.assertIsNotNone(descriptor, f"{struct}.{field} is not defined by the package")
-                self.assertEqual(descriptor.offset, offset)
-                self.assertEqual(descriptor.size, size)
+                self.assertIn(struct, self.structs, f"{struct} is not defined by the cdef")
+                declared = dict(self.structs[struct]).get(field)
+                self.assertIsNotNone(declared, f"{struct}.{field} is not in the cdef")
+                self.assertEqual(ffi.offsetof(struct, field), offset)
+                self.assertEqual(ffi.sizeof(declared.type), size)
 
-    def test_the_package_defines_no_struct_or_field_the_helper_does_not_know(self):
-        self.assertEqual(set(_structs.STRUCTS), set(self.sizes))
-        for name, cls in _structs.STRUCTS.items():
-            for field, _ in cls._fields_:
+    def test_the_cdef_defines_no_struct_or_field_the_helper_does_not_know(self):
+        self.assertEqual(set(self.structs), set(self.sizes))
+        for name, fields in self.structs.items():
+            for field, _ in fields:
                 self.assertIn((name, field), self.fields, f"{name}.{field} is not in the C struct")
 
 
 class HeaderAgreementTest(unittest.TestCase):
-    """Field order, enum values and function arities against the headers themselves."""
+    """Field order, enum values and function arities of the cdef against the headers themselves."""
 
     @classmethod
     def setUpClass(cls):
@@ -70,67 +93,69 @@ class HeaderAgreementTest(unittest.TestCase):
             raise unittest.SkipTest("tests/bindings/c_api.py not found: not running from a repository checkout")
 
     def test_fields_are_in_the_headers_order(self):
-        structs = self.api.structs()
-        for name, cls in _structs.STRUCTS.items():
+        structs = _complete_structs()
+        for name, fields in self.api.structs().items():
             with self.subTest(struct=name):
-                self.assertEqual([f for f, _ in cls._fields_], [f for _, f in structs[name]])
+                self.assertEqual([f for f, _ in structs[name]], [f for _, f in fields])
 
-    def test_enum_members_have_the_headers_values(self):
+    def test_enums_have_the_headers_values_and_the_package_exports_each(self):
         c_enums = self.api.enums()
-        self.assertEqual(set(enums.C_ENUMS), set(c_enums))
-        for c_name, (py_enum, prefix) in enums.C_ENUMS.items():
+        self.assertEqual(set(_enums.BY_C_NAME), set(c_enums))
+        for c_name, values in c_enums.items():
             with self.subTest(enum=c_name):
-                expected = {key[len(prefix):]: value for key, value in c_enums[c_name].items()}
-                self.assertEqual({m.name: m.value for m in py_enum}, expected)
+                self.assertEqual(ffi.typeof(c_name).relements, values)
+                py_enum = _enums.BY_C_NAME[c_name]
+                self.assertIs(getattr(pidail, py_enum.__name__), py_enum)
+                self.assertIn(py_enum.__name__, pidail.__all__)
+                self.assertEqual(sorted(m.value for m in py_enum), sorted(values.values()))
+                for member in py_enum:  # each member is its constant without the enum's shared prefix
+                    constant = ffi.typeof(c_name).elements[member.value]
+                    self.assertTrue(constant.endswith("_" + member.name), (constant, member.name))
 
     def test_every_header_function_is_declared_with_its_arity(self):
         functions = self.api.functions()
-        self.assertEqual(set(_lib.PROTOTYPES), set(functions))
-        for name, (_, params) in functions.items():
+        self.assertEqual(set(_cdef.FUNCTIONS), set(functions))
+        for name, (ret, params) in functions.items():
             with self.subTest(function=name):
-                restype, argtypes = _lib.PROTOTYPES[name]
-                self.assertEqual(len(argtypes), len(params))
-                self.assertEqual(getattr(_lib.lib, name).argtypes, argtypes)
-                returns_void = functions[name][0] == "void"
-                self.assertEqual(restype is None, returns_void)
+                declared = ffi.typeof(getattr(_lib.lib, name))
+                self.assertEqual(declared.kind, "function")
+                self.assertEqual(len(declared.args), len(params))
+                self.assertEqual(declared.result is ffi.typeof("void"), ret == "void")
 
-    def test_every_parameter_and_return_type_matches_the_header(self):
-        scalars = {
-            "int32_t": ctypes.c_int32,
-            "int64_t": ctypes.c_int64,
-            "uint32_t": ctypes.c_uint32,
-            "uint64_t": ctypes.c_uint64,
-            "size_t": ctypes.c_size_t,
-            "double": ctypes.c_double,
-            "bool": ctypes.c_bool,
-            "pidail_status": ctypes.c_int32,
-            "pidail_action_kind": ctypes.c_int32,
-            "const char*": ctypes.c_char_p,
-            "pidail_progress_fn": _structs.ProgressFn,
-        }
+    def test_the_committed_cdef_is_what_the_headers_generate(self):
+        generator = _support.REPO / "bindings" / "generate" / "generate.py"
+        if not generator.exists():
+            self.skipTest("bindings/generate is not in this checkout")
+        if shutil.which(os.environ.get("CC", "cc")) is None:
+            self.skipTest("no C compiler: the header model needs one")
+        command = [sys.executable, str(generator), "--check", "--only", "emit_python"]
+        result = subprocess.run(command, capture_output=True, text=True, timeout=120)
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
 
-        def check(c_type, declared, where):
-            if c_type in scalars:
-                self.assertIs(declared, scalars[c_type], where)
-            elif c_type.endswith("*"):
-                is_pointer = declared is ctypes.c_void_p or issubclass(declared, ctypes._Pointer)
-                self.assertTrue(is_pointer, f"{where}: {c_type} declared as {declared}")
-            else:
-                self.fail(f"{where}: no rule for the C type {c_type}")
 
-        for name, (ret, params) in self.api.functions().items():
-            restype, argtypes = _lib.PROTOTYPES[name]
-            if ret != "void":
-                check(ret, restype, f"{name} returns")
-            for (c_type, param), declared in zip(params, argtypes):
-                check(c_type, declared, f"{name}({param})")
+class ExportsTest(unittest.TestCase):
+    """The library exports exactly the functions the cdef declares."""
+
+    def test_functions_lists_every_prototype_of_the_cdef(self):
+        # The emitter writes one prototype a line: a name followed by "(" outside a typedef or a field.
+        prototypes = re.findall(r"^[^(\n]*\b(pidail_\w+)\(", _cdef.CDEF, flags=re.M)
+        self.assertEqual(list(_cdef.FUNCTIONS), prototypes)
+        for name in prototypes:
+            with self.subTest(function=name):
+                self.assertEqual(ffi.typeof(getattr(_lib.lib, name)).kind, "function")
 
     def test_the_library_exports_exactly_the_declared_functions(self):
+        api = _support.c_api()
         try:
-            exported = {s for s in self.api.exported_symbols(_lib.path) if s.startswith("pidail_")}
+            if api is not None:
+                symbols = api.exported_symbols(_lib.path)
+            else:
+                command = ["nm", "-D", "--defined-only", _lib.path]
+                nm = subprocess.run(command, check=True, capture_output=True, text=True)
+                symbols = {line.split()[-1] for line in nm.stdout.splitlines() if line.strip()}
         except (OSError, subprocess.CalledProcessError) as exc:  # nm missing, or loaded by soname
             self.skipTest(f"cannot list the library's symbols: {exc}")
-        self.assertEqual(exported, set(_lib.PROTOTYPES))
+        self.assertEqual({s for s in symbols if s.startswith("pidail_")}, set(_cdef.FUNCTIONS))
 
 
 class VersionTest(unittest.TestCase):
@@ -141,6 +166,13 @@ class VersionTest(unittest.TestCase):
         major, minor, patch = (int(p) for p in pidail.version().split("."))
         self.assertEqual(pidail.version_number(), major * 10000 + minor * 100 + patch)
         self.assertEqual(pidail.ABI_VERSION, (major << 16) | minor)
+
+    def test_the_soname_is_the_librarys_own(self):
+        readelf = shutil.which("readelf")
+        if readelf is None or not os.path.isabs(_lib.path):
+            self.skipTest("no readelf, or the library was loaded by name")
+        dynamic = subprocess.run([readelf, "-d", _lib.path], check=True, capture_output=True, text=True).stdout
+        self.assertIn(f"[{_lib.SONAME}]", dynamic)
 
     def test_status_strings_come_from_the_library(self):
         self.assertEqual(pidail.status_string(pidail.Status.EINVAL), "invalid argument")
