@@ -13,10 +13,11 @@ once the cdef is regenerated:
 - a pointer to a handle (``pidail_env* env``) takes the Python object that
   wraps one (an Env);
 - a nested struct's fields are keywords by their own names (``hidden``,
-  ``activation`` of ``network``), unless one of them is also the name of
-  another keyword of the def: then all of that struct's fields take its name
-  as a prefix (``eval_env``, ``eval_seed`` of ``eval``, since the def has a
-  ``seed`` of its own). A nested struct can also be given whole as a dict
+  ``activation`` of ``network``), unless one of them would share its name
+  with another field: then all of that struct's fields take its name as a
+  prefix (``eval_env``, ``eval_seed`` of ``eval``, since the def has a
+  ``seed`` of its own), the most deeply nested struct first, until every
+  keyword is unique. A nested struct can also be given whole as a dict
   (``eval={"episodes": 5}``).
 
 ``struct_size``, callbacks and other raw pointers are no keywords; the
@@ -118,21 +119,43 @@ def _settable(fields, name, ctype):
     return _handle_class(ctype) is not None
 
 
+def _leaves(struct, group=()):
+    """(group, field) for every keyword field under `struct`; group is the path of the nested struct holding it."""
+    fields = dict(struct.fields)
+    for name, f in struct.fields:
+        if f.type.kind == "struct":
+            yield from _leaves(f.type, group + (name,))
+        elif _settable(fields, name, f.type):
+            yield group, name
+
+
 @functools.lru_cache(maxsize=None)
 def keywords(struct):
-    """{keyword: path of field names} for the cffi struct ctype `struct` (module docstring)."""
-    fields = dict(struct.fields)
-    table = {name: (name,) for name, f in struct.fields if f.type.kind != "struct" and _settable(fields, name, f.type)}
-    nested = {name: keywords(f.type) for name, f in struct.fields if f.type.kind == "struct"}
-    for name, inner in nested.items():
-        others = set(table).union(*(k for other, k in nested.items() if other != name))
-        prefixed = any(key in others for key in inner)
-        for key, path in inner.items():
-            keyword = f"{name}_{key}" if prefixed else key
-            if keyword in table:  # a header change made two fields one keyword: a binding bug, caught by tests
-                raise TypeError(f"pidail: {struct.cname} has two fields for the keyword {keyword}")
-            table[keyword] = (name,) + path
-    return table
+    """{keyword: path of field names} for the cffi struct ctype `struct` (module docstring).
+
+    Every field starts as its own name. While two fields share a name, the
+    most deeply nested struct among them (never the def's own fields)
+    prefixes all of its fields with the next enclosing field name: eval.seed
+    becomes eval_seed beside the def's seed, and eval.env eval_env with it.
+    """
+    leaves = list(_leaves(struct))
+    depth = dict.fromkeys((group for group, _ in leaves), 0)
+    while True:
+        table = {}
+        for group, field in leaves:
+            keyword = "_".join(group[len(group) - depth[group]:] + (field,))
+            table.setdefault(keyword, []).append(group + (field,))
+        shared = [paths for paths in table.values() if len(paths) > 1]
+        if not shared:
+            return {keyword: paths[0] for keyword, paths in table.items()}
+        # Of the fields sharing a name, those nested deepest move first: the def's own fields and
+        # the nearer structs keep the short names.
+        clashing = {path[:-1] for paths in shared for path in paths if len(path) == max(map(len, paths)) > 1}
+        if not clashing or any(depth[group] == len(group) for group in clashing):
+            # Only a header change can make two fields one keyword: a binding bug, caught by tests.
+            raise TypeError(f"pidail: two fields of {struct.cname} cannot be told apart by keyword")
+        for group in clashing:
+            depth[group] += 1
 
 
 def _nested(struct):
