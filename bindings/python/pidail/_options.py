@@ -185,7 +185,13 @@ def _write(value, struct, path, given, name, referenced):
 
 
 def _write_array(holder, holder_type, field, ctype, given, name):
-    values = [given] if isinstance(given, numbers.Integral) else list(given)
+    if isinstance(given, (numbers.Number, str, bytes)):
+        values = [given]  # one value: hidden=64 is one layer; a wrong type is named per element below
+    else:
+        try:
+            values = list(given)
+        except TypeError:
+            raise InvalidArgumentError.here(f"{name}={given!r} must be a sequence of values") from None
     counted = f"n_{field}" in dict(holder_type.fields)
     if len(values) > ctype.length or (not counted and len(values) != ctype.length):
         expected = f"at most {ctype.length}" if counted else f"exactly {ctype.length}"
