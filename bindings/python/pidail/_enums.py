@@ -49,7 +49,7 @@ def _build():
             continue
         c_name = _c_name(ctype)
         python_name = _PYTHON_NAMES.get(c_name) or "".join(p.capitalize() for p in c_name.split("_")[1:])
-        # Members in the headers' order, which is the cdef's (cffi's dicts keep no order of their own).
+        # Members in the headers' order, which is the cdef's (cffi's dicts follow no documented order).
         values = sorted(ctype.relements.items(), key=lambda item: _cdef.CDEF.index(f" {item[0]} = "))
         names = _member_names([c for c, _ in values])
         members = [(names[c], v) for c, v in values]
