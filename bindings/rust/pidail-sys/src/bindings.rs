@@ -5,13 +5,13 @@
 /// Major version of these headers.
 pub const PIDAIL_VERSION_MAJOR: u32 = 0;
 /// Minor version of these headers.
-pub const PIDAIL_VERSION_MINOR: u32 = 1;
+pub const PIDAIL_VERSION_MINOR: u32 = 2;
 /// Patch version of these headers.
 pub const PIDAIL_VERSION_PATCH: u32 = 0;
 /// The version of these headers as "MAJOR.MINOR.PATCH".
-pub const PIDAIL_VERSION_STRING: &[u8; 6usize] = b"0.1.0\0";
+pub const PIDAIL_VERSION_STRING: &[u8; 6usize] = b"0.2.0\0";
 /// MAJOR * 10000 + MINOR * 100 + PATCH, e.g. 100 for 0.1.0.
-pub const PIDAIL_VERSION_NUMBER: u32 = 100;
+pub const PIDAIL_VERSION_NUMBER: u32 = 200;
 /// Result of every fallible call: ::PIDAIL_OK (0) or a negative error code from errors.h.
 pub type pidail_status = i32;
 /// What a long-running call reports to its progress callback.
@@ -54,213 +54,6 @@ pub type pidail_progress_fn = ::std::option::Option<unsafe extern "C" fn(
     progress: *const pidail_progress,
     user_data: *mut ::std::os::raw::c_void,
 ) -> i32>;
-/// Opaque dataset handle; release with pidail_dataset_free().
-#[repr(C)]
-pub struct pidail_dataset {
-    _private: [u8; 0],
-    _marker: ::std::marker::PhantomData<(*mut u8, ::std::marker::PhantomPinned)>,
-}
-/// one int32 index per step, in [0, action_count)
-pub const PIDAIL_ACTION_DISCRETE: pidail_action_kind = 0;
-/// action_dim floats per step
-pub const PIDAIL_ACTION_CONTINUOUS: pidail_action_kind = 1;
-/// Whether actions are indices into a finite set or real vectors.
-pub type pidail_action_kind = u32;
-extern "C" {
-    /// Create an empty dataset.
-    ///
-    /// @param out                 receives the new handle on success
-    /// @param obs_dim             length of an observation vector, 1 .. 1048576
-    /// @param kind                ::PIDAIL_ACTION_DISCRETE or ::PIDAIL_ACTION_CONTINUOUS
-    /// @param action_dim_or_count number of discrete actions, or the length of a
-    ///                            continuous action vector; 1 .. 1048576
-    /// @return ::PIDAIL_OK, or ::PIDAIL_EINVAL naming the bad argument
-    pub fn pidail_dataset_create(
-        out: *mut *mut pidail_dataset,
-        obs_dim: i32,
-        kind: pidail_action_kind,
-        action_dim_or_count: i32,
-    ) -> pidail_status;
-}
-extern "C" {
-    /// Append one episode of `steps` transitions.
-    ///
-    /// @param ds          the dataset
-    /// @param steps       T, the number of actions taken; at least 1
-    /// @param obs         T+1 observations s_0 .. s_T, row-major, T+1 by obs_dim
-    /// @param actions     T actions: int32 indices (discrete) or T by action_dim floats
-    /// @param rewards     T rewards, r_t received after action a_t
-    /// @param terminated  true when s_T is a terminal state; false when the episode
-    ///                    was cut short (time limit, end of recording): truncated
-    /// @param demonstrator_id  who acted, 0 or more (several demonstrators may share a dataset)
-    /// @param deviated    NULL, or T flags (0 or 1): whether a_t deviated from the
-    ///                    clean expert. A dataset either has these flags for every
-    ///                    episode or for none: mixing is ::PIDAIL_EINVAL.
-    ///
-    /// The new episode's id is one more than the largest id in the dataset (0 for
-    /// the first). Every value is checked before anything is stored: a NaN or
-    /// infinite observation, action or reward, an action out of range or a flag
-    /// other than 0 or 1 fails with ::PIDAIL_EINVAL naming the row and column, and
-    /// the dataset is unchanged.
-    pub fn pidail_dataset_add_episode(
-        ds: *mut pidail_dataset,
-        steps: i64,
-        obs: *const f32,
-        actions: *const ::std::os::raw::c_void,
-        rewards: *const f32,
-        terminated: bool,
-        demonstrator_id: i32,
-        deviated: *const u8,
-    ) -> pidail_status;
-}
-/// Borrowed, read-only columns of a dataset. Every pointer stays valid until the
-/// dataset is changed (add_episode, append) or freed. Arrays are indexed by
-/// transition, 0 .. size-1; matrices are row-major. Pointers may be NULL when
-/// size is 0.
-#[repr(C)]
-#[derive(Debug, Copy, Clone)]
-pub struct pidail_dataset_view {
-    /// set by the caller: sizeof(pidail_dataset_view)
-    pub struct_size: u32,
-    /// number of transitions
-    pub size: i64,
-    /// observation length
-    pub obs_dim: i32,
-    /// 1 for discrete actions, else the vector length
-    pub action_dim: i32,
-    /// number of discrete actions; 0 for continuous
-    pub action_count: i32,
-    /// discrete or continuous
-    pub kind: pidail_action_kind,
-    /// size x obs_dim: s_t
-    pub obs: *const f32,
-    /// size x obs_dim: s_{t+1}
-    pub next_obs: *const f32,
-    /// size indices; NULL for continuous datasets
-    pub discrete_actions: *const i32,
-    /// size x action_dim; NULL for discrete datasets
-    pub continuous_actions: *const f32,
-    /// size rewards
-    pub rewards: *const f32,
-    /// 1 where s_{t+1} is terminal
-    pub terminated: *const u8,
-    /// 1 where the episode was cut after this step
-    pub truncated: *const u8,
-    /// episode id of each transition
-    pub episode: *const i64,
-    /// t, the time step within the episode
-    pub step: *const i64,
-    /// demonstrator id of each transition
-    pub demonstrator: *const i32,
-    /// ground-truth flags, NULL when unknown
-    pub deviated: *const u8,
-    /// number of distinct episodes
-    pub episode_count: i64,
-}
-impl Default for pidail_dataset_view {
-    fn default() -> Self {
-        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
-        unsafe {
-            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
-            s.assume_init()
-        }
-    }
-}
-extern "C" {
-    /// Fill `out` with borrowed pointers into `ds`. Set `out->struct_size` to
-    /// `sizeof *out` first: any size from the first released layout (this one, in
-    /// 0.1) up to the library's own is accepted, and only that many bytes are
-    /// written; other sizes are ::PIDAIL_EDEF. Read-only.
-    pub fn pidail_dataset_view_get(ds: *const pidail_dataset, out: *mut pidail_dataset_view) -> pidail_status;
-}
-extern "C" {
-    /// A new dataset holding the transitions whose `keep` flag is non-zero, in
-    /// order. `n` must equal the dataset's size. Episode ids and steps are kept as
-    /// they were, so later learners see where pruning left gaps; the ground-truth
-    /// flags and demonstrator ids go along. Keeping nothing gives an empty dataset.
-    pub fn pidail_dataset_select(
-        ds: *const pidail_dataset,
-        keep: *const u8,
-        n: usize,
-        out: *mut *mut pidail_dataset,
-    ) -> pidail_status;
-}
-extern "C" {
-    /// Append every transition of `src` to `dst`. Both must have the same
-    /// observation length, action kind and action dimension or count, and both or
-    /// neither must carry ground-truth flags. Episode ids of `src` are shifted by
-    /// one more than the largest id in `dst`, so episodes from different sources
-    /// never merge. On failure `dst` is unchanged. `src` may not be `dst`.
-    pub fn pidail_dataset_append(dst: *mut pidail_dataset, src: *const pidail_dataset) -> pidail_status;
-}
-extern "C" {
-    /// Save as `.npz` (the layout in docs/formats.md; numpy reads it with
-    /// `numpy.load`). The write is atomic: the data goes to a temporary file in the
-    /// same directory, is flushed to disk and then renamed over `path`, so a failed
-    /// save leaves any existing file intact. Read-only on `ds`.
-    pub fn pidail_dataset_save(ds: *const pidail_dataset, path: *const ::std::os::raw::c_char) -> pidail_status;
-}
-/// decide from the file's first bytes and structure
-pub const PIDAIL_FORMAT_AUTO: pidail_file_format = 0;
-/// pidail's `.npz` layout (docs/formats.md)
-pub const PIDAIL_FORMAT_NPZ: pidail_file_format = 1;
-/// a Minari HDF5 dataset: main_data.hdf5 or its dataset folder
-pub const PIDAIL_FORMAT_MINARI: pidail_file_format = 2;
-/// a flat D4RL HDF5 file
-pub const PIDAIL_FORMAT_D4RL: pidail_file_format = 3;
-/// File formats pidail_dataset_load_ex() reads.
-pub type pidail_file_format = u32;
-/// Options of pidail_dataset_load_ex().
-#[repr(C)]
-#[derive(Debug, Copy, Clone)]
-pub struct pidail_dataset_load_def {
-    /// set by pidail_dataset_load_def_init()
-    pub struct_size: u32,
-    /// default ::PIDAIL_FORMAT_AUTO
-    pub format: pidail_file_format,
-    /// most bytes the loaded arrays may take; 0 (default):
-    /// half of the machine's physical memory
-    pub memory_limit: u64,
-    /// D4RL files without `timeouts`: also end an episode
-    /// after this many steps; 0 (default): only at terminals
-    pub max_episode_steps: i64,
-}
-impl Default for pidail_dataset_load_def {
-    fn default() -> Self {
-        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
-        unsafe {
-            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
-            s.assume_init()
-        }
-    }
-}
-extern "C" {
-    /// Fill `def` with the defaults. `size` must be `sizeof *def` as the caller
-    /// compiled it (a smaller, older struct is accepted); anything else is
-    /// ::PIDAIL_EDEF and `def` is untouched.
-    pub fn pidail_dataset_load_def_init(def: *mut pidail_dataset_load_def, size: usize) -> pidail_status;
-}
-extern "C" {
-    /// Load a dataset from `path`: a pidail `.npz`, a Minari HDF5 dataset or a D4RL
-    /// HDF5 file (docs/formats.md lists the keys read and how episodes are formed).
-    /// `def` may be NULL for defaults. A missing file is ::PIDAIL_ENOTFOUND, an
-    /// unreadable one ::PIDAIL_EIO, malformed contents ::PIDAIL_EFORMAT, arrays
-    /// beyond the memory limit ::PIDAIL_ENOMEM; every value is checked as
-    /// pidail_dataset_add_episode() checks it.
-    pub fn pidail_dataset_load_ex(
-        path: *const ::std::os::raw::c_char,
-        def: *const pidail_dataset_load_def,
-        out: *mut *mut pidail_dataset,
-    ) -> pidail_status;
-}
-extern "C" {
-    /// pidail_dataset_load_ex() with all defaults.
-    pub fn pidail_dataset_load(path: *const ::std::os::raw::c_char, out: *mut *mut pidail_dataset) -> pidail_status;
-}
-extern "C" {
-    /// Release a dataset. NULL is a no-op.
-    pub fn pidail_dataset_free(ds: *mut pidail_dataset);
-}
 /// A borrowed read-only matrix of floats. Element (i, j) is
 /// `data[i * row_stride + j * col_stride]`; strides count elements, not bytes,
 /// so a C array has `row_stride = cols, col_stride = 1` and a Julia
@@ -532,10 +325,214 @@ extern "C" {
     /// Release a clustering; NULL is a no-op.
     pub fn pidail_clustering_free(c: *mut pidail_clustering);
 }
+/// Opaque dataset handle; release with pidail_dataset_free().
+#[repr(C)]
+pub struct pidail_dataset {
+    _private: [u8; 0],
+    _marker: ::std::marker::PhantomData<(*mut u8, ::std::marker::PhantomPinned)>,
+}
+/// one int32 index per step, in [0, action_count)
+pub const PIDAIL_ACTION_DISCRETE: pidail_action_kind = 0;
+/// action_dim floats per step
+pub const PIDAIL_ACTION_CONTINUOUS: pidail_action_kind = 1;
+/// Whether actions are indices into a finite set or real vectors.
+pub type pidail_action_kind = u32;
+extern "C" {
+    /// Create an empty dataset.
+    ///
+    /// @param out                 receives the new handle on success
+    /// @param obs_dim             length of an observation vector, 1 .. 1048576
+    /// @param kind                ::PIDAIL_ACTION_DISCRETE or ::PIDAIL_ACTION_CONTINUOUS
+    /// @param action_dim_or_count number of discrete actions, or the length of a
+    ///                            continuous action vector; 1 .. 1048576
+    /// @return ::PIDAIL_OK, or ::PIDAIL_EINVAL naming the bad argument
+    pub fn pidail_dataset_create(
+        out: *mut *mut pidail_dataset,
+        obs_dim: i32,
+        kind: pidail_action_kind,
+        action_dim_or_count: i32,
+    ) -> pidail_status;
+}
+extern "C" {
+    /// Append one episode of `steps` transitions.
+    ///
+    /// @param ds          the dataset
+    /// @param steps       T, the number of actions taken; at least 1
+    /// @param obs         T+1 observations s_0 .. s_T, row-major, T+1 by obs_dim
+    /// @param actions     T actions: int32 indices (discrete) or T by action_dim floats
+    /// @param rewards     T rewards, r_t received after action a_t
+    /// @param terminated  true when s_T is a terminal state; false when the episode
+    ///                    was cut short (time limit, end of recording): truncated
+    /// @param demonstrator_id  who acted, 0 or more (several demonstrators may share a dataset)
+    /// @param deviated    NULL, or T flags (0 or 1): whether a_t deviated from the
+    ///                    clean expert. A dataset either has these flags for every
+    ///                    episode or for none: mixing is ::PIDAIL_EINVAL.
+    ///
+    /// The new episode's id is one more than the largest id in the dataset (0 for
+    /// the first). Every value is checked before anything is stored: a NaN or
+    /// infinite observation, action or reward, an action out of range or a flag
+    /// other than 0 or 1 fails with ::PIDAIL_EINVAL naming the row and column, and
+    /// the dataset is unchanged.
+    pub fn pidail_dataset_add_episode(
+        ds: *mut pidail_dataset,
+        steps: i64,
+        obs: *const f32,
+        actions: *const ::std::os::raw::c_void,
+        rewards: *const f32,
+        terminated: bool,
+        demonstrator_id: i32,
+        deviated: *const u8,
+    ) -> pidail_status;
+}
+/// Borrowed, read-only columns of a dataset. Every pointer stays valid until the
+/// dataset is changed (add_episode, append) or freed. Arrays are indexed by
+/// transition, 0 .. size-1; matrices are row-major. Pointers may be NULL when
+/// size is 0.
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_dataset_view {
+    /// set by the caller: sizeof(pidail_dataset_view)
+    pub struct_size: u32,
+    /// number of transitions
+    pub size: i64,
+    /// observation length
+    pub obs_dim: i32,
+    /// 1 for discrete actions, else the vector length
+    pub action_dim: i32,
+    /// number of discrete actions; 0 for continuous
+    pub action_count: i32,
+    /// discrete or continuous
+    pub kind: pidail_action_kind,
+    /// size x obs_dim: s_t
+    pub obs: *const f32,
+    /// size x obs_dim: s_{t+1}
+    pub next_obs: *const f32,
+    /// size indices; NULL for continuous datasets
+    pub discrete_actions: *const i32,
+    /// size x action_dim; NULL for discrete datasets
+    pub continuous_actions: *const f32,
+    /// size rewards
+    pub rewards: *const f32,
+    /// 1 where s_{t+1} is terminal
+    pub terminated: *const u8,
+    /// 1 where the episode was cut after this step
+    pub truncated: *const u8,
+    /// episode id of each transition
+    pub episode: *const i64,
+    /// t, the time step within the episode
+    pub step: *const i64,
+    /// demonstrator id of each transition
+    pub demonstrator: *const i32,
+    /// ground-truth flags, NULL when unknown
+    pub deviated: *const u8,
+    /// number of distinct episodes
+    pub episode_count: i64,
+}
+impl Default for pidail_dataset_view {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+extern "C" {
+    /// Fill `out` with borrowed pointers into `ds`. Set `out->struct_size` to
+    /// `sizeof *out` first: any size from the first released layout (this one, in
+    /// 0.1) up to the library's own is accepted, and only that many bytes are
+    /// written; other sizes are ::PIDAIL_EDEF. Read-only.
+    pub fn pidail_dataset_view_get(ds: *const pidail_dataset, out: *mut pidail_dataset_view) -> pidail_status;
+}
+extern "C" {
+    /// A new dataset holding the transitions whose `keep` flag is non-zero, in
+    /// order. `n` must equal the dataset's size. Episode ids and steps are kept as
+    /// they were, so later learners see where pruning left gaps; the ground-truth
+    /// flags and demonstrator ids go along. Keeping nothing gives an empty dataset.
+    pub fn pidail_dataset_select(
+        ds: *const pidail_dataset,
+        keep: *const u8,
+        n: usize,
+        out: *mut *mut pidail_dataset,
+    ) -> pidail_status;
+}
+extern "C" {
+    /// Append every transition of `src` to `dst`. Both must have the same
+    /// observation length, action kind and action dimension or count, and both or
+    /// neither must carry ground-truth flags. Episode ids of `src` are shifted by
+    /// one more than the largest id in `dst`, so episodes from different sources
+    /// never merge. On failure `dst` is unchanged. `src` may not be `dst`.
+    pub fn pidail_dataset_append(dst: *mut pidail_dataset, src: *const pidail_dataset) -> pidail_status;
+}
+extern "C" {
+    /// Save as `.npz` (the layout in docs/formats.md; numpy reads it with
+    /// `numpy.load`). The write is atomic: the data goes to a temporary file in the
+    /// same directory, is flushed to disk and then renamed over `path`, so a failed
+    /// save leaves any existing file intact. Read-only on `ds`.
+    pub fn pidail_dataset_save(ds: *const pidail_dataset, path: *const ::std::os::raw::c_char) -> pidail_status;
+}
+/// decide from the file's first bytes and structure
+pub const PIDAIL_FORMAT_AUTO: pidail_file_format = 0;
+/// pidail's `.npz` layout (docs/formats.md)
+pub const PIDAIL_FORMAT_NPZ: pidail_file_format = 1;
+/// a Minari HDF5 dataset: main_data.hdf5 or its dataset folder
+pub const PIDAIL_FORMAT_MINARI: pidail_file_format = 2;
+/// a flat D4RL HDF5 file
+pub const PIDAIL_FORMAT_D4RL: pidail_file_format = 3;
+/// File formats pidail_dataset_load() reads.
+pub type pidail_file_format = u32;
+/// Options of pidail_dataset_load().
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_dataset_load_def {
+    /// set by pidail_dataset_load_def_init()
+    pub struct_size: u32,
+    /// default ::PIDAIL_FORMAT_AUTO
+    pub format: pidail_file_format,
+    /// most bytes the loaded arrays may take; 0 (default):
+    /// half of the machine's physical memory
+    pub memory_limit: u64,
+    /// D4RL files without `timeouts`: also end an episode
+    /// after this many steps; 0 (default): only at terminals
+    pub max_episode_steps: i64,
+}
+impl Default for pidail_dataset_load_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+extern "C" {
+    /// Fill `def` with the defaults. `size` must be `sizeof *def` as the caller
+    /// compiled it (a smaller, older struct is accepted); anything else is
+    /// ::PIDAIL_EDEF and `def` is untouched.
+    pub fn pidail_dataset_load_def_init(def: *mut pidail_dataset_load_def, size: usize) -> pidail_status;
+}
+extern "C" {
+    /// Load a dataset from `path`: a pidail `.npz`, a Minari HDF5 dataset or a D4RL
+    /// HDF5 file (docs/formats.md lists the keys read and how episodes are formed).
+    /// `def` may be NULL for defaults. A missing file is ::PIDAIL_ENOTFOUND, an
+    /// unreadable one ::PIDAIL_EIO, malformed contents ::PIDAIL_EFORMAT, arrays
+    /// beyond the memory limit ::PIDAIL_ENOMEM; every value is checked as
+    /// pidail_dataset_add_episode() checks it.
+    pub fn pidail_dataset_load(
+        path: *const ::std::os::raw::c_char,
+        def: *const pidail_dataset_load_def,
+        out: *mut *mut pidail_dataset,
+    ) -> pidail_status;
+}
 extern "C" {
     /// A row-major view of the dataset's observations s_t (size rows, obs_dim
-    /// columns), borrowed: valid until `ds` is changed or freed.
+    /// columns), borrowed: valid until `ds` is changed or freed. Clusterers
+    /// (cluster.h) and batch acting (pidail_policy_act_batch()) take it as is.
     pub fn pidail_dataset_observations(ds: *const pidail_dataset, out: *mut pidail_matrix_view) -> pidail_status;
+}
+extern "C" {
+    /// Release a dataset. NULL is a no-op.
+    pub fn pidail_dataset_free(ds: *mut pidail_dataset);
 }
 /// Opaque environment; release with pidail_env_free().
 #[repr(C)]
@@ -989,379 +986,6 @@ extern "C" {
         out: *mut *mut pidail_policy,
     ) -> pidail_status;
 }
-/// tanh (SB3's and imitation's default)
-pub const PIDAIL_ACTIVATION_TANH: pidail_activation = 0;
-/// max(0, x)
-pub const PIDAIL_ACTIVATION_RELU: pidail_activation = 1;
-/// Hidden-layer activation of a network.
-pub type pidail_activation = u32;
-/// A network's hidden layers, embedded in learner defs.
-#[repr(C)]
-#[derive(Debug, Copy, Clone)]
-pub struct pidail_network_def {
-    /// number of hidden layers, 1 .. 8
-    pub n_hidden: i32,
-    /// their widths, 1 .. 65536
-    pub hidden: [i32; 8usize],
-    /// hidden activation
-    pub activation: pidail_activation,
-}
-impl Default for pidail_network_def {
-    fn default() -> Self {
-        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
-        unsafe {
-            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
-            s.assume_init()
-        }
-    }
-}
-/// Optional evaluation during training.
-#[repr(C)]
-#[derive(Debug, Copy, Clone)]
-pub struct pidail_eval_def {
-    /// NULL: no evaluation
-    pub env: *mut pidail_env,
-    /// episodes per evaluation, >= 1
-    pub episodes: i32,
-    /// evaluate every this many epochs (BC) or environment steps (DQfD, SQIL), >= 1
-    pub every: i64,
-    /// episode i of each evaluation starts from reset(seed + i)
-    pub seed: u64,
-}
-impl Default for pidail_eval_def {
-    fn default() -> Self {
-        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
-        unsafe {
-            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
-            s.assume_init()
-        }
-    }
-}
-/// Options of pidail_bc_train(); fill with pidail_bc_def_init(). Defaults are imitation's.
-#[repr(C)]
-#[derive(Debug, Copy, Clone)]
-pub struct pidail_bc_def {
-    /// set by pidail_bc_def_init()
-    pub struct_size: u32,
-    /// default 2 x 32 tanh (FeedForward32Policy)
-    pub network: pidail_network_def,
-    /// passes over the demonstrations, >= 1; default 10
-    pub epochs: i32,
-    /// \>= 1; default 32
-    pub batch_size: i32,
-    /// Adam's, > 0; default 1e-3
-    pub learning_rate: f64,
-    /// weight of the entropy bonus, >= 0; default 1e-3
-    pub ent_weight: f64,
-    /// weight of ||theta||^2 / 2, >= 0; default 0
-    pub l2_weight: f64,
-    /// standardise inputs with the demonstrations' mean and std
-    /// (stored with the policy); default true
-    pub normalize_observations: bool,
-    /// initial weights and batch order; default 0
-    pub seed: u64,
-    /// default: none
-    pub eval: pidail_eval_def,
-    /// optional; stage "bc", done = epochs, metrics "loss" and, when
-    /// evaluating, "eval_return"
-    pub progress: pidail_progress_fn,
-    /// passed to progress
-    pub user_data: *mut ::std::os::raw::c_void,
-    /// clip the gradients' global L2 norm; 0 (default): no clipping
-    pub max_grad_norm: f64,
-}
-impl Default for pidail_bc_def {
-    fn default() -> Self {
-        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
-        unsafe {
-            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
-            s.assume_init()
-        }
-    }
-}
-extern "C" {
-    /// Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`.
-    pub fn pidail_bc_def_init(def: *mut pidail_bc_def, size: usize) -> pidail_status;
-}
-extern "C" {
-    /// Behavior cloning: minimise -mean log pi(a|s) - ent_weight * H(pi) +
-    /// l2_weight * ||theta||^2 / 2 with Adam. Discrete actions: a categorical
-    /// policy over the network's logits (acts by argmax); continuous: a Gaussian
-    /// with a learned state-independent log-std (acts by its mean).
-    ///
-    /// @param demos the demonstrations (not empty)
-    /// @param def   options, or NULL for defaults
-    /// @param out   receives the trained policy
-    /// @return ::PIDAIL_EINVAL for a bad option; ::PIDAIL_ENUMERIC if the loss
-    ///         diverges; ::PIDAIL_ECANCELLED on request
-    pub fn pidail_bc_train(
-        demos: *const pidail_dataset,
-        def: *const pidail_bc_def,
-        out: *mut *mut pidail_policy,
-    ) -> pidail_status;
-}
-/// Options of pidail_tabular_train(); fill with pidail_tabular_def_init().
-#[repr(C)]
-#[derive(Debug, Copy, Clone)]
-pub struct pidail_tabular_def {
-    /// set by pidail_tabular_def_init()
-    pub struct_size: u32,
-    /// \> 0: a uniform grid of this many bins per feature over the
-    /// demonstrations' range (at most 2^24 cells); 0 (default): the states
-    /// are the clusters of the clustering passed
-    pub grid_bins: i32,
-    /// Q-learning's step, (0, 1]; default 0.1
-    pub learning_rate: f64,
-    /// Q-learning's discount, 0 .. 1; default 0.99
-    pub gamma: f64,
-    /// Q-learning's exploration, 0 .. 1; default 0.1
-    pub epsilon: f64,
-    /// 0 (default): tabular BC; > 0: Q-learning with this many env steps
-    pub q_steps: i64,
-    /// exploration and the first reset; default 0
-    pub seed: u64,
-    /// optional; stage "tabular", done = Q-learning steps
-    pub progress: pidail_progress_fn,
-    /// passed to progress
-    pub user_data: *mut ::std::os::raw::c_void,
-}
-impl Default for pidail_tabular_def {
-    fn default() -> Self {
-        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
-        unsafe {
-            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
-            s.assume_init()
-        }
-    }
-}
-extern "C" {
-    /// Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`.
-    pub fn pidail_tabular_def_init(def: *mut pidail_tabular_def, size: usize) -> pidail_status;
-}
-extern "C" {
-    /// Tabular learners over a discretisation of the observations: the clusters
-    /// of `states` (new observations labelled by pidail_clustering_predict()) or a
-    /// uniform grid. With q_steps = 0, tabular BC: each state's majority action
-    /// (discrete; ties to the lowest index) or mean action (continuous); states
-    /// no demonstration visits take the overall majority or mean. With q_steps >
-    /// 0 (discrete actions), Q-learning: one pass over the demonstrations'
-    /// transitions, then epsilon-greedy interaction with `env`; states it never
-    /// updates keep the demonstrators' majority action.
-    ///
-    /// @param demos  the demonstrations (not empty)
-    /// @param states a clustering fitted to observations like the demonstrations'
-    ///               (copied into the policy: it may be freed afterwards), or NULL with grid_bins > 0
-    /// @param def    options, or NULL for defaults
-    /// @param env    for Q-learning, and for continuous actions the action bounds; may be NULL for BC
-    /// @param out    receives the policy
-    pub fn pidail_tabular_train(
-        demos: *const pidail_dataset,
-        states: *const pidail_clustering,
-        def: *const pidail_tabular_def,
-        env: *mut pidail_env,
-        out: *mut *mut pidail_policy,
-    ) -> pidail_status;
-}
-/// Options of pidail_dqfd_train(); fill with pidail_dqfd_def_init(). The
-/// defaults are DQfD's (Hester et al.: lambdas 1, 1, 1e-5, margin 0.8, n = 10,
-/// demonstration priority bonus 1) on rl-baselines3-zoo's DQN network for
-/// CartPole and LunarLander (2 x 256 ReLU).
-#[repr(C)]
-#[derive(Debug, Copy, Clone)]
-pub struct pidail_dqfd_def {
-    /// set by pidail_dqfd_def_init()
-    pub struct_size: u32,
-    /// default 2 x 256 ReLU
-    pub network: pidail_network_def,
-    /// a dueling head, Q = V + A - mean(A); default true
-    pub dueling: bool,
-    /// environment steps, >= 0; default 100,000
-    pub total_steps: i64,
-    /// gradient steps on the demonstrations alone first, >= 0; default 10,000
-    pub pretrain_steps: i64,
-    /// 2 .. 65536; default 64
-    pub batch_size: i32,
-    /// Adam's, > 0; default 5e-4
-    pub learning_rate: f64,
-    /// discount, 0 .. 1; default 0.99
-    pub gamma: f64,
-    /// n of the n-step return, 1 .. 1000; default 10
-    pub n_step: i32,
-    /// large-margin loss's margin, >= 0; default 0.8
-    pub margin: f64,
-    /// weight of the n-step loss, >= 0; default 1
-    pub lambda_n: f64,
-    /// weight of the large-margin loss, >= 0; default 1
-    pub lambda_e: f64,
-    /// L2 on the weights (Adam's weight decay), 0 .. 1; default 1e-5
-    pub lambda_l2: f64,
-    /// gradient steps between target updates, >= 1; default 500
-    pub target_update: i64,
-    /// target <- tau online + (1 - tau) target, (0, 1]; default 1 (a copy)
-    pub target_tau: f64,
-    /// agent transitions kept (demonstrations are kept apart), 1 .. 2^32;
-    /// default 100,000
-    pub buffer_size: i64,
-    /// priority exponent, 0 .. 1 (0: uniform replay); default 0.4
-    pub per_alpha: f64,
-    /// importance-weight exponent at the start, annealed to 1; default 0.6
-    pub per_beta0: f64,
-    /// priority floor, > 0; default 1e-3
-    pub per_eps: f64,
-    /// priority bonus of demonstrations, >= 0; default 1
-    pub demo_bonus: f64,
-    /// epsilon-greedy exploration at the first step, 0 .. 1; default 0.1
-    pub epsilon_start: f64,
-    /// ... and after epsilon_decay_steps (linear); default 0.01
-    pub epsilon_end: f64,
-    /// \>= 0; default 10,000
-    pub epsilon_decay_steps: i64,
-    /// environment steps per gradient step, >= 1; default 1
-    pub train_every: i32,
-    /// weights, sampling, exploration and the first reset; default 0
-    pub seed: u64,
-    /// optional greedy evaluation every eval.every environment steps
-    /// (eval.env must not be the training env); default none
-    pub eval: pidail_eval_def,
-    /// optional; stage "dqfd", done counts pretraining updates then
-    /// environment steps; metrics "loss" and, once evaluated, "eval_return"
-    pub progress: pidail_progress_fn,
-    /// passed to progress
-    pub user_data: *mut ::std::os::raw::c_void,
-    /// clip the gradients' global L2 norm, >= 0 (0: none); default 10
-    pub max_grad_norm: f64,
-}
-impl Default for pidail_dqfd_def {
-    fn default() -> Self {
-        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
-        unsafe {
-            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
-            s.assume_init()
-        }
-    }
-}
-extern "C" {
-    /// Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`.
-    pub fn pidail_dqfd_def_init(def: *mut pidail_dqfd_def, size: usize) -> pidail_status;
-}
-extern "C" {
-    /// Deep Q-learning from demonstrations (discrete actions): the loss
-    /// J = J_DQ + lambda_n J_n + lambda_e J_E + lambda_l2 ||theta||^2 — double-DQN
-    /// 1-step and n-step Huber TD losses and the large-margin loss
-    /// max_a [Q(s, a) + margin [a != a_E]] - Q(s, a_E) on demonstration samples —
-    /// over prioritised batches; pretrain_steps updates on the demonstrations
-    /// alone, then epsilon-greedy interaction with `env`, whose transitions may be
-    /// overwritten when the buffer is full but the demonstrations never. n-step
-    /// windows stop at episode ends and at gaps pruning left. With `demos` NULL
-    /// or empty this is double DQN (with the same replay, n-step and dueling
-    /// options).
-    ///
-    /// @param env   the training environment, discrete actions (built-in or a host's)
-    /// @param demos demonstrations with the env's spaces, or NULL
-    /// @param def   options, or NULL for defaults
-    /// @param out   receives the greedy policy (a network policy: save, load, evaluate)
-    /// @return ::PIDAIL_EINVAL for a bad option; ::PIDAIL_ESHAPE for mismatched
-    ///         spaces; ::PIDAIL_ECANCELLED on request
-    pub fn pidail_dqfd_train(
-        env: *mut pidail_env,
-        demos: *const pidail_dataset,
-        def: *const pidail_dqfd_def,
-        out: *mut *mut pidail_policy,
-    ) -> pidail_status;
-}
-/// Options of pidail_sqil_train(); fill with pidail_sqil_def_init().
-#[repr(C)]
-#[derive(Debug, Copy, Clone)]
-pub struct pidail_sqil_def {
-    /// set by pidail_sqil_def_init()
-    pub struct_size: u32,
-    /// default 2 x 256 ReLU
-    pub network: pidail_network_def,
-    /// environment steps, >= 0; default 100,000
-    pub total_steps: i64,
-    /// half demonstrations, half agent transitions, 2 .. 65536; default 64
-    pub batch_size: i32,
-    /// Adam's, > 0; default 5e-4
-    pub learning_rate: f64,
-    /// discount, 0 .. 1; default 0.99
-    pub gamma: f64,
-    /// alpha of the soft value alpha log sum exp(Q / alpha) and of the
-    /// Boltzmann exploration, > 0; default 1
-    pub temperature: f64,
-    /// gradient steps between target updates, >= 1; default 500
-    pub target_update: i64,
-    /// (0, 1]; default 1 (a copy)
-    pub target_tau: f64,
-    /// agent transitions kept, 1 .. 2^32; default 100,000
-    pub buffer_size: i64,
-    /// environment steps per gradient step, >= 1; default 1
-    pub train_every: i32,
-    /// weights, sampling, exploration and the first reset; default 0
-    pub seed: u64,
-    /// optional greedy evaluation every eval.every environment steps
-    pub eval: pidail_eval_def,
-    /// optional; stage "sqil", done = environment steps; metrics as DQfD's
-    pub progress: pidail_progress_fn,
-    /// passed to progress
-    pub user_data: *mut ::std::os::raw::c_void,
-    /// \>= 0 (0: none); default 10
-    pub max_grad_norm: f64,
-}
-impl Default for pidail_sqil_def {
-    fn default() -> Self {
-        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
-        unsafe {
-            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
-            s.assume_init()
-        }
-    }
-}
-extern "C" {
-    /// Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`.
-    pub fn pidail_sqil_def_init(def: *mut pidail_sqil_def, size: usize) -> pidail_status;
-}
-extern "C" {
-    /// SQIL (discrete actions) as real soft Q-learning: reward 1 for every
-    /// demonstrated transition and 0 for the agent's, each batch half of each,
-    /// targets r + gamma alpha log sum_a' exp(Q_target(s', a') / alpha) with the
-    /// squared soft Bellman error, and Boltzmann exploration
-    /// pi(a|s) ~ exp(Q(s, a) / alpha). (The `imitation` library's SQIL is a
-    /// hard-max DQN with these rewards.) The policy handed back acts greedily.
-    ///
-    /// @param env   the training environment, discrete actions
-    /// @param demos demonstrations with the env's spaces (not empty)
-    /// @param def   options, or NULL for defaults
-    /// @param out   receives the greedy policy
-    pub fn pidail_sqil_train(
-        env: *mut pidail_env,
-        demos: *const pidail_dataset,
-        def: *const pidail_sqil_def,
-        out: *mut *mut pidail_policy,
-    ) -> pidail_status;
-}
-extern "C" {
-    /// pidail_dqfd_train() acting in every copy of a vector environment each
-    /// step: each copy's episodes are transition streams of their own (n-step
-    /// windows never mix copies), a copy's self-reset step stores nothing, and
-    /// total_steps counts the stored transitions of all copies. The first
-    /// reset gives copy i the seed def->seed + i; buffer_size must exceed the
-    /// copy count. Evaluation uses def->eval.env as usual.
-    pub fn pidail_dqfd_train_vec(
-        env: *mut pidail_vec_env,
-        demos: *const pidail_dataset,
-        def: *const pidail_dqfd_def,
-        out: *mut *mut pidail_policy,
-    ) -> pidail_status;
-}
-extern "C" {
-    /// pidail_sqil_train() acting in every copy of a vector environment; see pidail_dqfd_train_vec().
-    pub fn pidail_sqil_train_vec(
-        env: *mut pidail_vec_env,
-        demos: *const pidail_dataset,
-        def: *const pidail_sqil_def,
-        out: *mut *mut pidail_policy,
-    ) -> pidail_status;
-}
 /// What pidail_evaluate() measured.
 #[repr(C)]
 #[derive(Debug, Default, Copy, Clone)]
@@ -1534,33 +1158,398 @@ extern "C" {
     /// ::PIDAIL_EINVAL. Never NULL; unknown codes give "unknown status".
     pub fn pidail_status_string(status: pidail_status) -> *const ::std::os::raw::c_char;
 }
+/// tanh (SB3's and imitation's default)
+pub const PIDAIL_ACTIVATION_TANH: pidail_activation = 0;
+/// max(0, x)
+pub const PIDAIL_ACTIVATION_RELU: pidail_activation = 1;
+/// Hidden-layer activation of a network.
+pub type pidail_activation = u32;
+/// A network's hidden layers, embedded in learner defs.
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_network_def {
+    /// number of hidden layers, 1 .. 8
+    pub n_hidden: i32,
+    /// their widths, 1 .. 65536
+    pub hidden: [i32; 8usize],
+    /// hidden activation
+    pub activation: pidail_activation,
+}
+impl Default for pidail_network_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+/// Optional evaluation during training.
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_eval_def {
+    /// NULL: no evaluation
+    pub env: *mut pidail_env,
+    /// episodes per evaluation, >= 1
+    pub episodes: i32,
+    /// evaluate every this many epochs (BC) or environment steps (DQfD, SQIL), >= 1
+    pub every: i64,
+    /// episode i of each evaluation starts from reset(seed + i)
+    pub seed: u64,
+}
+impl Default for pidail_eval_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+/// Adam's step and gradient clipping, embedded in learner defs.
+#[repr(C)]
+#[derive(Debug, Default, Copy, Clone)]
+pub struct pidail_optimizer_def {
+    /// Adam's step size, > 0
+    pub learning_rate: f64,
+    /// clip the gradients' global L2 norm to this, >= 0; 0: no clipping
+    pub max_grad_norm: f64,
+}
+/// Options of pidail_bc_train(); fill with pidail_bc_def_init(). Defaults are imitation's.
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_bc_def {
+    /// set by pidail_bc_def_init()
+    pub struct_size: u32,
+    /// default 2 x 32 tanh (FeedForward32Policy)
+    pub network: pidail_network_def,
+    /// passes over the demonstrations, >= 1; default 10
+    pub epochs: i32,
+    /// \>= 1; default 32
+    pub batch_size: i32,
+    /// Adam: default step 1e-3, no gradient clipping
+    pub optimizer: pidail_optimizer_def,
+    /// weight of the entropy bonus, >= 0; default 1e-3
+    pub ent_weight: f64,
+    /// weight of ||theta||^2 / 2, >= 0; default 0
+    pub l2_weight: f64,
+    /// standardise inputs with the demonstrations' mean and std
+    /// (stored with the policy); default true
+    pub normalize_observations: bool,
+    /// initial weights and batch order; default 0
+    pub seed: u64,
+    /// default: none
+    pub eval: pidail_eval_def,
+    /// optional; stage "bc", done = epochs, metrics "loss" and, when
+    /// evaluating, "eval_return"
+    pub progress: pidail_progress_fn,
+    /// passed to progress
+    pub user_data: *mut ::std::os::raw::c_void,
+}
+impl Default for pidail_bc_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
 extern "C" {
-    /// Check an experiment configuration without running it.
+    /// Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`.
+    pub fn pidail_bc_def_init(def: *mut pidail_bc_def, size: usize) -> pidail_status;
+}
+extern "C" {
+    /// Behavior cloning: minimise -mean log pi(a|s) - ent_weight * H(pi) +
+    /// l2_weight * ||theta||^2 / 2 with Adam. Discrete actions: a categorical
+    /// policy over the network's logits (acts by argmax); continuous: a Gaussian
+    /// with a learned state-independent log-std (acts by its mean).
     ///
-    /// @param config_json the configuration's JSON text
-    /// @param source      names it in messages (a file name, say), or NULL
-    /// @return ::PIDAIL_EINVAL naming the field's path for anything invalid
-    pub fn pidail_experiment_check(
-        config_json: *const ::std::os::raw::c_char,
-        source: *const ::std::os::raw::c_char,
+    /// @param demos the demonstrations (not empty)
+    /// @param def   options, or NULL for defaults
+    /// @param out   receives the trained policy
+    /// @return ::PIDAIL_EINVAL for a bad option; ::PIDAIL_ENUMERIC if the loss
+    ///         diverges; ::PIDAIL_ECANCELLED on request
+    pub fn pidail_bc_train(
+        demos: *const pidail_dataset,
+        def: *const pidail_bc_def,
+        out: *mut *mut pidail_policy,
+    ) -> pidail_status;
+}
+/// Options of pidail_tabular_train(); fill with pidail_tabular_def_init().
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_tabular_def {
+    /// set by pidail_tabular_def_init()
+    pub struct_size: u32,
+    /// \> 0: a uniform grid of this many bins per feature over the
+    /// demonstrations' range (at most 2^24 cells); 0 (default): the states
+    /// are the clusters of the clustering passed
+    pub grid_bins: i32,
+    /// Q-learning's step, (0, 1]; default 0.1
+    pub learning_rate: f64,
+    /// Q-learning's discount, 0 .. 1; default 0.99
+    pub gamma: f64,
+    /// Q-learning's exploration, 0 .. 1; default 0.1
+    pub epsilon: f64,
+    /// 0 (default): tabular BC; > 0: Q-learning with this many env steps
+    pub q_steps: i64,
+    /// exploration and the first reset; default 0
+    pub seed: u64,
+    /// optional; stage "tabular", done = Q-learning steps
+    pub progress: pidail_progress_fn,
+    /// passed to progress
+    pub user_data: *mut ::std::os::raw::c_void,
+}
+impl Default for pidail_tabular_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+extern "C" {
+    /// Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`.
+    pub fn pidail_tabular_def_init(def: *mut pidail_tabular_def, size: usize) -> pidail_status;
+}
+extern "C" {
+    /// Tabular learners over a discretisation of the observations: the clusters
+    /// of `states` (new observations labelled by pidail_clustering_predict()) or a
+    /// uniform grid. With q_steps = 0, tabular BC: each state's majority action
+    /// (discrete; ties to the lowest index) or mean action (continuous); states
+    /// no demonstration visits take the overall majority or mean. With q_steps >
+    /// 0 (discrete actions), Q-learning: one pass over the demonstrations'
+    /// transitions, then epsilon-greedy interaction with `env`; states it never
+    /// updates keep the demonstrators' majority action.
+    ///
+    /// @param demos  the demonstrations (not empty)
+    /// @param states a clustering fitted to observations like the demonstrations'
+    ///               (copied into the policy: it may be freed afterwards), or NULL with grid_bins > 0
+    /// @param def    options, or NULL for defaults
+    /// @param env    for Q-learning, and for continuous actions the action bounds; may be NULL for BC
+    /// @param out    receives the policy
+    pub fn pidail_tabular_train(
+        demos: *const pidail_dataset,
+        states: *const pidail_clustering,
+        def: *const pidail_tabular_def,
+        env: *mut pidail_env,
+        out: *mut *mut pidail_policy,
+    ) -> pidail_status;
+}
+/// A replay of transitions and the batches drawn from it, embedded in learner defs.
+#[repr(C)]
+#[derive(Debug, Default, Copy, Clone)]
+pub struct pidail_replay_def {
+    /// the agent's transitions kept (demonstrations are kept apart), 1 .. 2^32
+    pub buffer_size: i64,
+    /// transitions per gradient step, 2 .. 65536
+    pub batch_size: i32,
+}
+/// A target network that trails the online one, embedded in learner defs.
+#[repr(C)]
+#[derive(Debug, Default, Copy, Clone)]
+pub struct pidail_target_def {
+    /// gradient steps between target updates, >= 1
+    pub update_every: i64,
+    /// target <- tau online + (1 - tau) target, (0, 1]; 1: a copy
+    pub tau: f64,
+}
+/// How long a learner interacts and how often it learns, embedded in learner defs.
+#[repr(C)]
+#[derive(Debug, Default, Copy, Clone)]
+pub struct pidail_schedule_def {
+    /// environment steps, >= 0
+    pub total_steps: i64,
+    /// environment steps per gradient step, >= 1
+    pub train_every: i32,
+}
+/// What every learner that learns from a replay of transitions (DQfD, SQIL;
+/// the continuous learners to come) shares, embedded as `off_policy` in its
+/// def.
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_off_policy_def {
+    /// the Q network's hidden layers
+    pub network: pidail_network_def,
+    /// Adam
+    pub optimizer: pidail_optimizer_def,
+    /// the agent's buffer and the batch size
+    pub replay: pidail_replay_def,
+    /// the target network
+    pub target: pidail_target_def,
+    /// interaction budget and training frequency
+    pub schedule: pidail_schedule_def,
+    /// discount, 0 .. 1
+    pub gamma: f64,
+    /// weights, sampling, exploration and the first reset
+    pub seed: u64,
+    /// optional greedy evaluation every eval.every environment steps
+    /// (eval.env must not be the training env)
+    pub eval: pidail_eval_def,
+    /// optional; done counts environment steps (DQfD: pretraining
+    /// updates first); metrics "loss" and, once evaluated, "eval_return"
+    pub progress: pidail_progress_fn,
+    /// passed to progress
+    pub user_data: *mut ::std::os::raw::c_void,
+}
+impl Default for pidail_off_policy_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+/// Options of pidail_dqfd_train(); fill with pidail_dqfd_def_init(). The
+/// defaults are DQfD's (Hester et al.: lambdas 1, 1, 1e-5, margin 0.8, n = 10,
+/// demonstration priority bonus 1) on rl-baselines3-zoo's DQN network for
+/// CartPole and LunarLander (2 x 256 ReLU).
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_dqfd_def {
+    /// set by pidail_dqfd_def_init()
+    pub struct_size: u32,
+    /// defaults: 2 x 256 ReLU; Adam 5e-4, gradients clipped to 10;
+    /// buffer 100,000, batch 64; target copied every 500 steps;
+    /// 100,000 environment steps, one gradient step each; gamma
+    /// 0.99; seed 0; no evaluation; stage "dqfd"
+    pub off_policy: pidail_off_policy_def,
+    /// a dueling head, Q = V + A - mean(A); default true
+    pub dueling: bool,
+    /// gradient steps on the demonstrations alone first, >= 0; default 10,000
+    pub pretrain_steps: i64,
+    /// n of the n-step return, 1 .. 1000; default 10
+    pub n_step: i32,
+    /// large-margin loss's margin, >= 0; default 0.8
+    pub margin: f64,
+    /// weight of the n-step loss, >= 0; default 1
+    pub lambda_n: f64,
+    /// weight of the large-margin loss, >= 0; default 1
+    pub lambda_e: f64,
+    /// L2 on the weights (Adam's weight decay), 0 .. 1; default 1e-5
+    pub lambda_l2: f64,
+    /// priority exponent, 0 .. 1 (0: uniform replay); default 0.4
+    pub per_alpha: f64,
+    /// importance-weight exponent at the start, annealed to 1; default 0.6
+    pub per_beta0: f64,
+    /// priority floor, > 0; default 1e-3
+    pub per_eps: f64,
+    /// priority bonus of demonstrations, >= 0; default 1
+    pub demo_bonus: f64,
+    /// epsilon-greedy exploration at the first step, 0 .. 1; default 0.1
+    pub epsilon_start: f64,
+    /// ... and after epsilon_decay_steps (linear); default 0.01
+    pub epsilon_end: f64,
+    /// \>= 0; default 10,000
+    pub epsilon_decay_steps: i64,
+}
+impl Default for pidail_dqfd_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+extern "C" {
+    /// Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`.
+    pub fn pidail_dqfd_def_init(def: *mut pidail_dqfd_def, size: usize) -> pidail_status;
+}
+extern "C" {
+    /// Deep Q-learning from demonstrations (discrete actions): the loss
+    /// J = J_DQ + lambda_n J_n + lambda_e J_E + lambda_l2 ||theta||^2 — double-DQN
+    /// 1-step and n-step Huber TD losses and the large-margin loss
+    /// max_a [Q(s, a) + margin [a != a_E]] - Q(s, a_E) on demonstration samples —
+    /// over prioritised batches; pretrain_steps updates on the demonstrations
+    /// alone, then epsilon-greedy interaction with `env`, whose transitions may be
+    /// overwritten when the buffer is full but the demonstrations never. n-step
+    /// windows stop at episode ends and at gaps pruning left. With `demos` NULL
+    /// or empty this is double DQN (with the same replay, n-step and dueling
+    /// options).
+    ///
+    /// @param env   the training environment, discrete actions (built-in or a host's)
+    /// @param demos demonstrations with the env's spaces, or NULL
+    /// @param def   options, or NULL for defaults
+    /// @param out   receives the greedy policy (a network policy: save, load, evaluate)
+    /// @return ::PIDAIL_EINVAL for a bad option; ::PIDAIL_ESHAPE for mismatched
+    ///         spaces; ::PIDAIL_ECANCELLED on request
+    pub fn pidail_dqfd_train(
+        env: *mut pidail_env,
+        demos: *const pidail_dataset,
+        def: *const pidail_dqfd_def,
+        out: *mut *mut pidail_policy,
+    ) -> pidail_status;
+}
+/// Options of pidail_sqil_train(); fill with pidail_sqil_def_init().
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_sqil_def {
+    /// set by pidail_sqil_def_init()
+    pub struct_size: u32,
+    /// defaults as DQfD's (the batch is half demonstrations, half
+    /// agent transitions); stage "sqil"
+    pub off_policy: pidail_off_policy_def,
+    /// alpha of the soft value alpha log sum exp(Q / alpha) and of the
+    /// Boltzmann exploration, > 0; default 1
+    pub temperature: f64,
+}
+impl Default for pidail_sqil_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+extern "C" {
+    /// Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`.
+    pub fn pidail_sqil_def_init(def: *mut pidail_sqil_def, size: usize) -> pidail_status;
+}
+extern "C" {
+    /// SQIL (discrete actions) as real soft Q-learning: reward 1 for every
+    /// demonstrated transition and 0 for the agent's, each batch half of each,
+    /// targets r + gamma alpha log sum_a' exp(Q_target(s', a') / alpha) with the
+    /// squared soft Bellman error, and Boltzmann exploration
+    /// pi(a|s) ~ exp(Q(s, a) / alpha). (The `imitation` library's SQIL is a
+    /// hard-max DQN with these rewards.) The policy handed back acts greedily.
+    ///
+    /// @param env   the training environment, discrete actions
+    /// @param demos demonstrations with the env's spaces (not empty)
+    /// @param def   options, or NULL for defaults
+    /// @param out   receives the greedy policy
+    pub fn pidail_sqil_train(
+        env: *mut pidail_env,
+        demos: *const pidail_dataset,
+        def: *const pidail_sqil_def,
+        out: *mut *mut pidail_policy,
     ) -> pidail_status;
 }
 extern "C" {
-    /// Run an experiment and write its results folder.
-    ///
-    /// @param config_json the configuration's JSON text
-    /// @param source      names it in messages, or NULL
-    /// @param output_dir  the results folder, created if missing; files in it are replaced atomically
-    /// @param progress    optional; stage "experiment", done = runs finished, total = runs planned (also
-    ///                    reported during each run); a non-zero return stops the experiment: the runs
-    ///                    finished so far are written and the call returns ::PIDAIL_ECANCELLED
-    /// @param user_data   passed to progress
-    pub fn pidail_experiment_run(
-        config_json: *const ::std::os::raw::c_char,
-        source: *const ::std::os::raw::c_char,
-        output_dir: *const ::std::os::raw::c_char,
-        progress: pidail_progress_fn,
-        user_data: *mut ::std::os::raw::c_void,
+    /// pidail_dqfd_train() acting in every copy of a vector environment each
+    /// step: each copy's episodes are transition streams of their own (n-step
+    /// windows never mix copies), a copy's self-reset step stores nothing, and
+    /// total_steps counts the stored transitions of all copies. The first
+    /// reset gives copy i the seed def->seed + i; buffer_size must exceed the
+    /// copy count. Evaluation uses def->eval.env as usual.
+    pub fn pidail_dqfd_train_vec(
+        env: *mut pidail_vec_env,
+        demos: *const pidail_dataset,
+        def: *const pidail_dqfd_def,
+        out: *mut *mut pidail_policy,
+    ) -> pidail_status;
+}
+extern "C" {
+    /// pidail_sqil_train() acting in every copy of a vector environment; see pidail_dqfd_train_vec().
+    pub fn pidail_sqil_train_vec(
+        env: *mut pidail_vec_env,
+        demos: *const pidail_dataset,
+        def: *const pidail_sqil_def,
+        out: *mut *mut pidail_policy,
     ) -> pidail_status;
 }
 /// remove groups whose actions disperse most
@@ -1587,7 +1576,32 @@ pub const PIDAIL_VALUE_RETURNS: pidail_value_source = 0;
 pub const PIDAIL_VALUE_FITTED_Q: pidail_value_source = 1;
 /// Where the action value pruner's Q comes from.
 pub type pidail_value_source = u32;
+/// the fixed share in remove_above_percentile or keep_percent
+pub const PIDAIL_THRESHOLD_PERCENTILE: pidail_threshold = 0;
+/// automatic: Otsu's split of what the pruner compares (group scores;
+/// a group's action counts, Q values or distances to its mean
+/// action), needing no share from the caller
+pub const PIDAIL_THRESHOLD_OTSU: pidail_threshold = 1;
+/// How a pruner chooses its cut.
+pub type pidail_threshold = u32;
 /// Options of pidail_prune(); fill with pidail_prune_def_init().
+///
+/// Which pruner reads which field:
+///
+/// | field                     | group disp. | outcome disp. | action value          | action frequency |
+/// |---------------------------|-------------|---------------|-----------------------|------------------|
+/// | measure                   | yes         | yes           | gate only             | gate only        |
+/// | threshold                 | yes         | yes           | continuous only       | yes              |
+/// | remove_above_percentile   | yes         | yes           | -                     | -                |
+/// | keep_percent              | -           | -             | continuous only       | yes              |
+/// | gate_percentile           | -           | -             | yes                   | yes              |
+/// | horizon                   | -           | yes           | -                     | -                |
+/// | value_source, gamma       | -           | -             | yes                   | -                |
+/// | seed, fitted_q_steps      | -           | -             | fitted Q only         | -                |
+///
+/// Every pruner reads min_group_size, threads and progress. Discrete action value keeps each group's best action and
+/// reads no share. Every field is checked whichever pruner runs, so a bad value never waits for the day another pruner
+/// reads it.
 #[repr(C)]
 #[derive(Debug, Copy, Clone)]
 pub struct pidail_prune_def {
@@ -1597,12 +1611,22 @@ pub struct pidail_prune_def {
     pub method: pidail_prune_method,
     /// default ::PIDAIL_DISPERSION_VARIANCE
     pub measure: pidail_dispersion,
-    /// X, 0 .. 100, default 80. Group and outcome dispersion: remove
-    /// groups scoring above the X-th percentile of the scored groups'
-    /// scores. Action value and frequency: keep about X percent of
-    /// each group (0 keeps only the best). Negative: automatic,
-    /// from Otsu's split of the scores
-    pub percentile: f64,
+    /// default ::PIDAIL_THRESHOLD_PERCENTILE
+    pub threshold: pidail_threshold,
+    /// group and outcome dispersion with ::PIDAIL_THRESHOLD_PERCENTILE:
+    /// remove the groups scoring above this percentile of the scored
+    /// groups' scores, 0 .. 100; default 80 (about a fifth removed)
+    pub remove_above_percentile: f64,
+    /// action frequency, and continuous action value, with
+    /// ::PIDAIL_THRESHOLD_PERCENTILE: keep about this percent of each
+    /// thinned group (its most common actions, its highest Q values, its
+    /// actions nearest the mean), 0 .. 100; 0 keeps only the best;
+    /// default 80
+    pub keep_percent: f64,
+    /// action value and frequency: thin only the groups whose action
+    /// dispersion is above this percentile of the scored groups'
+    /// (the research code's gate), 0 .. 100; 0 (default) thins every group
+    pub gate_percentile: f64,
     /// outcome dispersion: steps ahead, >= 1; default 10
     pub horizon: i32,
     /// groups with fewer transitions are kept whole and not scored;
@@ -1610,23 +1634,20 @@ pub struct pidail_prune_def {
     pub min_group_size: i32,
     /// action value: default ::PIDAIL_VALUE_RETURNS
     pub value_source: pidail_value_source,
-    /// action value: discount of the returns, 0 .. 1; default 0.99
+    /// action value: discount of the returns or of the fitted Q, 0 .. 1;
+    /// default 0.99
     pub gamma: f64,
+    /// ::PIDAIL_VALUE_FITTED_Q: the fit's weights and batches; default 0
+    pub seed: u64,
+    /// ::PIDAIL_VALUE_FITTED_Q: gradient steps of the fit, >= 1;
+    /// default 5,000
+    pub fitted_q_steps: i64,
     /// 0 (default): one per core, at most 256; results do not depend on it
     pub threads: i32,
     /// optional; stage "prune", done and total count group steps
     pub progress: pidail_progress_fn,
     /// passed to progress
     pub user_data: *mut ::std::os::raw::c_void,
-    /// action value and frequency: thin only the groups whose action
-    /// dispersion is above this percentile of the scored groups'
-    /// (the research code's gate); 0 (default) thins every group
-    pub gate_percentile: f64,
-    /// ::PIDAIL_VALUE_FITTED_Q: the fit's weights and batches; default 0
-    pub seed: u64,
-    /// ::PIDAIL_VALUE_FITTED_Q: gradient steps of the fit, >= 1;
-    /// default 5,000
-    pub fitted_q_steps: i64,
 }
 impl Default for pidail_prune_def {
     fn default() -> Self {
@@ -1749,7 +1770,7 @@ extern "C" {
 }
 extern "C" {
     /// The threshold across groups: the removal threshold of group and outcome
-    /// dispersion (a percentile or Otsu's split of the scores), the gate of action
+    /// dispersion (the percentile or Otsu's split of the scores), the gate of action
     /// value and frequency; NaN when there was none (no scored group, no gate, or
     /// no Otsu split) or for NULL.
     pub fn pidail_prune_report_threshold(r: *const pidail_prune_report) -> f64;
@@ -1834,12 +1855,41 @@ extern "C" {
     /// ::PIDAIL_ABI_VERSION of the loaded library.
     pub fn pidail_abi_version() -> u32;
 }
+extern "C" {
+    /// Check an experiment configuration without running it.
+    ///
+    /// @param config_json the configuration's JSON text
+    /// @param source      names it in messages (a file name, say), or NULL
+    /// @return ::PIDAIL_EINVAL naming the field's path for anything invalid
+    pub fn pidail_experiment_check(
+        config_json: *const ::std::os::raw::c_char,
+        source: *const ::std::os::raw::c_char,
+    ) -> pidail_status;
+}
+extern "C" {
+    /// Run an experiment and write its results folder.
+    ///
+    /// @param config_json the configuration's JSON text
+    /// @param source      names it in messages, or NULL
+    /// @param output_dir  the results folder, created if missing; files in it are replaced atomically
+    /// @param progress    optional; stage "experiment", done = runs finished, total = runs planned (also
+    ///                    reported during each run); a non-zero return stops the experiment: the runs
+    ///                    finished so far are written and the call returns ::PIDAIL_ECANCELLED
+    /// @param user_data   passed to progress
+    pub fn pidail_experiment_run(
+        config_json: *const ::std::os::raw::c_char,
+        source: *const ::std::os::raw::c_char,
+        output_dir: *const ::std::os::raw::c_char,
+        progress: pidail_progress_fn,
+        user_data: *mut ::std::os::raw::c_void,
+    ) -> pidail_status;
+}
 
 // Macros bindgen cannot evaluate, with the values the C compiler gives them,
 // typed by bindgen's rule for macros: u32 (i32 when negative), or 64 bits when needed.
 /// The binary interface generation. It changes exactly when the SONAME changes:
 /// before 1.0 every minor release may break the ABI (SONAME libpidail.so.0.MINOR),
 /// so it is (MAJOR << 16) | MINOR; from 1.0 on it is MAJOR << 16.
-pub const PIDAIL_ABI_VERSION: u32 = 1;
+pub const PIDAIL_ABI_VERSION: u32 = 2;
 /// reset() without reseeding: continue the environment's random stream.
 pub const PIDAIL_SEED_NONE: u64 = 18446744073709551615;

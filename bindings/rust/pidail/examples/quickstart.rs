@@ -26,7 +26,7 @@ fn run(seed: u64) -> pidail::Result<()> {
 
     // 2. Group similar states and prune the most dispersed groups.
     let km = KMeans { k: 50, seed, standardize: true, ..Default::default() };
-    let pd = Prune { method: PruneMethod::GroupDispersion, percentile: 80.0, ..Default::default() };
+    let pd = Prune { method: PruneMethod::GroupDispersion, remove_above_percentile: 80.0, ..Default::default() };
     let (kept, report) = pidail::prune_with_kmeans(&demos, Some(&km), Some(&pd))?;
     let q = report.quality(&demos)?;
 

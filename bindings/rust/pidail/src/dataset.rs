@@ -82,8 +82,9 @@ impl Dataset {
     /// Load a pidail `.npz`, a Minari HDF5 dataset or a D4RL HDF5 file, with defaults.
     pub fn load(path: impl AsRef<Path>) -> Result<Dataset> {
         let path = c_path(path.as_ref(), "path")?;
-        // SAFETY: path is NUL-terminated; out is a valid out-parameter.
-        out_handle(|out| unsafe { sys::pidail_dataset_load(path.as_ptr(), out) }).map(Dataset::from_raw)
+        // SAFETY: path is NUL-terminated; a NULL def means the defaults; out is
+        // a valid out-parameter.
+        out_handle(|out| unsafe { sys::pidail_dataset_load(path.as_ptr(), ptr::null(), out) }).map(Dataset::from_raw)
     }
 
     /// Load with options (format, memory limit, episode length for D4RL files).
@@ -91,7 +92,7 @@ impl Dataset {
         let path = c_path(path.as_ref(), "path")?;
         let def = options.to_def()?;
         // SAFETY: path is NUL-terminated, def initialised by def_init.
-        out_handle(|out| unsafe { sys::pidail_dataset_load_ex(path.as_ptr(), &def, out) }).map(Dataset::from_raw)
+        out_handle(|out| unsafe { sys::pidail_dataset_load(path.as_ptr(), &def, out) }).map(Dataset::from_raw)
     }
 
     pub(crate) fn from_raw(raw: NonNull<sys::pidail_dataset>) -> Dataset {

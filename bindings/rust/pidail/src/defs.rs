@@ -18,19 +18,21 @@ pub(crate) unsafe fn library_defaults<T: Default>(init: unsafe extern "C" fn(*mu
 /// The fields an option struct shares with its C def (same name, same
 /// type), listed once: `from_def` builds the option struct from a def, those
 /// fields copied and the others given as `|d| { field: expression, ... }`;
-/// `copy_shared` writes those fields into a def.
+/// `copy_shared` writes those fields into a def. A leading visibility
+/// (`pub(super) Name`) gives both functions that visibility, for an option
+/// part that other modules' option structs embed.
 macro_rules! shared_fields {
     (
-        $name:ident $(<$lt:lifetime>)?, $def:ty,
+        $vis:vis $name:ident $(<$lt:lifetime>)?, $def:ty,
         |$d:ident| { $($other:ident: $value:expr),* $(,)? },
         [$($field:ident),* $(,)?]
     ) => {
         impl$(<$lt>)? $name$(<$lt>)? {
-            fn from_def($d: &$def) -> Self {
+            $vis fn from_def($d: &$def) -> Self {
                 $name { $($field: $d.$field,)* $($other: $value,)* }
             }
 
-            fn copy_shared(&self, def: &mut $def) {
+            $vis fn copy_shared(&self, def: &mut $def) {
                 $(def.$field = self.$field;)*
             }
         }

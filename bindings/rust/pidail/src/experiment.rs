@@ -1,5 +1,11 @@
 //! The with/without-pruning experiment, configured in JSON (docs/experiments.md).
 //!
+//! **Experimental.** This is the C API's experimental tier
+//! (`pidail/experiment.h`, which C code includes only with
+//! `PIDAIL_EXPERIMENTAL` defined; docs/design.md, "Stability"): these
+//! functions and the configuration's fields may change in any minor release,
+//! and [`ABI_VERSION`](crate::ABI_VERSION) does not cover them.
+//!
 //! ```no_run
 //! # fn main() -> pidail::Result<()> {
 //! let config = r#"{"seeds": 2, "learner": {"kind": "bc", "epochs": 3}}"#;
@@ -21,6 +27,8 @@ use std::path::Path;
 /// Check a configuration without running it; an invalid field is
 /// [`Status::InvalidArgument`](crate::Status::InvalidArgument) naming its path.
 /// `source` names the configuration in messages (a file name, say).
+///
+/// Experimental, like the whole module.
 pub fn check(config_json: &str, source: Option<&str>) -> Result<()> {
     let config = c_string(config_json, "config_json")?;
     let source = c_string_opt(source, "source")?;
@@ -30,6 +38,8 @@ pub fn check(config_json: &str, source: Option<&str>) -> Result<()> {
 
 /// Run an experiment and write its results folder (config.json, runs.csv,
 /// curves.csv, results.json, summary.md) into `output_dir`.
+///
+/// Experimental, like the whole module.
 pub fn run(config_json: &str, source: Option<&str>, output_dir: impl AsRef<Path>) -> Result<()> {
     let config = c_string(config_json, "config_json")?;
     let source = c_string_opt(source, "source")?;
@@ -44,6 +54,8 @@ pub fn run(config_json: &str, source: Option<&str>, output_dir: impl AsRef<Path>
 /// planned, also during each run). Returning `false` stops the experiment:
 /// the runs finished so far are written and the call fails with
 /// [`Status::Cancelled`](crate::Status::Cancelled).
+///
+/// Experimental, like the whole module.
 pub fn run_with_progress<F: FnMut(&Progress<'_>) -> bool>(
     config_json: &str,
     source: Option<&str>,

@@ -14,12 +14,19 @@
 //! - option structs ([`KMeans`], [`Agglomerative`], [`Prune`], [`Noise`],
 //!   [`Bc`], [`Tabular`], [`Dqfd`], [`Sqil`], [`DatasetLoad`]) whose
 //!   `Default` comes from the library's own `pidail_<x>_def_init`, so the
-//!   defaults live in one place;
+//!   defaults live in one place; the off-policy learners (DQfD, SQIL) share
+//!   one [`OffPolicy`] part (network, [`Optimizer`], [`Replay`],
+//!   [`TargetNetwork`], [`Schedule`], evaluation, progress), as their C defs
+//!   share `pidail_off_policy_def`;
 //! - progress callbacks as closures ([`ProgressFn`]), host environments as a
 //!   trait ([`HostEnv`]) and host policies as closures or a trait
 //!   ([`HostPolicy`]); a panic in any of them never unwinds through C: it is
 //!   caught, the library is told to stop, and the panic resumes once the
 //!   library call has returned.
+//!
+//! The [`experiment`] module (the JSON-configured experiment runner) is the C
+//! API's experimental tier: its functions and the configuration's fields may
+//! change in any minor release, and the ABI version does not cover them.
 //!
 //! Threads: distinct handles may be used on distinct threads, so every handle
 //! is `Send`. Datasets, clusterings, prune reports and policies are also
@@ -50,6 +57,7 @@ mod defs;
 mod demo;
 mod env;
 mod error;
+/// Experimental: may change in any minor release (see the module's docs).
 pub mod experiment;
 mod handle;
 mod host_env;
@@ -70,14 +78,14 @@ pub use error::{clear_error, last_error_message, Error, Result, Status};
 pub use host_env::HostEnv;
 pub use learn::{
     bc_train, dqfd_train, dqfd_train_vec, evaluate, sqil_train, sqil_train_vec, tabular_train, Activation, Bc, Dqfd,
-    EvalResult, Evaluation, Network, Sqil, Tabular,
+    EvalResult, Evaluation, Network, OffPolicy, Optimizer, Replay, Schedule, Sqil, Tabular, TargetNetwork,
 };
 pub use matrix::Matrix;
 pub use policy::{HostPolicy, Policy};
 pub use progress::{Progress, ProgressFn};
 pub use prune::{
     prune, prune_with_agglomerative, prune_with_kmeans, Dispersion, GroupDecision, Prune, PruneGroup, PruneMethod,
-    PruneQuality, PruneReport, ValueSource,
+    PruneQuality, PruneReport, Threshold, ValueSource,
 };
 pub use space::Space;
 pub use version::{abi_version, version_number, version_string, ABI_VERSION, VERSION_NUMBER, VERSION_STRING};

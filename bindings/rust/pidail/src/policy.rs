@@ -22,7 +22,7 @@ pub struct Policy {
     action_size: usize,
 }
 
-// SAFETY: a policy never changes once made (learn.h), so it may act from
+// SAFETY: a policy never changes once made (policy.h), so it may act from
 // several threads at once; host policies are required to be Send + Sync.
 unsafe impl Send for Policy {}
 unsafe impl Sync for Policy {}

@@ -42,32 +42,73 @@ pub enum ValueSource {
     FittedQ,
 }
 
-/// Options of [`prune`]; `Default` is the library's (group dispersion, 80th percentile).
+/// How a pruner chooses its cut ([`Prune::threshold`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Threshold {
+    /// A fixed share: [`Prune::remove_above_percentile`] for group and
+    /// outcome dispersion, [`Prune::keep_percent`] for action frequency and
+    /// continuous action value.
+    Percentile,
+    /// Automatic: Otsu's split of what the pruner compares (group scores; a
+    /// group's action counts, Q values or distances to its mean action),
+    /// needing no share.
+    Otsu,
+}
+
+/// Options of [`prune`]; `Default` is the library's (group dispersion by
+/// variance, removing the groups above the 80th percentile of the scores).
+///
+/// Which pruner reads which field (prune.h has the same table):
+///
+/// | field                     | group disp. | outcome disp. | action value    | action frequency |
+/// |---------------------------|-------------|---------------|-----------------|------------------|
+/// | `measure`                 | yes         | yes           | gate only       | gate only        |
+/// | `threshold`               | yes         | yes           | continuous only | yes              |
+/// | `remove_above_percentile` | yes         | yes           | -               | -                |
+/// | `keep_percent`            | -           | -             | continuous only | yes              |
+/// | `gate_percentile`         | -           | -             | yes             | yes              |
+/// | `horizon`                 | -           | yes           | -               | -                |
+/// | `value_source`, `gamma`   | -           | -             | yes             | -                |
+/// | `seed`, `fitted_q_steps`  | -           | -             | fitted Q only   | -                |
+///
+/// Every pruner reads `min_group_size`, `threads` and `progress`; discrete
+/// action value keeps each group's best action and reads no share. The
+/// library checks every field whichever pruner runs.
 #[derive(Debug)]
 pub struct Prune<'a> {
     /// The pruner.
     pub method: PruneMethod,
     /// The spread measure.
     pub measure: Dispersion,
-    /// X, 0 .. 100: the removal percentile (dispersion pruners) or the share
-    /// kept per group (action value and frequency); negative: Otsu's split.
-    pub percentile: f64,
+    /// A fixed share (the next two fields) or Otsu's automatic split.
+    pub threshold: Threshold,
+    /// Group and outcome dispersion with [`Threshold::Percentile`]: remove the
+    /// groups scoring above this percentile of the scored groups' scores,
+    /// 0 .. 100.
+    pub remove_above_percentile: f64,
+    /// Action frequency, and continuous action value, with
+    /// [`Threshold::Percentile`]: keep about this percent of each thinned group
+    /// (its most common actions, highest Q values, actions nearest the mean),
+    /// 0 .. 100; 0 keeps only the best.
+    pub keep_percent: f64,
+    /// Action value and frequency: thin only the groups whose action
+    /// dispersion is above this percentile of the scored groups', 0 .. 100;
+    /// 0 thins every group.
+    pub gate_percentile: f64,
     /// Outcome dispersion: steps ahead, >= 1.
     pub horizon: i32,
     /// Smaller groups are kept whole and not scored; >= 1.
     pub min_group_size: i32,
     /// Action value: where Q comes from.
     pub value_source: ValueSource,
-    /// Action value: discount of the returns, 0 .. 1.
+    /// Action value: discount of the returns or of the fitted Q, 0 .. 1.
     pub gamma: f64,
-    /// 0: one per core; results do not depend on it.
-    pub threads: i32,
-    /// Action value and frequency: thin only groups above this percentile of action dispersion; 0 thins all.
-    pub gate_percentile: f64,
     /// Fitted Q: the fit's weights and batches.
     pub seed: u64,
     /// Fitted Q: gradient steps of the fit, >= 1.
     pub fitted_q_steps: i64,
+    /// 0: one per core; results do not depend on it.
+    pub threads: i32,
     /// Called as groups are scored (stage "prune").
     pub progress: ProgressFn<'a>,
 }
@@ -81,6 +122,7 @@ shared_fields!(Prune<'a>, sys::pidail_prune_def,
             _ => PruneMethod::GroupDispersion,
         },
         measure: if d.measure == sys::PIDAIL_DISPERSION_ENTROPY { Dispersion::Entropy } else { Dispersion::Variance },
+        threshold: if d.threshold == sys::PIDAIL_THRESHOLD_OTSU { Threshold::Otsu } else { Threshold::Percentile },
         value_source: if d.value_source == sys::PIDAIL_VALUE_FITTED_Q {
             ValueSource::FittedQ
         } else {
@@ -88,7 +130,10 @@ shared_fields!(Prune<'a>, sys::pidail_prune_def,
         },
         progress: ProgressFn::none(),
     },
-    [percentile, horizon, min_group_size, gamma, threads, gate_percentile, seed, fitted_q_steps]
+    [
+        remove_above_percentile, keep_percent, gate_percentile, horizon, min_group_size, gamma, seed, fitted_q_steps,
+        threads,
+    ]
 );
 
 impl<'a> Prune<'a> {
@@ -117,6 +162,10 @@ impl<'a> Prune<'a> {
         d.measure = match self.measure {
             Dispersion::Variance => sys::PIDAIL_DISPERSION_VARIANCE,
             Dispersion::Entropy => sys::PIDAIL_DISPERSION_ENTROPY,
+        };
+        d.threshold = match self.threshold {
+            Threshold::Percentile => sys::PIDAIL_THRESHOLD_PERCENTILE,
+            Threshold::Otsu => sys::PIDAIL_THRESHOLD_OTSU,
         };
         d.value_source = match self.value_source {
             ValueSource::Returns => sys::PIDAIL_VALUE_RETURNS,

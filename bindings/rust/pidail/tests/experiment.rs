@@ -9,7 +9,7 @@ const QUICK: &str = r#"{
   "demonstrators": [{"policy": "expert", "episodes": 3,
                      "noise": {"kind": "indecisive", "epsilon": 0.8}}],
   "clusterers": [{"kind": "kmeans", "k": 10}],
-  "pruners": [{"method": "group_dispersion", "percentile": 80}],
+  "pruners": [{"method": "group_dispersion", "remove_above_percentile": 80}],
   "learner": {"kind": "bc", "epochs": 2},
   "seeds": 2,
   "evaluation": {"episodes": 2, "every": 1, "final_episodes": 3}
@@ -19,9 +19,16 @@ const QUICK: &str = r#"{
 fn check_names_the_field_path() {
     pidail::experiment::check(QUICK, Some("quick.json")).unwrap();
     pidail::experiment::check("{}", None).unwrap();
-    let e = pidail::experiment::check(r#"{"pruners": [{}, {"percentile": 120}]}"#, Some("bad.json")).unwrap_err();
+    let e = pidail::experiment::check(r#"{"pruners": [{}, {"remove_above_percentile": 120}]}"#, Some("bad.json"))
+        .unwrap_err();
     assert_eq!(e.status, Status::InvalidArgument);
-    assert!(e.message.contains("pruners[1].percentile"), "{}", e.message);
+    assert!(e.message.contains("pruners[1].remove_above_percentile"), "{}", e.message);
+    // 0.1's one share for every pruner is refused with what replaced it.
+    let e = pidail::experiment::check(r#"{"pruners": [{"percentile": 80}]}"#, None).unwrap_err();
+    assert_eq!(e.status, Status::InvalidArgument);
+    assert!(e.message.contains("pruners[0].percentile"), "{}", e.message);
+    assert!(e.message.contains("keep_percent"), "{}", e.message);
+    pidail::experiment::check(r#"{"pruners": [{"method": "action_frequency", "threshold": "otsu"}]}"#, None).unwrap();
     let e = pidail::experiment::check(r#"{"sedes": 2}"#, None).unwrap_err();
     assert!(e.message.contains("sedes"), "unknown fields are refused: {}", e.message);
     assert_eq!(pidail::experiment::check("{", None).unwrap_err().status, Status::InvalidArgument);

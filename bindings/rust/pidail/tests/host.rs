@@ -97,7 +97,7 @@ fn the_host_corridor_through_the_whole_pipeline() {
     let noise = Noise { kind: NoiseKind::Epsilon, epsilon: 0.45, ..Default::default() };
     let demos = pidail::collect(&mut env, &demonstrator, &noise, 100, 0, 0).unwrap();
     let km = KMeans { k: 19, ..Default::default() };
-    let pd = Prune { method: PruneMethod::ActionFrequency, percentile: 60.0, ..Default::default() };
+    let pd = Prune { method: PruneMethod::ActionFrequency, keep_percent: 60.0, ..Default::default() };
     let (kept, report) = pidail::prune_with_kmeans(&demos, Some(&km), Some(&pd)).unwrap();
     let q = report.quality(&demos).unwrap();
     // Action frequency removes minority actions: mostly the random ones.

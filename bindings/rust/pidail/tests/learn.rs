@@ -4,7 +4,8 @@
 mod common;
 
 use pidail::{
-    Activation, Bc, Dqfd, Env, Evaluation, KMeans, Matrix, Network, Noise, Policy, Space, Sqil, Status, Tabular, VecEnv,
+    Activation, Bc, Dqfd, Env, Evaluation, KMeans, Matrix, Network, Noise, Optimizer, Policy, Replay, Schedule, Space,
+    Sqil, Status, Tabular, TargetNetwork, VecEnv,
 };
 
 fn expert_demos(episodes: i32) -> pidail::Dataset {
@@ -15,7 +16,8 @@ fn expert_demos(episodes: i32) -> pidail::Dataset {
 fn bc_defaults_are_imitation_s() {
     let d = Bc::default();
     assert_eq!(d.network, Network { hidden: vec![32, 32], activation: Activation::Tanh });
-    assert_eq!((d.epochs, d.batch_size, d.learning_rate, d.ent_weight), (10, 32, 1e-3, 1e-3));
+    assert_eq!((d.epochs, d.batch_size, d.ent_weight), (10, 32, 1e-3));
+    assert_eq!(d.optimizer, Optimizer { learning_rate: 1e-3, max_grad_norm: 0.0 });
     assert!(d.normalize_observations);
     assert!(d.eval.is_none() && !d.progress.is_set());
 }
@@ -155,17 +157,61 @@ fn tabular_learners_over_clusters_and_grids() {
 }
 
 fn tiny_dqfd<'a>() -> Dqfd<'a> {
-    Dqfd {
-        network: Network { hidden: vec![32], activation: Activation::Relu },
-        total_steps: 500,
-        pretrain_steps: 100,
-        buffer_size: 1000,
-        ..Default::default()
-    }
+    let mut dqfd = Dqfd { pretrain_steps: 100, ..Default::default() };
+    dqfd.off_policy.network = Network { hidden: vec![32], activation: Activation::Relu };
+    dqfd.off_policy.schedule.total_steps = 500;
+    dqfd.off_policy.replay.buffer_size = 1000;
+    dqfd
 }
 
 fn tiny_sqil<'a>() -> Sqil<'a> {
-    Sqil { network: Network { hidden: vec![32], activation: Activation::Relu }, total_steps: 500, ..Default::default() }
+    let mut sqil = Sqil::default();
+    sqil.off_policy.network = Network { hidden: vec![32], activation: Activation::Relu };
+    sqil.off_policy.schedule.total_steps = 500;
+    sqil
+}
+
+#[test]
+fn dqfd_and_sqil_share_the_off_policy_defaults() {
+    let (dqfd, sqil) = (Dqfd::default(), Sqil::default());
+    for part in [&dqfd.off_policy, &sqil.off_policy] {
+        assert_eq!(part.network, Network { hidden: vec![256, 256], activation: Activation::Relu });
+        assert_eq!(part.optimizer, Optimizer { learning_rate: 5e-4, max_grad_norm: 10.0 });
+        assert_eq!(part.replay, Replay { buffer_size: 100_000, batch_size: 64 });
+        assert_eq!(part.target, TargetNetwork { update_every: 500, tau: 1.0 });
+        assert_eq!(part.schedule, Schedule { total_steps: 100_000, train_every: 1 });
+        assert_eq!((part.gamma, part.seed), (0.99, 0));
+        assert!(part.eval.is_none() && !part.progress.is_set());
+    }
+    assert_eq!((dqfd.pretrain_steps, dqfd.n_step, dqfd.margin), (10_000, 10, 0.8));
+    assert_eq!((dqfd.lambda_n, dqfd.lambda_e, dqfd.lambda_l2), (1.0, 1.0, 1e-5));
+    assert!(dqfd.dueling);
+    assert_eq!(sqil.temperature, 1.0);
+    assert!(Dqfd::default().with_progress(|_| true).off_policy.progress.is_set());
+}
+
+#[test]
+fn bad_off_policy_options_are_named_by_their_path() {
+    let demos = expert_demos(1);
+    let mut env = Env::make("CartPole-v1", None).unwrap();
+    let mut dqfd = tiny_dqfd();
+    dqfd.off_policy.replay.batch_size = 1;
+    let e = pidail::dqfd_train(&mut env, Some(&demos), &dqfd).unwrap_err();
+    assert_eq!(e.status, Status::InvalidArgument);
+    assert!(e.message.contains("def.off_policy.replay.batch_size is 1"), "{}", e.message);
+    let mut sqil = tiny_sqil();
+    sqil.off_policy.optimizer.learning_rate = 0.0;
+    let e = pidail::sqil_train(&mut env, &demos, &sqil).unwrap_err();
+    assert_eq!(e.status, Status::InvalidArgument);
+    assert!(e.message.contains("def.off_policy.optimizer.learning_rate"), "{}", e.message);
+    let mut sqil = tiny_sqil();
+    sqil.off_policy.target.tau = 0.0;
+    let e = pidail::sqil_train(&mut env, &demos, &sqil).unwrap_err();
+    assert!(e.message.contains("def.off_policy.target.tau"), "{}", e.message);
+    let bc = Bc { optimizer: Optimizer { learning_rate: 1e-3, max_grad_norm: -1.0 }, ..Default::default() };
+    let e = pidail::bc_train(&demos, &bc).unwrap_err();
+    assert_eq!(e.status, Status::InvalidArgument);
+    assert!(e.message.contains("def.optimizer.max_grad_norm"), "{}", e.message);
 }
 
 #[test]
@@ -185,9 +231,6 @@ fn dqfd_and_double_dqn_with_tiny_budgets() {
     assert!(r.mean_return >= 8.0, "{}", r.mean_return);
     let dqn = pidail::dqfd_train(&mut env, None, &tiny_dqfd()).unwrap();
     assert_eq!(dqn.action_space().unwrap(), Space::discrete(2));
-    let d = Dqfd::default();
-    assert_eq!((d.total_steps, d.pretrain_steps, d.n_step, d.margin), (100_000, 10_000, 10, 0.8));
-    assert!(d.dueling);
     let mut lander = Env::make("LunarLander-v3", Some("continuous=1")).unwrap();
     assert!(pidail::dqfd_train(&mut lander, None, &tiny_dqfd()).is_err(), "DQfD needs discrete actions");
 }
@@ -198,7 +241,6 @@ fn sqil_with_a_tiny_budget() {
     let mut env = Env::make("CartPole-v1", None).unwrap();
     let policy = pidail::sqil_train(&mut env, &demos, &tiny_sqil()).unwrap();
     assert!(pidail::evaluate(&policy, &mut env, 2, 0).is_ok());
-    assert_eq!(Sqil::default().temperature, 1.0);
     let empty = pidail::Dataset::new(4, pidail::ActionKind::Discrete, 2).unwrap();
     assert!(pidail::sqil_train(&mut env, &empty, &tiny_sqil()).is_err());
 }
@@ -208,13 +250,15 @@ fn the_vector_forms_train_in_every_copy() {
     let demos = expert_demos(1);
     let mut v = VecEnv::make("CartPole-v1", None, 4, 1).unwrap();
     let mut eval_env = Env::make("CartPole-v1", None).unwrap();
-    let dqfd = Dqfd { eval: Some(Evaluation { env: &mut eval_env, episodes: 1, every: 250, seed: 0 }), ..tiny_dqfd() };
+    let mut dqfd = tiny_dqfd();
+    dqfd.off_policy.eval = Some(Evaluation { env: &mut eval_env, episodes: 1, every: 250, seed: 0 });
     let policy = pidail::dqfd_train_vec(&mut v, Some(&demos), &dqfd).unwrap();
     drop(dqfd);
     assert!(pidail::evaluate(&policy, &mut eval_env, 1, 0).is_ok());
     let policy = pidail::sqil_train_vec(&mut v, &demos, &tiny_sqil()).unwrap();
     assert_eq!(policy.observation_dim(), 4);
-    let small_buffer = Dqfd { buffer_size: 4, ..tiny_dqfd() };
+    let mut small_buffer = tiny_dqfd();
+    small_buffer.off_policy.replay = Replay { buffer_size: 4, ..small_buffer.off_policy.replay };
     let e = pidail::dqfd_train_vec(&mut v, Some(&demos), &small_buffer).unwrap_err();
     assert_eq!(e.status, Status::InvalidArgument, "the buffer must exceed the copies: {}", e.message);
 }

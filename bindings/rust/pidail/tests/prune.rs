@@ -4,7 +4,8 @@
 mod common;
 
 use pidail::{
-    Agglomerative, Dispersion, GroupDecision, KMeans, Linkage, Noise, Prune, PruneMethod, Status, ValueSource,
+    Agglomerative, Dispersion, GroupDecision, KMeans, Linkage, Noise, Prune, PruneMethod, Status, Threshold,
+    ValueSource,
 };
 
 fn quickstart_kmeans() -> KMeans<'static> {
@@ -14,7 +15,7 @@ fn quickstart_kmeans() -> KMeans<'static> {
 #[test]
 fn group_dispersion_removes_deviated_steps_better_than_chance() {
     let demos = common::cartpole_demos(20, &common::indecisive(0));
-    let pd = Prune { method: PruneMethod::GroupDispersion, percentile: 80.0, ..Default::default() };
+    let pd = Prune { method: PruneMethod::GroupDispersion, remove_above_percentile: 80.0, ..Default::default() };
     let (kept, report) = pidail::prune_with_kmeans(&demos, Some(&quickstart_kmeans()), Some(&pd)).unwrap();
     let size = demos.len();
     assert_eq!(report.len(), size);
@@ -30,6 +31,60 @@ fn group_dispersion_removes_deviated_steps_better_than_chance() {
     let deviated_share = deviated as f64 / size as f64;
     assert!(q.precision > deviated_share, "precision {} vs chance {}", q.precision, deviated_share);
     assert!(report.threshold().is_some());
+}
+
+#[test]
+fn the_defaults_are_the_library_s() {
+    let d = Prune::default();
+    assert_eq!(
+        (d.method, d.measure, d.threshold),
+        (PruneMethod::GroupDispersion, Dispersion::Variance, Threshold::Percentile)
+    );
+    assert_eq!((d.remove_above_percentile, d.keep_percent, d.gate_percentile), (80.0, 80.0, 0.0));
+    assert_eq!((d.horizon, d.min_group_size, d.value_source, d.gamma), (10, 10, ValueSource::Returns, 0.99));
+    assert_eq!((d.seed, d.fitted_q_steps, d.threads), (0, 5000, 0));
+    assert!(!d.progress.is_set());
+}
+
+#[test]
+fn each_share_reaches_its_pruners_and_otsu_needs_none() {
+    let demos = common::cartpole_demos(10, &common::indecisive(0));
+    let x = demos.observations().unwrap();
+    let km = KMeans { k: 30, standardize: true, ..Default::default() };
+    let labels = pidail::kmeans(&x, &km).unwrap().labels().to_vec();
+    let kept = |pd: Prune<'_>| pidail::prune(&demos, &labels, &pd).unwrap().kept();
+
+    // Group dispersion reads remove_above_percentile, not keep_percent.
+    let group =
+        |remove_above_percentile, keep_percent| Prune { remove_above_percentile, keep_percent, ..Default::default() };
+    assert!(kept(group(50.0, 80.0)) < kept(group(90.0, 80.0)));
+    assert_eq!(kept(group(80.0, 10.0)), kept(group(80.0, 90.0)));
+    // Action frequency reads keep_percent, not remove_above_percentile.
+    let frequency = |remove_above_percentile, keep_percent| Prune {
+        method: PruneMethod::ActionFrequency,
+        remove_above_percentile,
+        keep_percent,
+        ..Default::default()
+    };
+    assert!(kept(frequency(80.0, 20.0)) < kept(frequency(80.0, 95.0)));
+    assert_eq!(kept(frequency(10.0, 60.0)), kept(frequency(90.0, 60.0)));
+
+    // Otsu's split of the scores: no share, and the report has the cut.
+    let otsu = Prune { threshold: Threshold::Otsu, ..Default::default() };
+    let report = pidail::prune(&demos, &labels, &otsu).unwrap();
+    assert!(report.threshold().is_some());
+    assert!(report.kept() < demos.len());
+    let otsu_with_other_share =
+        Prune { threshold: Threshold::Otsu, remove_above_percentile: 10.0, ..Default::default() };
+    assert_eq!(kept(otsu_with_other_share), report.kept());
+
+    // Every field is checked, whichever pruner runs.
+    let e = pidail::prune(&demos, &labels, &Prune { keep_percent: 120.0, ..Default::default() }).unwrap_err();
+    assert_eq!(e.status, Status::InvalidArgument);
+    assert!(e.message.contains("keep_percent is 120"), "{}", e.message);
+    let bad = Prune { method: PruneMethod::ActionFrequency, remove_above_percentile: -1.0, ..Default::default() };
+    let e = pidail::prune(&demos, &labels, &bad).unwrap_err();
+    assert!(e.message.contains("remove_above_percentile is -1"), "{}", e.message);
 }
 
 #[test]

@@ -2,8 +2,8 @@
 // from include/pidail/*.h (-DPIDAIL_EXPERIMENTAL); do not edit.
 // Every opaque handle of src/bindings.rs, for tests/layout.rs to check.
 opaque_handles![
-    pidail_dataset,
     pidail_clustering,
+    pidail_dataset,
     pidail_env,
     pidail_vec_env,
     pidail_policy,

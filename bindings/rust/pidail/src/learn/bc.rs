@@ -1,6 +1,6 @@
 //! Behavior cloning.
 
-use super::{trained, Evaluation, Network};
+use super::{trained, Evaluation, Network, Optimizer};
 use crate::dataset::Dataset;
 use crate::defs::{default_from_library, library_defaults, shared_fields};
 use crate::error::Result;
@@ -18,8 +18,8 @@ pub struct Bc<'a> {
     pub epochs: i32,
     /// Batch size, >= 1.
     pub batch_size: i32,
-    /// Adam's learning rate, > 0.
-    pub learning_rate: f64,
+    /// Adam's step size (default 1e-3) and gradient clipping (default none).
+    pub optimizer: Optimizer,
     /// Weight of the entropy bonus, >= 0.
     pub ent_weight: f64,
     /// Weight of ||theta||^2 / 2, >= 0.
@@ -32,13 +32,16 @@ pub struct Bc<'a> {
     pub eval: Option<Evaluation<'a>>,
     /// Called once per epoch (stage "bc", metrics "loss" and "eval_return").
     pub progress: ProgressFn<'a>,
-    /// Clip the gradients' global L2 norm; 0: no clipping.
-    pub max_grad_norm: f64,
 }
 
 shared_fields!(Bc<'a>, sys::pidail_bc_def,
-    |d| { network: Network::from_raw(&d.network), eval: None, progress: ProgressFn::none() },
-    [epochs, batch_size, learning_rate, ent_weight, l2_weight, normalize_observations, seed, max_grad_norm]
+    |d| {
+        network: Network::from_raw(&d.network),
+        optimizer: Optimizer::from_def(&d.optimizer),
+        eval: None,
+        progress: ProgressFn::none(),
+    },
+    [epochs, batch_size, ent_weight, l2_weight, normalize_observations, seed]
 );
 
 impl<'a> Bc<'a> {
@@ -59,6 +62,7 @@ impl<'a> Bc<'a> {
         let mut d = unsafe { library_defaults(sys::pidail_bc_def_init) }?;
         self.copy_shared(&mut d);
         d.network = self.network.to_raw()?;
+        d.optimizer = self.optimizer.to_raw();
         d.eval = Evaluation::raw(&self.eval, d.eval);
         Ok(d)
     }

@@ -1,33 +1,37 @@
 //! Deep Q-learning from demonstrations (and double DQN without them).
 
-use super::{trained, Evaluation, Network};
+use super::OffPolicy;
 use crate::dataset::Dataset;
 use crate::defs::{default_from_library, library_defaults, shared_fields};
 use crate::env::{Env, VecEnv};
 use crate::error::Result;
 use crate::policy::Policy;
-use crate::progress::ProgressFn;
 use pidail_sys as sys;
 use std::ptr;
 
 /// Options of [`dqfd_train`]; `Default` is the library's (Hester et al.'s
-/// losses on a 2 x 256 ReLU dueling network, 100,000 steps).
+/// losses on a 2 x 256 ReLU dueling network; Adam 5e-4 with gradients
+/// clipped to 10; buffer 100,000, batch 64; target copied every 500 steps;
+/// 100,000 environment steps, one gradient step each; gamma 0.99).
+///
+/// ```no_run
+/// # fn main() -> pidail::Result<()> {
+/// let mut env = pidail::Env::make("CartPole-v1", None)?;
+/// let mut dqfd = pidail::Dqfd { pretrain_steps: 1000, ..Default::default() };
+/// dqfd.off_policy.schedule.total_steps = 20_000;
+/// let policy = pidail::dqfd_train(&mut env, None, &dqfd)?;
+/// # Ok(())
+/// # }
+/// ```
 #[derive(Debug)]
 pub struct Dqfd<'a> {
-    /// Hidden layers.
-    pub network: Network,
+    /// What every off-policy learner shares: network, optimiser, replay,
+    /// target network, schedule, discount, seed, evaluation and progress.
+    pub off_policy: OffPolicy<'a>,
     /// A dueling head, Q = V + A - mean(A).
     pub dueling: bool,
-    /// Environment steps, >= 0.
-    pub total_steps: i64,
     /// Gradient steps on the demonstrations alone first, >= 0.
     pub pretrain_steps: i64,
-    /// 2 .. 65536.
-    pub batch_size: i32,
-    /// Adam's, > 0.
-    pub learning_rate: f64,
-    /// Discount, 0 .. 1.
-    pub gamma: f64,
     /// n of the n-step return, 1 .. 1000.
     pub n_step: i32,
     /// Large-margin loss's margin, >= 0.
@@ -36,14 +40,8 @@ pub struct Dqfd<'a> {
     pub lambda_n: f64,
     /// Weight of the large-margin loss, >= 0.
     pub lambda_e: f64,
-    /// L2 on the weights, 0 .. 1.
+    /// L2 on the weights (Adam's weight decay), 0 .. 1.
     pub lambda_l2: f64,
-    /// Gradient steps between target updates, >= 1.
-    pub target_update: i64,
-    /// target <- tau online + (1 - tau) target, (0, 1].
-    pub target_tau: f64,
-    /// Agent transitions kept, 1 .. 2^32.
-    pub buffer_size: i64,
     /// Priority exponent, 0 .. 1 (0: uniform replay).
     pub per_alpha: f64,
     /// Importance-weight exponent at the start, annealed to 1.
@@ -58,24 +56,13 @@ pub struct Dqfd<'a> {
     pub epsilon_end: f64,
     /// >= 0.
     pub epsilon_decay_steps: i64,
-    /// Environment steps per gradient step, >= 1.
-    pub train_every: i32,
-    /// Weights, sampling, exploration and the first reset.
-    pub seed: u64,
-    /// Greedy evaluation every `every` environment steps (not in the training env).
-    pub eval: Option<Evaluation<'a>>,
-    /// Called as training goes (stage "dqfd", metrics "loss" and "eval_return").
-    pub progress: ProgressFn<'a>,
-    /// Clip the gradients' global L2 norm, >= 0 (0: none).
-    pub max_grad_norm: f64,
 }
 
 shared_fields!(Dqfd<'a>, sys::pidail_dqfd_def,
-    |d| { network: Network::from_raw(&d.network), eval: None, progress: ProgressFn::none() },
+    |d| { off_policy: OffPolicy::from_def(&d.off_policy) },
     [
-        dueling, total_steps, pretrain_steps, batch_size, learning_rate, gamma, n_step, margin, lambda_n, lambda_e,
-        lambda_l2, target_update, target_tau, buffer_size, per_alpha, per_beta0, per_eps, demo_bonus, epsilon_start,
-        epsilon_end, epsilon_decay_steps, train_every, seed, max_grad_norm,
+        dueling, pretrain_steps, n_step, margin, lambda_n, lambda_e, lambda_l2, per_alpha, per_beta0, per_eps,
+        demo_bonus, epsilon_start, epsilon_end, epsilon_decay_steps,
     ]
 );
 
@@ -86,9 +73,9 @@ impl<'a> Dqfd<'a> {
         Ok(Dqfd::from_def(&unsafe { library_defaults(sys::pidail_dqfd_def_init) }?))
     }
 
-    /// Set the progress closure.
+    /// Set the progress closure (`off_policy.progress`).
     pub fn with_progress<F: FnMut(&crate::Progress<'_>) -> bool + 'a>(mut self, callback: F) -> Dqfd<'a> {
-        self.progress = ProgressFn::new(callback);
+        self.off_policy = self.off_policy.with_progress(callback);
         self
     }
 
@@ -96,19 +83,8 @@ impl<'a> Dqfd<'a> {
         // SAFETY: the def and its own def_init.
         let mut d = unsafe { library_defaults(sys::pidail_dqfd_def_init) }?;
         self.copy_shared(&mut d);
-        d.network = self.network.to_raw()?;
-        d.eval = Evaluation::raw(&self.eval, d.eval);
+        d.off_policy = self.off_policy.to_raw(d.off_policy)?;
         Ok(d)
-    }
-
-    /// Runs `call` with the complete def, progress included.
-    fn train(&self, call: impl FnOnce(&sys::pidail_dqfd_def, *mut *mut sys::pidail_policy) -> i32) -> Result<Policy> {
-        let mut def = self.to_def()?;
-        self.progress.with_raw(|progress, user_data| {
-            def.progress = progress;
-            def.user_data = user_data;
-            trained(|out| call(&def, out))
-        })?
     }
 }
 
@@ -119,13 +95,17 @@ default_from_library!(Dqfd<'a>);
 pub fn dqfd_train(env: &mut Env, demos: Option<&Dataset>, options: &Dqfd<'_>) -> Result<Policy> {
     let demos = demos.map_or(ptr::null(), |d| d.as_ptr() as *const _);
     // SAFETY: valid handles or NULL, a complete def.
-    options.train(|def, out| unsafe { sys::pidail_dqfd_train(env.as_ptr(), demos, def, out) })
+    options
+        .off_policy
+        .train(options.to_def()?, |def, out| unsafe { sys::pidail_dqfd_train(env.as_ptr(), demos, def, out) })
 }
 
 /// [`dqfd_train`] acting in every copy of a vector environment each step;
-/// `total_steps` counts the stored transitions of all copies.
+/// `off_policy.schedule.total_steps` counts the stored transitions of all copies.
 pub fn dqfd_train_vec(env: &mut VecEnv, demos: Option<&Dataset>, options: &Dqfd<'_>) -> Result<Policy> {
     let demos = demos.map_or(ptr::null(), |d| d.as_ptr() as *const _);
     // SAFETY: valid handles or NULL, a complete def.
-    options.train(|def, out| unsafe { sys::pidail_dqfd_train_vec(env.as_ptr(), demos, def, out) })
+    options
+        .off_policy
+        .train(options.to_def()?, |def, out| unsafe { sys::pidail_dqfd_train_vec(env.as_ptr(), demos, def, out) })
 }

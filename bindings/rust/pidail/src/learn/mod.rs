@@ -4,6 +4,8 @@ mod bc;
 mod dqfd;
 mod evaluation;
 mod network;
+mod off_policy;
+mod optimizer;
 mod sqil;
 mod tabular;
 
@@ -11,6 +13,8 @@ pub use bc::{bc_train, Bc};
 pub use dqfd::{dqfd_train, dqfd_train_vec, Dqfd};
 pub use evaluation::{evaluate, EvalResult, Evaluation};
 pub use network::{Activation, Network};
+pub use off_policy::{OffPolicy, Replay, Schedule, TargetNetwork};
+pub use optimizer::Optimizer;
 pub use sqil::{sqil_train, sqil_train_vec, Sqil};
 pub use tabular::{tabular_train, Tabular};
 
