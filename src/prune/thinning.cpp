@@ -21,7 +21,8 @@ double wanted_by_value(const int64_t* counts, const double* q_sums, int32_t acti
     return best;
 }
 
-double wanted_by_frequency(const int64_t* counts, int32_t actions, std::optional<double> keep_percent, uint8_t* wanted) {
+double wanted_by_frequency(const int64_t* counts, int32_t actions, std::optional<double> keep_percent,
+                           uint8_t* wanted) {
     std::fill(wanted, wanted + actions, uint8_t{0});
     int64_t total = 0;
     for (int32_t a = 0; a < actions; ++a) total += counts[a];
@@ -77,8 +78,8 @@ double thin_continuous_by_value(const int64_t* members, int64_t count, const std
     return cut;
 }
 
-double thin_continuous_by_frequency(const Dataset& ds, const int64_t* members, int64_t count, std::optional<double> keep_percent,
-                                    uint8_t* keep) {
+double thin_continuous_by_frequency(const Dataset& ds, const int64_t* members, int64_t count,
+                                    std::optional<double> keep_percent, uint8_t* keep) {
     const int32_t dim = ds.shape().action_dim;
     const float* actions = ds.columns().continuous_actions.data();
     auto row = [&](int64_t i) { return actions + static_cast<size_t>(members[i]) * static_cast<size_t>(dim); };

@@ -31,14 +31,14 @@ double wanted_by_frequency(const int64_t* counts, int32_t actions, std::optional
 // Action value, continuous: keep the top `keep_percent` percent by q (q >= its
 // (100 - keep_percent)-th percentile; automatic: q above Otsu's split); cut =
 // the q threshold.
-double thin_continuous_by_value(const int64_t* members, int64_t count, const std::vector<double>& q, std::optional<double> keep_percent,
-                                uint8_t* keep);
+double thin_continuous_by_value(const int64_t* members, int64_t count, const std::vector<double>& q,
+                                std::optional<double> keep_percent, uint8_t* keep);
 
 // Action frequency, continuous: keep the transitions whose action's L2
 // distance to the group's mean action is at most the `keep_percent`-th
 // percentile of those distances (automatic: at most Otsu's split); cut =
 // that distance.
-double thin_continuous_by_frequency(const Dataset& ds, const int64_t* members, int64_t count, std::optional<double> keep_percent,
-                                    uint8_t* keep);
+double thin_continuous_by_frequency(const Dataset& ds, const int64_t* members, int64_t count,
+                                    std::optional<double> keep_percent, uint8_t* keep);
 
 }  // namespace pidail
