@@ -23,7 +23,7 @@ import c_api_model  # noqa: E402
 
 ROOT = c_api_model.ROOT
 # One module per language; each has outputs(model) -> {path relative to ROOT: text}.
-EMITTERS = []
+EMITTERS = ["emit_julia"]
 
 
 def main():
