@@ -100,3 +100,30 @@ def struct_layout(tool):
         else:
             fields[(parts[1], parts[2])] = (int(parts[3]), int(parts[4]))
     return sizes, fields
+
+
+def typedefs():
+    """{name: type} for every typedef of a plain type, e.g. pidail_status -> int32_t
+    (struct, enum and function-pointer typedefs are not plain: see structs(), enums())."""
+    return dict((m.group(2), m.group(1)) for m in
+                re.finditer(r"typedef\s+((?:unsigned\s+)?\w+)\s+(pidail_\w+)\s*;", _header_text()))
+
+
+def defines():
+    """{name: body} of every object-like PIDAIL_ macro with a value, continuation lines joined;
+    include guards, PIDAIL_API and the extern "C" brackets left out."""
+    text = re.sub(r"\\\n", " ", _header_text())
+    out = {}
+    for m in re.finditer(r"(?m)^[ \t]*#[ \t]*define[ \t]+(PIDAIL_\w+)(?![\w(])[ \t]+(\S.*?)[ \t]*$", text):
+        name = m.group(1)
+        if name.endswith("_H") or name == "PIDAIL_API" or name.startswith("PIDAIL_EXTERN_C"):
+            continue
+        out[name] = " ".join(m.group(2).split())
+    return out
+
+
+def soname(library):
+    """The DT_SONAME of a shared library, as `readelf -d` prints it, or None without one."""
+    text = subprocess.run(["readelf", "-d", str(library)], check=True, capture_output=True, text=True).stdout
+    m = re.search(r"\(SONAME\)\s+Library soname: \[([^\]]+)\]", text)
+    return m.group(1) if m else None

@@ -23,9 +23,14 @@ Pidail`, or install pidail where the system loader finds it.
 module Pidail
 
 # ----------------------------------------------------------------------------------------------
-# How this package calls C. Every call into libpidail is written in exactly one form:
+# How this package calls C. The raw layer in src/generated/ is generated from the public headers
+# by bindings/generate/emit_julia.py (run `/usr/bin/python3 bindings/generate/generate.py`; never
+# edit those files): types.jl mirrors the constants, enums, handle types and structs, ccalls.jl
+# has one thin function per C function, named like it, and conventions.jl says which `_def_init`
+# fills each def and which `_free` releases each handle. Every call into libpidail is one of the
+# ccalls.jl functions, each written in exactly one form:
 #
-#     ccall(cfn(:pidail_name), ReturnType, (ArgType1, ArgType2), arg1, arg2)
+#     pidail_name(arg1, arg2) = ccall(cfn(:pidail_name), ReturnType, (ArgType1, ArgType2), arg1, arg2)
 #
 # `cfn(:pidail_name)` returns the function pointer that `__init__` looked up, once, with
 # `Libdl.dlsym` in the library it opened (src/library.jl), so each ccall is an indirect call through
@@ -36,27 +41,32 @@ module Pidail
 # missing symbol at once instead of failing later at a first call.
 #
 # Rules the structural checker (tests/bindings/check_julia.py) relies on and verifies:
-#   - no `@ccall` and no `(:name, lib)` pairs: only the form above, one C name per `cfn`;
-#   - the argument types are a literal tuple; a one-argument tuple keeps its trailing comma;
-#   - C types map to Julia as: int32_t/enum/pidail_status -> Int32, uint32_t -> UInt32,
-#     int64_t -> Int64, uint64_t -> UInt64, size_t -> Csize_t, double -> Float64, float -> Float32,
-#     bool -> Bool, const char* -> Cstring, T* -> Ptr{T} or Ref{T}, opaque handle -> Ptr{Cvoid},
-#     handle out-parameter -> Ref{Ptr{Cvoid}}, function pointer -> Ptr{Cvoid};
-#   - C structs are mirrored in src/structs.jl under their C names, field for field;
-#   - every name in `C_FUNCTIONS` (src/library.jl) is ccalled, and every ccalled name is listed.
+#   - ccall appears only in src/generated/ccalls.jl, in the form above (no `@ccall`, no `(:name,
+#     lib)` pairs), each function passing exactly its own arguments, in order;
+#   - C types map to Julia as: int32_t/enum/pidail_status -> Int32 (an @enum value passes as its
+#     integer), uint32_t -> UInt32, int64_t -> Int64, uint64_t -> UInt64, size_t -> Csize_t,
+#     double -> Float64, float -> Float32, bool -> Bool, const char* -> Cstring, T* -> Ptr{T} (a
+#     `Ref` passes as a pointer to its value, `C_NULL` as NULL), handle -> Ptr{pidail_<handle>},
+#     function pointer -> Ptr{Cvoid}; struct fields of enum type have their @enum type;
+#   - the hand-written files call the raw functions with as many arguments as C takes, check every
+#     status they return (`check(status, :pidail_name)`), rethrow what callbacks stored, and never
+#     call a `_free` or `_def_init` function by name (handles.jl and options.jl dispatch on type).
 #
-# Memory: a handle passed as `Ptr{Cvoid}` is converted by `Base.unsafe_convert` (src/handles.jl), so
-# ccall keeps the Julia object alive for the duration of the call; Julia memory reached through a
-# pointer stored in a struct (a def's `init`, a space's bounds, a matrix view's data) is kept alive
-# with `GC.@preserve` around the ccall.
+# Memory: a handle object passed for a `Ptr{pidail_<handle>}` is converted by `Base.unsafe_convert`
+# (src/handles.jl), so ccall keeps it alive for the call, and a handle of another type is refused
+# with a MethodError; Julia memory reached through a pointer stored in a struct (a def's `init`,
+# a space's bounds, a matrix view's data, a callback box in `user_data`) is kept alive with
+# `GC.@preserve` around the call.
 # ----------------------------------------------------------------------------------------------
 
 import Libdl
 using LinearAlgebra: Adjoint, Transpose
 
+include("generated/types.jl")
 include("errors.jl")
 include("library.jl")
-include("structs.jl")
+include("generated/ccalls.jl")
+include("generated/conventions.jl")
 include("options.jl")
 include("handles.jl")
 include("spaces.jl")
@@ -71,22 +81,11 @@ include("demonstrators.jl")
 include("learners.jl")
 include("experiments.jl")
 
+# The C enums (`Status` among them) and their constants are exported where they are generated,
+# src/generated/types.jl, so that a new enum of the headers is exported without an edit here.
 # errors and the library
-export PidailError, Status, ClosedHandleError, status_string, last_error_message, clear_error
+export PidailError, ClosedHandleError, status_string, last_error_message, clear_error
 export library_version, library_version_number, abi_version, library_path
-# enums of the C API (the values keep the C names without their PIDAIL_ prefix)
-export ActionKind, ACTION_DISCRETE, ACTION_CONTINUOUS
-export FileFormat, FORMAT_AUTO, FORMAT_NPZ, FORMAT_MINARI, FORMAT_D4RL
-export Metric, METRIC_L2, METRIC_L1, METRIC_COSINE
-export Linkage, LINKAGE_SINGLE, LINKAGE_COMPLETE, LINKAGE_AVERAGE, LINKAGE_WARD
-export KMeansAlgorithm, KMEANS_AUTO, KMEANS_LLOYD, KMEANS_HAMERLY
-export PruneMethod, PRUNE_GROUP_DISPERSION, PRUNE_OUTCOME_DISPERSION, PRUNE_ACTION_VALUE, PRUNE_ACTION_FREQUENCY
-export Dispersion, DISPERSION_VARIANCE, DISPERSION_ENTROPY
-export ValueSource, VALUE_RETURNS, VALUE_FITTED_Q
-export GroupDecision, GROUP_KEPT, GROUP_REMOVED, GROUP_THINNED, GROUP_TOO_SMALL, GROUP_EMPTY
-export SpaceKind, SPACE_DISCRETE, SPACE_BOX
-export NoiseKind, NOISE_NONE, NOISE_EPSILON, NOISE_GAUSSIAN, NOISE_INDECISIVE
-export Activation, ACTIVATION_TANH, ACTIVATION_RELU
 # handles and values
 export Dataset, Clustering, PruneReport, Env, VecEnv, Policy
 export Space, Discrete, Box, Progress, BorrowedArray, PruneGroup, PruneQuality, EvalResult

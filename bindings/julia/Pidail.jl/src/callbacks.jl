@@ -81,7 +81,7 @@ function callback_failed!(box::CallbackState, err)::Int32
     if err isa PidailError && err.code < 0
         return err.code
     end
-    return Int32(-1)
+    return Int32(ERROR)
 end
 
 callback_state(::Any) = nothing
@@ -127,7 +127,7 @@ function host_env_reset(user_data::Ptr{Cvoid}, seed::UInt64, obs_out::Ptr{Float3
     try
         obs = box.reset(seed == SEED_NONE ? nothing : seed)
         store_floats!(obs_out, obs, box.obs_dim, "the reset function's observation")
-        return Int32(0)
+        return Int32(OK)
     catch err
         return callback_failed!(box, err)
     end
@@ -142,7 +142,7 @@ function host_env_step(user_data::Ptr{Cvoid}, action::Ptr{Float32}, obs_out::Ptr
         obs, reward, terminated, truncated = box.step(a)
         store_floats!(obs_out, obs, box.obs_dim, "the step function's observation")
         store_step_result!(out, reward, terminated, truncated)
-        return Int32(0)
+        return Int32(OK)
     catch err
         return callback_failed!(box, err)
     end
@@ -180,7 +180,7 @@ function host_policy_act(user_data::Ptr{Cvoid}, obs::Ptr{Float32}, action_out::P
     try
         observation = Float32[unsafe_load(obs, i) for i in 1:box.obs_dim]
         store_action!(action_out, box.act(observation), box.action_space)
-        return Int32(0)
+        return Int32(OK)
     catch err
         return callback_failed!(box, err)
     end
@@ -228,9 +228,18 @@ store_action!(p::Ptr{Float32}, a, s::Box) = store_floats!(p, a, length(s.low), "
 
 """Set reward, terminated and truncated of the C step result (C has set its struct_size)."""
 function store_step_result!(out::Ptr{pidail_step_result}, reward, terminated, truncated)
-    base = Ptr{UInt8}(out)
-    unsafe_store!(Ptr{Float64}(base + fieldoffset(pidail_step_result, 2)), Float64(reward))
-    unsafe_store!(Ptr{Bool}(base + fieldoffset(pidail_step_result, 3)), Bool(terminated))
-    unsafe_store!(Ptr{Bool}(base + fieldoffset(pidail_step_result, 4)), Bool(truncated))
+    store_field!(out, :reward, reward)
+    store_field!(out, :terminated, terminated)
+    store_field!(out, :truncated, truncated)
+    return nothing
+end
+
+"""Write one field of the C struct at `p`, found by name (C owns the struct: the other fields,
+its struct_size among them, stay as C set them)."""
+function store_field!(p::Ptr{T}, name::Symbol, value) where {T}
+    i = findfirst(isequal(name), fieldnames(T))
+    i === nothing && throw(ArgumentError(string(T, " has no field `", name, "`")))
+    FT = fieldtype(T, i)
+    unsafe_store!(Ptr{FT}(Ptr{UInt8}(p) + fieldoffset(T, i)), convert(FT, value))
     return nothing
 end

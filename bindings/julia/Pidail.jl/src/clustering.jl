@@ -9,27 +9,9 @@ the number of points; see [`labels`](@ref), [`nclusters`](@ref), [`inertia`](@re
 [`centers`](@ref), [`predict`](@ref), and for agglomerative clusterings [`dendrogram`](@ref) and
 [`cut`](@ref).
 """
-mutable struct Clustering <: Handle
-    ptr::Ptr{Cvoid}
-    Clustering(ptr::Ptr{Cvoid}) = owned(new(ptr))
-end
-
-free_handle(::Clustering, p::Ptr{Cvoid}) = ccall(cfn(:pidail_clustering_free), Cvoid, (Ptr{Cvoid},), p)
-
-function kmeans_defaults()
-    def = Ref{pidail_kmeans_def}()
-    status = ccall(cfn(:pidail_kmeans_def_init), Int32, (Ptr{pidail_kmeans_def}, Csize_t),
-                   def, Csize_t(sizeof(pidail_kmeans_def)))
-    check(status, :pidail_kmeans_def_init)
-    return def[]
-end
-
-function agglomerative_defaults()
-    def = Ref{pidail_agglomerative_def}()
-    status = ccall(cfn(:pidail_agglomerative_def_init), Int32, (Ptr{pidail_agglomerative_def}, Csize_t),
-                   def, Csize_t(sizeof(pidail_agglomerative_def)))
-    check(status, :pidail_agglomerative_def_init)
-    return def[]
+mutable struct Clustering <: Handle{pidail_clustering}
+    ptr::Ptr{pidail_clustering}
+    Clustering(ptr::Ptr{pidail_clustering}) = owned(new(ptr))
 end
 
 """
@@ -37,7 +19,7 @@ The agglomerative defaults with `options` applied. A `distance_threshold` given 
 `n_clusters` cuts by distance alone (the default `n_clusters = 2` is cleared), as in scikit-learn.
 """
 function agglomerative_def_with(options, context::AbstractString)
-    def = agglomerative_defaults()
+    def = defaults(pidail_agglomerative_def)
     if haskey(options, :distance_threshold) && !haskey(options, :n_clusters)
         def = with_fields(def, (n_clusters = 0,))
     end
@@ -50,7 +32,7 @@ with_progress(def, box) = with_fields(def, (progress = progress_c_function(box),
 """The row-major view of a dataset's observations, borrowed from it: keep `ds` preserved."""
 function dataset_observations(ds::Dataset)
     out = Ref(zeroed(pidail_matrix_view))
-    status = ccall(cfn(:pidail_dataset_observations), Int32, (Ptr{Cvoid}, Ref{pidail_matrix_view}), ds, out)
+    status = pidail_dataset_observations(ds, out)
     check(status, :pidail_dataset_observations)
     return out[]
 end
@@ -76,7 +58,7 @@ function kmeans(ds::Dataset; init = nothing, progress = nothing, options...)
 end
 
 function fit_kmeans(view::pidail_matrix_view, root, init, progress, options)
-    def = with_options(kmeans_defaults(), options, "kmeans")
+    def = with_options(defaults(pidail_kmeans_def), options, "kmeans")
     init_rows = nothing
     if init !== nothing
         # pidail reads k x cols floats from `init`: check the shape here.
@@ -90,10 +72,9 @@ function fit_kmeans(view::pidail_matrix_view, root, init, progress, options)
     init_pointer = init_rows === nothing ? Ptr{Float32}(C_NULL) : pointer(init_rows)
     def_ref = Ref(with_fields(with_progress(def, box), (init = init_pointer,)))
     view_ref = Ref(view)
-    out = Ref{Ptr{Cvoid}}(C_NULL)
+    out = out_ref(Clustering)
     status = GC.@preserve root box init_rows begin
-        ccall(cfn(:pidail_kmeans_fit), Int32, (Ref{pidail_matrix_view}, Ptr{pidail_kmeans_def}, Ref{Ptr{Cvoid}}),
-              view_ref, def_ref, out)
+        pidail_kmeans_fit(view_ref, def_ref, out)
     end
     rethrow_pending(box)
     check(status, :pidail_kmeans_fit)
@@ -123,10 +104,9 @@ function fit_agglomerative(view::pidail_matrix_view, root, progress, options)
     box = progress_box(progress)
     def_ref = Ref(with_progress(agglomerative_def_with(options, "agglomerative"), box))
     view_ref = Ref(view)
-    out = Ref{Ptr{Cvoid}}(C_NULL)
+    out = out_ref(Clustering)
     status = GC.@preserve root box begin
-        ccall(cfn(:pidail_agglomerative_fit), Int32,
-              (Ref{pidail_matrix_view}, Ptr{pidail_agglomerative_def}, Ref{Ptr{Cvoid}}), view_ref, def_ref, out)
+        pidail_agglomerative_fit(view_ref, def_ref, out)
     end
     rethrow_pending(box)
     check(status, :pidail_agglomerative_fit)
@@ -134,14 +114,14 @@ function fit_agglomerative(view::pidail_matrix_view, root, progress, options)
 end
 
 """`length(c)`: the number of points clustered."""
-Base.length(c::Clustering) = Int(ccall(cfn(:pidail_clustering_size), Int64, (Ptr{Cvoid},), c))
+Base.length(c::Clustering) = Int(pidail_clustering_size(c))
 
 """
     nclusters(c) -> Int
 
 The number of clusters.
 """
-nclusters(c::Clustering) = Int(ccall(cfn(:pidail_clustering_count), Int32, (Ptr{Cvoid},), c))
+nclusters(c::Clustering) = Int(pidail_clustering_count(c))
 
 """
     nfeatures(c) -> Int
@@ -149,7 +129,7 @@ nclusters(c::Clustering) = Int(ccall(cfn(:pidail_clustering_count), Int32, (Ptr{
 The number of features of the points clustered: the width of [`centers`](@ref) and of the points
 [`predict`](@ref) takes.
 """
-nfeatures(c::Clustering) = Int(ccall(cfn(:pidail_clustering_dim), Int32, (Ptr{Cvoid},), c))
+nfeatures(c::Clustering) = Int(pidail_clustering_dim(c))
 
 """
     labels(c) -> Vector{Int}
@@ -159,8 +139,8 @@ One label per point, 1-based: in `1:nclusters(c)`. k-means labels number the cen
 """
 function labels(c::Clustering)
     result = GC.@preserve c begin
-        n = Int(ccall(cfn(:pidail_clustering_size), Int64, (Ptr{Cvoid},), c))
-        p = ccall(cfn(:pidail_clustering_labels), Ptr{Int32}, (Ptr{Cvoid},), c)
+        n = Int(pidail_clustering_size(c))
+        p = pidail_clustering_labels(c)
         Int[Int(unsafe_load(p, i)) + 1 for i in 1:n]
     end
     return result
@@ -172,7 +152,7 @@ end
 The sum of squared distances from each point to its cluster's centre (k-means) or mean
 (agglomerative), in the space clustered (z-scores when `standardize` was set).
 """
-inertia(c::Clustering) = ccall(cfn(:pidail_clustering_inertia), Float64, (Ptr{Cvoid},), c)
+inertia(c::Clustering) = pidail_clustering_inertia(c)
 
 """
     centers(c) -> Matrix{Float32}
@@ -182,8 +162,7 @@ The cluster centres, one per row (row `l` belongs to label `l`), in the input's 
 function centers(c::Clustering)
     count = nclusters(c)
     buffer = Vector{Float32}(undef, count * nfeatures(c))
-    status = ccall(cfn(:pidail_clustering_centers), Int32, (Ptr{Cvoid}, Ptr{Float32}, Csize_t),
-                   c, buffer, Csize_t(length(buffer)))
+    status = pidail_clustering_centers(c, buffer, Csize_t(length(buffer)))
     check(status, :pidail_clustering_centers)
     return from_row_major(buffer, count, nfeatures(c))
 end
@@ -200,8 +179,7 @@ ids below `length(c)` are the points 0 .. n-1, and row i (1-based here) creates 
 function dendrogram(c::Clustering)
     merges = max(length(c) - 1, 0)
     buffer = Vector{Float64}(undef, 4 * merges)
-    status = ccall(cfn(:pidail_clustering_dendrogram), Int32, (Ptr{Cvoid}, Ptr{Float64}, Csize_t),
-                   c, buffer, Csize_t(length(buffer)))
+    status = pidail_clustering_dendrogram(c, buffer, Csize_t(length(buffer)))
     check(status, :pidail_clustering_dendrogram)
     return from_row_major(buffer, merges, 4)
 end
@@ -213,9 +191,8 @@ The same dendrogram cut again, without recomputing it: by `distance_threshold` (
 above it) or by `n_clusters`; set exactly one.
 """
 function cut(c::Clustering; distance_threshold::Real = 0.0, n_clusters::Integer = 0)
-    out = Ref{Ptr{Cvoid}}(C_NULL)
-    status = ccall(cfn(:pidail_clustering_cut), Int32, (Ptr{Cvoid}, Float64, Int32, Ref{Ptr{Cvoid}}),
-                   c, Float64(distance_threshold), Int32(n_clusters), out)
+    out = out_ref(Clustering)
+    status = pidail_clustering_cut(c, Float64(distance_threshold), Int32(n_clusters), out)
     check(status, :pidail_clustering_cut)
     return Clustering(take_pointer(out, :pidail_clustering_cut))
 end
@@ -232,8 +209,7 @@ function predict(c::Clustering, x::AbstractMatrix)
     view_ref = Ref(view)
     result = Vector{Int32}(undef, Int(view.rows))
     status = GC.@preserve root begin
-        ccall(cfn(:pidail_clustering_predict), Int32, (Ptr{Cvoid}, Ref{pidail_matrix_view}, Ptr{Int32}, Csize_t),
-              c, view_ref, result, Csize_t(length(result)))
+        pidail_clustering_predict(c, view_ref, result, Csize_t(length(result)))
     end
     check(status, :pidail_clustering_predict)
     return Int[Int(l) + 1 for l in result]

@@ -18,18 +18,15 @@ one from [`collect_demonstrations`](@ref) or [`load_dataset`](@ref).
 [`truncated`](@ref), [`episode_ids`](@ref), [`time_steps`](@ref), [`demonstrator_ids`](@ref),
 [`deviated`](@ref); [`borrow`](@ref) reads without copying.
 """
-mutable struct Dataset <: Handle
-    ptr::Ptr{Cvoid}
+mutable struct Dataset <: Handle{pidail_dataset}
+    ptr::Ptr{pidail_dataset}
     generation::Int   # counts changes, so borrowed columns can tell their memory is gone
-    Dataset(ptr::Ptr{Cvoid}) = owned(new(ptr, 0))
+    Dataset(ptr::Ptr{pidail_dataset}) = owned(new(ptr, 0))
 end
 
-free_handle(::Dataset, p::Ptr{Cvoid}) = ccall(cfn(:pidail_dataset_free), Cvoid, (Ptr{Cvoid},), p)
-
 function Dataset(obs_dim::Integer, kind::ActionKind, action_dim_or_count::Integer)
-    out = Ref{Ptr{Cvoid}}(C_NULL)
-    status = ccall(cfn(:pidail_dataset_create), Int32, (Ref{Ptr{Cvoid}}, Int32, Int32, Int32),
-                   out, Int32(obs_dim), Int32(kind), Int32(action_dim_or_count))
+    out = out_ref(Dataset)
+    status = pidail_dataset_create(out, Int32(obs_dim), Int32(kind), Int32(action_dim_or_count))
     check(status, :pidail_dataset_create)
     return Dataset(take_pointer(out, :pidail_dataset_create))
 end
@@ -38,7 +35,7 @@ end
 follow them hold `ds` with `GC.@preserve`."""
 function view_of(ds::Dataset)
     out = output_ref(pidail_dataset_view)
-    status = ccall(cfn(:pidail_dataset_view_get), Int32, (Ptr{Cvoid}, Ref{pidail_dataset_view}), ds, out)
+    status = pidail_dataset_view_get(ds, out)
     check(status, :pidail_dataset_view_get)
     return out[]
 end
@@ -82,9 +79,8 @@ function add_episode!(ds::Dataset, obs::AbstractMatrix, actions::AbstractVecOrMa
     obs_data = row_major(obs)
     reward_data = Vector{Float32}(rewards)
     flags = deviated === nothing ? C_NULL : UInt8[UInt8(d) for d in deviated]   # pidail checks they are 0 or 1
-    status = ccall(cfn(:pidail_dataset_add_episode), Int32,
-                   (Ptr{Cvoid}, Int64, Ptr{Float32}, Ptr{Cvoid}, Ptr{Float32}, Bool, Int32, Ptr{UInt8}),
-                   ds, Int64(steps), obs_data, action_data, reward_data, terminated, Int32(demonstrator), flags)
+    status = pidail_dataset_add_episode(ds, Int64(steps), obs_data, action_data, reward_data, terminated,
+                                        Int32(demonstrator), flags)
     check(status, :pidail_dataset_add_episode)
     ds.generation += 1
     return ds
@@ -356,9 +352,8 @@ A new dataset of the transitions whose `keep` flag is true, in order; `length(ke
 """
 function select_transitions(ds::Dataset, keep::AbstractVector{Bool})
     flags = UInt8[k ? 0x01 : 0x00 for k in keep]
-    out = Ref{Ptr{Cvoid}}(C_NULL)
-    status = ccall(cfn(:pidail_dataset_select), Int32, (Ptr{Cvoid}, Ptr{UInt8}, Csize_t, Ref{Ptr{Cvoid}}),
-                   ds, flags, Csize_t(length(flags)), out)
+    out = out_ref(Dataset)
+    status = pidail_dataset_select(ds, flags, Csize_t(length(flags)), out)
     check(status, :pidail_dataset_select)
     return Dataset(take_pointer(out, :pidail_dataset_select))
 end
@@ -372,7 +367,7 @@ Append every transition of `src` to `dst` (same observation length and actions; 
 with deviated flags); `src`'s episode ids are shifted past `dst`'s.
 """
 function Base.append!(dst::Dataset, src::Dataset)
-    status = ccall(cfn(:pidail_dataset_append), Int32, (Ptr{Cvoid}, Ptr{Cvoid}), dst, src)
+    status = pidail_dataset_append(dst, src)
     check(status, :pidail_dataset_append)
     dst.generation += 1
     return dst
@@ -385,7 +380,7 @@ Write `ds` as pidail's `.npz` (numpy reads it), atomically: a failed save leaves
 `path` as it was.
 """
 function save_dataset(ds::Dataset, path::AbstractString)
-    status = ccall(cfn(:pidail_dataset_save), Int32, (Ptr{Cvoid}, Cstring), ds, path)
+    status = pidail_dataset_save(ds, path)
     check(status, :pidail_dataset_save)
     return nothing
 end
@@ -398,25 +393,16 @@ the arrays may take (0: half the machine's memory); `max_episode_steps` ends D4R
 without timeouts after that many steps. A missing file throws a `PidailError` with `ENOTFOUND`.
 """
 function load_dataset(path::AbstractString; options...)
-    out = Ref{Ptr{Cvoid}}(C_NULL)
+    out = out_ref(Dataset)
     if isempty(options)
-        status = ccall(cfn(:pidail_dataset_load), Int32, (Cstring, Ref{Ptr{Cvoid}}), path, out)
+        status = pidail_dataset_load(path, out)
         check(status, :pidail_dataset_load)
         return Dataset(take_pointer(out, :pidail_dataset_load))
     end
-    def = Ref(with_options(load_defaults(), options, "load_dataset"))
-    status = ccall(cfn(:pidail_dataset_load_ex), Int32, (Cstring, Ptr{pidail_dataset_load_def}, Ref{Ptr{Cvoid}}),
-                   path, def, out)
+    def = Ref(with_options(defaults(pidail_dataset_load_def), options, "load_dataset"))
+    status = pidail_dataset_load_ex(path, def, out)
     check(status, :pidail_dataset_load_ex)
     return Dataset(take_pointer(out, :pidail_dataset_load_ex))
-end
-
-function load_defaults()
-    def = Ref{pidail_dataset_load_def}()
-    status = ccall(cfn(:pidail_dataset_load_def_init), Int32, (Ptr{pidail_dataset_load_def}, Csize_t),
-                   def, Csize_t(sizeof(pidail_dataset_load_def)))
-    check(status, :pidail_dataset_load_def_init)
-    return def[]
 end
 
 function Base.show(io::IO, ds::Dataset)

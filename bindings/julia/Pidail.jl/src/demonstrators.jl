@@ -9,19 +9,10 @@ to the time limit) or `"LunarLander-v3"` (with the environment's options, e.g.
 `continuous = true`). An id without an expert throws `ENOTFOUND`.
 """
 function expert(env_id::AbstractString; options...)
-    out = Ref{Ptr{Cvoid}}(C_NULL)
-    status = ccall(cfn(:pidail_expert_make), Int32, (Cstring, Cstring, Ref{Ptr{Cvoid}}),
-                   env_id, options_string(options), out)
+    out = out_ref(Policy)
+    status = pidail_expert_make(env_id, options_string(options), out)
     check(status, :pidail_expert_make)
     return Policy(take_pointer(out, :pidail_expert_make), nothing)
-end
-
-function noise_defaults()
-    def = Ref{pidail_noise_def}()
-    status = ccall(cfn(:pidail_noise_def_init), Int32, (Ptr{pidail_noise_def}, Csize_t),
-                   def, Csize_t(sizeof(pidail_noise_def)))
-    check(status, :pidail_noise_def_init)
-    return def[]
 end
 
 """
@@ -38,11 +29,9 @@ options over pidail's defaults: `kind` (`NOISE_EPSILON`, `NOISE_GAUSSIAN`, `NOIS
 function collect_demonstrations(env::Env, demonstrator::Policy; episodes::Integer, seed::Integer = 0,
                                 demonstrator_id::Integer = 0, noise = nothing)
     noise_ref = noise === nothing ? C_NULL :
-                Ref(with_options(noise_defaults(), noise, "collect_demonstrations(noise = ...)"))
-    out = Ref{Ptr{Cvoid}}(C_NULL)
-    status = ccall(cfn(:pidail_collect), Int32,
-                   (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{pidail_noise_def}, Int32, UInt64, Int32, Ref{Ptr{Cvoid}}),
-                   env, demonstrator, noise_ref, Int32(episodes), UInt64(seed), Int32(demonstrator_id), out)
+                Ref(with_options(defaults(pidail_noise_def), noise, "collect_demonstrations(noise = ...)"))
+    out = out_ref(Dataset)
+    status = pidail_collect(env, demonstrator, noise_ref, Int32(episodes), UInt64(seed), Int32(demonstrator_id), out)
     rethrow_pending(env, demonstrator)
     check(status, :pidail_collect)
     return Dataset(take_pointer(out, :pidail_collect))

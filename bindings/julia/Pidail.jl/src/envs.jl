@@ -12,13 +12,13 @@ A built-in environment: `"CartPole-v1"` (options `sutton_barto_reward`, `max_epi
 `"key=value"` string (`true`/`false` as 1/0). Use it with [`reset!`](@ref) and [`step!`](@ref);
 [`host_env`](@ref) makes one from Julia functions.
 """
-mutable struct Env <: Handle
-    ptr::Ptr{Cvoid}
+mutable struct Env <: Handle{pidail_env}
+    ptr::Ptr{pidail_env}
     id::String
     host::Union{Nothing,HostEnvBox}   # a host environment's callbacks, alive as long as this object
     observation_space::Space
     action_space::Space
-    function Env(ptr::Ptr{Cvoid}, id::String, host::Union{Nothing,HostEnvBox})
+    function Env(ptr::Ptr{pidail_env}, id::String, host::Union{Nothing,HostEnvBox})
         env = owned(new(ptr, id, host))
         env.observation_space = read_observation_space(env)
         env.action_space = read_action_space(env)
@@ -26,7 +26,6 @@ mutable struct Env <: Handle
     end
 end
 
-free_handle(::Env, p::Ptr{Cvoid}) = ccall(cfn(:pidail_env_free), Cvoid, (Ptr{Cvoid},), p)
 callback_state(env::Env) = env.host
 
 """pidail's option string from keyword arguments: `max_episode_steps = 200` -> "max_episode_steps=200"."""
@@ -41,8 +40,8 @@ function options_string(options)
 end
 
 function Env(id::AbstractString; options...)
-    out = Ref{Ptr{Cvoid}}(C_NULL)
-    status = ccall(cfn(:pidail_env_make), Int32, (Cstring, Cstring, Ref{Ptr{Cvoid}}), id, options_string(options), out)
+    out = out_ref(Env)
+    status = pidail_env_make(id, options_string(options), out)
     check(status, :pidail_env_make)
     return Env(take_pointer(out, :pidail_env_make), String(id), nothing)
 end
@@ -50,7 +49,7 @@ end
 function read_observation_space(env::Env)
     out = output_ref(pidail_space)
     space = GC.@preserve env begin
-        status = ccall(cfn(:pidail_env_observation_space), Int32, (Ptr{Cvoid}, Ref{pidail_space}), env, out)
+        status = pidail_env_observation_space(env, out)
         check(status, :pidail_env_observation_space)
         space_from_c(out[])
     end
@@ -60,7 +59,7 @@ end
 function read_action_space(env::Env)
     out = output_ref(pidail_space)
     space = GC.@preserve env begin
-        status = ccall(cfn(:pidail_env_action_space), Int32, (Ptr{Cvoid}, Ref{pidail_space}), env, out)
+        status = pidail_env_action_space(env, out)
         check(status, :pidail_env_action_space)
         space_from_c(out[])
     end
@@ -94,8 +93,7 @@ environment's random stream (an environment never seeded starts from seed 0). `i
 """
 function reset!(env::Env; seed::Union{Nothing,Integer} = nothing)
     obs = Vector{Float32}(undef, observation_dim(env))
-    status = ccall(cfn(:pidail_env_reset), Int32, (Ptr{Cvoid}, UInt64, Ptr{Float32}, Csize_t),
-                   env, seed_value(seed), obs, Csize_t(length(obs)))
+    status = pidail_env_reset(env, seed_value(seed), obs, Csize_t(length(obs)))
     rethrow_pending(env)
     check(status, :pidail_env_reset)
     return obs, Dict{String,Any}()
@@ -113,15 +111,11 @@ function step!(env::Env, action)
     obs = Vector{Float32}(undef, observation_dim(env))
     out = output_ref(pidail_step_result)
     if env.action_space isa Discrete && !(action isa AbstractVector)
-        status = ccall(cfn(:pidail_env_step_discrete), Int32,
-                       (Ptr{Cvoid}, Int32, Ptr{Float32}, Csize_t, Ref{pidail_step_result}),
-                       env, Int32(action), obs, Csize_t(length(obs)), out)
+        status = pidail_env_step_discrete(env, Int32(action), obs, Csize_t(length(obs)), out)
         func = :pidail_env_step_discrete
     else
         a = action isa AbstractVector ? Vector{Float32}(action) : Float32[action]
-        status = ccall(cfn(:pidail_env_step), Int32,
-                       (Ptr{Cvoid}, Ptr{Float32}, Csize_t, Ptr{Float32}, Csize_t, Ref{pidail_step_result}),
-                       env, a, Csize_t(length(a)), obs, Csize_t(length(obs)), out)
+        status = pidail_env_step(env, a, Csize_t(length(a)), obs, Csize_t(length(obs)), out)
         func = :pidail_env_step
     end
     rethrow_pending(env)
@@ -138,12 +132,10 @@ environment of the same id and options. Host environments throw `EUNSUPPORTED`.
 """
 function get_state(env::Env)
     len = Ref{Csize_t}(0)
-    status = ccall(cfn(:pidail_env_get_state), Int32, (Ptr{Cvoid}, Ptr{Float64}, Csize_t, Ref{Csize_t}),
-                   env, C_NULL, Csize_t(0), len)
+    status = pidail_env_get_state(env, C_NULL, Csize_t(0), len)
     check(status, :pidail_env_get_state)
     state = Vector{Float64}(undef, Int(len[]))
-    status = ccall(cfn(:pidail_env_get_state), Int32, (Ptr{Cvoid}, Ptr{Float64}, Csize_t, Ref{Csize_t}),
-                   env, state, Csize_t(length(state)), len)
+    status = pidail_env_get_state(env, state, Csize_t(length(state)), len)
     check(status, :pidail_env_get_state)
     return state
 end
@@ -156,8 +148,7 @@ changes.
 """
 function set_state!(env::Env, state::AbstractVector{<:Real})
     values = Vector{Float64}(state)
-    status = ccall(cfn(:pidail_env_set_state), Int32, (Ptr{Cvoid}, Ptr{Float64}, Csize_t),
-                   env, values, Csize_t(length(values)))
+    status = pidail_env_set_state(env, values, Csize_t(length(values)))
     check(status, :pidail_env_set_state)
     return env
 end
@@ -171,8 +162,7 @@ RGB bytes (row 1 is the top). The environment must have been reset; host environ
 """
 function render(env::Env; width::Integer = 600, height::Integer = 400)
     pixels = Vector{UInt8}(undef, max(Int(width), 0) * max(Int(height), 0) * 3)
-    status = ccall(cfn(:pidail_env_render), Int32, (Ptr{Cvoid}, Ptr{UInt8}, Csize_t, Int32, Int32),
-                   env, pixels, Csize_t(length(pixels)), Int32(width), Int32(height))
+    status = pidail_env_render(env, pixels, Csize_t(length(pixels)), Int32(width), Int32(height))
     check(status, :pidail_env_render)
     return permutedims(reshape(pixels, 3, Int(width), Int(height)), (3, 2, 1))
 end
@@ -193,12 +183,13 @@ function host_env(; reset, step, observation_space::Box, action_space::Space, ma
                   id::AbstractString = "host")
     box = HostEnvBox(reset, step, space_size(observation_space), action_space, nothing, false)
     roots = vcat(space_roots(observation_space), space_roots(action_space))
-    callbacks = Ref(pidail_env_callbacks(UInt32(sizeof(pidail_env_callbacks)), space_to_c(observation_space),
-                                         space_to_c(action_space), Int32(max_episode_steps), host_env_reset_c(),
-                                         host_env_step_c(), host_env_destroy_c(), box_pointer(box)))
-    out = Ref{Ptr{Cvoid}}(C_NULL)
+    callbacks = Ref(mirror(pidail_env_callbacks; struct_size = sizeof(pidail_env_callbacks),
+                           observation_space = space_to_c(observation_space), action_space = space_to_c(action_space),
+                           max_episode_steps = max_episode_steps, reset = host_env_reset_c(), step = host_env_step_c(),
+                           destroy = host_env_destroy_c(), user_data = box_pointer(box)))
+    out = out_ref(Env)
     status = GC.@preserve box roots begin
-        ccall(cfn(:pidail_env_create_custom), Int32, (Ref{pidail_env_callbacks}, Ref{Ptr{Cvoid}}), callbacks, out)
+        pidail_env_create_custom(callbacks, out)
     end
     check(status, :pidail_env_create_custom)
     return Env(take_pointer(out, :pidail_env_create_custom), String(id), box)
@@ -223,20 +214,17 @@ end
 not depend on it), each resetting itself when its episode ends (Gymnasium's "next step"
 autoreset). Copy i is reset with `seed + i - 1`.
 """
-mutable struct VecEnv <: Handle
-    ptr::Ptr{Cvoid}
+mutable struct VecEnv <: Handle{pidail_vec_env}
+    ptr::Ptr{pidail_vec_env}
     id::String
     observation_space::Space
     action_space::Space
-    VecEnv(ptr::Ptr{Cvoid}, id::String, obs::Space, act::Space) = owned(new(ptr, id, obs, act))
+    VecEnv(ptr::Ptr{pidail_vec_env}, id::String, obs::Space, act::Space) = owned(new(ptr, id, obs, act))
 end
 
-free_handle(::VecEnv, p::Ptr{Cvoid}) = ccall(cfn(:pidail_vec_env_free), Cvoid, (Ptr{Cvoid},), p)
-
 function VecEnv(id::AbstractString; n::Integer, threads::Integer = 0, options...)
-    out = Ref{Ptr{Cvoid}}(C_NULL)
-    status = ccall(cfn(:pidail_vec_env_make), Int32, (Cstring, Cstring, Int32, Int32, Ref{Ptr{Cvoid}}),
-                   id, options_string(options), Int32(n), Int32(threads), out)
+    out = out_ref(VecEnv)
+    status = pidail_vec_env_make(id, options_string(options), Int32(n), Int32(threads), out)
     check(status, :pidail_vec_env_make)
     v = VecEnv(take_pointer(out, :pidail_vec_env_make), String(id), Box(0), Discrete(0))
     try
@@ -252,7 +240,7 @@ end
 function read_vec_observation_space(v::VecEnv)
     out = output_ref(pidail_space)
     space = GC.@preserve v begin
-        status = ccall(cfn(:pidail_vec_env_observation_space), Int32, (Ptr{Cvoid}, Ref{pidail_space}), v, out)
+        status = pidail_vec_env_observation_space(v, out)
         check(status, :pidail_vec_env_observation_space)
         space_from_c(out[])
     end
@@ -262,7 +250,7 @@ end
 function read_vec_action_space(v::VecEnv)
     out = output_ref(pidail_space)
     space = GC.@preserve v begin
-        status = ccall(cfn(:pidail_vec_env_action_space), Int32, (Ptr{Cvoid}, Ref{pidail_space}), v, out)
+        status = pidail_vec_env_action_space(v, out)
         check(status, :pidail_vec_env_action_space)
         space_from_c(out[])
     end
@@ -270,7 +258,7 @@ function read_vec_action_space(v::VecEnv)
 end
 
 """`length(v)`: the number of copies."""
-Base.length(v::VecEnv) = Int(ccall(cfn(:pidail_vec_env_size), Int32, (Ptr{Cvoid},), v))
+Base.length(v::VecEnv) = Int(pidail_vec_env_size(v))
 
 observation_space(v::VecEnv) = (handle_pointer(v); v.observation_space)
 action_space(v::VecEnv) = (handle_pointer(v); v.action_space)
@@ -286,8 +274,7 @@ function reset!(v::VecEnv; seed::Union{Nothing,Integer} = nothing)
     n = length(v)
     d = observation_dim(v)
     obs = Vector{Float32}(undef, n * d)
-    status = ccall(cfn(:pidail_vec_env_reset), Int32, (Ptr{Cvoid}, UInt64, Ptr{Float32}, Csize_t),
-                   v, seed_value(seed), obs, Csize_t(length(obs)))
+    status = pidail_vec_env_reset(v, seed_value(seed), obs, Csize_t(length(obs)))
     check(status, :pidail_vec_env_reset)
     return from_row_major(obs, n, d), Dict{String,Any}()
 end
@@ -311,10 +298,8 @@ function step!(v::VecEnv, actions::AbstractVecOrMat)
     rewards_out = Vector{Float64}(undef, n)
     terminated_out = Vector{UInt8}(undef, n)
     truncated_out = Vector{UInt8}(undef, n)
-    status = ccall(cfn(:pidail_vec_env_step), Int32,
-                   (Ptr{Cvoid}, Ptr{Float32}, Csize_t, Ptr{Float32}, Csize_t, Ptr{Float64}, Ptr{UInt8}, Ptr{UInt8}, Csize_t),
-                   v, a, Csize_t(length(a)), obs, Csize_t(length(obs)), rewards_out, terminated_out, truncated_out,
-                   Csize_t(n))
+    status = pidail_vec_env_step(v, a, Csize_t(length(a)), obs, Csize_t(length(obs)), rewards_out, terminated_out,
+                                 truncated_out, Csize_t(n))
     check(status, :pidail_vec_env_step)
     return (from_row_major(obs, n, d), rewards_out, Bool[x != 0x00 for x in terminated_out],
             Bool[x != 0x00 for x in truncated_out], Dict{String,Any}())

@@ -1,32 +1,8 @@
-# Status codes and the errors every wrapper throws. The library never raises: each fallible call
-# returns a status and leaves a thread-local message naming the argument and value at fault; `check`
-# turns a failed status into a PidailError carrying both, read before anything else can run a
-# pidail call on this thread and replace the message.
-
-"""
-    Status
-
-The library's status codes (`errors.h`), values pinned forever: `OK` (0), `ERROR` (-1),
-`EINVAL` (-2), `EDEF` (-3), `ENOMEM` (-4), `ESHAPE` (-5), `ESTATE` (-6), `EIO` (-7),
-`EFORMAT` (-8), `ENOTFOUND` (-9), `EUNSUPPORTED` (-10), `ECANCELLED` (-11), `ENUMERIC` (-12),
-`EINTERNAL` (-13). The values are not exported: write `Pidail.EINVAL`.
-"""
-@enum Status::Int32 begin
-    OK = 0
-    ERROR = -1
-    EINVAL = -2
-    EDEF = -3
-    ENOMEM = -4
-    ESHAPE = -5
-    ESTATE = -6
-    EIO = -7
-    EFORMAT = -8
-    ENOTFOUND = -9
-    EUNSUPPORTED = -10
-    ECANCELLED = -11
-    ENUMERIC = -12
-    EINTERNAL = -13
-end
+# The errors every wrapper throws. The library never raises: each fallible call returns a status
+# and leaves a thread-local message naming the argument and value at fault; `check` turns a failed
+# status into a PidailError carrying both, read before anything else can run a pidail call on this
+# thread and replace the message. The status codes themselves, `Status` (`OK`, `EINVAL`, ...), are
+# generated from errors.h into src/generated/types.jl.
 
 """
     PidailError <: Exception
@@ -75,7 +51,7 @@ end
 
 The library's short description of a status code, e.g. `"invalid argument"` for `Pidail.EINVAL`.
 """
-status_string(code::Integer) = unsafe_string(ccall(cfn(:pidail_status_string), Cstring, (Int32,), Int32(code)))
+status_string(code::Integer) = unsafe_string(pidail_status_string(Int32(code)))
 status_string(s::Status) = status_string(Int32(s))
 
 """
@@ -84,7 +60,7 @@ status_string(s::Status) = status_string(Int32(s))
 The message of the last failed pidail call on this thread (`""` when none failed since the thread
 started or since [`clear_error`](@ref)). Wrappers already put it into each `PidailError`.
 """
-last_error_message() = unsafe_string(ccall(cfn(:pidail_last_error_message), Cstring, ()))
+last_error_message() = unsafe_string(pidail_last_error_message())
 
 """
     clear_error()
@@ -92,7 +68,7 @@ last_error_message() = unsafe_string(ccall(cfn(:pidail_last_error_message), Cstr
 Forget this thread's last error message.
 """
 function clear_error()
-    ccall(cfn(:pidail_clear_error), Cvoid, ())
+    pidail_clear_error()
     return nothing
 end
 
@@ -103,7 +79,7 @@ Throw a `PidailError` for a failed status, with the message of the failure; do n
 Called right after each ccall, before any other pidail call can replace the thread's message.
 """
 @inline function check(code::Int32, func::Symbol)
-    code == Int32(0) && return nothing
+    code == Int32(OK) && return nothing
     throw_status(code, func)
 end
 

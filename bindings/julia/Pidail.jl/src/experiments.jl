@@ -8,8 +8,7 @@ Check an experiment configuration (its JSON text) without running it; an invalid
 `config.pruners[0].horizon is 0`. `source` names the configuration in messages (a file name).
 """
 function check_experiment(config_json::AbstractString; source::Union{Nothing,AbstractString} = nothing)
-    status = ccall(cfn(:pidail_experiment_check), Int32, (Cstring, Cstring),
-                   config_json, source === nothing ? C_NULL : source)
+    status = pidail_experiment_check(config_json, source === nothing ? C_NULL : source)
     check(status, :pidail_experiment_check)
     return nothing
 end
@@ -26,8 +25,8 @@ function run_experiment(config_json::AbstractString, output_dir::AbstractString;
                         source::Union{Nothing,AbstractString} = nothing, progress = nothing)
     box = progress_box(progress)
     status = GC.@preserve box begin
-        ccall(cfn(:pidail_experiment_run), Int32, (Cstring, Cstring, Cstring, Ptr{Cvoid}, Ptr{Cvoid}),
-              config_json, source === nothing ? C_NULL : source, output_dir, progress_c_function(box), box_pointer(box))
+        pidail_experiment_run(config_json, source === nothing ? C_NULL : source, output_dir, progress_c_function(box),
+                              box_pointer(box))
     end
     rethrow_pending(box)
     check(status, :pidail_experiment_run)

@@ -12,37 +12,6 @@ struct EvalResult
     mean_length::Float64
 end
 
-function bc_defaults()
-    def = Ref{pidail_bc_def}()
-    status = ccall(cfn(:pidail_bc_def_init), Int32, (Ptr{pidail_bc_def}, Csize_t), def, Csize_t(sizeof(pidail_bc_def)))
-    check(status, :pidail_bc_def_init)
-    return def[]
-end
-
-function tabular_defaults()
-    def = Ref{pidail_tabular_def}()
-    status = ccall(cfn(:pidail_tabular_def_init), Int32, (Ptr{pidail_tabular_def}, Csize_t),
-                   def, Csize_t(sizeof(pidail_tabular_def)))
-    check(status, :pidail_tabular_def_init)
-    return def[]
-end
-
-function dqfd_defaults()
-    def = Ref{pidail_dqfd_def}()
-    status = ccall(cfn(:pidail_dqfd_def_init), Int32, (Ptr{pidail_dqfd_def}, Csize_t),
-                   def, Csize_t(sizeof(pidail_dqfd_def)))
-    check(status, :pidail_dqfd_def_init)
-    return def[]
-end
-
-function sqil_defaults()
-    def = Ref{pidail_sqil_def}()
-    status = ccall(cfn(:pidail_sqil_def_init), Int32, (Ptr{pidail_sqil_def}, Csize_t),
-                   def, Csize_t(sizeof(pidail_sqil_def)))
-    check(status, :pidail_sqil_def_init)
-    return def[]
-end
-
 """The evaluation def from the `eval_*` keywords; `eval_env` must stay alive during training."""
 function eval_with(e::pidail_eval_def, env, episodes, every, seed)
     if env === nothing
@@ -52,10 +21,8 @@ function eval_with(e::pidail_eval_def, env, episodes, every, seed)
         return e
     end
     env isa Env || throw(ArgumentError(string("eval_env must be an Env, not ", typeof(env))))
-    return pidail_eval_def(handle_pointer(env),
-                           episodes === nothing ? e.episodes : Int32(episodes),
-                           every === nothing ? e.every : Int64(every),
-                           seed === nothing ? e.seed : UInt64(seed))
+    return with_fields(e, (env = handle_pointer(env), episodes = something(episodes, e.episodes),
+                           every = something(every, e.every), seed = something(seed, e.seed)))
 end
 
 """A learner def with the network, evaluation and progress keywords applied."""
@@ -79,11 +46,11 @@ discrete actions, acting by argmax; a Gaussian for continuous ones, acting by it
 function train_bc(demos::Dataset; hidden = nothing, activation = nothing, eval_env = nothing, eval_episodes = nothing,
                   eval_every = nothing, eval_seed = nothing, progress = nothing, options...)
     box = progress_box(progress)
-    def = with_options(bc_defaults(), options, "train_bc")
+    def = with_options(defaults(pidail_bc_def), options, "train_bc")
     def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
-    out = Ref{Ptr{Cvoid}}(C_NULL)
+    out = out_ref(Policy)
     status = GC.@preserve box eval_env begin
-        ccall(cfn(:pidail_bc_train), Int32, (Ptr{Cvoid}, Ptr{pidail_bc_def}, Ref{Ptr{Cvoid}}), demos, def_ref, out)
+        pidail_bc_train(demos, def_ref, out)
     end
     rethrow_pending(box, eval_env)
     check(status, :pidail_bc_train)
@@ -102,11 +69,10 @@ action); `q_steps > 0` runs Q-learning with that many steps in `env`.
 function train_tabular(demos::Dataset; states::Union{Nothing,Clustering} = nothing, env::Union{Nothing,Env} = nothing,
                        progress = nothing, options...)
     box = progress_box(progress)
-    def_ref = Ref(with_progress(with_options(tabular_defaults(), options, "train_tabular"), box))
-    out = Ref{Ptr{Cvoid}}(C_NULL)
+    def_ref = Ref(with_progress(with_options(defaults(pidail_tabular_def), options, "train_tabular"), box))
+    out = out_ref(Policy)
     status = GC.@preserve box begin
-        ccall(cfn(:pidail_tabular_train), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{pidail_tabular_def}, Ptr{Cvoid}, Ref{Ptr{Cvoid}}),
-              demos, states === nothing ? C_NULL : states, def_ref, env === nothing ? C_NULL : env, out)
+        pidail_tabular_train(demos, states === nothing ? C_NULL : states, def_ref, env === nothing ? C_NULL : env, out)
     end
     rethrow_pending(box, env)
     check(status, :pidail_tabular_train)
@@ -129,12 +95,11 @@ function train_dqfd(env::Env, demos::Union{Nothing,Dataset} = nothing; hidden = 
                     eval_env = nothing, eval_episodes = nothing, eval_every = nothing, eval_seed = nothing,
                     progress = nothing, options...)
     box = progress_box(progress)
-    def = with_options(dqfd_defaults(), options, "train_dqfd")
+    def = with_options(defaults(pidail_dqfd_def), options, "train_dqfd")
     def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
-    out = Ref{Ptr{Cvoid}}(C_NULL)
+    out = out_ref(Policy)
     status = GC.@preserve box eval_env begin
-        ccall(cfn(:pidail_dqfd_train), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{pidail_dqfd_def}, Ref{Ptr{Cvoid}}),
-              env, demos === nothing ? C_NULL : demos, def_ref, out)
+        pidail_dqfd_train(env, demos === nothing ? C_NULL : demos, def_ref, out)
     end
     rethrow_pending(box, env, eval_env)
     check(status, :pidail_dqfd_train)
@@ -145,12 +110,11 @@ function train_dqfd(env::VecEnv, demos::Union{Nothing,Dataset} = nothing; hidden
                     eval_env = nothing, eval_episodes = nothing, eval_every = nothing, eval_seed = nothing,
                     progress = nothing, options...)
     box = progress_box(progress)
-    def = with_options(dqfd_defaults(), options, "train_dqfd")
+    def = with_options(defaults(pidail_dqfd_def), options, "train_dqfd")
     def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
-    out = Ref{Ptr{Cvoid}}(C_NULL)
+    out = out_ref(Policy)
     status = GC.@preserve box eval_env begin
-        ccall(cfn(:pidail_dqfd_train_vec), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{pidail_dqfd_def}, Ref{Ptr{Cvoid}}),
-              env, demos === nothing ? C_NULL : demos, def_ref, out)
+        pidail_dqfd_train_vec(env, demos === nothing ? C_NULL : demos, def_ref, out)
     end
     rethrow_pending(box, eval_env)
     check(status, :pidail_dqfd_train_vec)
@@ -170,12 +134,11 @@ Every field of `pidail_sqil_def` is a keyword (`target_update`, `target_tau`, `b
 function train_sqil(env::Env, demos::Dataset; hidden = nothing, activation = nothing, eval_env = nothing,
                     eval_episodes = nothing, eval_every = nothing, eval_seed = nothing, progress = nothing, options...)
     box = progress_box(progress)
-    def = with_options(sqil_defaults(), options, "train_sqil")
+    def = with_options(defaults(pidail_sqil_def), options, "train_sqil")
     def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
-    out = Ref{Ptr{Cvoid}}(C_NULL)
+    out = out_ref(Policy)
     status = GC.@preserve box eval_env begin
-        ccall(cfn(:pidail_sqil_train), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{pidail_sqil_def}, Ref{Ptr{Cvoid}}),
-              env, demos, def_ref, out)
+        pidail_sqil_train(env, demos, def_ref, out)
     end
     rethrow_pending(box, env, eval_env)
     check(status, :pidail_sqil_train)
@@ -185,12 +148,11 @@ end
 function train_sqil(env::VecEnv, demos::Dataset; hidden = nothing, activation = nothing, eval_env = nothing,
                     eval_episodes = nothing, eval_every = nothing, eval_seed = nothing, progress = nothing, options...)
     box = progress_box(progress)
-    def = with_options(sqil_defaults(), options, "train_sqil")
+    def = with_options(defaults(pidail_sqil_def), options, "train_sqil")
     def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
-    out = Ref{Ptr{Cvoid}}(C_NULL)
+    out = out_ref(Policy)
     status = GC.@preserve box eval_env begin
-        ccall(cfn(:pidail_sqil_train_vec), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{pidail_sqil_def}, Ref{Ptr{Cvoid}}),
-              env, demos, def_ref, out)
+        pidail_sqil_train_vec(env, demos, def_ref, out)
     end
     rethrow_pending(box, eval_env)
     check(status, :pidail_sqil_train_vec)
@@ -205,8 +167,7 @@ deterministically; the policy's spaces must match the environment's (else `ESHAP
 """
 function evaluate(p::Policy, env::Env; episodes::Integer, seed::Integer = 0)
     out = output_ref(pidail_eval_result)
-    status = ccall(cfn(:pidail_evaluate), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Int32, UInt64, Ref{pidail_eval_result}),
-                   p, env, Int32(episodes), UInt64(seed), out)
+    status = pidail_evaluate(p, env, Int32(episodes), UInt64(seed), out)
     rethrow_pending(p, env)
     check(status, :pidail_evaluate)
     r = out[]

@@ -15,7 +15,8 @@ function matrix_view(x::StridedMatrix{Float32})
     if s1 < 1 || s2 < 1
         return matrix_view(Matrix{Float32}(x))
     end
-    return pidail_matrix_view(pointer(x), size(x, 1), size(x, 2), s1, s2), x
+    return mirror(pidail_matrix_view; data = pointer(x), rows = size(x, 1), cols = size(x, 2),
+                  row_stride = s1, col_stride = s2), x
 end
 
 # transpose(a) or a' of a strided Float32 matrix: element (i, j) is parent (j, i), so the parent's
@@ -26,7 +27,8 @@ function matrix_view(x::Union{Transpose{Float32,<:StridedMatrix{Float32}},Adjoin
     if s1 < 1 || s2 < 1
         return matrix_view(Matrix{Float32}(x))
     end
-    return pidail_matrix_view(pointer(p), size(p, 2), size(p, 1), s2, s1), p
+    return mirror(pidail_matrix_view; data = pointer(p), rows = size(p, 2), cols = size(p, 1),
+                  row_stride = s2, col_stride = s1), p
 end
 
 matrix_view(x::AbstractMatrix) = matrix_view(Matrix{Float32}(x))

@@ -1,8 +1,11 @@
-# Keyword options layered over the library's defaults. A wrapper asks the library for a def filled
-# with its defaults (`pidail_<x>_def_init`), then `with_options` makes a copy with the fields the
-# caller named: the defaults stay the library's, and a new library field keeps its default here.
-# Plain options are the def's number, Bool and enum fields; struct_size, pointers and nested
-# structs are set by the wrappers (progress callbacks, network and evaluation options, k-means init).
+# Keyword options layered over the library's defaults, and struct values built by field name. A
+# wrapper asks the library for a def filled with its defaults (`defaults(T)`, through the def's
+# `_def_init`), then `with_options` makes a copy with the fields the caller named: the defaults stay
+# the library's, and a field the headers add keeps its default here without an edit. Plain options
+# are the def's number, Bool and enum fields; struct_size, pointers and nested structs are set by
+# the wrappers (progress callbacks, network and evaluation options, k-means init). Every struct the
+# wrappers build is built by field name (`mirror`, `with_fields`), never by position, so a field
+# added or moved in C needs no change here.
 
 """A value of the isbits type `T` with every byte zero (outputs and spaces start from this)."""
 function zeroed(::Type{T}) where {T}
@@ -10,6 +13,28 @@ function zeroed(::Type{T}) where {T}
     buffer = zeros(UInt8, sizeof(T))
     value = GC.@preserve buffer unsafe_load(Ptr{T}(pointer(buffer)))
     return value
+end
+
+"""
+    mirror(T; fields...) -> T
+
+A value of the C struct mirror `T` with the named fields set (each converted to its field's type)
+and every other byte zero: NULL pointers, zero numbers, enum value 0.
+"""
+mirror(::Type{T}; fields...) where {T} = with_fields(zeroed(T), fields)
+
+"""
+    defaults(T) -> T
+
+The def struct `T` filled with the library's defaults by its `_def_init` (`def_init_function(T)`,
+src/generated/conventions.jl), given the size of `T` as these bindings lay it out.
+"""
+function defaults(::Type{T}) where {T}
+    init = def_init_function(T)
+    def = Ref{T}()
+    status = init(def, Csize_t(sizeof(T)))
+    check(status, nameof(init))
+    return def[]
 end
 
 """A zeroed output struct of type `T` with `struct_size` set, in a `Ref` C writes into."""
@@ -76,23 +101,23 @@ end
 """
     network_with(network; hidden, activation) -> pidail_network_def
 
-A network def with the hidden layer widths (`hidden`, a tuple or vector of at most 8 widths) and
-the `activation` replaced where given (`nothing` keeps the library's default).
+A network def with the hidden layer widths (`hidden`, a tuple or vector of at most as many widths
+as the C array holds, 8) and the `activation` replaced where given (`nothing` keeps the library's
+default).
 """
 function network_with(network::pidail_network_def, hidden, activation)
-    n = network.n_hidden
-    widths = network.hidden
-    act = network.activation
+    changes = Dict{Symbol,Any}()
     if hidden !== nothing
         layers = collect(hidden)
-        if length(layers) > 8
-            throw(ArgumentError(string("hidden has ", length(layers), " layers; pidail networks have at most 8")))
+        room = length(network.hidden)
+        if length(layers) > room
+            throw(ArgumentError(string("hidden has ", length(layers), " layers; pidail networks have at most ", room)))
         end
-        widths = ntuple(i -> i <= length(layers) ? Int32(layers[i]) : Int32(0), 8)
-        n = Int32(length(layers))
+        changes[:hidden] = ntuple(i -> i <= length(layers) ? Int32(layers[i]) : Int32(0), room)
+        changes[:n_hidden] = length(layers)
     end
     if activation !== nothing
-        act = field_value(Activation, :activation, activation)
+        changes[:activation] = activation
     end
-    return pidail_network_def(n, widths, act)
+    return with_fields(network, changes)
 end

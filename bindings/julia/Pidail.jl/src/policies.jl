@@ -9,26 +9,25 @@ Maps observations to actions: from [`expert`](@ref), a learner ([`train_bc`](@re
 [`host_policy`](@ref). Use it with [`act`](@ref), [`evaluate`](@ref) and
 [`collect_demonstrations`](@ref).
 """
-mutable struct Policy <: Handle
-    ptr::Ptr{Cvoid}
+mutable struct Policy <: Handle{pidail_policy}
+    ptr::Ptr{pidail_policy}
     host::Union{Nothing,HostPolicyBox}   # a host policy's callback, alive as long as this object
     obs_dim::Int
     action_space::Space
-    function Policy(ptr::Ptr{Cvoid}, host::Union{Nothing,HostPolicyBox})
+    function Policy(ptr::Ptr{pidail_policy}, host::Union{Nothing,HostPolicyBox})
         p = owned(new(ptr, host))
-        p.obs_dim = Int(ccall(cfn(:pidail_policy_observation_dim), Int32, (Ptr{Cvoid},), p))
+        p.obs_dim = Int(pidail_policy_observation_dim(p))
         p.action_space = read_policy_action_space(p)
         return p
     end
 end
 
-free_handle(::Policy, p::Ptr{Cvoid}) = ccall(cfn(:pidail_policy_free), Cvoid, (Ptr{Cvoid},), p)
 callback_state(p::Policy) = p.host
 
 function read_policy_action_space(p::Policy)
     out = output_ref(pidail_space)
     space = GC.@preserve p begin
-        status = ccall(cfn(:pidail_policy_action_space), Int32, (Ptr{Cvoid}, Ref{pidail_space}), p, out)
+        status = pidail_policy_action_space(p, out)
         check(status, :pidail_policy_action_space)
         space_from_c(out[])
     end
@@ -50,15 +49,13 @@ function act(p::Policy, observation::AbstractVector{<:Real})
     obs = Vector{Float32}(observation)
     if p.action_space isa Discrete
         index = Ref{Int32}(0)
-        status = ccall(cfn(:pidail_policy_act_discrete), Int32, (Ptr{Cvoid}, Ptr{Float32}, Csize_t, Ref{Int32}),
-                       p, obs, Csize_t(length(obs)), index)
+        status = pidail_policy_act_discrete(p, obs, Csize_t(length(obs)), index)
         rethrow_pending(p)
         check(status, :pidail_policy_act_discrete)
         return Int(index[])
     end
     action = Vector{Float32}(undef, space_size(p.action_space))
-    status = ccall(cfn(:pidail_policy_act), Int32, (Ptr{Cvoid}, Ptr{Float32}, Csize_t, Ptr{Float32}, Csize_t),
-                   p, obs, Csize_t(length(obs)), action, Csize_t(length(action)))
+    status = pidail_policy_act(p, obs, Csize_t(length(obs)), action, Csize_t(length(action)))
     rethrow_pending(p)
     check(status, :pidail_policy_act)
     return action
@@ -71,8 +68,7 @@ function act(p::Policy, observations::AbstractMatrix)
     rows = Int(view.rows)
     out = Vector{Float32}(undef, rows * per)
     status = GC.@preserve root begin
-        ccall(cfn(:pidail_policy_act_batch), Int32, (Ptr{Cvoid}, Ref{pidail_matrix_view}, Ptr{Float32}, Csize_t),
-              p, view_ref, out, Csize_t(length(out)))
+        pidail_policy_act_batch(p, view_ref, out, Csize_t(length(out)))
     end
     rethrow_pending(p)
     check(status, :pidail_policy_act_batch)
@@ -89,7 +85,7 @@ Write a trained policy (a network or a table) as an `.npz` numpy reads, atomical
 experts and host policies throw `EUNSUPPORTED`.
 """
 function save_policy(p::Policy, path::AbstractString)
-    status = ccall(cfn(:pidail_policy_save), Int32, (Ptr{Cvoid}, Cstring), p, path)
+    status = pidail_policy_save(p, path)
     check(status, :pidail_policy_save)
     return nothing
 end
@@ -101,8 +97,8 @@ Load a policy written by [`save_policy`](@ref) (`ENOTFOUND` for a missing file, 
 damaged or foreign one).
 """
 function load_policy(path::AbstractString)
-    out = Ref{Ptr{Cvoid}}(C_NULL)
-    status = ccall(cfn(:pidail_policy_load), Int32, (Cstring, Ref{Ptr{Cvoid}}), path, out)
+    out = out_ref(Policy)
+    status = pidail_policy_load(path, out)
     check(status, :pidail_policy_load)
     return Policy(take_pointer(out, :pidail_policy_load), nothing)
 end
@@ -119,12 +115,12 @@ exception thrown by `f` stops the pidail call that ran it and is rethrown to its
 function host_policy(f; observation_dim::Integer, action_space::Space)
     box = HostPolicyBox(f, Int(observation_dim), action_space, nothing, false)
     roots = space_roots(action_space)
-    callbacks = Ref(pidail_policy_callbacks(UInt32(sizeof(pidail_policy_callbacks)), Int32(observation_dim),
-                                            space_to_c(action_space), host_policy_act_c(), host_policy_destroy_c(),
-                                            box_pointer(box)))
-    out = Ref{Ptr{Cvoid}}(C_NULL)
+    callbacks = Ref(mirror(pidail_policy_callbacks; struct_size = sizeof(pidail_policy_callbacks),
+                           obs_dim = observation_dim, action_space = space_to_c(action_space), act = host_policy_act_c(),
+                           destroy = host_policy_destroy_c(), user_data = box_pointer(box)))
+    out = out_ref(Policy)
     status = GC.@preserve box roots begin
-        ccall(cfn(:pidail_policy_create_custom), Int32, (Ref{pidail_policy_callbacks}, Ref{Ptr{Cvoid}}), callbacks, out)
+        pidail_policy_create_custom(callbacks, out)
     end
     check(status, :pidail_policy_create_custom)
     return Policy(take_pointer(out, :pidail_policy_create_custom), box)

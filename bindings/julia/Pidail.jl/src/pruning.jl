@@ -10,13 +10,11 @@ per group, why ([`group`](@ref), [`groups`](@ref)); [`quality`](@ref) scores the
 against a dataset's deviated flags. `length(r)` is the number of transitions pruned over. It
 keeps a reference to the dataset it pruned, which `quality(r)` uses.
 """
-mutable struct PruneReport <: Handle
-    ptr::Ptr{Cvoid}
+mutable struct PruneReport <: Handle{pidail_prune_report}
+    ptr::Ptr{pidail_prune_report}
     dataset::Dataset   # the dataset pruned; pidail's report does not need it, `quality(r)` does
-    PruneReport(ptr::Ptr{Cvoid}, ds::Dataset) = owned(new(ptr, ds))
+    PruneReport(ptr::Ptr{pidail_prune_report}, ds::Dataset) = owned(new(ptr, ds))
 end
-
-free_handle(::PruneReport, p::Ptr{Cvoid}) = ccall(cfn(:pidail_prune_report_free), Cvoid, (Ptr{Cvoid},), p)
 
 """One group's line of a prune report; `group` is its 1-based number (its label)."""
 struct PruneGroup
@@ -40,14 +38,6 @@ struct PruneQuality
     f1::Float64
 end
 
-function prune_defaults()
-    def = Ref{pidail_prune_def}()
-    status = ccall(cfn(:pidail_prune_def_init), Int32, (Ptr{pidail_prune_def}, Csize_t),
-                   def, Csize_t(sizeof(pidail_prune_def)))
-    check(status, :pidail_prune_def_init)
-    return def[]
-end
-
 """
     prune(ds, labels; method = PRUNE_GROUP_DISPERSION, measure = DISPERSION_VARIANCE,
           percentile = 80, horizon = 10, min_group_size = 10, value_source = VALUE_RETURNS,
@@ -67,11 +57,10 @@ function prune(ds::Dataset, group_labels::AbstractVector{<:Integer}; progress = 
         c_labels[i] = Int32(l - 1)
     end
     box = progress_box(progress)
-    def_ref = Ref(with_progress(with_options(prune_defaults(), options, "prune"), box))
-    out = Ref{Ptr{Cvoid}}(C_NULL)
+    def_ref = Ref(with_progress(with_options(defaults(pidail_prune_def), options, "prune"), box))
+    out = out_ref(PruneReport)
     status = GC.@preserve box begin
-        ccall(cfn(:pidail_prune), Int32, (Ptr{Cvoid}, Ptr{Int32}, Csize_t, Ptr{pidail_prune_def}, Ref{Ptr{Cvoid}}),
-              ds, c_labels, Csize_t(length(c_labels)), def_ref, out)
+        pidail_prune(ds, c_labels, Csize_t(length(c_labels)), def_ref, out)
     end
     rethrow_pending(box)
     check(status, :pidail_prune)
@@ -87,29 +76,29 @@ One flag per transition: whether the pruner kept it (index it into the dataset: 
 """
 function keep_mask(r::PruneReport)
     mask = GC.@preserve r begin
-        n = Int(ccall(cfn(:pidail_prune_report_size), Int64, (Ptr{Cvoid},), r))
-        p = ccall(cfn(:pidail_prune_report_keep), Ptr{UInt8}, (Ptr{Cvoid},), r)
+        n = Int(pidail_prune_report_size(r))
+        p = pidail_prune_report_keep(r)
         copy_flags(p, n)
     end
     return mask
 end
 
 """`length(r)`: the number of transitions pruned over (the dataset's size)."""
-Base.length(r::PruneReport) = Int(ccall(cfn(:pidail_prune_report_size), Int64, (Ptr{Cvoid},), r))
+Base.length(r::PruneReport) = Int(pidail_prune_report_size(r))
 
 """
     nkept(r) -> Int
 
 The number of transitions kept.
 """
-nkept(r::PruneReport) = Int(ccall(cfn(:pidail_prune_report_kept), Int64, (Ptr{Cvoid},), r))
+nkept(r::PruneReport) = Int(pidail_prune_report_kept(r))
 
 """
     ngroups(r) -> Int
 
 The number of groups: the largest label (labels no transition has are empty groups).
 """
-ngroups(r::PruneReport) = Int(ccall(cfn(:pidail_prune_report_group_count), Int32, (Ptr{Cvoid},), r))
+ngroups(r::PruneReport) = Int(pidail_prune_report_group_count(r))
 
 """
     threshold(r) -> Float64
@@ -117,7 +106,7 @@ ngroups(r::PruneReport) = Int(ccall(cfn(:pidail_prune_report_group_count), Int32
 The threshold across groups: the removal threshold of group and outcome dispersion, the gate of
 action value and frequency; `NaN` when there was none.
 """
-threshold(r::PruneReport) = ccall(cfn(:pidail_prune_report_threshold), Float64, (Ptr{Cvoid},), r)
+threshold(r::PruneReport) = pidail_prune_report_threshold(r)
 
 """
     group(r, g) -> PruneGroup
@@ -128,8 +117,7 @@ function group(r::PruneReport, g::Integer)
     count = ngroups(r)
     1 <= g <= count || throw(BoundsError(1:count, g))
     out = output_ref(pidail_prune_group)
-    status = ccall(cfn(:pidail_prune_report_group), Int32, (Ptr{Cvoid}, Int32, Ref{pidail_prune_group}),
-                   r, Int32(g - 1), out)
+    status = pidail_prune_report_group(r, Int32(g - 1), out)
     check(status, :pidail_prune_report_group)
     x = out[]
     return PruneGroup(Int(g), Int(x.size), Int(x.kept), x.score, x.pruned, x.decision, x.cut)
@@ -149,8 +137,7 @@ Score the removals against `ds`'s deviated flags (`EUNSUPPORTED` when it has non
 """
 function quality(r::PruneReport, ds::Dataset = r.dataset)
     out = output_ref(pidail_prune_quality)
-    status = ccall(cfn(:pidail_prune_report_quality), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ref{pidail_prune_quality}),
-                   r, ds, out)
+    status = pidail_prune_report_quality(r, ds, out)
     check(status, :pidail_prune_report_quality)
     q = out[]
     return PruneQuality(Int(q.true_pos), Int(q.false_pos), Int(q.true_neg), Int(q.false_neg),
@@ -163,7 +150,7 @@ function prune_def_ref(options, box, context::AbstractString)
         return C_NULL
     end
     given = options === nothing ? NamedTuple() : options
-    return Ref(with_progress(with_options(prune_defaults(), given, context), box))
+    return Ref(with_progress(with_options(defaults(pidail_prune_def), given, context), box))
 end
 
 """
@@ -180,14 +167,13 @@ function prune_with_kmeans(ds::Dataset; kmeans = nothing, prune = nothing, progr
     box = progress_box(progress)
     # k = 0 is the library's own choice, as no options are, and keeps the progress callback.
     kmeans_options = kmeans === nothing ? (k = 0,) : kmeans
-    kmeans_ref = Ref(with_progress(with_options(kmeans_defaults(), kmeans_options, "prune_with_kmeans(kmeans = ...)"), box))
+    kmeans_def = with_options(defaults(pidail_kmeans_def), kmeans_options, "prune_with_kmeans(kmeans = ...)")
+    kmeans_ref = Ref(with_progress(kmeans_def, box))
     prune_ref = prune_def_ref(prune, box, "prune_with_kmeans(prune = ...)")
-    kept_out = Ref{Ptr{Cvoid}}(C_NULL)
-    report_out = Ref{Ptr{Cvoid}}(C_NULL)
+    kept_out = out_ref(Dataset)
+    report_out = out_ref(PruneReport)
     status = GC.@preserve box begin
-        ccall(cfn(:pidail_prune_with_kmeans), Int32,
-              (Ptr{Cvoid}, Ptr{pidail_kmeans_def}, Ptr{pidail_prune_def}, Ref{Ptr{Cvoid}}, Ptr{Ptr{Cvoid}}),
-              ds, kmeans_ref, prune_ref, kept_out, report ? report_out : C_NULL)
+        pidail_prune_with_kmeans(ds, kmeans_ref, prune_ref, kept_out, report ? report_out : C_NULL)
     end
     rethrow_pending(box)
     check(status, :pidail_prune_with_kmeans)
@@ -209,12 +195,10 @@ function prune_with_agglomerative(ds::Dataset; agglomerative = nothing, prune = 
     agglomerative_ref = Ref(with_progress(agglomerative_def_with(agglomerative_options,
                                                                  "prune_with_agglomerative(agglomerative = ...)"), box))
     prune_ref = prune_def_ref(prune, box, "prune_with_agglomerative(prune = ...)")
-    kept_out = Ref{Ptr{Cvoid}}(C_NULL)
-    report_out = Ref{Ptr{Cvoid}}(C_NULL)
+    kept_out = out_ref(Dataset)
+    report_out = out_ref(PruneReport)
     status = GC.@preserve box begin
-        ccall(cfn(:pidail_prune_with_agglomerative), Int32,
-              (Ptr{Cvoid}, Ptr{pidail_agglomerative_def}, Ptr{pidail_prune_def}, Ref{Ptr{Cvoid}}, Ptr{Ptr{Cvoid}}),
-              ds, agglomerative_ref, prune_ref, kept_out, report ? report_out : C_NULL)
+        pidail_prune_with_agglomerative(ds, agglomerative_ref, prune_ref, kept_out, report ? report_out : C_NULL)
     end
     rethrow_pending(box)
     check(status, :pidail_prune_with_agglomerative)

@@ -57,14 +57,11 @@ end
 The C form of a space. A box's bounds point into its vectors: keep them alive (`space_roots`)
 while C reads them; pidail copies them when the host environment or policy is created.
 """
-function space_to_c(s::Discrete)
-    return pidail_space(UInt32(sizeof(pidail_space)), SPACE_DISCRETE, Int32(s.n), Int32(1),
-                        Ptr{Float32}(C_NULL), Ptr{Float32}(C_NULL))
-end
+space_to_c(s::Discrete) = mirror(pidail_space; struct_size = sizeof(pidail_space), kind = SPACE_DISCRETE, n = s.n, dim = 1)
 
 function space_to_c(s::Box)
-    return pidail_space(UInt32(sizeof(pidail_space)), SPACE_BOX, Int32(0), Int32(length(s.low)),
-                        pointer(s.low), pointer(s.high))
+    return mirror(pidail_space; struct_size = sizeof(pidail_space), kind = SPACE_BOX, dim = length(s.low),
+                  low = pointer(s.low), high = pointer(s.high))
 end
 
 """The Julia arrays a space's C form points into, to keep alive with `GC.@preserve`."""

@@ -61,13 +61,36 @@ const HALVES = vcat(fill(1, 6), fill(2, 6))   # 1-based group labels of two_halv
 @testset "Pidail.jl" begin
 
 @testset "library and versions" begin
+    # The generated constants are the headers'; the library must be the one they describe.
     @test Pidail.abi_version() == Pidail.ABI_VERSION
     v = library_version()
-    @test v.major == 0 && v.minor == 1
-    @test library_version_number() == v.major * 10000 + v.minor * 100 + v.patch
+    @test v == VersionNumber(Pidail.VERSION_STRING)
+    @test (v.major, v.minor, v.patch) == (Pidail.VERSION_MAJOR, Pidail.VERSION_MINOR, Pidail.VERSION_PATCH)
+    @test library_version_number() == v.major * 10000 + v.minor * 100 + v.patch == Pidail.VERSION_NUMBER
+    @test Pidail.SONAME == string("libpidail.so.", Pidail.SONAME_VERSION)
     @test !isempty(library_path())
     @test status_string(Pidail.EINVAL) == "invalid argument"
     @test status_string(-14) == "unknown status"
+    @test Int32(Pidail.OK) == 0 && Int32(Pidail.EINVAL) == -2   # errors.h pins these forever
+end
+
+@testset "the generated raw layer" begin
+    # Mirrors are isbits values laid out as C's (check_julia.py compares every offset); defs get
+    # the library's defaults through the generated def_init table.
+    @test isbitstype(Pidail.pidail_kmeans_def) && isbitstype(Pidail.pidail_env_callbacks)
+    @test fieldtype(Pidail.pidail_network_def, :hidden) == NTuple{8,Int32}
+    @test Pidail.defaults(Pidail.pidail_kmeans_def).k == 8
+    @test Pidail.defaults(Pidail.pidail_prune_def).method == PRUNE_GROUP_DISPERSION
+    @test Pidail.def_init_function(Pidail.pidail_bc_def) === Pidail.pidail_bc_def_init
+    @test Pidail.free_function(Pidail.pidail_dataset) === Pidail.pidail_dataset_free
+    @test length(Pidail.C_FUNCTIONS) == length(unique(Pidail.C_FUNCTIONS))
+    # A handle passes to C only where C takes its own kind: a clustering is no dataset.
+    c = kmeans(blobs(); k = 3)
+    @test caught(() -> Pidail.pidail_dataset_save(c, joinpath(tempdir(), "pidail-wrong-handle.npz"))) isa MethodError
+    @test Pidail.pidail_clustering_count(c) == 3
+    # Mirrors built by field name start from zero: NULL pointers, zero numbers.
+    s = Pidail.mirror(Pidail.pidail_space; kind = SPACE_BOX, dim = 2)
+    @test s.kind == SPACE_BOX && s.dim == 2 && s.n == 0 && s.low == C_NULL
 end
 
 @testset "errors carry the status and the library's message" begin
