@@ -27,8 +27,8 @@ end
 
 """A learner def with the network, evaluation and progress keywords applied."""
 function learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box)
-    changes = (network = network_with(def.network, hidden, activation),
-               eval = eval_with(def.eval, eval_env, eval_episodes, eval_every, eval_seed),
+    changes = (network = network_with(get_field(def, :network), hidden, activation),
+               eval = eval_with(get_field(def, :eval), eval_env, eval_episodes, eval_every, eval_seed),
                progress = progress_c_function(box), user_data = box_pointer(box))
     return with_fields(def, changes)
 end

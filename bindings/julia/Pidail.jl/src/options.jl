@@ -54,31 +54,99 @@ function field_value(::Type{FT}, name::Symbol, value) where {FT}
     end
 end
 
+# Fields are found by name in the struct itself or, when it has none of that name, in the structs
+# nested in it (a learner def's `network` and `eval` today; the headers may group more options
+# into nested structs later), where the name must be found exactly once. So a field that C moves
+# into a nested struct is still reached by the same name, without an edit here.
+
+"""Whether `FT` is a C struct mirror nested by value (not a number, enum, pointer or fixed array)."""
+is_nested(::Type{FT}) where {FT} = Base.isstructtype(FT) && isbitstype(FT) && fieldcount(FT) > 0 && !(FT <: Tuple)
+
+"""The field indices leading from `T` to its field `name`, looked for in `T`, then in the structs
+nested in it; `nothing` when there is none, an `ArgumentError` when several nested ones have it."""
+function field_path(::Type{T}, name::Symbol) where {T}
+    i = findfirst(isequal(name), fieldnames(T))
+    i === nothing || return [i]
+    found = Vector{Int}[]
+    for (j, FT) in enumerate(fieldtypes(T))
+        if is_nested(FT)
+            inner = field_path(FT, name)
+            inner === nothing || push!(found, vcat(j, inner))
+        end
+    end
+    if length(found) > 1
+        throw(ArgumentError(string(T, " has `", name, "` in several nested structs (",
+                                   join([path_text(T, path) for path in found], ", "), ")")))
+    end
+    return isempty(found) ? nothing : found[1]
+end
+
+"""`a.b.c` for the field at `path` of `T`, for messages."""
+function path_text(::Type{T}, path) where {T}
+    names, S = Symbol[], T
+    for i in path
+        push!(names, fieldname(S, i))
+        S = fieldtype(S, i)
+    end
+    return join(names, ".")
+end
+
+"""The value of the field `name` of `x`, or of a struct nested in it (see `field_path`)."""
+function get_field(x::T, name::Symbol) where {T}
+    path = field_path(T, name)
+    path === nothing && throw(ArgumentError(string(T, " has no field `", name, "`")))
+    value = x
+    for i in path
+        value = getfield(value, i)
+    end
+    return value
+end
+
 """
     with_fields(x, changes) -> typeof(x)
 
 A copy of the immutable struct `x` with the fields named in `changes` (a NamedTuple, a Dict or
-keyword pairs) replaced, each value converted to its field's type.
+keyword pairs) replaced, each value converted to its field's type; a name that is not a field
+of `x` itself is set in the nested struct that has it (see `field_path`).
 """
 function with_fields(x::T, changes) where {T}
-    values = Any[getfield(x, i) for i in 1:fieldcount(T)]
-    names = fieldnames(T)
     for (name, value) in pairs(changes)
-        i = findfirst(isequal(name), names)
-        i === nothing && throw(ArgumentError(string(T, " has no field `", name, "`")))
+        path = field_path(T, name)
+        path === nothing && throw(ArgumentError(string(T, " has no field `", name, "`")))
+        x = with_path(x, path, name, value)
+    end
+    return x
+end
+
+"""A copy of `x` with the field at `path` (indices, outermost first) set to `value`."""
+function with_path(x::T, path, name::Symbol, value) where {T}
+    values = Any[getfield(x, i) for i in 1:fieldcount(T)]
+    i = path[1]
+    if length(path) == 1
         values[i] = field_value(fieldtype(T, i), name, value)
+    else
+        values[i] = with_path(values[i], path[2:end], name, value)
     end
     return T(values...)::T
 end
 
-"""The names of a def's plain options: its number, Bool and enum fields other than struct_size."""
+"""Nested defs the wrappers set through keywords of their own (`hidden` and `activation`,
+`eval_env` and `eval_*`), whose fields are therefore not options themselves."""
+const SPELLED_OUT = (:network, :eval)
+
+"""The names of a def's plain options: its number, Bool and enum fields other than struct_size,
+and those of the defs nested in it (except `SPELLED_OUT`), each name once."""
 function option_names(::Type{T}) where {T}
     names = Symbol[]
     for (name, FT) in zip(fieldnames(T), fieldtypes(T))
         name === :struct_size && continue
-        (FT <: Real || FT <: Enum) && push!(names, name)
+        if FT <: Real || FT <: Enum
+            push!(names, name)
+        elseif is_nested(FT) && !(name in SPELLED_OUT)
+            append!(names, option_names(FT))
+        end
     end
-    return names
+    return unique(names)
 end
 
 """

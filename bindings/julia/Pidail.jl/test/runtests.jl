@@ -91,6 +91,12 @@ end
     # Mirrors built by field name start from zero: NULL pointers, zero numbers.
     s = Pidail.mirror(Pidail.pidail_space; kind = SPACE_BOX, dim = 2)
     @test s.kind == SPACE_BOX && s.dim == 2 && s.n == 0 && s.low == C_NULL
+    # Fields are found by name in nested structs too (so a field C moves into one keeps its
+    # name): the network's n_hidden is reached from the BC def; a name nested twice is refused.
+    bc = Pidail.defaults(Pidail.pidail_bc_def)
+    @test Pidail.get_field(bc, :n_hidden) == 2 && Pidail.get_field(bc, :seed) == bc.seed
+    @test Pidail.with_fields(bc, (n_hidden = 3,)).network.n_hidden == 3
+    @test caught(() -> Pidail.get_field(Pidail.mirror(Pidail.pidail_env_callbacks), :kind)) isa ArgumentError
 end
 
 @testset "errors carry the status and the library's message" begin
