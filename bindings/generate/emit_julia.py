@@ -137,7 +137,8 @@ def c_comment(text, lead="# "):
         return [lead + text]
     head, items = text[:open_at + 1], text[open_at + 1:close_at].split(", ")
     lines = wrap_list(lead + head, items, text[close_at:], len(lead) + len(head))
-    return [lines[0]] + ["#" + line[1:] for line in lines[1:]]
+    mark = lead.index("#")  # continuation lines are comments too, the `#` under the first one's
+    return [lines[0]] + [line[:mark] + "#" + line[mark + 1:] for line in lines[1:]]
 
 
 def section(header):
