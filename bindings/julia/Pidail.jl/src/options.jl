@@ -1,8 +1,11 @@
-# Keyword options layered over the library's defaults. A wrapper asks the library for a def filled
-# with its defaults (`pidail_<x>_def_init`), then `with_options` makes a copy with the fields the
-# caller named: the defaults stay the library's, and a new library field keeps its default here.
-# Plain options are the def's number, Bool and enum fields; struct_size, pointers and nested
-# structs are set by the wrappers (progress callbacks, network and evaluation options, k-means init).
+# Keyword options layered over the library's defaults, and struct values built by field name. A
+# wrapper asks the library for a def filled with its defaults (`defaults(T)`, through the def's
+# `_def_init`), then `with_options` makes a copy with the fields the caller named: the defaults stay
+# the library's, and a field the headers add keeps its default here without an edit. Plain options
+# are the def's number, Bool and enum fields; struct_size, pointers and nested structs are set by
+# the wrappers (progress callbacks, network and evaluation options, k-means init). Every struct the
+# wrappers build is built by field name (`mirror`, `with_fields`), never by position, so a field
+# added or moved in C needs no change here.
 
 """A value of the isbits type `T` with every byte zero (outputs and spaces start from this)."""
 function zeroed(::Type{T}) where {T}
@@ -10,6 +13,28 @@ function zeroed(::Type{T}) where {T}
     buffer = zeros(UInt8, sizeof(T))
     value = GC.@preserve buffer unsafe_load(Ptr{T}(pointer(buffer)))
     return value
+end
+
+"""
+    mirror(T; fields...) -> T
+
+A value of the C struct mirror `T` with the named fields set (each converted to its field's type)
+and every other byte zero: NULL pointers, zero numbers, enum value 0.
+"""
+mirror(::Type{T}; fields...) where {T} = with_fields(zeroed(T), fields)
+
+"""
+    defaults(T) -> T
+
+The def struct `T` filled with the library's defaults by its `_def_init` (`def_init_function(T)`,
+src/generated/conventions.jl), given the size of `T` as these bindings lay it out.
+"""
+function defaults(::Type{T}) where {T}
+    init = def_init_function(T)
+    def = Ref{T}()
+    status = init(def, Csize_t(sizeof(T)))
+    check(status, nameof(init))
+    return def[]
 end
 
 """A zeroed output struct of type `T` with `struct_size` set, in a `Ref` C writes into."""
@@ -29,31 +54,99 @@ function field_value(::Type{FT}, name::Symbol, value) where {FT}
     end
 end
 
+# Fields are found by name in the struct itself or, when it has none of that name, in the structs
+# nested in it (a learner def's `network` and `eval` today; the headers may group more options
+# into nested structs later), where the name must be found exactly once. So a field that C moves
+# into a nested struct is still reached by the same name, without an edit here.
+
+"""Whether `FT` is a C struct mirror nested by value (not a number, enum, pointer or fixed array)."""
+is_nested(::Type{FT}) where {FT} = Base.isstructtype(FT) && isbitstype(FT) && fieldcount(FT) > 0 && !(FT <: Tuple)
+
+"""The field indices leading from `T` to its field `name`, looked for in `T`, then in the structs
+nested in it; `nothing` when there is none, an `ArgumentError` when several nested ones have it."""
+function field_path(::Type{T}, name::Symbol) where {T}
+    i = findfirst(isequal(name), fieldnames(T))
+    i === nothing || return [i]
+    found = Vector{Int}[]
+    for (j, FT) in enumerate(fieldtypes(T))
+        if is_nested(FT)
+            inner = field_path(FT, name)
+            inner === nothing || push!(found, vcat(j, inner))
+        end
+    end
+    if length(found) > 1
+        throw(ArgumentError(string(T, " has `", name, "` in several nested structs (",
+                                   join([path_text(T, path) for path in found], ", "), ")")))
+    end
+    return isempty(found) ? nothing : found[1]
+end
+
+"""`a.b.c` for the field at `path` of `T`, for messages."""
+function path_text(::Type{T}, path) where {T}
+    names, S = Symbol[], T
+    for i in path
+        push!(names, fieldname(S, i))
+        S = fieldtype(S, i)
+    end
+    return join(names, ".")
+end
+
+"""The value of the field `name` of `x`, or of a struct nested in it (see `field_path`)."""
+function get_field(x::T, name::Symbol) where {T}
+    path = field_path(T, name)
+    path === nothing && throw(ArgumentError(string(T, " has no field `", name, "`")))
+    value = x
+    for i in path
+        value = getfield(value, i)
+    end
+    return value
+end
+
 """
     with_fields(x, changes) -> typeof(x)
 
 A copy of the immutable struct `x` with the fields named in `changes` (a NamedTuple, a Dict or
-keyword pairs) replaced, each value converted to its field's type.
+keyword pairs) replaced, each value converted to its field's type; a name that is not a field
+of `x` itself is set in the nested struct that has it (see `field_path`).
 """
 function with_fields(x::T, changes) where {T}
-    values = Any[getfield(x, i) for i in 1:fieldcount(T)]
-    names = fieldnames(T)
     for (name, value) in pairs(changes)
-        i = findfirst(isequal(name), names)
-        i === nothing && throw(ArgumentError(string(T, " has no field `", name, "`")))
+        path = field_path(T, name)
+        path === nothing && throw(ArgumentError(string(T, " has no field `", name, "`")))
+        x = with_path(x, path, name, value)
+    end
+    return x
+end
+
+"""A copy of `x` with the field at `path` (indices, outermost first) set to `value`."""
+function with_path(x::T, path, name::Symbol, value) where {T}
+    values = Any[getfield(x, i) for i in 1:fieldcount(T)]
+    i = path[1]
+    if length(path) == 1
         values[i] = field_value(fieldtype(T, i), name, value)
+    else
+        values[i] = with_path(values[i], path[2:end], name, value)
     end
     return T(values...)::T
 end
 
-"""The names of a def's plain options: its number, Bool and enum fields other than struct_size."""
+"""Nested defs the wrappers set through keywords of their own (`hidden` and `activation`,
+`eval_env` and `eval_*`), whose fields are therefore not options themselves."""
+const SPELLED_OUT = (:network, :eval)
+
+"""The names of a def's plain options: its number, Bool and enum fields other than struct_size,
+and those of the defs nested in it (except `SPELLED_OUT`), each name once."""
 function option_names(::Type{T}) where {T}
     names = Symbol[]
     for (name, FT) in zip(fieldnames(T), fieldtypes(T))
         name === :struct_size && continue
-        (FT <: Real || FT <: Enum) && push!(names, name)
+        if FT <: Real || FT <: Enum
+            push!(names, name)
+        elseif is_nested(FT) && !(name in SPELLED_OUT)
+            append!(names, option_names(FT))
+        end
     end
-    return names
+    return unique(names)
 end
 
 """
@@ -76,23 +169,23 @@ end
 """
     network_with(network; hidden, activation) -> pidail_network_def
 
-A network def with the hidden layer widths (`hidden`, a tuple or vector of at most 8 widths) and
-the `activation` replaced where given (`nothing` keeps the library's default).
+A network def with the hidden layer widths (`hidden`, a tuple or vector of at most as many widths
+as the C array holds, 8) and the `activation` replaced where given (`nothing` keeps the library's
+default).
 """
 function network_with(network::pidail_network_def, hidden, activation)
-    n = network.n_hidden
-    widths = network.hidden
-    act = network.activation
+    changes = Dict{Symbol,Any}()
     if hidden !== nothing
         layers = collect(hidden)
-        if length(layers) > 8
-            throw(ArgumentError(string("hidden has ", length(layers), " layers; pidail networks have at most 8")))
+        room = length(network.hidden)
+        if length(layers) > room
+            throw(ArgumentError(string("hidden has ", length(layers), " layers; pidail networks have at most ", room)))
         end
-        widths = ntuple(i -> i <= length(layers) ? Int32(layers[i]) : Int32(0), 8)
-        n = Int32(length(layers))
+        changes[:hidden] = ntuple(i -> i <= length(layers) ? Int32(layers[i]) : Int32(0), room)
+        changes[:n_hidden] = length(layers)
     end
     if activation !== nothing
-        act = field_value(Activation, :activation, activation)
+        changes[:activation] = activation
     end
-    return pidail_network_def(n, widths, act)
+    return with_fields(network, changes)
 end
