@@ -47,7 +47,8 @@ struct DefTraits<pidail_prune_def> {
 
 namespace {
 
-PruneOptions prune_options(const pidail_prune_def& d) {
+// `arg` names the def argument in messages ("def", or the pipelines' "prune").
+PruneOptions prune_options(const pidail_prune_def& d, const char* arg) {
     PruneOptions o;
     const int32_t method = enum_value(d.method);
     switch (method) {
@@ -56,7 +57,7 @@ PruneOptions prune_options(const pidail_prune_def& d) {
         case PIDAIL_PRUNE_ACTION_VALUE: o.method = PruneMethod::action_value; break;
         case PIDAIL_PRUNE_ACTION_FREQUENCY: o.method = PruneMethod::action_frequency; break;
         default:
-            fail(ErrorKind::invalid_argument, "def->method is ", method,
+            fail(ErrorKind::invalid_argument, arg, "->method is ", method,
                  "; expected PIDAIL_PRUNE_GROUP_DISPERSION, _OUTCOME_DISPERSION, _ACTION_VALUE or "
                  "_ACTION_FREQUENCY (0..3)");
     }
@@ -65,7 +66,7 @@ PruneOptions prune_options(const pidail_prune_def& d) {
         case PIDAIL_DISPERSION_VARIANCE: o.measure = Dispersion::variance; break;
         case PIDAIL_DISPERSION_ENTROPY: o.measure = Dispersion::entropy; break;
         default:
-            fail(ErrorKind::invalid_argument, "def->measure is ", measure,
+            fail(ErrorKind::invalid_argument, arg, "->measure is ", measure,
                  "; expected PIDAIL_DISPERSION_VARIANCE or _ENTROPY (0..1)");
     }
     const int32_t threshold = enum_value(d.threshold);
@@ -73,7 +74,7 @@ PruneOptions prune_options(const pidail_prune_def& d) {
         case PIDAIL_THRESHOLD_PERCENTILE: o.threshold = Threshold::percentile; break;
         case PIDAIL_THRESHOLD_OTSU: o.threshold = Threshold::otsu; break;
         default:
-            fail(ErrorKind::invalid_argument, "def->threshold is ", threshold,
+            fail(ErrorKind::invalid_argument, arg, "->threshold is ", threshold,
                  "; expected PIDAIL_THRESHOLD_PERCENTILE or _OTSU (0..1)");
     }
     const int32_t source = enum_value(d.value_source);
@@ -81,7 +82,7 @@ PruneOptions prune_options(const pidail_prune_def& d) {
         case PIDAIL_VALUE_RETURNS: break;
         case PIDAIL_VALUE_FITTED_Q: o.values = fitted_q_action_values(d.fitted_q_steps, d.seed); break;
         default:
-            fail(ErrorKind::invalid_argument, "def->value_source is ", source,
+            fail(ErrorKind::invalid_argument, arg, "->value_source is ", source,
                  "; expected PIDAIL_VALUE_RETURNS or _FITTED_Q (0..1)");
     }
     o.remove_above_percentile = d.remove_above_percentile;
@@ -114,7 +115,7 @@ const char* prune_def_name(const pidail_prune_def* def) {
 // given clusterer and hand out what the caller asked for.
 void run_pipeline(const pidail_dataset* ds, const Clusterer& cluster, const pidail_prune_def* prune_def,
                   pidail_dataset** pruned_out, pidail_prune_report** report_out) {
-    const PruneOptions options = prune_options(read_def(prune_def));
+    const PruneOptions options = prune_options(read_def(prune_def), "prune");
     PrunedDataset result = cluster_and_prune(ds->value, cluster, options, prune_def_name(prune_def));
     auto pruned = std::make_unique<pidail_dataset>(std::move(result.data));
     std::unique_ptr<pidail_prune_report> report;
@@ -140,7 +141,7 @@ PIDAIL_API pidail_status pidail_prune(const pidail_dataset* ds, const int32_t* l
     return guarded(__func__, [&] {
         require_non_null(ds, "ds");
         require_non_null(out, "out");
-        const pidail::PruneOptions options = pidail::capi::prune_options(pidail::capi::read_def(def));
+        const pidail::PruneOptions options = pidail::capi::prune_options(pidail::capi::read_def(def), "def");
         const char* name = def == nullptr ? "def (NULL, so the default)" : "def";
         *out = new pidail_prune_report(pidail::prune(ds->value, labels, n, options, name));
     });
