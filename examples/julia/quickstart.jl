@@ -30,7 +30,7 @@ function main(seed::Integer)
 
     # 2. Group similar states and prune the most dispersed groups.
     kept, report = prune_with_kmeans(demos; kmeans = (k = 50, seed = seed, standardize = true),
-                                     prune = (method = PRUNE_GROUP_DISPERSION, percentile = 80.0))
+                                     prune = (method = PRUNE_GROUP_DISPERSION, remove_above_percentile = 80.0))
     q = quality(report, demos)
 
     # 3. Behavior cloning on both, from the same seed; 4. score both.

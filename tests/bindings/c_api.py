@@ -20,6 +20,20 @@ def _header_text():
     return "\n".join(_strip_comments(p.read_text()) for p in sorted(HEADER_DIR.glob("*.h")))
 
 
+def _struct_tags():
+    """Struct tags that a header typedefs to the same name (`typedef struct X X;`, opaque or with a
+    body): in C, `struct X` and `X` are then one type."""
+    text = _header_text()
+    return set(re.findall(r"typedef\s+struct\s+(\w+)\s+\1\s*;", text)) | \
+        set(m.group(1) for m in re.finditer(r"typedef\s+struct\s+(\w+)\s*\{.*?\}\s*\1\s*;", text, flags=re.S))
+
+
+def _untag(ctype, tags):
+    """'const struct pidail_clustering*' -> 'const pidail_clustering*' for a typedef'd tag (a header
+    may name a forward-declared struct by its tag, so that it need not include the typedef's header)."""
+    return re.sub(r"\bstruct\s+(\w+)", lambda m: m.group(1) if m.group(1) in tags else m.group(0), ctype)
+
+
 def _parse_param(text):
     """'const float* obs' -> ('const float*', 'obs'); function pointers keep their whole text."""
     text = " ".join(text.split())
@@ -38,9 +52,11 @@ def _parse_param(text):
 def functions():
     """{name: (return type, [(type, name), ...])} for every PIDAIL_API function."""
     out = {}
+    tags = _struct_tags()
     for m in re.finditer(r"PIDAIL_API\s+([^;(]*?)\b(pidail_\w+)\s*\(([^;]*?)\)\s*;", _header_text()):
-        ret = " ".join(m.group(1).replace("*", " * ").split()).replace(" *", "*")
-        params = [] if m.group(3).strip() in ("", "void") else [_parse_param(p) for p in _split_params(m.group(3))]
+        ret = _untag(" ".join(m.group(1).replace("*", " * ").split()).replace(" *", "*"), tags)
+        params = [] if m.group(3).strip() in ("", "void") else \
+            [(_untag(t, tags), n) for t, n in (_parse_param(p) for p in _split_params(m.group(3)))]
         out[m.group(2)] = (ret, params)
     return out
 

@@ -1225,8 +1225,8 @@ def check_module(report, pkg):
         uuid.UUID(project.get("uuid", ""))
     except ValueError:
         report.problem("Project.toml", "uuid is not a UUID")
-    if project.get("version") != "0.1.0":
-        report.problem("Project.toml", "version must be 0.1.0")
+    if project.get("version") != "0.2.0":
+        report.problem("Project.toml", "version must be 0.2.0")
     if project.get("compat", {}).get("julia") != "1.6":
         report.problem("Project.toml", 'compat must say julia = "1.6"')
     deps = project.get("deps", {})
@@ -1312,11 +1312,15 @@ MUTATIONS = [
      "pidail_network_def.activation is at offset 40 with size 8 in Julia"),
     ("a C struct left unmirrored", TYPES, "struct pidail_eval_result\n", "struct pidail_eval_results\n",
      "C struct pidail_eval_result is not mirrored"),
-    ("a function missing from C_FUNCTIONS", CCALLS, ":pidail_abi_version,)", ")",
-     "pidail_abi_version is ccalled but missing from C_FUNCTIONS"),
-    ("the ABI version changed", TYPES, "const ABI_VERSION = UInt32(1)", "const ABI_VERSION = UInt32(2)",
-     "the library's pidail_abi_version() reports 1"),
-    ("the ABI version of another type", TYPES, "const ABI_VERSION = UInt32(1)", "const ABI_VERSION = 1",
+    ("a function missing from C_FUNCTIONS", CCALLS, ":pidail_experiment_run,)", ")",
+     "pidail_experiment_run is ccalled but missing from C_FUNCTIONS"),
+    ("a handle named by its struct tag given another handle type", CCALLS,
+     "(Ptr{pidail_dataset}, Ptr{pidail_clustering}, Ptr{pidail_tabular_def}, Ptr{pidail_env},",
+     "(Ptr{pidail_dataset}, Ptr{pidail_dataset}, Ptr{pidail_tabular_def}, Ptr{pidail_env},",
+     "pidail_tabular_train argument 2 (states) is C `const pidail_clustering*`"),
+    ("the ABI version changed", TYPES, "const ABI_VERSION = UInt32(2)", "const ABI_VERSION = UInt32(1)",
+     "the library's pidail_abi_version() reports 2"),
+    ("the ABI version of another type", TYPES, "const ABI_VERSION = UInt32(2)", "const ABI_VERSION = 2",
      "const ABI_VERSION has type Int64"),
     ("a wrong SONAME", TYPES, 'const SONAME = "libpidail.so.', 'const SONAME = "libpidail.so.9.',
      "but the library's SONAME is"),
@@ -1342,8 +1346,11 @@ MUTATIONS = [
      "status = pidail_dataset_save(ds, path)", "status = pidail_dataset_save(ds)",
      "pidail_dataset_save takes 2 arguments in C; this call passes 1"),
     ("a call of a C function the raw layer lacks", "src/datasets.jl",
-     "status = pidail_dataset_load_ex(path, def, out)", "status = pidail_dataset_load_ex2(path, def, out)",
-     "calls pidail_dataset_load_ex2, which has no raw function"),
+     "status = pidail_dataset_load(path, def, out)", "status = pidail_dataset_load_ex(path, def, out)",
+     "calls pidail_dataset_load_ex, which has no raw function"),
+    ("a call with the argument list of a removed function (0.1's pidail_dataset_load)", "src/datasets.jl",
+     "status = pidail_dataset_load(path, def, out)", "status = pidail_dataset_load(path, out)",
+     "pidail_dataset_load takes 3 arguments in C; this call passes 2"),
     ("a raw function no longer reached", "src/envs.jl",
      "    status = pidail_env_render(env, pixels, Csize_t(length(pixels)), Int32(width), Int32(height))",
      "    status = Int32(0)", "pidail_env_render is never called by the hand-written layer"),
@@ -1391,6 +1398,8 @@ MUTATIONS = [
      "`return` inside a GC.@preserve block"),
     ("a missing `end`", "src/pruning.jl",
      "        c_labels[i] = Int32(l - 1)\n    end\n", "        c_labels[i] = Int32(l - 1)\n", "is never closed"),
+    ("the package version of another release", "Project.toml", 'version = "0.2.0"', 'version = "0.1.0"',
+     "version must be 0.2.0"),
     ("a dependency missing from Project.toml", "Project.toml",
      'LinearAlgebra = "37e2e46d-f89d-539d-b4ee-838fcccc9c8e"\n', "", "loads LinearAlgebra"),
     ("an exported name left undefined", "src/Pidail.jl",

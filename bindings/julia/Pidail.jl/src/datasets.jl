@@ -394,15 +394,11 @@ without timeouts after that many steps. A missing file throws a `PidailError` wi
 """
 function load_dataset(path::AbstractString; options...)
     out = out_ref(Dataset)
-    if isempty(options)
-        status = pidail_dataset_load(path, out)
-        check(status, :pidail_dataset_load)
-        return Dataset(take_pointer(out, :pidail_dataset_load))
-    end
-    def = Ref(with_options(defaults(pidail_dataset_load_def), options, "load_dataset"))
-    status = pidail_dataset_load_ex(path, def, out)
-    check(status, :pidail_dataset_load_ex)
-    return Dataset(take_pointer(out, :pidail_dataset_load_ex))
+    # No options: NULL, the library's defaults.
+    def = isempty(options) ? C_NULL : Ref(with_options(defaults(pidail_dataset_load_def), options, "load_dataset"))
+    status = pidail_dataset_load(path, def, out)
+    check(status, :pidail_dataset_load)
+    return Dataset(take_pointer(out, :pidail_dataset_load))
 end
 
 function Base.show(io::IO, ds::Dataset)

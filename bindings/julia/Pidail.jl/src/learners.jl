@@ -42,6 +42,7 @@ end
 Behavior cloning with the `imitation` library's loss and defaults (a categorical policy for
 discrete actions, acting by argmax; a Gaussian for continuous ones, acting by its mean). With
 `eval_env`, the policy is evaluated every `eval_every` epochs and `progress` sees "eval_return".
+`learning_rate` and `max_grad_norm` set the def's `optimizer` (`pidail_optimizer_def`).
 """
 function train_bc(demos::Dataset; hidden = nothing, activation = nothing, eval_env = nothing, eval_episodes = nothing,
                   eval_every = nothing, eval_seed = nothing, progress = nothing, options...)
@@ -86,10 +87,13 @@ end
 
 Deep Q-learning from demonstrations (discrete actions) in `env`, an `Env` or a `VecEnv` (acting
 in every copy each step). `demos = nothing` is double DQN with the same options. Every field of
-`pidail_dqfd_def` is a keyword (`dueling`, `batch_size`, `learning_rate`, `gamma`, `n_step`,
-`margin`, `lambda_n`, `lambda_e`, `lambda_l2`, `target_update`, `target_tau`, `buffer_size`,
-`per_alpha`, `per_beta0`, `per_eps`, `demo_bonus`, `epsilon_start`, `epsilon_end`,
-`epsilon_decay_steps`, `train_every`, `seed`, `max_grad_norm`); `eval_env` must not be `env`.
+`pidail_dqfd_def` is a keyword, those of its nested `off_policy` part by their own names
+(`total_steps`, `train_every` of `schedule`; `buffer_size`, `batch_size` of `replay`;
+`learning_rate`, `max_grad_norm` of `optimizer`; `update_every`, `tau` of `target`, also accepted
+as pidail 0.1's `target_update`, `target_tau`; `gamma`, `seed`) and DQfD's own (`dueling`,
+`pretrain_steps`, `n_step`, `margin`, `lambda_n`, `lambda_e`, `lambda_l2`, `per_alpha`,
+`per_beta0`, `per_eps`, `demo_bonus`, `epsilon_start`, `epsilon_end`, `epsilon_decay_steps`);
+`eval_env` must not be `env`.
 """
 function train_dqfd(env::Env, demos::Union{Nothing,Dataset} = nothing; hidden = nothing, activation = nothing,
                     eval_env = nothing, eval_episodes = nothing, eval_every = nothing, eval_seed = nothing,
@@ -128,8 +132,10 @@ end
 
 SQIL as soft Q-learning (discrete actions) in `env`, an `Env` or a `VecEnv`: reward 1 for
 demonstrated transitions, 0 for the agent's, Boltzmann exploration; the policy acts greedily.
-Every field of `pidail_sqil_def` is a keyword (`target_update`, `target_tau`, `buffer_size`,
-`train_every`, `seed`, `max_grad_norm`, ...).
+Every field of `pidail_sqil_def` is a keyword: `temperature` and those of its nested
+`off_policy` part by their own names (`buffer_size`, `train_every`, `update_every` and `tau`, also
+accepted as `target_update` and `target_tau`, `seed`, `max_grad_norm`, ...), as for
+[`train_dqfd`](@ref).
 """
 function train_sqil(env::Env, demos::Dataset; hidden = nothing, activation = nothing, eval_env = nothing,
                     eval_episodes = nothing, eval_every = nothing, eval_seed = nothing, progress = nothing, options...)

@@ -117,14 +117,14 @@ abi_version() = pidail_abi_version()
 """
     library_version_number() -> UInt32
 
-The loaded library's `MAJOR * 10000 + MINOR * 100 + PATCH` (`PIDAIL_VERSION_NUMBER`, 100 for 0.1.0).
+The loaded library's `MAJOR * 10000 + MINOR * 100 + PATCH` (`PIDAIL_VERSION_NUMBER`, 200 for 0.2.0).
 """
 library_version_number() = pidail_version_number()
 
 """
     library_version() -> VersionNumber
 
-The loaded library's version, e.g. `v"0.1.0"`.
+The loaded library's version, e.g. `v"0.2.0"`.
 """
 library_version() = VersionNumber(unsafe_string(pidail_version_string()))
 

@@ -149,21 +149,58 @@ function option_names(::Type{T}) where {T}
     return unique(names)
 end
 
+# Keyword names kept across a C rename: pidail 0.2 moved the off-policy learners' `target_update`
+# and `target_tau` into `off_policy.target` as `update_every` and `tau`. A def with the new field
+# (and no field of the old name) takes either name.
+"""Option names the bindings keep for a field C renamed: old name => the field's name now."""
+const OPTION_ALIASES = (target_update = :update_every, target_tau = :tau)
+
+"""The aliases (`OPTION_ALIASES`) that apply to the def type `T`: old name => field name."""
+function option_aliases(::Type{T}) where {T}
+    names = option_names(T)
+    return [old => field for (old, field) in pairs(OPTION_ALIASES) if field in names && !(old in names)]
+end
+
+"""
+    removed_option(T, name) -> Union{Nothing,String}
+
+Why the option `name` of an earlier pidail is no longer one of def `T`'s, naming what replaces it
+(methods beside the wrappers that build `T`, e.g. pruning.jl's for `percentile`); `nothing` for
+a name that never was an option.
+"""
+removed_option(::Type, ::Symbol) = nothing
+
 """
     with_options(def, options, context) -> typeof(def)
 
-`def` with the plain options in `options` (keyword pairs or a NamedTuple) applied; an unknown
-name is an `ArgumentError` listing the valid ones for `context` (the function they were given to).
+`def` with the plain options in `options` (keyword pairs or a NamedTuple) applied; a removed
+option is an `ArgumentError` naming its replacements (`removed_option`), an unknown name one
+listing the valid ones for `context` (the function they were given to). Old names of renamed
+fields (`OPTION_ALIASES`) are accepted.
 """
 function with_options(def::T, options, context::AbstractString) where {T}
     valid = option_names(T)
-    for name in keys(options)
+    aliases = option_aliases(T)
+    changes = Dict{Symbol,Any}()
+    for (name, value) in pairs(options)
         if !(name in valid)
-            throw(ArgumentError(string("unknown option `", name, "` for ", context, "; valid options: ",
-                                       join(valid, ", "))))
+            why = removed_option(T, name)
+            if why !== nothing
+                throw(ArgumentError(string("option `", name, "` for ", context, ": ", why)))
+            end
+            i = findfirst(a -> a.first === name, aliases)
+            if i === nothing
+                throw(ArgumentError(string("unknown option `", name, "` for ", context, "; valid options: ",
+                                           join(vcat(valid, first.(aliases)), ", "))))
+            end
+            name = aliases[i].second
         end
+        if haskey(changes, name)
+            throw(ArgumentError(string("option `", name, "` for ", context, " is given twice (under its old name too)")))
+        end
+        changes[name] = value
     end
-    return with_fields(def, options)
+    return with_fields(def, changes)
 end
 
 """

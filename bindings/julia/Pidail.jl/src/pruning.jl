@@ -38,15 +38,27 @@ struct PruneQuality
     f1::Float64
 end
 
+# pidail 0.1's one `percentile` field meant a removal percentile, a percent kept, or Otsu when
+# negative; 0.2 split it, and a caller still passing it is told which field it became.
+removed_option(::Type{pidail_prune_def}, name::Symbol) =
+    name === :percentile ?
+    string("`percentile` was removed in pidail 0.2; use `remove_above_percentile` (group and outcome ",
+           "dispersion), `keep_percent` (action frequency and continuous action value) or ",
+           "`threshold = THRESHOLD_OTSU` (what `percentile = -1` meant)") : nothing
+
 """
     prune(ds, labels; method = PRUNE_GROUP_DISPERSION, measure = DISPERSION_VARIANCE,
-          percentile = 80, horizon = 10, min_group_size = 10, value_source = VALUE_RETURNS,
-          gamma = 0.99, threads = 0, gate_percentile = 0, seed = 0, fitted_q_steps = 5000,
-          progress = nothing) -> PruneReport
+          threshold = THRESHOLD_PERCENTILE, remove_above_percentile = 80, keep_percent = 80,
+          gate_percentile = 0, horizon = 10, min_group_size = 10, value_source = VALUE_RETURNS,
+          gamma = 0.99, seed = 0, fitted_q_steps = 5000, threads = 0, progress = nothing) -> PruneReport
     prune(ds, c::Clustering; ...)
 
 Run a pruner over `ds` grouped by `labels`: one 1-based group label per transition (cluster
 labels are). Unnamed options keep pidail's defaults; `docs/pruning.md` states what each means.
+Group and outcome dispersion remove the groups scoring above `remove_above_percentile`; action
+frequency and continuous action value keep about `keep_percent` percent of each thinned group;
+`threshold = THRESHOLD_OTSU` picks the cut by Otsu's method instead. pidail 0.1's `percentile`
+is refused with an `ArgumentError` naming these replacements.
 """
 function prune(ds::Dataset, group_labels::AbstractVector{<:Integer}; progress = nothing, options...)
     c_labels = Vector{Int32}(undef, length(group_labels))

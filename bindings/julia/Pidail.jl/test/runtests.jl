@@ -273,7 +273,7 @@ end
 
 @testset "pruning" begin
     ds = two_halves()
-    r = prune(ds, HALVES; percentile = 50, min_group_size = 1)
+    r = prune(ds, HALVES; remove_above_percentile = 50, min_group_size = 1)
     @test length(r) == 12 && nkept(r) == 6 && ngroups(r) == 2
     @test threshold(r) ≈ 2 / 9
     @test keep_mask(r) == vcat(trues(6), falses(6))
@@ -288,6 +288,17 @@ end
     @test q.recall == 1.0 && q.precision ≈ 1 / 3
     @test ds[keep_mask(r)] isa Dataset
 
+    # pidail 0.1's `percentile` is refused, naming the fields that replaced it.
+    err = caught(() -> prune(ds, HALVES; percentile = 50))
+    @test err isa ArgumentError
+    @test occursin("remove_above_percentile", err.msg) && occursin("keep_percent", err.msg) &&
+          occursin("THRESHOLD_OTSU", err.msg)
+    err = caught(() -> prune_with_kmeans(ds; prune = (percentile = 70,)))
+    @test err isa ArgumentError && occursin("remove_above_percentile", err.msg)
+    # Otsu's cut needs no share; the share fields are checked whichever pruner runs.
+    @test length(prune(ds, HALVES; threshold = THRESHOLD_OTSU, min_group_size = 1)) == 12
+    expect_pidail_error(() -> prune(ds, HALVES; keep_percent = 101.0), Pidail.EINVAL, "keep_percent")
+
     # Labels are 1-based here: 0 is refused before pidail sees it.
     @test caught(() -> prune(ds, HALVES .- 1)) isa ArgumentError
     expect_pidail_error(() -> prune(ds, HALVES[1:11]), Pidail.ESHAPE, "n is 11 but the dataset holds 12")
@@ -296,7 +307,7 @@ end
 
     # Freeing the dataset before the report that used it is safe.
     ds2 = two_halves()
-    r2 = prune(ds2, HALVES; percentile = 50, min_group_size = 1)
+    r2 = prune(ds2, HALVES; remove_above_percentile = 50, min_group_size = 1)
     close(ds2)
     @test nkept(r2) == 6 && keep_mask(r2) == vcat(trues(6), falses(6))
     @test caught(() -> quality(r2)) isa ClosedHandleError
@@ -319,7 +330,7 @@ end
     flags = deviated(demos)
     rate = count(flags) / length(flags)
     @test 0.1 < rate < 1 / 3
-    kept, report = prune_with_kmeans(demos; prune = (method = PRUNE_ACTION_FREQUENCY, percentile = 0.0))
+    kept, report = prune_with_kmeans(demos; prune = (method = PRUNE_ACTION_FREQUENCY, keep_percent = 0.0))
     q = quality(report)
     removed = 1 - nkept(report) / length(report)
     @test length(kept) == nkept(report)
@@ -394,7 +405,7 @@ end
 
     demos = collect_demonstrations(corridor, walk_left; episodes = 50, noise = (kind = NOISE_EPSILON, epsilon = 0.45))
     @test any(deviated(demos)) && !all(deviated(demos))
-    kept, report = prune_with_kmeans(demos; kmeans = (k = 19,), prune = (method = PRUNE_ACTION_FREQUENCY, percentile = 60.0))
+    kept, report = prune_with_kmeans(demos; kmeans = (k = 19,), prune = (method = PRUNE_ACTION_FREQUENCY, keep_percent = 60.0))
     @test length(kept) < length(demos) && quality(report).true_pos > 0
     clone = train_bc(kept; epochs = 5)
     @test evaluate(clone, corridor; episodes = 5).episodes == 5
@@ -484,6 +495,9 @@ end
                         "observations of 4 values")
     expect_pidail_error(() -> evaluate(policy, env; episodes = 0), Pidail.EINVAL)
     expect_pidail_error(() -> train_bc(demos; batch_size = 0), Pidail.EINVAL, "def.batch_size is 0")
+    # learning_rate and max_grad_norm live in the def's optimizer part; their keywords reach it.
+    expect_pidail_error(() -> train_bc(demos; learning_rate = 0.0), Pidail.EINVAL, "def.optimizer.learning_rate is 0")
+    expect_pidail_error(() -> train_bc(demos; max_grad_norm = -1.0), Pidail.EINVAL, "def.optimizer.max_grad_norm is -1")
     expect_pidail_error(() -> train_bc(demos; hidden = (0, 32)), Pidail.EINVAL, "hidden[0] is 0")
     expect_pidail_error(() -> train_bc(demos; epochs = 3, progress = p -> false), Pidail.ECANCELLED)
     @test caught(() -> train_bc(demos; hidden = fill(8, 9))) isa ArgumentError
@@ -524,8 +538,22 @@ end
     @test train_sqil(v, demos; total_steps = 300, hidden = (16,)) isa Policy
     expect_pidail_error(() -> train_dqfd(env, demos; n_step = 0), Pidail.EINVAL, "def.n_step is 0")
     expect_pidail_error(() -> train_dqfd(env, demos; total_steps = 10, eval_env = env), Pidail.EINVAL,
-                        "def.eval.env is the training env")
+                        "def.off_policy.eval.env is the training env")
     expect_pidail_error(() -> train_sqil(env, demos; temperature = 0.0), Pidail.EINVAL, "def.temperature is 0")
+    # The shared fields live in `off_policy`; their keywords (and 0.1's target_* names) reach them.
+    expect_pidail_error(() -> train_dqfd(env, demos; batch_size = 1), Pidail.EINVAL,
+                        "def.off_policy.replay.batch_size is 1")
+    expect_pidail_error(() -> train_dqfd(env, demos; learning_rate = 0.0), Pidail.EINVAL,
+                        "def.off_policy.optimizer.learning_rate is 0")
+    expect_pidail_error(() -> train_dqfd(env, demos; target_update = 0), Pidail.EINVAL,
+                        "def.off_policy.target.update_every is 0")
+    expect_pidail_error(() -> train_sqil(env, demos; update_every = 0), Pidail.EINVAL,
+                        "def.off_policy.target.update_every is 0")
+    expect_pidail_error(() -> train_sqil(env, demos; total_steps = -1), Pidail.EINVAL,
+                        "def.off_policy.schedule.total_steps is -1")
+    @test caught(() -> train_dqfd(env, demos; target_update = 10, update_every = 10)) isa ArgumentError
+    @test caught(() -> train_dqfd(env, demos; target_steps = 10)) isa ArgumentError
+    @test train_sqil(env, demos; total_steps = 200, target_update = 50, target_tau = 0.5, hidden = (16,)) isa Policy
     expect_pidail_error(() -> train_dqfd(Env("LunarLander-v3"; continuous = true)), Pidail.ESHAPE,
                         "need discrete actions")
 end
@@ -537,10 +565,12 @@ end
                         "config.learner.kind is \"ppo\"")
     config = """{"demonstrators": [{"episodes": 3, "noise": {"kind": "epsilon", "epsilon": 0.3}}],
                  "clusterers": [{"kind": "kmeans", "k": 10}],
-                 "pruners": [{"method": "group_dispersion"}, {"method": "action_value", "percentile": 50}],
+                 "pruners": [{"method": "group_dispersion"}, {"method": "action_value", "keep_percent": 50}],
                  "learner": {"kind": "bc", "epochs": 1}, "seeds": 2,
                  "evaluation": {"episodes": 1, "final_episodes": 2}}"""
     @test check_experiment(config; source = "small.json") === nothing
+    expect_pidail_error(() -> check_experiment("{\"pruners\": [{\"percentile\": 50}]}"), Pidail.EINVAL,
+                        "config.pruners[0].percentile", "remove_above_percentile", "keep_percent")
     mktempdir() do dir
         runs = Int[]
         progress = function (p)

@@ -6,64 +6,6 @@
 # returned unchecked. The call form is the package's one (see src/Pidail.jl): `cfn(:name)` is the
 # pointer `__init__` looked up in the library it opened.
 
-# ---- dataset.h -------------------------------------------------------------------------------------------
-
-# pidail_status pidail_dataset_create(pidail_dataset** out, int32_t obs_dim, pidail_action_kind kind,
-#                                     int32_t action_dim_or_count)  [dataset.h]
-pidail_dataset_create(out, obs_dim, kind, action_dim_or_count) =
-    ccall(cfn(:pidail_dataset_create), pidail_status,
-          (Ptr{Ptr{pidail_dataset}}, Int32, Int32, Int32),
-          out, obs_dim, kind, action_dim_or_count)
-
-# pidail_status pidail_dataset_add_episode(pidail_dataset* ds, int64_t steps, const float* obs,
-#                                          const void* actions, const float* rewards, bool terminated,
-#                                          int32_t demonstrator_id, const uint8_t* deviated)  [dataset.h]
-pidail_dataset_add_episode(ds, steps, obs, actions, rewards, terminated, demonstrator_id, deviated) =
-    ccall(cfn(:pidail_dataset_add_episode), pidail_status,
-          (Ptr{pidail_dataset}, Int64, Ptr{Float32}, Ptr{Cvoid}, Ptr{Float32}, Bool, Int32, Ptr{UInt8}),
-          ds, steps, obs, actions, rewards, terminated, demonstrator_id, deviated)
-
-# pidail_status pidail_dataset_view_get(const pidail_dataset* ds, pidail_dataset_view* out)  [dataset.h]
-pidail_dataset_view_get(ds, out) =
-    ccall(cfn(:pidail_dataset_view_get), pidail_status,
-          (Ptr{pidail_dataset}, Ptr{pidail_dataset_view}),
-          ds, out)
-
-# pidail_status pidail_dataset_select(const pidail_dataset* ds, const uint8_t* keep, size_t n,
-#                                     pidail_dataset** out)  [dataset.h]
-pidail_dataset_select(ds, keep, n, out) =
-    ccall(cfn(:pidail_dataset_select), pidail_status,
-          (Ptr{pidail_dataset}, Ptr{UInt8}, Csize_t, Ptr{Ptr{pidail_dataset}}),
-          ds, keep, n, out)
-
-# pidail_status pidail_dataset_append(pidail_dataset* dst, const pidail_dataset* src)  [dataset.h]
-pidail_dataset_append(dst, src) =
-    ccall(cfn(:pidail_dataset_append), pidail_status, (Ptr{pidail_dataset}, Ptr{pidail_dataset}), dst, src)
-
-# pidail_status pidail_dataset_save(const pidail_dataset* ds, const char* path)  [dataset.h]
-pidail_dataset_save(ds, path) =
-    ccall(cfn(:pidail_dataset_save), pidail_status, (Ptr{pidail_dataset}, Cstring), ds, path)
-
-# pidail_status pidail_dataset_load_def_init(pidail_dataset_load_def* def, size_t size)  [dataset.h]
-pidail_dataset_load_def_init(def, size) =
-    ccall(cfn(:pidail_dataset_load_def_init), pidail_status,
-          (Ptr{pidail_dataset_load_def}, Csize_t),
-          def, size)
-
-# pidail_status pidail_dataset_load_ex(const char* path, const pidail_dataset_load_def* def,
-#                                      pidail_dataset** out)  [dataset.h]
-pidail_dataset_load_ex(path, def, out) =
-    ccall(cfn(:pidail_dataset_load_ex), pidail_status,
-          (Cstring, Ptr{pidail_dataset_load_def}, Ptr{Ptr{pidail_dataset}}),
-          path, def, out)
-
-# pidail_status pidail_dataset_load(const char* path, pidail_dataset** out)  [dataset.h]
-pidail_dataset_load(path, out) =
-    ccall(cfn(:pidail_dataset_load), pidail_status, (Cstring, Ptr{Ptr{pidail_dataset}}), path, out)
-
-# void pidail_dataset_free(pidail_dataset* ds)  [dataset.h]
-pidail_dataset_free(ds) = ccall(cfn(:pidail_dataset_free), Cvoid, (Ptr{pidail_dataset},), ds)
-
 # ---- cluster.h -------------------------------------------------------------------------------------------
 
 # pidail_status pidail_kmeans_def_init(pidail_kmeans_def* def, size_t size)  [cluster.h]
@@ -136,11 +78,65 @@ pidail_clustering_predict(c, x, labels_out, capacity) =
 # void pidail_clustering_free(pidail_clustering* c)  [cluster.h]
 pidail_clustering_free(c) = ccall(cfn(:pidail_clustering_free), Cvoid, (Ptr{pidail_clustering},), c)
 
-# pidail_status pidail_dataset_observations(const pidail_dataset* ds, pidail_matrix_view* out)  [cluster.h]
+# ---- dataset.h -------------------------------------------------------------------------------------------
+
+# pidail_status pidail_dataset_create(pidail_dataset** out, int32_t obs_dim, pidail_action_kind kind,
+#                                     int32_t action_dim_or_count)  [dataset.h]
+pidail_dataset_create(out, obs_dim, kind, action_dim_or_count) =
+    ccall(cfn(:pidail_dataset_create), pidail_status,
+          (Ptr{Ptr{pidail_dataset}}, Int32, Int32, Int32),
+          out, obs_dim, kind, action_dim_or_count)
+
+# pidail_status pidail_dataset_add_episode(pidail_dataset* ds, int64_t steps, const float* obs,
+#                                          const void* actions, const float* rewards, bool terminated,
+#                                          int32_t demonstrator_id, const uint8_t* deviated)  [dataset.h]
+pidail_dataset_add_episode(ds, steps, obs, actions, rewards, terminated, demonstrator_id, deviated) =
+    ccall(cfn(:pidail_dataset_add_episode), pidail_status,
+          (Ptr{pidail_dataset}, Int64, Ptr{Float32}, Ptr{Cvoid}, Ptr{Float32}, Bool, Int32, Ptr{UInt8}),
+          ds, steps, obs, actions, rewards, terminated, demonstrator_id, deviated)
+
+# pidail_status pidail_dataset_view_get(const pidail_dataset* ds, pidail_dataset_view* out)  [dataset.h]
+pidail_dataset_view_get(ds, out) =
+    ccall(cfn(:pidail_dataset_view_get), pidail_status,
+          (Ptr{pidail_dataset}, Ptr{pidail_dataset_view}),
+          ds, out)
+
+# pidail_status pidail_dataset_select(const pidail_dataset* ds, const uint8_t* keep, size_t n,
+#                                     pidail_dataset** out)  [dataset.h]
+pidail_dataset_select(ds, keep, n, out) =
+    ccall(cfn(:pidail_dataset_select), pidail_status,
+          (Ptr{pidail_dataset}, Ptr{UInt8}, Csize_t, Ptr{Ptr{pidail_dataset}}),
+          ds, keep, n, out)
+
+# pidail_status pidail_dataset_append(pidail_dataset* dst, const pidail_dataset* src)  [dataset.h]
+pidail_dataset_append(dst, src) =
+    ccall(cfn(:pidail_dataset_append), pidail_status, (Ptr{pidail_dataset}, Ptr{pidail_dataset}), dst, src)
+
+# pidail_status pidail_dataset_save(const pidail_dataset* ds, const char* path)  [dataset.h]
+pidail_dataset_save(ds, path) =
+    ccall(cfn(:pidail_dataset_save), pidail_status, (Ptr{pidail_dataset}, Cstring), ds, path)
+
+# pidail_status pidail_dataset_load_def_init(pidail_dataset_load_def* def, size_t size)  [dataset.h]
+pidail_dataset_load_def_init(def, size) =
+    ccall(cfn(:pidail_dataset_load_def_init), pidail_status,
+          (Ptr{pidail_dataset_load_def}, Csize_t),
+          def, size)
+
+# pidail_status pidail_dataset_load(const char* path, const pidail_dataset_load_def* def,
+#                                   pidail_dataset** out)  [dataset.h]
+pidail_dataset_load(path, def, out) =
+    ccall(cfn(:pidail_dataset_load), pidail_status,
+          (Cstring, Ptr{pidail_dataset_load_def}, Ptr{Ptr{pidail_dataset}}),
+          path, def, out)
+
+# pidail_status pidail_dataset_observations(const pidail_dataset* ds, pidail_matrix_view* out)  [dataset.h]
 pidail_dataset_observations(ds, out) =
     ccall(cfn(:pidail_dataset_observations), pidail_status,
           (Ptr{pidail_dataset}, Ptr{pidail_matrix_view}),
           ds, out)
+
+# void pidail_dataset_free(pidail_dataset* ds)  [dataset.h]
+pidail_dataset_free(ds) = ccall(cfn(:pidail_dataset_free), Cvoid, (Ptr{pidail_dataset},), ds)
 
 # ---- env.h -----------------------------------------------------------------------------------------------
 
@@ -244,53 +240,94 @@ pidail_vec_env_step(v, actions, actions_len, obs_out, obs_capacity, rewards, ter
 # void pidail_vec_env_free(pidail_vec_env* v)  [env.h]
 pidail_vec_env_free(v) = ccall(cfn(:pidail_vec_env_free), Cvoid, (Ptr{pidail_vec_env},), v)
 
-# ---- learn.h ---------------------------------------------------------------------------------------------
+# ---- policy.h --------------------------------------------------------------------------------------------
 
-# int32_t pidail_policy_observation_dim(const pidail_policy* p)  [learn.h]
+# int32_t pidail_policy_observation_dim(const pidail_policy* p)  [policy.h]
 pidail_policy_observation_dim(p) = ccall(cfn(:pidail_policy_observation_dim), Int32, (Ptr{pidail_policy},), p)
 
-# pidail_status pidail_policy_action_space(const pidail_policy* p, pidail_space* out)  [learn.h]
+# pidail_status pidail_policy_action_space(const pidail_policy* p, pidail_space* out)  [policy.h]
 pidail_policy_action_space(p, out) =
     ccall(cfn(:pidail_policy_action_space), pidail_status, (Ptr{pidail_policy}, Ptr{pidail_space}), p, out)
 
 # pidail_status pidail_policy_act(const pidail_policy* p, const float* obs, size_t obs_len, float* action_out,
-#                                 size_t capacity)  [learn.h]
+#                                 size_t capacity)  [policy.h]
 pidail_policy_act(p, obs, obs_len, action_out, capacity) =
     ccall(cfn(:pidail_policy_act), pidail_status,
           (Ptr{pidail_policy}, Ptr{Float32}, Csize_t, Ptr{Float32}, Csize_t),
           p, obs, obs_len, action_out, capacity)
 
 # pidail_status pidail_policy_act_discrete(const pidail_policy* p, const float* obs, size_t obs_len,
-#                                          int32_t* action_out)  [learn.h]
+#                                          int32_t* action_out)  [policy.h]
 pidail_policy_act_discrete(p, obs, obs_len, action_out) =
     ccall(cfn(:pidail_policy_act_discrete), pidail_status,
           (Ptr{pidail_policy}, Ptr{Float32}, Csize_t, Ptr{Int32}),
           p, obs, obs_len, action_out)
 
 # pidail_status pidail_policy_act_batch(const pidail_policy* p, const pidail_matrix_view* obs,
-#                                       float* actions_out, size_t capacity)  [learn.h]
+#                                       float* actions_out, size_t capacity)  [policy.h]
 pidail_policy_act_batch(p, obs, actions_out, capacity) =
     ccall(cfn(:pidail_policy_act_batch), pidail_status,
           (Ptr{pidail_policy}, Ptr{pidail_matrix_view}, Ptr{Float32}, Csize_t),
           p, obs, actions_out, capacity)
 
-# pidail_status pidail_policy_save(const pidail_policy* p, const char* path)  [learn.h]
+# pidail_status pidail_policy_save(const pidail_policy* p, const char* path)  [policy.h]
 pidail_policy_save(p, path) =
     ccall(cfn(:pidail_policy_save), pidail_status, (Ptr{pidail_policy}, Cstring), p, path)
 
-# pidail_status pidail_policy_load(const char* path, pidail_policy** out)  [learn.h]
+# pidail_status pidail_policy_load(const char* path, pidail_policy** out)  [policy.h]
 pidail_policy_load(path, out) =
     ccall(cfn(:pidail_policy_load), pidail_status, (Cstring, Ptr{Ptr{pidail_policy}}), path, out)
 
-# void pidail_policy_free(pidail_policy* p)  [learn.h]
+# void pidail_policy_free(pidail_policy* p)  [policy.h]
 pidail_policy_free(p) = ccall(cfn(:pidail_policy_free), Cvoid, (Ptr{pidail_policy},), p)
 
 # pidail_status pidail_policy_create_custom(const pidail_policy_callbacks* callbacks,
-#                                           pidail_policy** out)  [learn.h]
+#                                           pidail_policy** out)  [policy.h]
 pidail_policy_create_custom(callbacks, out) =
     ccall(cfn(:pidail_policy_create_custom), pidail_status,
           (Ptr{pidail_policy_callbacks}, Ptr{Ptr{pidail_policy}}),
           callbacks, out)
+
+# pidail_status pidail_evaluate(const pidail_policy* p, pidail_env* env, int32_t episodes, uint64_t seed,
+#                               pidail_eval_result* out)  [policy.h]
+pidail_evaluate(p, env, episodes, seed, out) =
+    ccall(cfn(:pidail_evaluate), pidail_status,
+          (Ptr{pidail_policy}, Ptr{pidail_env}, Int32, UInt64, Ptr{pidail_eval_result}),
+          p, env, episodes, seed, out)
+
+# ---- demo.h ----------------------------------------------------------------------------------------------
+
+# pidail_status pidail_expert_make(const char* env_id, const char* options, pidail_policy** out)  [demo.h]
+pidail_expert_make(env_id, options, out) =
+    ccall(cfn(:pidail_expert_make), pidail_status,
+          (Cstring, Cstring, Ptr{Ptr{pidail_policy}}),
+          env_id, options, out)
+
+# pidail_status pidail_noise_def_init(pidail_noise_def* def, size_t size)  [demo.h]
+pidail_noise_def_init(def, size) =
+    ccall(cfn(:pidail_noise_def_init), pidail_status, (Ptr{pidail_noise_def}, Csize_t), def, size)
+
+# pidail_status pidail_collect(pidail_env* env, const pidail_policy* demonstrator,
+#                              const pidail_noise_def* noise, int32_t episodes, uint64_t seed,
+#                              int32_t demonstrator_id, pidail_dataset** out)  [demo.h]
+pidail_collect(env, demonstrator, noise, episodes, seed, demonstrator_id, out) =
+    ccall(cfn(:pidail_collect), pidail_status,
+          (Ptr{pidail_env}, Ptr{pidail_policy}, Ptr{pidail_noise_def}, Int32, UInt64, Int32,
+           Ptr{Ptr{pidail_dataset}}),
+          env, demonstrator, noise, episodes, seed, demonstrator_id, out)
+
+# ---- errors.h --------------------------------------------------------------------------------------------
+
+# const char* pidail_last_error_message(void)  [errors.h]
+pidail_last_error_message() = ccall(cfn(:pidail_last_error_message), Cstring, ())
+
+# void pidail_clear_error(void)  [errors.h]
+pidail_clear_error() = ccall(cfn(:pidail_clear_error), Cvoid, ())
+
+# const char* pidail_status_string(pidail_status status)  [errors.h]
+pidail_status_string(status) = ccall(cfn(:pidail_status_string), Cstring, (pidail_status,), status)
+
+# ---- learn.h ---------------------------------------------------------------------------------------------
 
 # pidail_status pidail_bc_def_init(pidail_bc_def* def, size_t size)  [learn.h]
 pidail_bc_def_init(def, size) =
@@ -351,58 +388,6 @@ pidail_sqil_train_vec(env, demos, def, out) =
     ccall(cfn(:pidail_sqil_train_vec), pidail_status,
           (Ptr{pidail_vec_env}, Ptr{pidail_dataset}, Ptr{pidail_sqil_def}, Ptr{Ptr{pidail_policy}}),
           env, demos, def, out)
-
-# pidail_status pidail_evaluate(const pidail_policy* p, pidail_env* env, int32_t episodes, uint64_t seed,
-#                               pidail_eval_result* out)  [learn.h]
-pidail_evaluate(p, env, episodes, seed, out) =
-    ccall(cfn(:pidail_evaluate), pidail_status,
-          (Ptr{pidail_policy}, Ptr{pidail_env}, Int32, UInt64, Ptr{pidail_eval_result}),
-          p, env, episodes, seed, out)
-
-# ---- demo.h ----------------------------------------------------------------------------------------------
-
-# pidail_status pidail_expert_make(const char* env_id, const char* options, pidail_policy** out)  [demo.h]
-pidail_expert_make(env_id, options, out) =
-    ccall(cfn(:pidail_expert_make), pidail_status,
-          (Cstring, Cstring, Ptr{Ptr{pidail_policy}}),
-          env_id, options, out)
-
-# pidail_status pidail_noise_def_init(pidail_noise_def* def, size_t size)  [demo.h]
-pidail_noise_def_init(def, size) =
-    ccall(cfn(:pidail_noise_def_init), pidail_status, (Ptr{pidail_noise_def}, Csize_t), def, size)
-
-# pidail_status pidail_collect(pidail_env* env, const pidail_policy* demonstrator,
-#                              const pidail_noise_def* noise, int32_t episodes, uint64_t seed,
-#                              int32_t demonstrator_id, pidail_dataset** out)  [demo.h]
-pidail_collect(env, demonstrator, noise, episodes, seed, demonstrator_id, out) =
-    ccall(cfn(:pidail_collect), pidail_status,
-          (Ptr{pidail_env}, Ptr{pidail_policy}, Ptr{pidail_noise_def}, Int32, UInt64, Int32,
-           Ptr{Ptr{pidail_dataset}}),
-          env, demonstrator, noise, episodes, seed, demonstrator_id, out)
-
-# ---- errors.h --------------------------------------------------------------------------------------------
-
-# const char* pidail_last_error_message(void)  [errors.h]
-pidail_last_error_message() = ccall(cfn(:pidail_last_error_message), Cstring, ())
-
-# void pidail_clear_error(void)  [errors.h]
-pidail_clear_error() = ccall(cfn(:pidail_clear_error), Cvoid, ())
-
-# const char* pidail_status_string(pidail_status status)  [errors.h]
-pidail_status_string(status) = ccall(cfn(:pidail_status_string), Cstring, (pidail_status,), status)
-
-# ---- experiment.h ----------------------------------------------------------------------------------------
-
-# pidail_status pidail_experiment_check(const char* config_json, const char* source)  [experiment.h]
-pidail_experiment_check(config_json, source) =
-    ccall(cfn(:pidail_experiment_check), pidail_status, (Cstring, Cstring), config_json, source)
-
-# pidail_status pidail_experiment_run(const char* config_json, const char* source, const char* output_dir,
-#                                     pidail_progress_fn progress, void* user_data)  [experiment.h]
-pidail_experiment_run(config_json, source, output_dir, progress, user_data) =
-    ccall(cfn(:pidail_experiment_run), pidail_status,
-          (Cstring, Cstring, Cstring, pidail_progress_fn, Ptr{Cvoid}),
-          config_json, source, output_dir, progress, user_data)
 
 # ---- prune.h ---------------------------------------------------------------------------------------------
 
@@ -482,31 +467,44 @@ pidail_version_string() = ccall(cfn(:pidail_version_string), Cstring, ())
 # uint32_t pidail_abi_version(void)  [version.h]
 pidail_abi_version() = ccall(cfn(:pidail_abi_version), UInt32, ())
 
+# ---- experiment.h ----------------------------------------------------------------------------------------
+
+# pidail_status pidail_experiment_check(const char* config_json, const char* source)  [experiment.h]
+pidail_experiment_check(config_json, source) =
+    ccall(cfn(:pidail_experiment_check), pidail_status, (Cstring, Cstring), config_json, source)
+
+# pidail_status pidail_experiment_run(const char* config_json, const char* source, const char* output_dir,
+#                                     pidail_progress_fn progress, void* user_data)  [experiment.h]
+pidail_experiment_run(config_json, source, output_dir, progress, user_data) =
+    ccall(cfn(:pidail_experiment_run), pidail_status,
+          (Cstring, Cstring, Cstring, pidail_progress_fn, Ptr{Cvoid}),
+          config_json, source, output_dir, progress, user_data)
+
 """Every C function of the headers: `__init__` resolves each one in the library it opens."""
-const C_FUNCTIONS = (:pidail_dataset_create, :pidail_dataset_add_episode, :pidail_dataset_view_get,
-                     :pidail_dataset_select, :pidail_dataset_append, :pidail_dataset_save,
-                     :pidail_dataset_load_def_init, :pidail_dataset_load_ex, :pidail_dataset_load,
-                     :pidail_dataset_free, :pidail_kmeans_def_init, :pidail_agglomerative_def_init,
-                     :pidail_kmeans_fit, :pidail_agglomerative_fit, :pidail_clustering_size,
-                     :pidail_clustering_dim, :pidail_clustering_count, :pidail_clustering_labels,
-                     :pidail_clustering_inertia, :pidail_clustering_centers, :pidail_clustering_dendrogram,
-                     :pidail_clustering_cut, :pidail_clustering_predict, :pidail_clustering_free,
-                     :pidail_dataset_observations, :pidail_env_make, :pidail_env_observation_space,
-                     :pidail_env_action_space, :pidail_env_reset, :pidail_env_step, :pidail_env_step_discrete,
-                     :pidail_env_get_state, :pidail_env_set_state, :pidail_env_render, :pidail_env_free,
-                     :pidail_env_create_custom, :pidail_vec_env_make, :pidail_vec_env_size,
-                     :pidail_vec_env_observation_space, :pidail_vec_env_action_space, :pidail_vec_env_reset,
-                     :pidail_vec_env_step, :pidail_vec_env_free, :pidail_policy_observation_dim,
-                     :pidail_policy_action_space, :pidail_policy_act, :pidail_policy_act_discrete,
-                     :pidail_policy_act_batch, :pidail_policy_save, :pidail_policy_load, :pidail_policy_free,
-                     :pidail_policy_create_custom, :pidail_bc_def_init, :pidail_bc_train,
-                     :pidail_tabular_def_init, :pidail_tabular_train, :pidail_dqfd_def_init,
-                     :pidail_dqfd_train, :pidail_sqil_def_init, :pidail_sqil_train, :pidail_dqfd_train_vec,
-                     :pidail_sqil_train_vec, :pidail_evaluate, :pidail_expert_make, :pidail_noise_def_init,
-                     :pidail_collect, :pidail_last_error_message, :pidail_clear_error, :pidail_status_string,
-                     :pidail_experiment_check, :pidail_experiment_run, :pidail_prune_def_init, :pidail_prune,
-                     :pidail_prune_report_keep, :pidail_prune_report_size, :pidail_prune_report_kept,
-                     :pidail_prune_report_group_count, :pidail_prune_report_threshold,
-                     :pidail_prune_report_group, :pidail_prune_report_quality, :pidail_prune_report_free,
-                     :pidail_prune_with_kmeans, :pidail_prune_with_agglomerative, :pidail_version_number,
-                     :pidail_version_string, :pidail_abi_version,)
+const C_FUNCTIONS = (:pidail_kmeans_def_init, :pidail_agglomerative_def_init, :pidail_kmeans_fit,
+                     :pidail_agglomerative_fit, :pidail_clustering_size, :pidail_clustering_dim,
+                     :pidail_clustering_count, :pidail_clustering_labels, :pidail_clustering_inertia,
+                     :pidail_clustering_centers, :pidail_clustering_dendrogram, :pidail_clustering_cut,
+                     :pidail_clustering_predict, :pidail_clustering_free, :pidail_dataset_create,
+                     :pidail_dataset_add_episode, :pidail_dataset_view_get, :pidail_dataset_select,
+                     :pidail_dataset_append, :pidail_dataset_save, :pidail_dataset_load_def_init,
+                     :pidail_dataset_load, :pidail_dataset_observations, :pidail_dataset_free,
+                     :pidail_env_make, :pidail_env_observation_space, :pidail_env_action_space,
+                     :pidail_env_reset, :pidail_env_step, :pidail_env_step_discrete, :pidail_env_get_state,
+                     :pidail_env_set_state, :pidail_env_render, :pidail_env_free, :pidail_env_create_custom,
+                     :pidail_vec_env_make, :pidail_vec_env_size, :pidail_vec_env_observation_space,
+                     :pidail_vec_env_action_space, :pidail_vec_env_reset, :pidail_vec_env_step,
+                     :pidail_vec_env_free, :pidail_policy_observation_dim, :pidail_policy_action_space,
+                     :pidail_policy_act, :pidail_policy_act_discrete, :pidail_policy_act_batch,
+                     :pidail_policy_save, :pidail_policy_load, :pidail_policy_free,
+                     :pidail_policy_create_custom, :pidail_evaluate, :pidail_expert_make,
+                     :pidail_noise_def_init, :pidail_collect, :pidail_last_error_message, :pidail_clear_error,
+                     :pidail_status_string, :pidail_bc_def_init, :pidail_bc_train, :pidail_tabular_def_init,
+                     :pidail_tabular_train, :pidail_dqfd_def_init, :pidail_dqfd_train, :pidail_sqil_def_init,
+                     :pidail_sqil_train, :pidail_dqfd_train_vec, :pidail_sqil_train_vec,
+                     :pidail_prune_def_init, :pidail_prune, :pidail_prune_report_keep,
+                     :pidail_prune_report_size, :pidail_prune_report_kept, :pidail_prune_report_group_count,
+                     :pidail_prune_report_threshold, :pidail_prune_report_group, :pidail_prune_report_quality,
+                     :pidail_prune_report_free, :pidail_prune_with_kmeans, :pidail_prune_with_agglomerative,
+                     :pidail_version_number, :pidail_version_string, :pidail_abi_version,
+                     :pidail_experiment_check, :pidail_experiment_run,)

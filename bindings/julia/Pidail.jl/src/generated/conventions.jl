@@ -8,20 +8,20 @@
 
 """The C function that fills the def struct `T` with the library's defaults."""
 function def_init_function end
-def_init_function(::Type{pidail_dataset_load_def}) = pidail_dataset_load_def_init
 def_init_function(::Type{pidail_kmeans_def}) = pidail_kmeans_def_init
 def_init_function(::Type{pidail_agglomerative_def}) = pidail_agglomerative_def_init
+def_init_function(::Type{pidail_dataset_load_def}) = pidail_dataset_load_def_init
+def_init_function(::Type{pidail_noise_def}) = pidail_noise_def_init
 def_init_function(::Type{pidail_bc_def}) = pidail_bc_def_init
 def_init_function(::Type{pidail_tabular_def}) = pidail_tabular_def_init
 def_init_function(::Type{pidail_dqfd_def}) = pidail_dqfd_def_init
 def_init_function(::Type{pidail_sqil_def}) = pidail_sqil_def_init
-def_init_function(::Type{pidail_noise_def}) = pidail_noise_def_init
 def_init_function(::Type{pidail_prune_def}) = pidail_prune_def_init
 
 """The C function that releases a handle of the opaque C type `T`."""
 function free_function end
-free_function(::Type{pidail_dataset}) = pidail_dataset_free
 free_function(::Type{pidail_clustering}) = pidail_clustering_free
+free_function(::Type{pidail_dataset}) = pidail_dataset_free
 free_function(::Type{pidail_env}) = pidail_env_free
 free_function(::Type{pidail_vec_env}) = pidail_vec_env_free
 free_function(::Type{pidail_policy}) = pidail_policy_free

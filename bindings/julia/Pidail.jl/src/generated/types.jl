@@ -7,7 +7,7 @@
 # struct_layout helper). Enum fields have their @enum type; a C enum is 4 bytes, as Int32 is.
 
 """`PIDAIL_ABI_VERSION` as the headers define it."""
-const ABI_VERSION = UInt32(1)
+const ABI_VERSION = UInt32(2)
 
 """`PIDAIL_SEED_NONE` as the headers define it."""
 const SEED_NONE = 0xffffffffffffffff
@@ -16,23 +16,23 @@ const SEED_NONE = 0xffffffffffffffff
 const VERSION_MAJOR = 0
 
 """`PIDAIL_VERSION_MINOR` as the headers define it."""
-const VERSION_MINOR = 1
+const VERSION_MINOR = 2
 
 """`PIDAIL_VERSION_NUMBER` as the headers define it."""
-const VERSION_NUMBER = UInt32(100)
+const VERSION_NUMBER = UInt32(200)
 
 """`PIDAIL_VERSION_PATCH` as the headers define it."""
 const VERSION_PATCH = 0
 
 """`PIDAIL_VERSION_STRING` as the headers define it."""
-const VERSION_STRING = "0.1.0"
+const VERSION_STRING = "0.2.0"
 
 """The version in the library's SONAME: `0.MINOR` before 1.0, `MAJOR` from then on (version.h's
 rule for `PIDAIL_ABI_VERSION`, which changes exactly when the SONAME does)."""
-const SONAME_VERSION = "0.1"
+const SONAME_VERSION = "0.2"
 
 """The SONAME of the Linux library of this ABI, the name its installation is found by."""
-const SONAME = "libpidail.so.0.1"
+const SONAME = "libpidail.so.0.2"
 
 # ---- base.h ----------------------------------------------------------------------------------------------
 
@@ -53,61 +53,7 @@ end
 """C `typedef int32_t (*pidail_progress_fn)(const pidail_progress* progress, void* user_data)` (base.h)."""
 const pidail_progress_fn = Ptr{Cvoid}
 
-# ---- dataset.h -------------------------------------------------------------------------------------------
-
-"""Opaque C handle `pidail_dataset` (dataset.h); only ever reached through a `Ptr{pidail_dataset}`."""
-mutable struct pidail_dataset end
-
-"""C enum `pidail_action_kind` (dataset.h): `ACTION_DISCRETE` (0), `ACTION_CONTINUOUS` (1)."""
-@enum ActionKind::Int32 begin
-    ACTION_DISCRETE = 0
-    ACTION_CONTINUOUS = 1
-end
-export ActionKind, ACTION_DISCRETE, ACTION_CONTINUOUS
-
-"""Mirror of C `pidail_dataset_view` (dataset.h)."""
-struct pidail_dataset_view
-    struct_size::UInt32
-    size::Int64
-    obs_dim::Int32
-    action_dim::Int32
-    action_count::Int32
-    kind::ActionKind
-    obs::Ptr{Float32}
-    next_obs::Ptr{Float32}
-    discrete_actions::Ptr{Int32}
-    continuous_actions::Ptr{Float32}
-    rewards::Ptr{Float32}
-    terminated::Ptr{UInt8}
-    truncated::Ptr{UInt8}
-    episode::Ptr{Int64}
-    step::Ptr{Int64}
-    demonstrator::Ptr{Int32}
-    deviated::Ptr{UInt8}
-    episode_count::Int64
-end
-
-"""C enum `pidail_file_format` (dataset.h): `FORMAT_AUTO` (0), `FORMAT_NPZ` (1), `FORMAT_MINARI` (2),
-`FORMAT_D4RL` (3)."""
-@enum FileFormat::Int32 begin
-    FORMAT_AUTO = 0
-    FORMAT_NPZ = 1
-    FORMAT_MINARI = 2
-    FORMAT_D4RL = 3
-end
-export FileFormat, FORMAT_AUTO, FORMAT_NPZ, FORMAT_MINARI, FORMAT_D4RL
-
-"""Mirror of C `pidail_dataset_load_def` (dataset.h)."""
-struct pidail_dataset_load_def
-    struct_size::UInt32
-    format::FileFormat
-    memory_limit::UInt64
-    max_episode_steps::Int64
-end
-
-# ---- cluster.h -------------------------------------------------------------------------------------------
-
-"""Mirror of C `pidail_matrix_view` (cluster.h)."""
+"""Mirror of C `pidail_matrix_view` (base.h)."""
 struct pidail_matrix_view
     data::Ptr{Float32}
     rows::Int64
@@ -115,6 +61,8 @@ struct pidail_matrix_view
     row_stride::Int64
     col_stride::Int64
 end
+
+# ---- cluster.h -------------------------------------------------------------------------------------------
 
 """C enum `pidail_metric` (cluster.h): `METRIC_L2` (0), `METRIC_L1` (1), `METRIC_COSINE` (2)."""
 @enum Metric::Int32 begin
@@ -176,6 +124,58 @@ end
 """Opaque C handle `pidail_clustering` (cluster.h); only ever reached through a `Ptr{pidail_clustering}`."""
 mutable struct pidail_clustering end
 
+# ---- dataset.h -------------------------------------------------------------------------------------------
+
+"""Opaque C handle `pidail_dataset` (dataset.h); only ever reached through a `Ptr{pidail_dataset}`."""
+mutable struct pidail_dataset end
+
+"""C enum `pidail_action_kind` (dataset.h): `ACTION_DISCRETE` (0), `ACTION_CONTINUOUS` (1)."""
+@enum ActionKind::Int32 begin
+    ACTION_DISCRETE = 0
+    ACTION_CONTINUOUS = 1
+end
+export ActionKind, ACTION_DISCRETE, ACTION_CONTINUOUS
+
+"""Mirror of C `pidail_dataset_view` (dataset.h)."""
+struct pidail_dataset_view
+    struct_size::UInt32
+    size::Int64
+    obs_dim::Int32
+    action_dim::Int32
+    action_count::Int32
+    kind::ActionKind
+    obs::Ptr{Float32}
+    next_obs::Ptr{Float32}
+    discrete_actions::Ptr{Int32}
+    continuous_actions::Ptr{Float32}
+    rewards::Ptr{Float32}
+    terminated::Ptr{UInt8}
+    truncated::Ptr{UInt8}
+    episode::Ptr{Int64}
+    step::Ptr{Int64}
+    demonstrator::Ptr{Int32}
+    deviated::Ptr{UInt8}
+    episode_count::Int64
+end
+
+"""C enum `pidail_file_format` (dataset.h): `FORMAT_AUTO` (0), `FORMAT_NPZ` (1), `FORMAT_MINARI` (2),
+`FORMAT_D4RL` (3)."""
+@enum FileFormat::Int32 begin
+    FORMAT_AUTO = 0
+    FORMAT_NPZ = 1
+    FORMAT_MINARI = 2
+    FORMAT_D4RL = 3
+end
+export FileFormat, FORMAT_AUTO, FORMAT_NPZ, FORMAT_MINARI, FORMAT_D4RL
+
+"""Mirror of C `pidail_dataset_load_def` (dataset.h)."""
+struct pidail_dataset_load_def
+    struct_size::UInt32
+    format::FileFormat
+    memory_limit::UInt64
+    max_episode_steps::Int64
+end
+
 # ---- env.h -----------------------------------------------------------------------------------------------
 
 """Opaque C handle `pidail_env` (env.h); only ever reached through a `Ptr{pidail_env}`."""
@@ -224,12 +224,12 @@ end
 """Opaque C handle `pidail_vec_env` (env.h); only ever reached through a `Ptr{pidail_vec_env}`."""
 mutable struct pidail_vec_env end
 
-# ---- learn.h ---------------------------------------------------------------------------------------------
+# ---- policy.h --------------------------------------------------------------------------------------------
 
-"""Opaque C handle `pidail_policy` (learn.h); only ever reached through a `Ptr{pidail_policy}`."""
+"""Opaque C handle `pidail_policy` (policy.h); only ever reached through a `Ptr{pidail_policy}`."""
 mutable struct pidail_policy end
 
-"""Mirror of C `pidail_policy_callbacks` (learn.h)."""
+"""Mirror of C `pidail_policy_callbacks` (policy.h)."""
 struct pidail_policy_callbacks
     struct_size::UInt32
     obs_dim::Int32
@@ -241,112 +241,7 @@ struct pidail_policy_callbacks
     user_data::Ptr{Cvoid}
 end
 
-"""C enum `pidail_activation` (learn.h): `ACTIVATION_TANH` (0), `ACTIVATION_RELU` (1)."""
-@enum Activation::Int32 begin
-    ACTIVATION_TANH = 0
-    ACTIVATION_RELU = 1
-end
-export Activation, ACTIVATION_TANH, ACTIVATION_RELU
-
-"""Mirror of C `pidail_network_def` (learn.h)."""
-struct pidail_network_def
-    n_hidden::Int32
-    hidden::NTuple{8,Int32}
-    activation::Activation
-end
-
-"""Mirror of C `pidail_eval_def` (learn.h)."""
-struct pidail_eval_def
-    env::Ptr{pidail_env}
-    episodes::Int32
-    every::Int64
-    seed::UInt64
-end
-
-"""Mirror of C `pidail_bc_def` (learn.h)."""
-struct pidail_bc_def
-    struct_size::UInt32
-    network::pidail_network_def
-    epochs::Int32
-    batch_size::Int32
-    learning_rate::Float64
-    ent_weight::Float64
-    l2_weight::Float64
-    normalize_observations::Bool
-    seed::UInt64
-    eval::pidail_eval_def
-    progress::pidail_progress_fn
-    user_data::Ptr{Cvoid}
-    max_grad_norm::Float64
-end
-
-"""Mirror of C `pidail_tabular_def` (learn.h)."""
-struct pidail_tabular_def
-    struct_size::UInt32
-    grid_bins::Int32
-    learning_rate::Float64
-    gamma::Float64
-    epsilon::Float64
-    q_steps::Int64
-    seed::UInt64
-    progress::pidail_progress_fn
-    user_data::Ptr{Cvoid}
-end
-
-"""Mirror of C `pidail_dqfd_def` (learn.h)."""
-struct pidail_dqfd_def
-    struct_size::UInt32
-    network::pidail_network_def
-    dueling::Bool
-    total_steps::Int64
-    pretrain_steps::Int64
-    batch_size::Int32
-    learning_rate::Float64
-    gamma::Float64
-    n_step::Int32
-    margin::Float64
-    lambda_n::Float64
-    lambda_e::Float64
-    lambda_l2::Float64
-    target_update::Int64
-    target_tau::Float64
-    buffer_size::Int64
-    per_alpha::Float64
-    per_beta0::Float64
-    per_eps::Float64
-    demo_bonus::Float64
-    epsilon_start::Float64
-    epsilon_end::Float64
-    epsilon_decay_steps::Int64
-    train_every::Int32
-    seed::UInt64
-    eval::pidail_eval_def
-    progress::pidail_progress_fn
-    user_data::Ptr{Cvoid}
-    max_grad_norm::Float64
-end
-
-"""Mirror of C `pidail_sqil_def` (learn.h)."""
-struct pidail_sqil_def
-    struct_size::UInt32
-    network::pidail_network_def
-    total_steps::Int64
-    batch_size::Int32
-    learning_rate::Float64
-    gamma::Float64
-    temperature::Float64
-    target_update::Int64
-    target_tau::Float64
-    buffer_size::Int64
-    train_every::Int32
-    seed::UInt64
-    eval::pidail_eval_def
-    progress::pidail_progress_fn
-    user_data::Ptr{Cvoid}
-    max_grad_norm::Float64
-end
-
-"""Mirror of C `pidail_eval_result` (learn.h)."""
+"""Mirror of C `pidail_eval_result` (policy.h)."""
 struct pidail_eval_result
     struct_size::UInt32
     episodes::Int32
@@ -405,6 +300,124 @@ end
 end
 export Status
 
+# ---- learn.h ---------------------------------------------------------------------------------------------
+
+"""C enum `pidail_activation` (learn.h): `ACTIVATION_TANH` (0), `ACTIVATION_RELU` (1)."""
+@enum Activation::Int32 begin
+    ACTIVATION_TANH = 0
+    ACTIVATION_RELU = 1
+end
+export Activation, ACTIVATION_TANH, ACTIVATION_RELU
+
+"""Mirror of C `pidail_network_def` (learn.h)."""
+struct pidail_network_def
+    n_hidden::Int32
+    hidden::NTuple{8,Int32}
+    activation::Activation
+end
+
+"""Mirror of C `pidail_eval_def` (learn.h)."""
+struct pidail_eval_def
+    env::Ptr{pidail_env}
+    episodes::Int32
+    every::Int64
+    seed::UInt64
+end
+
+"""Mirror of C `pidail_optimizer_def` (learn.h)."""
+struct pidail_optimizer_def
+    learning_rate::Float64
+    max_grad_norm::Float64
+end
+
+"""Mirror of C `pidail_bc_def` (learn.h)."""
+struct pidail_bc_def
+    struct_size::UInt32
+    network::pidail_network_def
+    epochs::Int32
+    batch_size::Int32
+    optimizer::pidail_optimizer_def
+    ent_weight::Float64
+    l2_weight::Float64
+    normalize_observations::Bool
+    seed::UInt64
+    eval::pidail_eval_def
+    progress::pidail_progress_fn
+    user_data::Ptr{Cvoid}
+end
+
+"""Mirror of C `pidail_tabular_def` (learn.h)."""
+struct pidail_tabular_def
+    struct_size::UInt32
+    grid_bins::Int32
+    learning_rate::Float64
+    gamma::Float64
+    epsilon::Float64
+    q_steps::Int64
+    seed::UInt64
+    progress::pidail_progress_fn
+    user_data::Ptr{Cvoid}
+end
+
+"""Mirror of C `pidail_replay_def` (learn.h)."""
+struct pidail_replay_def
+    buffer_size::Int64
+    batch_size::Int32
+end
+
+"""Mirror of C `pidail_target_def` (learn.h)."""
+struct pidail_target_def
+    update_every::Int64
+    tau::Float64
+end
+
+"""Mirror of C `pidail_schedule_def` (learn.h)."""
+struct pidail_schedule_def
+    total_steps::Int64
+    train_every::Int32
+end
+
+"""Mirror of C `pidail_off_policy_def` (learn.h)."""
+struct pidail_off_policy_def
+    network::pidail_network_def
+    optimizer::pidail_optimizer_def
+    replay::pidail_replay_def
+    target::pidail_target_def
+    schedule::pidail_schedule_def
+    gamma::Float64
+    seed::UInt64
+    eval::pidail_eval_def
+    progress::pidail_progress_fn
+    user_data::Ptr{Cvoid}
+end
+
+"""Mirror of C `pidail_dqfd_def` (learn.h)."""
+struct pidail_dqfd_def
+    struct_size::UInt32
+    off_policy::pidail_off_policy_def
+    dueling::Bool
+    pretrain_steps::Int64
+    n_step::Int32
+    margin::Float64
+    lambda_n::Float64
+    lambda_e::Float64
+    lambda_l2::Float64
+    per_alpha::Float64
+    per_beta0::Float64
+    per_eps::Float64
+    demo_bonus::Float64
+    epsilon_start::Float64
+    epsilon_end::Float64
+    epsilon_decay_steps::Int64
+end
+
+"""Mirror of C `pidail_sqil_def` (learn.h)."""
+struct pidail_sqil_def
+    struct_size::UInt32
+    off_policy::pidail_off_policy_def
+    temperature::Float64
+end
+
 # ---- prune.h ---------------------------------------------------------------------------------------------
 
 """C enum `pidail_prune_method` (prune.h): `PRUNE_GROUP_DISPERSION` (0), `PRUNE_OUTCOME_DISPERSION` (1),
@@ -432,22 +445,31 @@ export Dispersion, DISPERSION_VARIANCE, DISPERSION_ENTROPY
 end
 export ValueSource, VALUE_RETURNS, VALUE_FITTED_Q
 
+"""C enum `pidail_threshold` (prune.h): `THRESHOLD_PERCENTILE` (0), `THRESHOLD_OTSU` (1)."""
+@enum Threshold::Int32 begin
+    THRESHOLD_PERCENTILE = 0
+    THRESHOLD_OTSU = 1
+end
+export Threshold, THRESHOLD_PERCENTILE, THRESHOLD_OTSU
+
 """Mirror of C `pidail_prune_def` (prune.h)."""
 struct pidail_prune_def
     struct_size::UInt32
     method::PruneMethod
     measure::Dispersion
-    percentile::Float64
+    threshold::Threshold
+    remove_above_percentile::Float64
+    keep_percent::Float64
+    gate_percentile::Float64
     horizon::Int32
     min_group_size::Int32
     value_source::ValueSource
     gamma::Float64
+    seed::UInt64
+    fitted_q_steps::Int64
     threads::Int32
     progress::pidail_progress_fn
     user_data::Ptr{Cvoid}
-    gate_percentile::Float64
-    seed::UInt64
-    fitted_q_steps::Int64
 end
 
 """C enum `pidail_group_decision` (prune.h): `GROUP_KEPT` (0), `GROUP_REMOVED` (1), `GROUP_THINNED` (2),
