@@ -52,6 +52,20 @@ static int32_t on_progress(const pidail_progress* p, void* user_data) {
     return 0;
 }
 
+/* What both learners share lives in their defs' off_policy part, so one
+   function sets the budget, seed, evaluation and progress of either. */
+static void set_run(pidail_off_policy_def* run, long long steps, unsigned long long seed, pidail_env* eval_env,
+                    long long eval_every, curve* c) {
+    run->schedule.total_steps = steps;
+    run->seed = seed;
+    run->eval.env = eval_env;
+    run->eval.episodes = 10;
+    run->eval.every = eval_every;
+    run->eval.seed = 10000;
+    run->progress = on_progress;
+    run->user_data = c;
+}
+
 int main(int argc, char** argv) {
     const char* algo = argc > 1 ? argv[1] : "dqfd";
     const char* id = argc > 2 ? argv[2] : "CartPole-v1";
@@ -97,26 +111,12 @@ int main(int argc, char** argv) {
     if (strcmp(algo, "sqil") == 0) {
         pidail_sqil_def def;
         CHECK(PIDAIL_SQIL_DEF_INIT(&def));
-        def.off_policy.schedule.total_steps = steps;
-        def.off_policy.seed = seed;
-        def.off_policy.eval.env = eval_env;
-        def.off_policy.eval.episodes = 10;
-        def.off_policy.eval.every = eval_every;
-        def.off_policy.eval.seed = 10000;
-        def.off_policy.progress = on_progress;
-        def.off_policy.user_data = &c;
+        set_run(&def.off_policy, steps, seed, eval_env, eval_every, &c);
         CHECK(pidail_sqil_train(env, demos, &def, &learned));
     } else {
         pidail_dqfd_def def;
         CHECK(PIDAIL_DQFD_DEF_INIT(&def));
-        def.off_policy.schedule.total_steps = steps;
-        def.off_policy.seed = seed;
-        def.off_policy.eval.env = eval_env;
-        def.off_policy.eval.episodes = 10;
-        def.off_policy.eval.every = eval_every;
-        def.off_policy.eval.seed = 10000;
-        def.off_policy.progress = on_progress;
-        def.off_policy.user_data = &c;
+        set_run(&def.off_policy, steps, seed, eval_env, eval_every, &c);
         if (pretrain >= 0) def.pretrain_steps = pretrain;
         c.offset = strcmp(algo, "dqn") == 0 ? 0 : def.pretrain_steps;
         if (strcmp(algo, "dqn") == 0) {
