@@ -44,7 +44,7 @@ def main(argv):
         demos,
         kmeans=dict(k=50, seed=seed, standardize=True),
         method="group_dispersion",
-        percentile=80.0,
+        remove_above_percentile=80.0,
     )
     q = report.quality(demos)
 

@@ -4,9 +4,11 @@ The anchors are what a Python user runs today: scikit-learn 1.2's KMeans
 (algorithm="lloyd", k-means++ seeding, its default tol and max_iter) and
 AgglomerativeClustering, fastcluster.linkage on the points, and
 fastcluster.linkage_vector (memory-saving, Ward and single linkage only).
-pidail runs through ctypes on the built libpidail.so with the defaults of
-pidail_kmeans_def_init / pidail_agglomerative_def_init, on the same float32
-arrays. Both use 2 threads (pidail: def.threads = 2; numpy, scikit-learn and
+pidail runs through this checkout's Python package (bindings/python: cffi
+over the cdef generated from the headers) on the built libpidail.so, with the
+defaults of pidail_kmeans_def_init / pidail_agglomerative_def_init, on the
+same float32 arrays (passed without a copy); the time is that of the
+package's call, whose own work besides the C call is microseconds. Both use 2 threads (pidail: def.threads = 2; numpy, scikit-learn and
 their BLAS/OpenMP: OMP_NUM_THREADS=2 and threadpoolctl). fastcluster is
 single-threaded.
 
@@ -35,12 +37,14 @@ usage: /usr/bin/python3 tests/bench/compare_cluster_sklearn.py build/release/src
 import argparse
 import json
 import os
+import pathlib
 import re
 import subprocess
 import sys
 import tempfile
 import time
 
+PACKAGE = str(pathlib.Path(__file__).resolve().parents[2] / "bindings" / "python")
 THREADS = 2
 SEED = 20261214
 BLOB_CENTRES = 50
@@ -135,126 +139,55 @@ class PeakMemory:
 
 
 def load_pidail(path):
-    """ctypes mirror of include/pidail/cluster.h (and the bits of base.h/errors.h it needs)."""
-    import ctypes as C
+    """This checkout's pidail package (bindings/python: cffi over the cdef generated from the
+    headers), on the library at `path` whatever PIDAIL_LIBRARY says."""
+    os.environ["PIDAIL_LIBRARY"] = os.path.abspath(path)
+    sys.path.insert(0, PACKAGE)
+    import pidail
 
-    lib = C.CDLL(path)
-
-    class Progress(C.Structure):
-        _fields_ = [("struct_size", C.c_uint32), ("stage", C.c_char_p), ("done", C.c_int64),
-                    ("total", C.c_int64), ("n_metrics", C.c_int32),
-                    ("metric_names", C.POINTER(C.c_char_p)), ("metric_values", C.POINTER(C.c_double))]
-
-    ProgressFn = C.CFUNCTYPE(C.c_int32, C.POINTER(Progress), C.c_void_p)
-
-    class MatrixView(C.Structure):
-        _fields_ = [("data", C.POINTER(C.c_float)), ("rows", C.c_int64), ("cols", C.c_int64),
-                    ("row_stride", C.c_int64), ("col_stride", C.c_int64)]
-
-    class KMeansDef(C.Structure):
-        _fields_ = [("struct_size", C.c_uint32), ("k", C.c_int32), ("n_init", C.c_int32),
-                    ("max_iter", C.c_int32), ("tol", C.c_double), ("seed", C.c_uint64),
-                    ("standardize", C.c_bool), ("threads", C.c_int32), ("progress", ProgressFn),
-                    ("user_data", C.c_void_p), ("algorithm", C.c_int),  # pidail_kmeans_algorithm
-                    ("init", C.POINTER(C.c_float))]
-
-    class AgglomerativeDef(C.Structure):
-        _fields_ = [("struct_size", C.c_uint32), ("metric", C.c_int),  # pidail_metric
-                    ("linkage", C.c_int),  # pidail_linkage
-                    ("distance_threshold", C.c_double), ("n_clusters", C.c_int32),
-                    ("standardize", C.c_bool), ("threads", C.c_int32), ("progress", ProgressFn),
-                    ("user_data", C.c_void_p), ("memory_limit", C.c_uint64)]
-
-    Clustering = C.c_void_p
-    sigs = {
-        "pidail_kmeans_def_init": (C.c_int32, [C.POINTER(KMeansDef), C.c_size_t]),
-        "pidail_agglomerative_def_init": (C.c_int32, [C.POINTER(AgglomerativeDef), C.c_size_t]),
-        "pidail_kmeans_fit": (C.c_int32, [C.POINTER(MatrixView), C.POINTER(KMeansDef),
-                                          C.POINTER(Clustering)]),
-        "pidail_agglomerative_fit": (C.c_int32, [C.POINTER(MatrixView), C.POINTER(AgglomerativeDef),
-                                                 C.POINTER(Clustering)]),
-        "pidail_clustering_size": (C.c_int64, [Clustering]),
-        "pidail_clustering_count": (C.c_int32, [Clustering]),
-        "pidail_clustering_labels": (C.POINTER(C.c_int32), [Clustering]),
-        "pidail_clustering_inertia": (C.c_double, [Clustering]),
-        "pidail_clustering_dendrogram": (C.c_int32, [Clustering, C.POINTER(C.c_double), C.c_size_t]),
-        "pidail_clustering_free": (None, [Clustering]),
-        "pidail_last_error_message": (C.c_char_p, []),
-        "pidail_status_string": (C.c_char_p, [C.c_int32]),
-    }
-    for name, (res, args) in sigs.items():
-        fn = getattr(lib, name)  # AttributeError names a missing symbol
-        fn.restype, fn.argtypes = res, args
-    lib.types = {"MatrixView": MatrixView, "KMeansDef": KMeansDef,
-                 "AgglomerativeDef": AgglomerativeDef, "Clustering": Clustering}
-    return lib
+    return pidail
 
 
 class PidailError(Exception):
     pass
 
 
-def pidail_check(lib, status, call):
-    if status != 0:
-        raise PidailError(f"{call} returned {status} ({lib.pidail_status_string(status).decode()}): "
-                          f"{lib.pidail_last_error_message().decode()}")
+def check_defaults(pidail):
+    """The library defaults the comparison relies on: scikit-learn's tol and max_iter, no standardising."""
+    from pidail._options import make_def, read_def
+
+    km = read_def(make_def("pidail_kmeans_def", {}, "kmeans")[0])
+    agg = read_def(make_def("pidail_agglomerative_def", {}, "agglomerative")[0])
+    if (km["max_iter"], km["tol"], km["standardize"], agg["standardize"]) != (300, 1e-4, False, False):
+        raise PidailError(f"pidail's defaults are not the ones this comparison assumes (max_iter 300, tol 1e-4, "
+                          f"no standardising): k-means {km}, agglomerative {agg}")
 
 
-def pidail_runner(lib, case, x, kmeans_algorithm, seed=0):
-    import ctypes as C
+def pidail_runner(pidail, case, x, kmeans_algorithm, seed=0):
     import numpy as np
 
-    T = lib.types
-    view = T["MatrixView"](x.ctypes.data_as(C.POINTER(C.c_float)), x.shape[0], x.shape[1], x.shape[1], 1)
     if case["kind"] == "kmeans":
-        d = T["KMeansDef"]()
-        pidail_check(lib, lib.pidail_kmeans_def_init(C.byref(d), C.sizeof(d)), "pidail_kmeans_def_init")
-        # The documented defaults; a mismatch means the ctypes mirror is off.
-        if (d.k, d.n_init, d.max_iter, d.tol, d.seed, d.standardize, d.threads, d.algorithm) != \
-                (8, 10, 300, 1e-4, 0, False, 0, 0) or d.struct_size != C.sizeof(d):
-            raise PidailError(f"pidail_kmeans_def_init defaults not as documented (ctypes mirror wrong?): "
-                              f"struct_size={d.struct_size} sizeof={C.sizeof(d)} k={d.k} n_init={d.n_init} "
-                              f"max_iter={d.max_iter} tol={d.tol} threads={d.threads}")
-        d.k, d.n_init, d.threads, d.seed = case["k"], case["n_init"], THREADS, seed
-        d.algorithm = {"auto": 0, "lloyd": 1, "hamerly": 2}[kmeans_algorithm]
-        fit, fit_name = (lambda out: lib.pidail_kmeans_fit(C.byref(view), C.byref(d), C.byref(out))), \
-            "pidail_kmeans_fit"
+        options = dict(k=case["k"], n_init=case["n_init"], threads=THREADS, seed=seed, algorithm=kmeans_algorithm)
+
+        def fit():
+            return pidail.kmeans(x, **options)
     else:
-        d = T["AgglomerativeDef"]()
-        pidail_check(lib, lib.pidail_agglomerative_def_init(C.byref(d), C.sizeof(d)),
-                     "pidail_agglomerative_def_init")
-        if (d.metric, d.linkage, d.distance_threshold, d.n_clusters, d.standardize, d.threads,
-                d.memory_limit) != (0, 3, 0.0, 2, False, 0, 0) or d.struct_size != C.sizeof(d):
-            raise PidailError(f"pidail_agglomerative_def_init defaults not as documented (ctypes mirror "
-                              f"wrong?): struct_size={d.struct_size} sizeof={C.sizeof(d)} metric={d.metric} "
-                              f"linkage={d.linkage} n_clusters={d.n_clusters} threads={d.threads}")
-        d.metric = 0  # L2
-        d.linkage = {"single": 0, "complete": 1, "average": 2, "ward": 3}[case["linkage"]]
-        d.n_clusters, d.threads = case["n_clusters"], THREADS
-        fit, fit_name = (lambda out: lib.pidail_agglomerative_fit(C.byref(view), C.byref(d), C.byref(out))), \
-            "pidail_agglomerative_fit"
+        options = dict(metric="l2", linkage=case["linkage"], n_clusters=case["n_clusters"], threads=THREADS)
+
+        def fit():
+            return pidail.agglomerative(x, **options)
 
     def run():
-        out = T["Clustering"]()
         start = time.perf_counter()
-        status = fit(out)
-        elapsed = time.perf_counter() - start
-        pidail_check(lib, status, fit_name)
-        return elapsed, out
+        out = fit()
+        return time.perf_counter() - start, out
 
     def result(out):
-        n = lib.pidail_clustering_size(out)
-        if n != x.shape[0]:
-            raise PidailError(f"pidail_clustering_size returned {n}, expected {x.shape[0]}")
-        labels = np.ctypeslib.as_array(lib.pidail_clustering_labels(out), shape=(n,)).copy()
-        res = {"labels": labels, "clusters": int(lib.pidail_clustering_count(out)),
-               "inertia": float(lib.pidail_clustering_inertia(out))}
+        if len(out) != x.shape[0]:
+            raise PidailError(f"the clustering has {len(out)} labels, expected {x.shape[0]}")
+        res = {"labels": np.array(out.labels), "clusters": out.count, "inertia": out.inertia}
         if case["kind"] == "agglomerative":
-            z = np.empty((n - 1, 4), dtype=np.float64)
-            pidail_check(lib, lib.pidail_clustering_dendrogram(
-                out, z.ctypes.data_as(C.POINTER(C.c_double)), z.size), "pidail_clustering_dendrogram")
-            res["heights"] = z[:, 2].copy()
-        lib.pidail_clustering_free(out)
+            res["heights"] = out.dendrogram[:, 2].copy()
         return res
 
     return run, result
@@ -310,20 +243,21 @@ def child_main(spec):
 
     case, tool = spec["case"], spec["tool"]
     reply = {"tool": tool}
+    errors = (PidailError, ImportError, OSError)  # reported to the parent, which prints them per case
     try:
         x = np.load(spec["data"])
         if tool == "pidail":
-            lib = load_pidail(spec["lib"])
-            run, result = pidail_runner(lib, case, x, spec["kmeans_algorithm"])
+            pidail = load_pidail(spec["lib"])
+            errors += (pidail.Error,)
+            check_defaults(pidail)
+            run, result = pidail_runner(pidail, case, x, spec["kmeans_algorithm"])
         else:
             run, result = anchor_runner(tool, case, x)
         with threadpool_limits(limits=THREADS):
             mem = PeakMemory()
             times, out = [], None
             for _ in range(spec["repeats"]):
-                if out is not None and tool == "pidail":
-                    lib.pidail_clustering_free(out)
-                out = None
+                out = None  # the previous run's result is freed before the next one starts
                 elapsed, out = run()
                 times.append(elapsed)
                 if elapsed > SHORT_RUN_S:
@@ -339,7 +273,7 @@ def child_main(spec):
             inertias = [res["inertia"]]
             for seed in range(1, seeds):
                 if tool == "pidail":
-                    run_s, result_s = pidail_runner(lib, case, x, spec["kmeans_algorithm"], seed)
+                    run_s, result_s = pidail_runner(pidail, case, x, spec["kmeans_algorithm"], seed)
                 else:
                     run_s, result_s = anchor_runner(tool, case, x, seed)
                 with threadpool_limits(limits=THREADS):
@@ -351,7 +285,7 @@ def child_main(spec):
         if "heights" in res:
             np.save(spec["heights_out"], res.pop("heights"))
         reply.update(res)
-    except (PidailError, AttributeError, OSError) as e:
+    except errors as e:
         reply["error"] = f"{type(e).__name__}: {e}"
     print(json.dumps(reply))
 

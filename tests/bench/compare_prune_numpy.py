@@ -5,7 +5,11 @@ over the dataset's columns, vectorised where numpy allows it (group sums with
 np.bincount) and a loop over groups where it does not (per-group percentiles,
 covariances and log-determinants) — the research code's structure with
 pidail's documented semantics (docs/pruning.md), so both must keep the same
-transitions. pidail runs through ctypes on the built libpidail.so, 2 threads.
+transitions. pidail runs through this checkout's Python package
+(bindings/python: cffi over the cdef generated from the headers) on the built
+libpidail.so given on the command line, 2 threads; what the package adds to
+the C call (filling the def, checking the labels, wrapping the report) is
+about 0.1 ms a call, 3 % of the fastest case here (discrete group dispersion).
 
 Data (the case of tests/bench/prune_bench.cpp): 1,000 episodes of 1,000
 steps, observations 27-d and actions 8-d (or 4 discrete) uniform in [-1, 1),
@@ -17,8 +21,8 @@ the share of transitions on whose keep flag the two agree (must be 1.0).
 usage: /usr/bin/python3 tests/bench/compare_prune_numpy.py build/release/src/libpidail.so [--repeats N]
 """
 import argparse
-import ctypes as C
 import os
+import pathlib
 import sys
 import time
 
@@ -28,37 +32,16 @@ import numpy as np  # noqa: E402
 
 EPISODES, STEPS, OBS, ACT, ACTIONS, GROUPS = 1000, 1000, 27, 8, 4, 1000
 MIN_GROUP, THREADS, HORIZON = 10, 2, 10
-
-
-class PruneDef(C.Structure):
-    _fields_ = [("struct_size", C.c_uint32), ("method", C.c_int32), ("measure", C.c_int32),
-                ("percentile", C.c_double), ("horizon", C.c_int32), ("min_group_size", C.c_int32),
-                ("value_source", C.c_int32), ("gamma", C.c_double), ("threads", C.c_int32),
-                ("progress", C.c_void_p), ("user_data", C.c_void_p), ("gate_percentile", C.c_double)]
+PACKAGE = pathlib.Path(__file__).resolve().parents[2] / "bindings" / "python"
 
 
 def load(path):
-    lib = C.CDLL(path)
-    P = C.c_void_p
-    sig = {
-        "pidail_last_error_message": (C.c_char_p, []),
-        "pidail_dataset_create": (C.c_int32, [C.POINTER(P), C.c_int32, C.c_int32, C.c_int32]),
-        "pidail_dataset_add_episode": (C.c_int32, [P, C.c_int64, P, P, P, C.c_bool, C.c_int32, P]),
-        "pidail_dataset_free": (None, [P]),
-        "pidail_prune_def_init": (C.c_int32, [C.POINTER(PruneDef), C.c_size_t]),
-        "pidail_prune": (C.c_int32, [P, P, C.c_size_t, C.POINTER(PruneDef), C.POINTER(P)]),
-        "pidail_prune_report_keep": (C.POINTER(C.c_uint8), [P]),
-        "pidail_prune_report_free": (None, [P]),
-    }
-    for name, (res, args) in sig.items():
-        fn = getattr(lib, name)
-        fn.restype, fn.argtypes = res, args
-    return lib
+    """The pidail package of this checkout, on the library at `path` (whatever PIDAIL_LIBRARY says)."""
+    os.environ["PIDAIL_LIBRARY"] = os.path.abspath(path)
+    sys.path.insert(0, str(PACKAGE))
+    import pidail
 
-
-def check(lib, status, what):
-    if status != 0:
-        raise RuntimeError(f"{what}: {lib.pidail_last_error_message().decode()}")
+    return pidail
 
 
 def make_data(discrete):
@@ -73,27 +56,17 @@ def make_data(discrete):
     return obs, act, rew, labels
 
 
-def pidail_dataset(lib, discrete, obs, act, rew):
-    ds = C.c_void_p()
-    check(lib, lib.pidail_dataset_create(C.byref(ds), OBS, 0 if discrete else 1, ACTIONS if discrete else ACT),
-          "create")
+def pidail_dataset(pidail, discrete, obs, act, rew):
+    ds = pidail.Dataset(OBS, discrete=discrete, actions=ACTIONS if discrete else ACT)
     for e in range(EPISODES):
-        o, a, r = np.ascontiguousarray(obs[e]), np.ascontiguousarray(act[e]), np.ascontiguousarray(rew[e])
-        check(lib, lib.pidail_dataset_add_episode(ds, STEPS, o.ctypes.data, a.ctypes.data, r.ctypes.data, True, 0,
-                                                  None), "add_episode")
+        ds.add_episode(obs[e], act[e], rew[e], True)
     return ds
 
 
-def pidail_prune(lib, ds, labels, method, measure, percentile):
-    d = PruneDef()
-    check(lib, lib.pidail_prune_def_init(C.byref(d), C.sizeof(d)), "def_init")
-    d.method, d.measure, d.percentile = method, measure, percentile
-    d.horizon, d.min_group_size, d.threads = HORIZON, MIN_GROUP, THREADS
-    r = C.c_void_p()
-    check(lib, lib.pidail_prune(ds, labels.ctypes.data, labels.size, C.byref(d), C.byref(r)), "prune")
-    keep = np.ctypeslib.as_array(lib.pidail_prune_report_keep(r), shape=(labels.size,)).copy()
-    lib.pidail_prune_report_free(r)
-    return keep
+def pidail_prune(pidail, ds, labels, options):
+    """pidail_prune over the library's defaults and `options`: the keep flags as uint8 (a copy)."""
+    report = pidail.prune(ds, labels, horizon=HORIZON, min_group_size=MIN_GROUP, threads=THREADS, **options)
+    return report.keep.astype(np.uint8)
 
 
 # --- the numpy anchor -------------------------------------------------------
@@ -170,33 +143,37 @@ def main():
     ap.add_argument("lib", help="path to libpidail.so")
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args()
-    lib = load(args.lib)
+    pidail = load(args.lib)
     print(f"numpy {np.__version__}, {EPISODES * STEPS:,} transitions in {GROUPS} groups, pidail threads={THREADS}, "
-          f"best of {args.repeats}")
+          f"best of {args.repeats}; pidail {pidail.version()} from {pidail.library_path()}")
     failures = 0
     for discrete in (False, True):
         obs, act, rew, labels = make_data(discrete)
         flat_obs = obs[:, :STEPS, :].reshape(-1, OBS)
         flat_act = act.reshape(-1) if discrete else act.reshape(-1, ACT)
-        ds = pidail_dataset(lib, discrete, obs, act, rew)
+        ds = pidail_dataset(pidail, discrete, obs, act, rew)
         kind = "discrete 4" if discrete else "continuous 8-d"
+        # The numpy anchors' 80 is the removal percentile of the group pruners and the percent kept of
+        # each group by action frequency: pidail's remove_above_percentile and keep_percent.
         cases = [(f"group dispersion, variance, {kind}",
-                  lambda: numpy_group_variance(labels, flat_act, discrete), (0, 0, 80.0)),
+                  lambda: numpy_group_variance(labels, flat_act, discrete),
+                  dict(method="group_dispersion", measure="variance", remove_above_percentile=80.0)),
                  (f"outcome dispersion, entropy, {kind}",
-                  lambda: numpy_outcome_entropy(labels, obs), (1, 1, 80.0))]
+                  lambda: numpy_outcome_entropy(labels, obs),
+                  dict(method="outcome_dispersion", measure="entropy", remove_above_percentile=80.0))]
         if not discrete:
             cases.append((f"action frequency, {kind}", lambda: numpy_frequency_continuous(labels, flat_act),
-                          (3, 0, 80.0)))
+                          dict(method="action_frequency", measure="variance", keep_percent=80.0)))
         del flat_obs
-        for name, anchor, (method, measure, percentile) in cases:
+        for name, anchor, options in cases:
             t_np, keep_np = best_of(args.repeats, anchor)
-            t_pd, keep_pd = best_of(args.repeats, lambda: pidail_prune(lib, ds, labels, method, measure, percentile))
+            t_pd, keep_pd = best_of(args.repeats, lambda: pidail_prune(pidail, ds, labels, options))
             agree = float(np.mean(keep_np == keep_pd))
             failures += agree != 1.0
             print(f"{name}\n  numpy  {t_np * 1e3:9.1f} ms   kept {keep_np.mean():.4f}\n"
                   f"  pidail {t_pd * 1e3:9.1f} ms   kept {keep_pd.mean():.4f}   agreement {agree:.6f}\n"
                   f"  numpy / pidail {t_np / t_pd:.1f}")
-        lib.pidail_dataset_free(ds)
+        del ds
     sys.exit(1 if failures else 0)
 
 

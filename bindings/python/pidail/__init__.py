@@ -12,7 +12,7 @@ The pipeline::
     demos = pidail.collect(env, pidail.expert("CartPole-v1"), 20,
                            noise=pidail.Noise("indecisive", epsilon=0.8))
     kept, report = pidail.prune_with_kmeans(demos, kmeans=dict(k=50, standardize=True),
-                                            method="group_dispersion", percentile=80)
+                                            method="group_dispersion", remove_above_percentile=80)
     policy = pidail.bc(kept)
     print(pidail.evaluate(policy, env, 50, seed=1000).mean_return)
 """
@@ -40,7 +40,7 @@ from .errors import (
     StateError,
     UnsupportedError,
 )
-from .experiment import check_experiment, run_experiment
+from .experiment import check_experiment, run_experiment  # the experimental tier: see pidail.experiment
 from .learn import EvalResult, bc, dqfd, evaluate, sqil, tabular
 from .policy import Policy, expert
 from .progress import Progress
@@ -56,7 +56,7 @@ __version__ = _cdef.PIDAIL_VERSION_STRING
 
 
 def version():
-    """The loaded library's version string, e.g. "0.1.0"."""
+    """The loaded library's version string, e.g. "0.2.0"."""
     return _string(_clib.pidail_version_string())
 
 

@@ -11,13 +11,13 @@ repeat CDEF's #defines for use before the library is loaded.
 CDEF = """\
 /* Every struct by name: the opaque handles, and the structs whose bodies follow. */
 typedef struct pidail_progress pidail_progress;
-typedef struct pidail_dataset pidail_dataset;
-typedef struct pidail_dataset_view pidail_dataset_view;
-typedef struct pidail_dataset_load_def pidail_dataset_load_def;
 typedef struct pidail_matrix_view pidail_matrix_view;
 typedef struct pidail_kmeans_def pidail_kmeans_def;
 typedef struct pidail_agglomerative_def pidail_agglomerative_def;
 typedef struct pidail_clustering pidail_clustering;
+typedef struct pidail_dataset pidail_dataset;
+typedef struct pidail_dataset_view pidail_dataset_view;
+typedef struct pidail_dataset_load_def pidail_dataset_load_def;
 typedef struct pidail_env pidail_env;
 typedef struct pidail_space pidail_space;
 typedef struct pidail_step_result pidail_step_result;
@@ -25,30 +25,25 @@ typedef struct pidail_env_callbacks pidail_env_callbacks;
 typedef struct pidail_vec_env pidail_vec_env;
 typedef struct pidail_policy pidail_policy;
 typedef struct pidail_policy_callbacks pidail_policy_callbacks;
-typedef struct pidail_network_def pidail_network_def;
-typedef struct pidail_eval_def pidail_eval_def;
-typedef struct pidail_bc_def pidail_bc_def;
-typedef struct pidail_tabular_def pidail_tabular_def;
-typedef struct pidail_dqfd_def pidail_dqfd_def;
-typedef struct pidail_sqil_def pidail_sqil_def;
 typedef struct pidail_eval_result pidail_eval_result;
 typedef struct pidail_noise_def pidail_noise_def;
+typedef struct pidail_network_def pidail_network_def;
+typedef struct pidail_eval_def pidail_eval_def;
+typedef struct pidail_optimizer_def pidail_optimizer_def;
+typedef struct pidail_bc_def pidail_bc_def;
+typedef struct pidail_tabular_def pidail_tabular_def;
+typedef struct pidail_replay_def pidail_replay_def;
+typedef struct pidail_target_def pidail_target_def;
+typedef struct pidail_schedule_def pidail_schedule_def;
+typedef struct pidail_off_policy_def pidail_off_policy_def;
+typedef struct pidail_dqfd_def pidail_dqfd_def;
+typedef struct pidail_sqil_def pidail_sqil_def;
 typedef struct pidail_prune_def pidail_prune_def;
 typedef struct pidail_prune_group pidail_prune_group;
 typedef struct pidail_prune_quality pidail_prune_quality;
 typedef struct pidail_prune_report pidail_prune_report;
 
 /* Enums. */
-typedef enum pidail_action_kind {
-    PIDAIL_ACTION_DISCRETE = 0,
-    PIDAIL_ACTION_CONTINUOUS = 1
-} pidail_action_kind;
-typedef enum pidail_file_format {
-    PIDAIL_FORMAT_AUTO = 0,
-    PIDAIL_FORMAT_NPZ = 1,
-    PIDAIL_FORMAT_MINARI = 2,
-    PIDAIL_FORMAT_D4RL = 3
-} pidail_file_format;
 typedef enum pidail_metric {
     PIDAIL_METRIC_L2 = 0,
     PIDAIL_METRIC_L1 = 1,
@@ -65,14 +60,20 @@ typedef enum pidail_kmeans_algorithm {
     PIDAIL_KMEANS_LLOYD = 1,
     PIDAIL_KMEANS_HAMERLY = 2
 } pidail_kmeans_algorithm;
+typedef enum pidail_action_kind {
+    PIDAIL_ACTION_DISCRETE = 0,
+    PIDAIL_ACTION_CONTINUOUS = 1
+} pidail_action_kind;
+typedef enum pidail_file_format {
+    PIDAIL_FORMAT_AUTO = 0,
+    PIDAIL_FORMAT_NPZ = 1,
+    PIDAIL_FORMAT_MINARI = 2,
+    PIDAIL_FORMAT_D4RL = 3
+} pidail_file_format;
 typedef enum pidail_space_kind {
     PIDAIL_SPACE_DISCRETE = 0,
     PIDAIL_SPACE_BOX = 1
 } pidail_space_kind;
-typedef enum pidail_activation {
-    PIDAIL_ACTIVATION_TANH = 0,
-    PIDAIL_ACTIVATION_RELU = 1
-} pidail_activation;
 typedef enum pidail_noise_kind {
     PIDAIL_NOISE_NONE = 0,
     PIDAIL_NOISE_EPSILON = 1,
@@ -95,6 +96,10 @@ typedef enum pidail_status_code {
     PIDAIL_ENUMERIC = -12,
     PIDAIL_EINTERNAL = -13
 } pidail_status_code;
+typedef enum pidail_activation {
+    PIDAIL_ACTIVATION_TANH = 0,
+    PIDAIL_ACTIVATION_RELU = 1
+} pidail_activation;
 typedef enum pidail_prune_method {
     PIDAIL_PRUNE_GROUP_DISPERSION = 0,
     PIDAIL_PRUNE_OUTCOME_DISPERSION = 1,
@@ -109,6 +114,10 @@ typedef enum pidail_value_source {
     PIDAIL_VALUE_RETURNS = 0,
     PIDAIL_VALUE_FITTED_Q = 1
 } pidail_value_source;
+typedef enum pidail_threshold {
+    PIDAIL_THRESHOLD_PERCENTILE = 0,
+    PIDAIL_THRESHOLD_OTSU = 1
+} pidail_threshold;
 typedef enum pidail_group_decision {
     PIDAIL_GROUP_KEPT = 0,
     PIDAIL_GROUP_REMOVED = 1,
@@ -130,32 +139,6 @@ struct pidail_progress {
     int32_t n_metrics;
     const char * const *metric_names;
     const double *metric_values;
-};
-struct pidail_dataset_view {
-    uint32_t struct_size;
-    int64_t size;
-    int32_t obs_dim;
-    int32_t action_dim;
-    int32_t action_count;
-    pidail_action_kind kind;
-    const float *obs;
-    const float *next_obs;
-    const int32_t *discrete_actions;
-    const float *continuous_actions;
-    const float *rewards;
-    const uint8_t *terminated;
-    const uint8_t *truncated;
-    const int64_t *episode;
-    const int64_t *step;
-    const int32_t *demonstrator;
-    const uint8_t *deviated;
-    int64_t episode_count;
-};
-struct pidail_dataset_load_def {
-    uint32_t struct_size;
-    pidail_file_format format;
-    uint64_t memory_limit;
-    int64_t max_episode_steps;
 };
 struct pidail_matrix_view {
     const float *data;
@@ -190,6 +173,32 @@ struct pidail_agglomerative_def {
     void *user_data;
     uint64_t memory_limit;
 };
+struct pidail_dataset_view {
+    uint32_t struct_size;
+    int64_t size;
+    int32_t obs_dim;
+    int32_t action_dim;
+    int32_t action_count;
+    pidail_action_kind kind;
+    const float *obs;
+    const float *next_obs;
+    const int32_t *discrete_actions;
+    const float *continuous_actions;
+    const float *rewards;
+    const uint8_t *terminated;
+    const uint8_t *truncated;
+    const int64_t *episode;
+    const int64_t *step;
+    const int32_t *demonstrator;
+    const uint8_t *deviated;
+    int64_t episode_count;
+};
+struct pidail_dataset_load_def {
+    uint32_t struct_size;
+    pidail_file_format format;
+    uint64_t memory_limit;
+    int64_t max_episode_steps;
+};
 struct pidail_space {
     uint32_t struct_size;
     pidail_space_kind kind;
@@ -222,92 +231,6 @@ struct pidail_policy_callbacks {
     void (*destroy)(void *user_data);
     void *user_data;
 };
-struct pidail_network_def {
-    int32_t n_hidden;
-    int32_t hidden[8];
-    pidail_activation activation;
-};
-struct pidail_eval_def {
-    pidail_env *env;
-    int32_t episodes;
-    int64_t every;
-    uint64_t seed;
-};
-struct pidail_bc_def {
-    uint32_t struct_size;
-    pidail_network_def network;
-    int32_t epochs;
-    int32_t batch_size;
-    double learning_rate;
-    double ent_weight;
-    double l2_weight;
-    bool normalize_observations;
-    uint64_t seed;
-    pidail_eval_def eval;
-    pidail_progress_fn progress;
-    void *user_data;
-    double max_grad_norm;
-};
-struct pidail_tabular_def {
-    uint32_t struct_size;
-    int32_t grid_bins;
-    double learning_rate;
-    double gamma;
-    double epsilon;
-    int64_t q_steps;
-    uint64_t seed;
-    pidail_progress_fn progress;
-    void *user_data;
-};
-struct pidail_dqfd_def {
-    uint32_t struct_size;
-    pidail_network_def network;
-    bool dueling;
-    int64_t total_steps;
-    int64_t pretrain_steps;
-    int32_t batch_size;
-    double learning_rate;
-    double gamma;
-    int32_t n_step;
-    double margin;
-    double lambda_n;
-    double lambda_e;
-    double lambda_l2;
-    int64_t target_update;
-    double target_tau;
-    int64_t buffer_size;
-    double per_alpha;
-    double per_beta0;
-    double per_eps;
-    double demo_bonus;
-    double epsilon_start;
-    double epsilon_end;
-    int64_t epsilon_decay_steps;
-    int32_t train_every;
-    uint64_t seed;
-    pidail_eval_def eval;
-    pidail_progress_fn progress;
-    void *user_data;
-    double max_grad_norm;
-};
-struct pidail_sqil_def {
-    uint32_t struct_size;
-    pidail_network_def network;
-    int64_t total_steps;
-    int32_t batch_size;
-    double learning_rate;
-    double gamma;
-    double temperature;
-    int64_t target_update;
-    double target_tau;
-    int64_t buffer_size;
-    int32_t train_every;
-    uint64_t seed;
-    pidail_eval_def eval;
-    pidail_progress_fn progress;
-    void *user_data;
-    double max_grad_norm;
-};
 struct pidail_eval_result {
     uint32_t struct_size;
     int32_t episodes;
@@ -327,21 +250,110 @@ struct pidail_noise_def {
     double deviation_norm;
     int32_t region_episodes;
 };
+struct pidail_network_def {
+    int32_t n_hidden;
+    int32_t hidden[8];
+    pidail_activation activation;
+};
+struct pidail_eval_def {
+    pidail_env *env;
+    int32_t episodes;
+    int64_t every;
+    uint64_t seed;
+};
+struct pidail_optimizer_def {
+    double learning_rate;
+    double max_grad_norm;
+};
+struct pidail_bc_def {
+    uint32_t struct_size;
+    pidail_network_def network;
+    int32_t epochs;
+    int32_t batch_size;
+    pidail_optimizer_def optimizer;
+    double ent_weight;
+    double l2_weight;
+    bool normalize_observations;
+    uint64_t seed;
+    pidail_eval_def eval;
+    pidail_progress_fn progress;
+    void *user_data;
+};
+struct pidail_tabular_def {
+    uint32_t struct_size;
+    int32_t grid_bins;
+    double learning_rate;
+    double gamma;
+    double epsilon;
+    int64_t q_steps;
+    uint64_t seed;
+    pidail_progress_fn progress;
+    void *user_data;
+};
+struct pidail_replay_def {
+    int64_t buffer_size;
+    int32_t batch_size;
+};
+struct pidail_target_def {
+    int64_t update_every;
+    double tau;
+};
+struct pidail_schedule_def {
+    int64_t total_steps;
+    int32_t train_every;
+};
+struct pidail_off_policy_def {
+    pidail_network_def network;
+    pidail_optimizer_def optimizer;
+    pidail_replay_def replay;
+    pidail_target_def target;
+    pidail_schedule_def schedule;
+    double gamma;
+    uint64_t seed;
+    pidail_eval_def eval;
+    pidail_progress_fn progress;
+    void *user_data;
+};
+struct pidail_dqfd_def {
+    uint32_t struct_size;
+    pidail_off_policy_def off_policy;
+    bool dueling;
+    int64_t pretrain_steps;
+    int32_t n_step;
+    double margin;
+    double lambda_n;
+    double lambda_e;
+    double lambda_l2;
+    double per_alpha;
+    double per_beta0;
+    double per_eps;
+    double demo_bonus;
+    double epsilon_start;
+    double epsilon_end;
+    int64_t epsilon_decay_steps;
+};
+struct pidail_sqil_def {
+    uint32_t struct_size;
+    pidail_off_policy_def off_policy;
+    double temperature;
+};
 struct pidail_prune_def {
     uint32_t struct_size;
     pidail_prune_method method;
     pidail_dispersion measure;
-    double percentile;
+    pidail_threshold threshold;
+    double remove_above_percentile;
+    double keep_percent;
+    double gate_percentile;
     int32_t horizon;
     int32_t min_group_size;
     pidail_value_source value_source;
     double gamma;
+    uint64_t seed;
+    int64_t fitted_q_steps;
     int32_t threads;
     pidail_progress_fn progress;
     void *user_data;
-    double gate_percentile;
-    uint64_t seed;
-    int64_t fitted_q_steps;
 };
 struct pidail_prune_group {
     uint32_t struct_size;
@@ -364,17 +376,6 @@ struct pidail_prune_quality {
 };
 
 /* Functions, one prototype a line, by header. */
-/* dataset.h */
-pidail_status pidail_dataset_create(pidail_dataset **out, int32_t obs_dim, pidail_action_kind kind, int32_t action_dim_or_count);
-pidail_status pidail_dataset_add_episode(pidail_dataset *ds, int64_t steps, const float *obs, const void *actions, const float *rewards, bool terminated, int32_t demonstrator_id, const uint8_t *deviated);
-pidail_status pidail_dataset_view_get(const pidail_dataset *ds, pidail_dataset_view *out);
-pidail_status pidail_dataset_select(const pidail_dataset *ds, const uint8_t *keep, size_t n, pidail_dataset **out);
-pidail_status pidail_dataset_append(pidail_dataset *dst, const pidail_dataset *src);
-pidail_status pidail_dataset_save(const pidail_dataset *ds, const char *path);
-pidail_status pidail_dataset_load_def_init(pidail_dataset_load_def *def, size_t size);
-pidail_status pidail_dataset_load_ex(const char *path, const pidail_dataset_load_def *def, pidail_dataset **out);
-pidail_status pidail_dataset_load(const char *path, pidail_dataset **out);
-void pidail_dataset_free(pidail_dataset *ds);
 /* cluster.h */
 pidail_status pidail_kmeans_def_init(pidail_kmeans_def *def, size_t size);
 pidail_status pidail_agglomerative_def_init(pidail_agglomerative_def *def, size_t size);
@@ -390,7 +391,17 @@ pidail_status pidail_clustering_dendrogram(const pidail_clustering *c, double *z
 pidail_status pidail_clustering_cut(const pidail_clustering *c, double distance_threshold, int32_t n_clusters, pidail_clustering **out);
 pidail_status pidail_clustering_predict(const pidail_clustering *c, const pidail_matrix_view *x, int32_t *labels_out, size_t capacity);
 void pidail_clustering_free(pidail_clustering *c);
+/* dataset.h */
+pidail_status pidail_dataset_create(pidail_dataset **out, int32_t obs_dim, pidail_action_kind kind, int32_t action_dim_or_count);
+pidail_status pidail_dataset_add_episode(pidail_dataset *ds, int64_t steps, const float *obs, const void *actions, const float *rewards, bool terminated, int32_t demonstrator_id, const uint8_t *deviated);
+pidail_status pidail_dataset_view_get(const pidail_dataset *ds, pidail_dataset_view *out);
+pidail_status pidail_dataset_select(const pidail_dataset *ds, const uint8_t *keep, size_t n, pidail_dataset **out);
+pidail_status pidail_dataset_append(pidail_dataset *dst, const pidail_dataset *src);
+pidail_status pidail_dataset_save(const pidail_dataset *ds, const char *path);
+pidail_status pidail_dataset_load_def_init(pidail_dataset_load_def *def, size_t size);
+pidail_status pidail_dataset_load(const char *path, const pidail_dataset_load_def *def, pidail_dataset **out);
 pidail_status pidail_dataset_observations(const pidail_dataset *ds, pidail_matrix_view *out);
+void pidail_dataset_free(pidail_dataset *ds);
 /* env.h */
 pidail_status pidail_env_make(const char *id, const char *options, pidail_env **out);
 pidail_status pidail_env_observation_space(const pidail_env *env, pidail_space *out);
@@ -410,7 +421,7 @@ pidail_status pidail_vec_env_action_space(const pidail_vec_env *v, pidail_space 
 pidail_status pidail_vec_env_reset(pidail_vec_env *v, uint64_t seed, float *obs_out, size_t capacity);
 pidail_status pidail_vec_env_step(pidail_vec_env *v, const float *actions, size_t actions_len, float *obs_out, size_t obs_capacity, double *rewards, uint8_t *terminated, uint8_t *truncated, size_t n);
 void pidail_vec_env_free(pidail_vec_env *v);
-/* learn.h */
+/* policy.h */
 int32_t pidail_policy_observation_dim(const pidail_policy *p);
 pidail_status pidail_policy_action_space(const pidail_policy *p, pidail_space *out);
 pidail_status pidail_policy_act(const pidail_policy *p, const float *obs, size_t obs_len, float *action_out, size_t capacity);
@@ -420,6 +431,16 @@ pidail_status pidail_policy_save(const pidail_policy *p, const char *path);
 pidail_status pidail_policy_load(const char *path, pidail_policy **out);
 void pidail_policy_free(pidail_policy *p);
 pidail_status pidail_policy_create_custom(const pidail_policy_callbacks *callbacks, pidail_policy **out);
+pidail_status pidail_evaluate(const pidail_policy *p, pidail_env *env, int32_t episodes, uint64_t seed, pidail_eval_result *out);
+/* demo.h */
+pidail_status pidail_expert_make(const char *env_id, const char *options, pidail_policy **out);
+pidail_status pidail_noise_def_init(pidail_noise_def *def, size_t size);
+pidail_status pidail_collect(pidail_env *env, const pidail_policy *demonstrator, const pidail_noise_def *noise, int32_t episodes, uint64_t seed, int32_t demonstrator_id, pidail_dataset **out);
+/* errors.h */
+const char *pidail_last_error_message(void);
+void pidail_clear_error(void);
+const char *pidail_status_string(pidail_status status);
+/* learn.h */
 pidail_status pidail_bc_def_init(pidail_bc_def *def, size_t size);
 pidail_status pidail_bc_train(const pidail_dataset *demos, const pidail_bc_def *def, pidail_policy **out);
 pidail_status pidail_tabular_def_init(pidail_tabular_def *def, size_t size);
@@ -430,18 +451,6 @@ pidail_status pidail_sqil_def_init(pidail_sqil_def *def, size_t size);
 pidail_status pidail_sqil_train(pidail_env *env, const pidail_dataset *demos, const pidail_sqil_def *def, pidail_policy **out);
 pidail_status pidail_dqfd_train_vec(pidail_vec_env *env, const pidail_dataset *demos, const pidail_dqfd_def *def, pidail_policy **out);
 pidail_status pidail_sqil_train_vec(pidail_vec_env *env, const pidail_dataset *demos, const pidail_sqil_def *def, pidail_policy **out);
-pidail_status pidail_evaluate(const pidail_policy *p, pidail_env *env, int32_t episodes, uint64_t seed, pidail_eval_result *out);
-/* demo.h */
-pidail_status pidail_expert_make(const char *env_id, const char *options, pidail_policy **out);
-pidail_status pidail_noise_def_init(pidail_noise_def *def, size_t size);
-pidail_status pidail_collect(pidail_env *env, const pidail_policy *demonstrator, const pidail_noise_def *noise, int32_t episodes, uint64_t seed, int32_t demonstrator_id, pidail_dataset **out);
-/* errors.h */
-const char *pidail_last_error_message(void);
-void pidail_clear_error(void);
-const char *pidail_status_string(pidail_status status);
-/* experiment.h */
-pidail_status pidail_experiment_check(const char *config_json, const char *source);
-pidail_status pidail_experiment_run(const char *config_json, const char *source, const char *output_dir, pidail_progress_fn progress, void *user_data);
 /* prune.h */
 pidail_status pidail_prune_def_init(pidail_prune_def *def, size_t size);
 pidail_status pidail_prune(const pidail_dataset *ds, const int32_t *labels, size_t n, const pidail_prune_def *def, pidail_prune_report **out);
@@ -459,37 +468,30 @@ pidail_status pidail_prune_with_agglomerative(const pidail_dataset *ds, const pi
 uint32_t pidail_version_number(void);
 const char *pidail_version_string(void);
 uint32_t pidail_abi_version(void);
+/* experiment.h */
+pidail_status pidail_experiment_check(const char *config_json, const char *source);
+pidail_status pidail_experiment_run(const char *config_json, const char *source, const char *output_dir, pidail_progress_fn progress, void *user_data);
 
 /* Integer constants. */
-#define PIDAIL_ABI_VERSION 1
+#define PIDAIL_ABI_VERSION 2
 #define PIDAIL_SEED_NONE 18446744073709551615
 #define PIDAIL_VERSION_MAJOR 0
-#define PIDAIL_VERSION_MINOR 1
-#define PIDAIL_VERSION_NUMBER 100
+#define PIDAIL_VERSION_MINOR 2
+#define PIDAIL_VERSION_NUMBER 200
 #define PIDAIL_VERSION_PATCH 0
 """
 
 # The integer #defines of CDEF, and the string ones cffi cannot declare.
-PIDAIL_ABI_VERSION = 1
+PIDAIL_ABI_VERSION = 2
 PIDAIL_SEED_NONE = 18446744073709551615
 PIDAIL_VERSION_MAJOR = 0
-PIDAIL_VERSION_MINOR = 1
-PIDAIL_VERSION_NUMBER = 100
+PIDAIL_VERSION_MINOR = 2
+PIDAIL_VERSION_NUMBER = 200
 PIDAIL_VERSION_PATCH = 0
-PIDAIL_VERSION_STRING = "0.1.0"
+PIDAIL_VERSION_STRING = "0.2.0"
 
 # Every function CDEF declares, in header order.
 FUNCTIONS = (
-    "pidail_dataset_create",
-    "pidail_dataset_add_episode",
-    "pidail_dataset_view_get",
-    "pidail_dataset_select",
-    "pidail_dataset_append",
-    "pidail_dataset_save",
-    "pidail_dataset_load_def_init",
-    "pidail_dataset_load_ex",
-    "pidail_dataset_load",
-    "pidail_dataset_free",
     "pidail_kmeans_def_init",
     "pidail_agglomerative_def_init",
     "pidail_kmeans_fit",
@@ -504,7 +506,16 @@ FUNCTIONS = (
     "pidail_clustering_cut",
     "pidail_clustering_predict",
     "pidail_clustering_free",
+    "pidail_dataset_create",
+    "pidail_dataset_add_episode",
+    "pidail_dataset_view_get",
+    "pidail_dataset_select",
+    "pidail_dataset_append",
+    "pidail_dataset_save",
+    "pidail_dataset_load_def_init",
+    "pidail_dataset_load",
     "pidail_dataset_observations",
+    "pidail_dataset_free",
     "pidail_env_make",
     "pidail_env_observation_space",
     "pidail_env_action_space",
@@ -532,6 +543,13 @@ FUNCTIONS = (
     "pidail_policy_load",
     "pidail_policy_free",
     "pidail_policy_create_custom",
+    "pidail_evaluate",
+    "pidail_expert_make",
+    "pidail_noise_def_init",
+    "pidail_collect",
+    "pidail_last_error_message",
+    "pidail_clear_error",
+    "pidail_status_string",
     "pidail_bc_def_init",
     "pidail_bc_train",
     "pidail_tabular_def_init",
@@ -542,15 +560,6 @@ FUNCTIONS = (
     "pidail_sqil_train",
     "pidail_dqfd_train_vec",
     "pidail_sqil_train_vec",
-    "pidail_evaluate",
-    "pidail_expert_make",
-    "pidail_noise_def_init",
-    "pidail_collect",
-    "pidail_last_error_message",
-    "pidail_clear_error",
-    "pidail_status_string",
-    "pidail_experiment_check",
-    "pidail_experiment_run",
     "pidail_prune_def_init",
     "pidail_prune",
     "pidail_prune_report_keep",
@@ -566,4 +575,6 @@ FUNCTIONS = (
     "pidail_version_number",
     "pidail_version_string",
     "pidail_abi_version",
+    "pidail_experiment_check",
+    "pidail_experiment_run",
 )

@@ -7,8 +7,8 @@ Lookup order (the first that is set decides; nothing else is tried then, so a
 wrong setting fails loudly instead of silently loading another copy):
 
 1. ``PIDAIL_LIBRARY``: the path of ``libpidail.so`` itself;
-2. ``PIDAIL_LIB_DIR``: a directory holding the SONAME (``libpidail.so.0.1``
-   for pidail 0.1) or ``libpidail.so``;
+2. ``PIDAIL_LIB_DIR``: a directory holding the SONAME (:data:`SONAME`,
+   ``libpidail.so.0.2`` for pidail 0.2) or ``libpidail.so``;
 3. the system's search: the SONAME through the dynamic loader
    (``LD_LIBRARY_PATH``, the ld.so cache), then ``ctypes.util.find_library("pidail")``.
 
@@ -25,7 +25,7 @@ from . import _cdef
 
 #: pidail_abi_version() of the C API this package binds: (MAJOR << 16) | MINOR before 1.0.
 ABI_VERSION = _cdef.PIDAIL_ABI_VERSION
-#: The version of the C API this package binds, e.g. "0.1".
+#: The version of the C API this package binds, e.g. "0.2".
 API_VERSION = f"{_cdef.PIDAIL_VERSION_MAJOR}.{_cdef.PIDAIL_VERSION_MINOR}"
 #: The SONAME of that ABI: the minor version is part of it before 1.0 (as src/CMakeLists.txt sets it).
 SONAME = f"libpidail.so.{API_VERSION if _cdef.PIDAIL_VERSION_MAJOR == 0 else _cdef.PIDAIL_VERSION_MAJOR}"

@@ -18,14 +18,24 @@ once the cdef is regenerated:
   prefix (``eval_env``, ``eval_seed`` of ``eval``, since the def has a
   ``seed`` of its own), the most deeply nested struct first, until every
   keyword is unique. A nested struct can also be given whole as a dict
-  (``eval={"episodes": 5}``).
+  (``eval={"episodes": 5}``);
+- except the target network's part (``pidail_target_def``, in DQfD's and
+  SQIL's ``off_policy``), whose fields ``update_every`` and ``tau`` say what
+  they set only with the part's name: they are the keywords
+  ``target_update`` and ``target_tau`` (the names of pidail 0.1 and of the
+  experiment configuration) in every def that embeds the part
+  (:data:`PART_KEYWORDS`). Given whole as a dict, the part takes its own
+  field names (``off_policy={"target": {"update_every": 1000}}``).
 
 ``struct_size``, callbacks and other raw pointers are no keywords; the
 callers set those. An unknown keyword is a TypeError naming it, as Python
-reports for functions; a value that cannot be represented in the field (a
-float for an int, a number beyond int32) is an InvalidArgumentError naming
-the option. Range checks beyond representability are the library's, with its
-messages. ``None`` means "the library's default".
+reports for functions; one that a def no longer has (``percentile`` of the
+pruners, gone in 0.2) is a TypeError naming its value and what replaced it
+(:data:`REPLACED`). A value that cannot be represented in the field (a float
+for an int, a number beyond int32) is an InvalidArgumentError naming the
+option. Range checks beyond representability are the library's, with its
+messages, which name the C field's path (``def.off_policy.replay.batch_size``).
+``None`` means "the library's default".
 """
 import collections.abc
 import functools
@@ -41,6 +51,22 @@ from .errors import InvalidArgumentError
 
 _REALS = {"float", "double"}
 _BOOLS = {"_Bool"}
+
+#: Keywords that are not their field's own name, by the struct holding the field: {part: {field:
+#: keyword}}, wherever the part is embedded. The nested parts never grow (learn.h), so this stays
+#: as it is when fields are added to the defs around them.
+PART_KEYWORDS = {"pidail_target_def": {"update_every": "target_update", "tau": "target_tau"}}
+
+#: Keywords a def had and no longer has, by the def: {def: {keyword: what to write instead}}. They
+#: are unknown keywords like any other (a TypeError), whose message says what replaced them.
+REPLACED = {
+    "pidail_prune_def": {
+        "percentile": "pidail 0.2 replaced it with remove_above_percentile= (group and outcome dispersion: "
+        "remove the groups above this percentile of the scores), keep_percent= (action frequency and "
+        'continuous action value: keep about this percent of each group) and threshold="otsu" (the '
+        "automatic cut a negative percentile asked for)",
+    },
+}
 
 
 @functools.lru_cache(maxsize=None)
@@ -119,31 +145,43 @@ def _settable(fields, name, ctype):
     return _handle_class(ctype) is not None
 
 
+def _struct_name(struct):
+    return struct.cname.replace("struct ", "", 1)
+
+
 def _leaves(struct, group=()):
-    """(group, field) for every keyword field under `struct`; group is the path of the nested struct holding it."""
+    """(group, field, spelled) for every keyword field under `struct`.
+
+    group is the path of the nested struct holding the field; spelled is its
+    keyword from PART_KEYWORDS when that struct is a part listed there (and
+    nested: a part's own fields are its keywords when it is the struct
+    filled), else None.
+    """
     fields = dict(struct.fields)
+    spellings = PART_KEYWORDS.get(_struct_name(struct), {}) if group else {}
     for name, f in struct.fields:
         if f.type.kind == "struct":
             yield from _leaves(f.type, group + (name,))
         elif _settable(fields, name, f.type):
-            yield group, name
+            yield group, name, spellings.get(name)
 
 
 @functools.lru_cache(maxsize=None)
 def keywords(struct):
     """{keyword: path of field names} for the cffi struct ctype `struct` (module docstring).
 
-    Every field starts as its own name. While two fields share a name, the
-    most deeply nested struct among them (never the def's own fields)
-    prefixes all of its fields with the next enclosing field name: eval.seed
-    becomes eval_seed beside the def's seed, and eval.env eval_env with it.
+    Every field starts as its own name (or its PART_KEYWORDS spelling, which
+    stays). While two fields share a name, the most deeply nested struct
+    among them (never the def's own fields) prefixes all of its fields with
+    the next enclosing field name: eval.seed becomes eval_seed beside the
+    def's seed, and eval.env eval_env with it.
     """
     leaves = list(_leaves(struct))
-    depth = dict.fromkeys((group for group, _ in leaves), 0)
+    depth = dict.fromkeys((group for group, _, _ in leaves), 0)
     while True:
         table = {}
-        for group, field in leaves:
-            keyword = "_".join(group[len(group) - depth[group]:] + (field,))
+        for group, field, spelled in leaves:
+            keyword = spelled or "_".join(group[len(group) - depth[group]:] + (field,))
             table.setdefault(keyword, []).append(group + (field,))
         shared = [paths for paths in table.values() if len(paths) > 1]
         if not shared:
@@ -202,9 +240,18 @@ def _write_array(holder, holder_type, field, ctype, given, name):
         setattr(holder, f"n_{field}", len(values))
 
 
-def reject_unknown(where, options, valid):
-    """TypeError naming every keyword of `options` not in `valid`."""
+def reject_unknown(where, options, valid, replaced=None):
+    """TypeError naming every keyword of `options` not in `valid`.
+
+    `replaced` ({keyword: what replaced it}) turns the message for a keyword
+    that was removed into one that names the value given and its replacement.
+    """
     unknown = sorted(set(options) - set(valid))
+    for name in unknown:
+        if replaced and name in replaced:
+            raise TypeError(
+                f"{where}() got an unexpected keyword argument {name!r} ({name}={options[name]!r}): {replaced[name]}"
+            )
     if unknown:
         names = ", ".join(repr(n) for n in unknown)
         plural = "s" if len(unknown) > 1 else ""
@@ -213,7 +260,7 @@ def reject_unknown(where, options, valid):
 
 def _fill(value, struct, options, where, prefix, referenced):
     table, nested = keywords(struct), _nested(struct)
-    reject_unknown(where, options, set(table) | set(nested))
+    reject_unknown(where, options, set(table) | set(nested), REPLACED.get(_struct_name(struct)))
     for key, given in options.items():
         if given is None:
             continue

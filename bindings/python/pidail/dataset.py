@@ -318,27 +318,21 @@ class Dataset:
 
     @classmethod
     def load(cls, path, **options):
-        """Read a pidail .npz, a Minari HDF5 dataset or a D4RL HDF5 file.
+        """Read a pidail .npz, a Minari HDF5 dataset or a D4RL HDF5 file (pidail_dataset_load).
 
-        Options (see :meth:`load_ex`) switch to pidail_dataset_load_ex.
-        A missing file raises :class:`pidail.MissingFileError` (a FileNotFoundError).
+        Options, over the library's defaults (the fields of pidail_dataset_load_def):
+            format: "auto" (default: from the file's first bytes and structure), "npz",
+                "minari", "d4rl", or a FileFormat.
+            memory_limit: most bytes the loaded arrays may take (default 0: half of the
+                machine's physical memory).
+            max_episode_steps: D4RL files without timeouts: also end an episode after this
+                many steps (default 0: only at terminals).
+
+        A missing file raises :class:`pidail.MissingFileError` (a FileNotFoundError);
+        a memory_limit the file exceeds, :class:`pidail.NoMemoryError`. (pidail 0.1's
+        ``load_ex`` is gone with ``pidail_dataset_load_ex``: ``load`` takes the options.)
         """
-        if options:
-            return cls.load_ex(path, **options)
+        load_def = make_def("pidail_dataset_load_def", options, "load")[0] if options else ffi.NULL
         out = out_handle("pidail_dataset")
-        call(lib.pidail_dataset_load, _path(path), out, opens_file=True)
-        return cls._from_handle(out[0])
-
-    @classmethod
-    def load_ex(cls, path, **options):
-        """:meth:`load` with options over the library's defaults (the fields of pidail_dataset_load_def).
-
-        Options:
-            format: "auto" (default), "npz", "minari", "d4rl", or a FileFormat.
-            memory_limit: most bytes the arrays may take (default: half the memory).
-            max_episode_steps: D4RL files without timeouts: episode length cap (default: none).
-        """
-        load_def, _ = make_def("pidail_dataset_load_def", options, "load_ex")
-        out = out_handle("pidail_dataset")
-        call(lib.pidail_dataset_load_ex, _path(path), load_def, out, opens_file=True)
+        call(lib.pidail_dataset_load, _path(path), load_def, out, opens_file=True)
         return cls._from_handle(out[0])

@@ -1,4 +1,11 @@
-"""JSON-configured experiments: learning with and without pruning (docs/experiments.md)."""
+"""JSON-configured experiments: learning with and without pruning (docs/experiments.md).
+
+Experimental: this is pidail's experimental tier (pidail/experiment.h, which
+C code includes only after defining PIDAIL_EXPERIMENTAL; docs/design.md,
+"Stability tiers"). These functions and the configuration's fields may change
+in any release, also within a minor series, and PIDAIL_ABI_VERSION does not
+cover them. The rest of the package is the stable tier.
+"""
 import json
 import os
 import pathlib
@@ -26,7 +33,10 @@ def _source(source):
 def check_experiment(config, source=None):
     """Check a configuration without running it; InvalidArgumentError names the bad field's path.
 
-    `source` names the configuration in messages (a file name, say).
+    Experimental (see the module's docstring). `source` names the
+    configuration in messages (a file name, say). A pruner's 0.1 key
+    ``percentile`` is refused with a message naming its replacements
+    (``remove_above_percentile``, ``keep_percent``, ``"threshold": "otsu"``).
     """
     call(lib.pidail_experiment_check, _config_text(config), _source(source))
 
@@ -34,9 +44,10 @@ def check_experiment(config, source=None):
 def run_experiment(config, output_dir, progress=None, source=None):
     """Run an experiment and write its results folder; returns the folder as a Path.
 
-    The folder gets config.json, runs.csv, curves.csv, results.json and
-    summary.md. `progress` sees stage "experiment" (done = runs finished);
-    cancelling writes the finished runs and raises CancelledError.
+    Experimental (see the module's docstring). The folder gets config.json,
+    runs.csv, curves.csv, results.json and summary.md. `progress` sees stage
+    "experiment" (done = runs finished); cancelling writes the finished runs
+    and raises CancelledError.
     """
     progress_hook = hook(progress)
     call(

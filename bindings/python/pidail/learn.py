@@ -5,12 +5,19 @@ Options are keywords over the library's own defaults (docs/learning.md), so
 Shared keywords:
 
 - ``hidden=(64, 64)`` and ``activation="tanh" | "relu"``: the network;
+- ``learning_rate``, ``max_grad_norm``: Adam (the def's ``optimizer`` part);
 - ``eval_env=Env``, ``eval_episodes``, ``eval_every``, ``eval_seed``:
   evaluation during training (reported to progress as "eval_return");
 - ``progress=callable``: see :mod:`pidail.progress`.
 
-The keywords are the fields of each learner's def (see :mod:`pidail._options`).
-Unknown keywords are a TypeError naming them.
+The keywords are the fields of each learner's def, its nested parts' fields
+by their own names (see :mod:`pidail._options`). DQfD and SQIL hold their
+shared options in one part, ``off_policy`` (network, optimizer, replay
+``buffer_size``/``batch_size``, target network, schedule
+``total_steps``/``train_every``, ``gamma``, ``seed``, eval), whose fields are
+keywords like the def's own; the target network's are ``target_update`` and
+``target_tau``. Unknown keywords are a TypeError naming them; the library's
+messages name the C field's path (``def.off_policy.replay.batch_size is 1``).
 """
 import dataclasses
 
@@ -48,9 +55,9 @@ def bc(dataset, **options):
     """Behavior cloning on `dataset` (the `imitation` library's loss and defaults).
 
     Options (library defaults): hidden (32, 32), activation "tanh", epochs 10,
-    batch_size 32, learning_rate 1e-3, ent_weight 1e-3, l2_weight 0,
-    normalize_observations True, seed 0, max_grad_norm 0, the eval_* keywords
-    (eval_every counts epochs), progress.
+    batch_size 32, learning_rate 1e-3 and max_grad_norm 0 (no clipping) of
+    the optimizer, ent_weight 1e-3, l2_weight 0, normalize_observations True,
+    seed 0, the eval_* keywords (eval_every counts epochs), progress.
     """
     bc_def, keep, guards = _learner_def("pidail_bc_def", options, "bc")
     out = out_handle("pidail_policy")
@@ -92,13 +99,15 @@ def dqfd(env, demos=None, **options):
     """Deep Q-learning from demonstrations; with `demos` None, double DQN.
 
     `env` is an Env (built-in or host-defined) or a VecEnv. Options (library
-    defaults): hidden (256, 256), activation "relu", dueling True, total_steps
-    100000, pretrain_steps 10000, batch_size 64, learning_rate 5e-4, gamma
-    0.99, n_step 10, margin 0.8, lambda_n 1, lambda_e 1, lambda_l2 1e-5,
-    target_update 500, target_tau 1, buffer_size 100000, per_alpha 0.4,
-    per_beta0 0.6, per_eps 1e-3, demo_bonus 1, epsilon_start 0.1, epsilon_end
-    0.01, epsilon_decay_steps 10000, train_every 1, seed 0, max_grad_norm 10,
-    the eval_* keywords (eval_every counts environment steps), progress.
+    defaults), first those of the def's off_policy part: hidden (256, 256),
+    activation "relu", learning_rate 5e-4, max_grad_norm 10, buffer_size
+    100000, batch_size 64, target_update 500 (gradient steps), target_tau 1
+    (a copy), total_steps 100000, train_every 1, gamma 0.99, seed 0, the
+    eval_* keywords (eval_every counts environment steps); then DQfD's own:
+    dueling True, pretrain_steps 10000, n_step 10, margin 0.8, lambda_n 1,
+    lambda_e 1, lambda_l2 1e-5, per_alpha 0.4, per_beta0 0.6, per_eps 1e-3,
+    demo_bonus 1, epsilon_start 0.1, epsilon_end 0.01, epsilon_decay_steps
+    10000; and progress.
     """
     dq_def, keep, guards = _learner_def("pidail_dqfd_def", options, "dqfd")
     train = lib.pidail_dqfd_train_vec if isinstance(env, VecEnv) else lib.pidail_dqfd_train
@@ -118,11 +127,12 @@ def dqfd(env, demos=None, **options):
 def sqil(env, demos, **options):
     """SQIL as soft Q-learning (reward 1 for demonstrations, 0 for the agent's own).
 
-    `env` is an Env or a VecEnv. Options (library defaults): hidden (256,
-    256), activation "relu", total_steps 100000, batch_size 64, learning_rate
-    5e-4, gamma 0.99, temperature 1, target_update 500, target_tau 1,
-    buffer_size 100000, train_every 1, seed 0, max_grad_norm 10, the eval_*
-    keywords, progress.
+    `env` is an Env or a VecEnv. Options (library defaults): the off_policy
+    part's, as for :func:`dqfd` (hidden (256, 256), activation "relu",
+    learning_rate 5e-4, max_grad_norm 10, buffer_size 100000, batch_size 64,
+    half demonstrations and half agent transitions, target_update 500,
+    target_tau 1, total_steps 100000, train_every 1, gamma 0.99, seed 0, the
+    eval_* keywords); temperature 1; progress.
     """
     sq_def, keep, guards = _learner_def("pidail_sqil_def", options, "sqil")
     train = lib.pidail_sqil_train_vec if isinstance(env, VecEnv) else lib.pidail_sqil_train

@@ -74,11 +74,36 @@ def hook(fn):
     return None if fn is None else ProgressHook(fn)
 
 
+def _progress_path(struct):
+    """The field names leading to the struct that holds `struct`'s progress callback and user_data.
+
+    () for a def with its own ``progress`` (most of them); ("off_policy",) for
+    DQfD's and SQIL's, whose callback is in their shared part. Read from the
+    cdef: the first struct, depth first, with a ``progress`` field.
+    """
+    fields = dict(struct.fields)
+    if "progress" in fields:
+        return ()
+    for name, f in struct.fields:
+        if f.type.kind == "struct":
+            inner = _progress_path(f.type)
+            if inner is not None:
+                return (name,) + inner
+    return None
+
+
 def install(def_value, progress_hook):
-    """Point a def's progress field at the hook (left NULL without one)."""
-    if progress_hook is not None:
-        def_value.progress = progress_hook.c_function
-        def_value.user_data = ffi.NULL
+    """Point a def's progress callback at the hook (left NULL without one)."""
+    if progress_hook is None:
+        return
+    path = _progress_path(ffi.typeof(def_value).item)
+    if path is None:  # only a header change can do this: a binding bug, caught by the tests
+        raise TypeError(f"pidail: {ffi.typeof(def_value).item.cname} has no progress callback")
+    holder = def_value
+    for name in path:
+        holder = getattr(holder, name)
+    holder.progress = progress_hook.c_function
+    holder.user_data = ffi.NULL
 
 
 def guard_of(progress_hook):

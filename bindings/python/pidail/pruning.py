@@ -4,12 +4,30 @@
 transition (a Clustering's labels, or your own) and returns a
 :class:`PruneReport`; ``prune_with_kmeans`` / ``prune_with_agglomerative``
 cluster the observations first and also return the kept transitions as a new
-Dataset. Options are keywords over the library's defaults (docs/pruning.md):
-method ("group_dispersion", "outcome_dispersion", "action_value",
-"action_frequency"), measure ("variance", "entropy"), percentile (80;
-negative: Otsu's automatic split), horizon (10), min_group_size (10),
-value_source ("returns", "fitted_q"), gamma (0.99), threads,
-gate_percentile (0), seed (0), fitted_q_steps (5000).
+Dataset. Options are keywords over the library's defaults (docs/pruning.md),
+the fields of pidail_prune_def:
+
+- method: "group_dispersion" (default), "outcome_dispersion",
+  "action_value", "action_frequency";
+- measure: "variance" (default), "entropy";
+- threshold: "percentile" (default: the fixed share below) or "otsu"
+  (Otsu's automatic split of what the pruner compares);
+- remove_above_percentile (80): group and outcome dispersion remove the
+  groups scoring above this percentile of the scored groups' scores;
+- keep_percent (80): action frequency and continuous action value keep
+  about this percent of each thinned group;
+- gate_percentile (0: thin every group): action value and frequency thin
+  only the groups whose action dispersion is above this percentile;
+- horizon (10): outcome dispersion's steps ahead;
+- min_group_size (10): smaller groups are kept whole and not scored;
+- value_source ("returns", "fitted_q"), gamma (0.99), seed (0),
+  fitted_q_steps (5000): action value's Q;
+- threads (0: one per core).
+
+pidail 0.1's ``percentile`` is gone: ``percentile=X`` is
+``remove_above_percentile=X`` for the group pruners and ``keep_percent=X``
+for the thinning ones, and a negative one is ``threshold="otsu"``. Passing
+``percentile=`` is a TypeError that says so.
 """
 import dataclasses
 

@@ -202,17 +202,23 @@ class SelectAndFilesTest(unittest.TestCase):
             with np.load(path) as npz:
                 np.testing.assert_array_equal(npz["obs"], demos.obs)
                 np.testing.assert_array_equal(npz["deviated"], demos.deviated)
-            again = pidail.Dataset.load_ex(path, format="npz", max_episode_steps=0)
+            again = pidail.Dataset.load(path, format="npz", max_episode_steps=0)
             self.assertEqual(len(again), len(demos))
             same = pidail.Dataset.load(path, format=pidail.FileFormat.AUTO)
             self.assertEqual(len(same), len(demos))
-            with self.assertRaises(pidail.NoMemoryError):
-                pidail.Dataset.load_ex(path, memory_limit=1000)
+            with self.assertRaises(pidail.NoMemoryError) as caught:
+                pidail.Dataset.load(path, memory_limit=1000)
+            self.assertIn("1000", caught.exception.message)
             with self.assertRaises(ValueError) as caught:
-                pidail.Dataset.load_ex(path, format="csv")
+                pidail.Dataset.load(path, format="csv")
             self.assertIn("'csv'", str(caught.exception))
-            with self.assertRaises(TypeError):
+            with self.assertRaises(TypeError) as caught:
                 pidail.Dataset.load(path, fmt="npz")
+            self.assertIn("'fmt'", str(caught.exception))
+            self.assertIn("format", str(caught.exception))
+            with self.assertRaises(pidail.MissingFileError):
+                pidail.Dataset.load(os.path.join(tmp, "missing.npz"), format="npz")
+        self.assertFalse(hasattr(pidail.Dataset, "load_ex"), "0.2 removed pidail_dataset_load_ex; load takes the options")
 
     def test_copy_is_independent(self):
         demos = _support.noisy_cartpole()

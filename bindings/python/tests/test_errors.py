@@ -89,8 +89,33 @@ class ErrorMappingTest(unittest.TestCase):
 
     def test_experiment_config_error_names_the_field_path(self):
         with self.assertRaises(pidail.InvalidArgumentError) as caught:
-            pidail.check_experiment({"pruners": [{"percentile": 120}]})
+            pidail.check_experiment({"pruners": [{"remove_above_percentile": 120}]})
+        self.assertIn("config.pruners[0].remove_above_percentile is 120", caught.exception.message)
+        # 0.1's pruner key is refused with its replacements named.
+        with self.assertRaises(pidail.InvalidArgumentError) as caught:
+            pidail.check_experiment({"pruners": [{"percentile": 80}]})
         self.assertIn("config.pruners[0].percentile", caught.exception.message)
+        for replacement in ("remove_above_percentile", "keep_percent", "otsu"):
+            self.assertIn(replacement, caught.exception.message)
+
+    def test_learner_errors_name_the_nested_field(self):
+        demos = pidail.Dataset(4, actions=2)
+        demos.add_episode(np.zeros((4, 4)), [0, 1, 0], [1.0, 1.0, 1.0], True)
+        with self.assertRaises(pidail.InvalidArgumentError) as caught:
+            pidail.bc(demos, learning_rate=-1.0)
+        self.assertIn("def.optimizer.learning_rate is -1", caught.exception.message)
+        with pidail.make("CartPole-v1") as env:
+            for options, path in (
+                (dict(batch_size=1), "def.off_policy.replay.batch_size is 1"),
+                (dict(target_update=0), "def.off_policy.target.update_every is 0"),
+                (dict(target_tau=2.0), "def.off_policy.target.tau is 2"),
+            ):
+                with self.subTest(**options), self.assertRaises(pidail.InvalidArgumentError) as caught:
+                    pidail.dqfd(env, demos, **options)
+                self.assertIn(path, caught.exception.message)
+            with self.assertRaises(pidail.InvalidArgumentError) as caught:
+                pidail.sqil(env, demos, buffer_size=0)
+            self.assertIn("def.off_policy.replay.buffer_size is 0", caught.exception.message)
 
     def test_every_status_has_its_class(self):
         from pidail.errors import error_for

@@ -72,7 +72,7 @@ class HostEnvironmentTest(unittest.TestCase):
         self.assertEqual(demonstrator.act([0.3]), 0)
         np.testing.assert_array_equal(demonstrator.act_batch(np.zeros((3, 1))), [0, 0, 0])
         demos = pidail.collect(env, demonstrator, 100, seed=0, noise=pidail.Noise("epsilon", epsilon=0.45))
-        kept, report = pidail.prune_with_kmeans(demos, kmeans=dict(k=19), method="action_frequency", percentile=60)
+        kept, report = pidail.prune_with_kmeans(demos, kmeans=dict(k=19), method="action_frequency", keep_percent=60)
         quality = report.quality(demos)
         # examples/c/host_environment.c prints these for the same task, demonstrator and seeds.
         self.assertEqual(len(demos), 1832)

@@ -81,7 +81,7 @@ class BehaviorCloningTest(unittest.TestCase):
             pidail.bc(self.demos, activation="sigmoid")
         with self.assertRaises(pidail.InvalidArgumentError) as caught:
             pidail.bc(self.demos, learning_rate=-1.0)
-        self.assertIn("learning_rate", caught.exception.message)
+        self.assertIn("def.optimizer.learning_rate is -1", caught.exception.message)
 
     def test_progress_with_evaluation(self):
         records = []
@@ -180,11 +180,56 @@ class ValueLearningTest(unittest.TestCase):
             self.assertIn("'total_step'", str(caught.exception))
             with self.assertRaises(TypeError):
                 pidail.sqil(env, self.demos, margin=0.5)  # a DQfD option
-            with self.assertRaises(pidail.InvalidArgumentError):
+            with self.assertRaises(pidail.InvalidArgumentError) as caught:
                 pidail.dqfd(env, self.demos, batch_size=1)
+            self.assertIn("def.off_policy.replay.batch_size is 1", caught.exception.message)
             with self.assertRaises(pidail.InvalidArgumentError) as caught:
                 pidail.dqfd(env, self.demos, total_steps=10, eval_env=env)
-            self.assertIn("eval", caught.exception.message)
+            self.assertIn("def.off_policy.eval.env", caught.exception.message)
+
+    def test_the_off_policy_part_takes_the_known_keywords(self):
+        from pidail._options import make_def, read_def
+
+        for struct, where in (("pidail_dqfd_def", "dqfd"), ("pidail_sqil_def", "sqil")):
+            with self.subTest(struct=struct):
+                defaults = read_def(make_def(struct, {}, where)[0])
+                # The library's defaults (learn.h), read through the 0.1 keywords.
+                self.assertEqual(defaults["hidden"], (256, 256))
+                self.assertEqual(defaults["learning_rate"], 5e-4)
+                self.assertEqual(defaults["max_grad_norm"], 10.0)
+                self.assertEqual((defaults["buffer_size"], defaults["batch_size"]), (100000, 64))
+                self.assertEqual((defaults["target_update"], defaults["target_tau"]), (500, 1.0))
+                self.assertEqual((defaults["total_steps"], defaults["train_every"]), (100000, 1))
+                self.assertEqual((defaults["gamma"], defaults["seed"]), (0.99, 0))
+                self.assertIn("eval_every", defaults)
+                options = dict(hidden=(16,), learning_rate=1e-3, max_grad_norm=5.0, buffer_size=5000, batch_size=32,
+                               target_update=100, target_tau=0.5, total_steps=2000, train_every=4, gamma=0.9, seed=7,
+                               eval_episodes=3, eval_seed=11)
+                value, _ = make_def(struct, options, where)
+                part = value.off_policy
+                self.assertEqual((part.network.n_hidden, part.network.hidden[0]), (1, 16))
+                self.assertEqual((part.optimizer.learning_rate, part.optimizer.max_grad_norm), (1e-3, 5.0))
+                self.assertEqual((part.replay.buffer_size, part.replay.batch_size), (5000, 32))
+                self.assertEqual((part.target.update_every, part.target.tau), (100, 0.5))
+                self.assertEqual((part.schedule.total_steps, part.schedule.train_every), (2000, 4))
+                self.assertEqual((part.gamma, part.seed, part.eval.episodes, part.eval.seed), (0.9, 7, 3, 11))
+                # The part, or one of its parts, can also be given whole, with the C field names.
+                value, _ = make_def(struct, dict(off_policy=dict(target=dict(update_every=50), gamma=0.5)), where)
+                self.assertEqual((value.off_policy.target.update_every, value.off_policy.gamma), (50, 0.5))
+                self.assertEqual(value.off_policy.target.tau, 1.0)
+                for c_name in ("update_every", "tau", "off_policy_seed"):
+                    with self.assertRaises(TypeError) as caught:
+                        make_def(struct, {c_name: 1}, where)
+                    self.assertIn(repr(c_name), str(caught.exception))
+                    self.assertIn("target_update", str(caught.exception))
+
+    def test_bc_reads_the_optimizer_keywords(self):
+        from pidail._options import make_def, read_def
+
+        value, _ = make_def("pidail_bc_def", dict(learning_rate=3e-4, max_grad_norm=1.0), "bc")
+        self.assertEqual((value.optimizer.learning_rate, value.optimizer.max_grad_norm), (3e-4, 1.0))
+        defaults = read_def(make_def("pidail_bc_def", {}, "bc")[0])
+        self.assertEqual((defaults["learning_rate"], defaults["max_grad_norm"]), (1e-3, 0.0))
 
     def test_objects_of_the_wrong_kind_never_reach_c(self):
         with pidail.VecEnv("CartPole-v1", 2) as vec, pidail.make("CartPole-v1") as env:

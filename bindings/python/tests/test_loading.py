@@ -8,6 +8,7 @@ import tempfile
 import unittest
 
 import pidail
+from pidail import _lib
 
 from . import _support
 
@@ -42,8 +43,8 @@ class LoadingTest(unittest.TestCase):
         self.assertTrue(result.stdout.splitlines()[0].startswith(str(self.directory)))
 
     def test_the_loader_path_finds_the_soname(self):
-        if not (self.directory / "libpidail.so.0.1").exists():
-            self.skipTest(f"no libpidail.so.0.1 beside {self.library}")
+        if not (self.directory / _lib.SONAME).exists():
+            self.skipTest(f"no {_lib.SONAME} beside {self.library}")
         result = _run({"LD_LIBRARY_PATH": str(self.directory)})
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertEqual(result.stdout.splitlines()[1], pidail.version())
@@ -68,13 +69,14 @@ class LoadingTest(unittest.TestCase):
             self.skipTest("no C compiler to build a library of another ABI")
         with tempfile.TemporaryDirectory() as tmp:
             source = pathlib.Path(tmp, "fake.c")
-            source.write_text("unsigned pidail_abi_version(void) { return 2; }\n")
+            other = pidail.ABI_VERSION + 1  # the next minor release's: (0 << 16) | (MINOR + 1)
+            source.write_text(f"unsigned pidail_abi_version(void) {{ return {other}; }}\n")
             library = pathlib.Path(tmp, "libpidail.so")
             subprocess.run([compiler, "-shared", "-fPIC", "-o", str(library), str(source)], check=True)
             result = _run({"PIDAIL_LIBRARY": str(library)})
         self.assertNotEqual(result.returncode, 0)
         self.assertIn("ImportError", result.stderr)
-        self.assertIn("ABI version 2", result.stderr)
+        self.assertIn(f"ABI version {other} (0.{other})", result.stderr)
         self.assertIn(f"written for ABI {pidail.ABI_VERSION}", result.stderr)
 
 

@@ -18,7 +18,7 @@ class PruneTest(unittest.TestCase):
         cls.clustering = pidail.kmeans(cls.demos.obs, k=50, standardize=True, seed=0)
 
     def test_report_and_its_borrowed_mask(self):
-        report = pidail.prune(self.demos, self.clustering, method="group_dispersion", percentile=80)
+        report = pidail.prune(self.demos, self.clustering, method="group_dispersion", remove_above_percentile=80)
         keep = report.keep
         self.assertEqual(keep.dtype, np.bool_)
         self.assertEqual(keep.shape, (len(self.demos),))
@@ -45,7 +45,7 @@ class PruneTest(unittest.TestCase):
         self.assertTrue(removed, "the 80th percentile removes some of 50 scored groups")
 
     def test_quality_matches_the_mask_and_beats_chance(self):
-        report = pidail.prune(self.demos, self.clustering.labels, method="group_dispersion", percentile=80)
+        report = pidail.prune(self.demos, self.clustering.labels, method="group_dispersion", remove_above_percentile=80)
         q = report.quality(self.demos)
         removed = ~report.keep
         deviated = self.demos.deviated
@@ -66,8 +66,10 @@ class PruneTest(unittest.TestCase):
             ("outcome_dispersion", dict(horizon=5)),
             ("action_value", dict(gamma=0.9)),
             ("action_value", dict(value_source="fitted_q", fitted_q_steps=100)),
-            ("action_frequency", dict(percentile=60)),
-            (pidail.PruneMethod.GROUP_DISPERSION, dict(percentile=-1)),
+            ("action_frequency", dict(keep_percent=60)),
+            ("action_frequency", dict(threshold="otsu", gate_percentile=50)),
+            (pidail.PruneMethod.GROUP_DISPERSION, dict(threshold=pidail.Threshold.OTSU)),
+            ("outcome_dispersion", dict(threshold="percentile", remove_above_percentile=90)),
         ):
             with self.subTest(method=method, **options):
                 report = pidail.prune(self.demos, self.clustering, method=method, **options)
@@ -83,9 +85,49 @@ class PruneTest(unittest.TestCase):
         with self.assertRaises(pidail.ShapeError):
             pidail.prune(self.demos, labels[:-1])
         with self.assertRaises(pidail.InvalidArgumentError):
-            pidail.prune(self.demos, self.clustering, percentile=101)
-        with self.assertRaises(pidail.InvalidArgumentError):
             pidail.prune(self.demos, labels.astype(np.float32))
+
+    def test_option_errors_name_the_field_and_the_value(self):
+        for options, field in (
+            (dict(remove_above_percentile=101), "def.remove_above_percentile is 101"),
+            (dict(keep_percent=-1), "def.keep_percent is -1"),
+            (dict(gate_percentile=120), "def.gate_percentile is 120"),
+        ):
+            with self.subTest(**options), self.assertRaises(pidail.InvalidArgumentError) as caught:
+                pidail.prune(self.demos, self.clustering, **options)
+            self.assertIn(field, caught.exception.message)
+        with self.assertRaises(pidail.InvalidArgumentError) as caught:
+            pidail.prune(self.demos, self.clustering, threshold="median")
+        self.assertIn("'median'", caught.exception.message)
+        self.assertIn("'otsu'", caught.exception.message)
+
+    def test_the_shares_and_the_threshold_are_separate_options(self):
+        shares = pidail.prune(self.demos, self.clustering, method="group_dispersion", remove_above_percentile=50)
+        default = pidail.prune(self.demos, self.clustering, method="group_dispersion")
+        self.assertLess(shares.kept, default.kept, "removing above the 50th percentile removes more than the 80th")
+        # keep_percent is for the thinning pruners only: the group pruners do not read it.
+        ignored = pidail.prune(self.demos, self.clustering, method="group_dispersion", keep_percent=10)
+        np.testing.assert_array_equal(ignored.keep, default.keep)
+        thin = pidail.prune(self.demos, self.clustering, method="action_frequency", keep_percent=30)
+        thick = pidail.prune(self.demos, self.clustering, method="action_frequency", keep_percent=90)
+        self.assertLess(thin.kept, thick.kept)
+        otsu = pidail.prune(self.demos, self.clustering, method="group_dispersion", threshold="otsu")
+        self.assertTrue(np.isfinite(otsu.threshold))
+        self.assertNotEqual(otsu.threshold, default.threshold)
+
+    def test_the_removed_percentile_option_names_its_replacements(self):
+        for value, call in (
+            (80, lambda: pidail.prune(self.demos, self.clustering, percentile=80)),
+            (-1, lambda: pidail.prune_with_kmeans(self.demos, kmeans=dict(k=5), percentile=-1)),
+            (60.0, lambda: pidail.prune_with_agglomerative(self.demos, percentile=60.0)),
+        ):
+            with self.subTest(percentile=value), self.assertRaises(TypeError) as caught:
+                call()
+            message = str(caught.exception)
+            self.assertIn("unexpected keyword argument 'percentile'", message)
+            self.assertIn(f"(percentile={value!r})", message)
+            for replacement in ("remove_above_percentile=", "keep_percent=", 'threshold="otsu"'):
+                self.assertIn(replacement, message)
 
     def test_quality_needs_the_ground_truth(self):
         clean = pidail.Dataset(1, actions=2)
@@ -104,10 +146,10 @@ class OneCallTest(unittest.TestCase):
     def test_prune_with_kmeans_equals_the_steps(self):
         demos = _support.noisy_cartpole()
         kept, report = pidail.prune_with_kmeans(
-            demos, kmeans=dict(k=50, seed=0, standardize=True), method="group_dispersion", percentile=80
+            demos, kmeans=dict(k=50, seed=0, standardize=True), method="group_dispersion", remove_above_percentile=80
         )
         clustering = pidail.kmeans(demos.obs, k=50, seed=0, standardize=True)
-        steps = pidail.prune(demos, clustering, method="group_dispersion", percentile=80)
+        steps = pidail.prune(demos, clustering, method="group_dispersion", remove_above_percentile=80)
         np.testing.assert_array_equal(report.keep, steps.keep)
         self.assertEqual(len(kept), report.kept)
         np.testing.assert_array_equal(kept.obs, demos.obs[report.keep])
