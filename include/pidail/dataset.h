@@ -102,7 +102,7 @@ typedef struct pidail_dataset_view {
 /**
  * Fill `out` with borrowed pointers into `ds`. Set `out->struct_size` to
  * `sizeof *out` first: any size from the first released layout (this one, in
- * 0.1) up to the library's own is accepted, and only that many bytes are
+ * 0.2) up to the library's own is accepted, and only that many bytes are
  * written; other sizes are ::PIDAIL_EDEF. Read-only.
  */
 PIDAIL_API pidail_status pidail_dataset_view_get(const pidail_dataset* ds, pidail_dataset_view* out);

@@ -10,7 +10,7 @@
  * same seed, on what each clusterer x pruner keeps; the results folder gets
  * config.json, runs.csv, curves.csv, results.json and summary.md.
  *
- * This header is pidail's experimental tier (docs/design.md, "Stability"):
+ * This header is pidail's experimental tier (docs/design.md, "Stability tiers"):
  * its functions and the configuration's fields may change in any minor
  * release, and PIDAIL_ABI_VERSION does not cover them. Define
  * PIDAIL_EXPERIMENTAL before including it (or pidail.h) to say you accept

@@ -20,7 +20,7 @@
 #include "pidail/prune.h"
 #include "pidail/version.h"
 
-/* The experimental tier, only when asked for (docs/design.md, "Stability"). */
+/* The experimental tier, only when asked for (docs/design.md, "Stability tiers"). */
 #ifdef PIDAIL_EXPERIMENTAL
 #include "pidail/experiment.h"
 #endif

@@ -68,8 +68,8 @@ typedef enum pidail_threshold {
  * | seed, fitted_q_steps      | -           | -             | fitted Q only         | -                |
  *
  * Every pruner reads min_group_size, threads and progress. Discrete action value keeps each group's best action and
- * reads no share. Every field is checked whichever pruner runs, so a bad value never waits for the day another pruner
- * reads it.
+ * reads no share. Every field but fitted_q_steps (checked when the fitted Q is asked for) is checked whichever pruner
+ * runs, so a bad value never waits for the day another pruner reads it.
  */
 typedef struct pidail_prune_def {
     uint32_t struct_size;             /**< set by pidail_prune_def_init() */
