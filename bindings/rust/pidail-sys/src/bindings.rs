@@ -440,7 +440,7 @@ impl Default for pidail_dataset_view {
 extern "C" {
     /// Fill `out` with borrowed pointers into `ds`. Set `out->struct_size` to
     /// `sizeof *out` first: any size from the first released layout (this one, in
-    /// 0.1) up to the library's own is accepted, and only that many bytes are
+    /// 0.2) up to the library's own is accepted, and only that many bytes are
     /// written; other sizes are ::PIDAIL_EDEF. Read-only.
     pub fn pidail_dataset_view_get(ds: *const pidail_dataset, out: *mut pidail_dataset_view) -> pidail_status;
 }
@@ -1600,8 +1600,8 @@ pub type pidail_threshold = u32;
 /// | seed, fitted_q_steps      | -           | -             | fitted Q only         | -                |
 ///
 /// Every pruner reads min_group_size, threads and progress. Discrete action value keeps each group's best action and
-/// reads no share. Every field is checked whichever pruner runs, so a bad value never waits for the day another pruner
-/// reads it.
+/// reads no share. Every field but fitted_q_steps (checked when the fitted Q is asked for) is checked whichever pruner
+/// runs, so a bad value never waits for the day another pruner reads it.
 #[repr(C)]
 #[derive(Debug, Copy, Clone)]
 pub struct pidail_prune_def {
