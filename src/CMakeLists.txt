@@ -44,6 +44,12 @@ add_library(pidail_internal STATIC
   env/canvas.cpp
   env/cartpole.cpp
   env/env.cpp
+  env/legged/kinematics.cpp
+  env/legged/legged_env.cpp
+  env/legged/legged_render.cpp
+  env/legged/ode_robot.cpp
+  env/legged/ode_runtime.cpp
+  env/legged/robot_specs.cpp
   env/lunar_lander.cpp
   env/numpy_random.cpp
   env/options.cpp
@@ -87,7 +93,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/nn/mlp.cpp PROPERTIES CO
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/nn/adam.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 # Environments reproduce Gymnasium's float64 arithmetic operation for
 # operation: no fused multiply-add contraction (and never fast-math).
-file(GLOB _pidail_env_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/env/*.cpp)
+file(GLOB _pidail_env_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/env/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/env/legged/*.cpp)
 set_source_files_properties(${_pidail_env_sources} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(pidail_internal PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
@@ -95,7 +101,7 @@ target_include_directories(pidail_internal PUBLIC
 target_link_libraries(pidail_internal
   PUBLIC Threads::Threads
   PUBLIC Eigen3::Eigen
-  PRIVATE pidail_warnings BLAS::BLAS box2d::box2d PkgConfig::PIDAIL_CAIRO PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
+  PRIVATE pidail_warnings BLAS::BLAS box2d::box2d PkgConfig::PIDAIL_ODE PkgConfig::PIDAIL_CAIRO PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
 target_compile_definitions(pidail_internal PUBLIC PIDAIL_BUILDING_LIBRARY)
 
 # The shared library: the C shims over pidail_internal. Only pidail_* is

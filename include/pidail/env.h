@@ -130,8 +130,10 @@ PIDAIL_API pidail_status pidail_env_step_discrete(pidail_env* env, int32_t actio
  * whether it ended, then the model's values — CartPole's four physics values;
  * for LunarLander how the episode came about (the random stream before its
  * reset and every action since, because Box2D's solver caches cannot be
- * written back), so its length grows with the episode. With `state_out` NULL
- * only the length is reported.
+ * written back), so its length grows with the episode; for the legged robots
+ * MuJoCo's qpos and qvel, then ODE's own body states (13 per simulated body,
+ * and the root's unwrapped angle), which restore the world bit for bit. With
+ * `state_out` NULL only the length is reported.
  *
  * @param env       the environment
  * @param state_out receives the values, or NULL
@@ -144,8 +146,11 @@ PIDAIL_API pidail_status pidail_env_get_state(const pidail_env* env, double* sta
 /**
  * Restore a state taken with pidail_env_get_state() from an environment of the
  * same id and options (LunarLander replays the episode into a fresh world,
- * which gives the same world bit for bit). Values are checked first; on error
- * nothing changes. A host-defined environment's state lives in the host:
+ * which gives the same world bit for bit). The legged robots also take just
+ * the step count, the phase, qpos and qvel (2 + nq + nv values): the bodies
+ * are then placed by forward kinematics, as MuJoCo's set_state does, and
+ * ODE's body states in a full state are used instead of qpos and qvel when
+ * given. Values are checked first; on error nothing changes. A host-defined environment's state lives in the host:
  * ::PIDAIL_EUNSUPPORTED, as for pidail_env_get_state().
  *
  * @param env   the environment
@@ -168,6 +173,35 @@ PIDAIL_API pidail_status pidail_env_set_state(pidail_env* env, const double* sta
  */
 PIDAIL_API pidail_status pidail_env_render(const pidail_env* env, uint8_t* rgb_out, size_t capacity, int32_t width,
                                            int32_t height);
+
+/**
+ * The names of the values an environment reports beside its reward, as
+ * Gymnasium's info dict has them: for the legged robots the reward terms
+ * ("reward_forward", "reward_ctrl", "reward_survive", Ant's "reward_contact")
+ * and positions and velocities ("x_position", "x_velocity", ...); CartPole,
+ * LunarLander and host-defined environments have none (count 0). The strings
+ * belong to the environment and live as long as it does. With `names_out`
+ * NULL only the count is reported.
+ *
+ * @param env       the environment
+ * @param names_out receives `count` string pointers, or NULL
+ * @param capacity  pointers `names_out` can hold
+ * @param count_out receives the number of names
+ */
+PIDAIL_API pidail_status pidail_env_info_names(const pidail_env* env, const char** names_out, size_t capacity,
+                                               size_t* count_out);
+
+/**
+ * The values named by pidail_env_info_names() after the last reset or step, in
+ * that order. A reset reports the positions and 0 for the step-only values
+ * (velocities, reward terms). With `values_out` NULL only the count is reported.
+ *
+ * @param env        the environment
+ * @param values_out receives the values, or NULL
+ * @param capacity   doubles `values_out` can hold
+ * @param count_out  receives the number of values
+ */
+PIDAIL_API pidail_status pidail_env_info(const pidail_env* env, double* values_out, size_t capacity, size_t* count_out);
 
 /** Release an environment (and a host-defined one's user data through its destroy callback); NULL is a no-op. */
 PIDAIL_API void pidail_env_free(pidail_env* env);

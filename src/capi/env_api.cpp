@@ -114,6 +114,34 @@ PIDAIL_API pidail_status pidail_env_set_state(pidail_env* env, const double* sta
     });
 }
 
+PIDAIL_API pidail_status pidail_env_info_names(const pidail_env* env, const char** names_out, size_t capacity,
+                                               size_t* count_out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        require_non_null(count_out, "count_out");
+        const std::vector<std::string>& names = env->value->info_names();
+        if (names_out != nullptr) {
+            pidail::capi::check_capacity(capacity, names.size(), "the info names");
+            for (size_t i = 0; i < names.size(); ++i) names_out[i] = names[i].c_str();
+        }
+        *count_out = names.size();
+    });
+}
+
+PIDAIL_API pidail_status pidail_env_info(const pidail_env* env, double* values_out, size_t capacity,
+                                         size_t* count_out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        require_non_null(count_out, "count_out");
+        const size_t n = env->value->info_names().size();
+        if (values_out != nullptr) {
+            pidail::capi::check_capacity(capacity, n, "the info values");
+            env->value->info(values_out);
+        }
+        *count_out = n;
+    });
+}
+
 PIDAIL_API pidail_status pidail_env_render(const pidail_env* env, uint8_t* rgb_out, size_t capacity, int32_t width,
                                            int32_t height) {
     return guarded(__func__, [&] {

@@ -143,4 +143,11 @@ void Env::set_state(const double* values, size_t len) {
     if (phase_ != Phase::not_reset) seeded_ = true;
 }
 
+const std::vector<std::string>& Env::info_names() const {
+    static const std::vector<std::string> none;
+    return none;
+}
+
+void Env::info(double* /*out*/) const {}
+
 }  // namespace pidail

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "env/space.hpp"
@@ -80,6 +81,13 @@ public:
     // Error(unsupported) for environments that draw nothing.
     void render(uint8_t* rgb, int32_t width, int32_t height) const;
     size_t state_size() const { return model_state_size() + 2; }
+
+    // Named values the environment reports beside the reward (Gymnasium's
+    // info dict, as numbers): the names are fixed for the environment, the
+    // values those of the last reset or step. The default has none.
+    virtual const std::vector<std::string>& info_names() const;
+    // Writes info_names().size() values.
+    virtual void info(double* out) const;
 
 protected:
     // For models that step many copies in a batch (the vector env's fast

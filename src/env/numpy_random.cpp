@@ -1,5 +1,7 @@
 #include "env/numpy_random.hpp"
 
+#include <cmath>
+
 namespace pidail {
 
 namespace {
@@ -50,6 +52,71 @@ constexpr unsigned __int128 kPcgMultiplier =
 
 unsigned __int128 join(uint64_t high, uint64_t low) {
     return (static_cast<unsigned __int128>(high) << 64) | low;
+}
+
+// numpy's ziggurat for the standard normal (Marsaglia and Tsang, 2000, with
+// 256 layers as in Julia's randn, whence numpy took it): layers of equal
+// area kZigV under exp(-x^2/2), the base layer reaching kZigR with the tail
+// beyond it. numpy's tables were generated from these two constants; the
+// paper's v = 0.00492867323399 is this area truncated and gives tables a few
+// parts in 1e12 off, so the full value is needed.
+constexpr int kZigLayers = 256;
+constexpr double kZigR = 3.6541528853610087963519472518;
+constexpr double kZigInvR = 1.0 / kZigR;  // numpy's ziggurat_nor_inv_r, the same double
+constexpr double kZigV = 0.0049286732339746519;
+// Magnitudes are 52-bit integers; ki and wi are scaled to them.
+constexpr double kZigScale = 4503599627370496.0;  // 2^52
+// The layer where numpy's generating machine's exp() differed from glibc's:
+// exp(-x^2/2) at that layer's edge lies 0.4965 ulp above a double, which
+// glibc returns and numpy's table holds the double above. Each edge is
+// computed from the next one out, so that ulp reaches layers 1-37 of all
+// three tables and a seventh of all draws; it is reproduced, not fixed.
+constexpr int kZigUlpLayer = 38;
+
+struct ZigguratTables {
+    // ki: magnitudes below which layer idx accepts at once (the ratio of the
+    // next edge in to this one); wi: layer width per unit of magnitude; fi:
+    // the density at the layer's edge.
+    uint64_t ki[kZigLayers];
+    double wi[kZigLayers];
+    double fi[kZigLayers];
+};
+
+double gauss_pdf(double x) {
+    return std::exp(-0.5 * x * x);
+}
+
+ZigguratTables build_ziggurat() {
+    // x[j] is layer j's right edge: x[255] = r, inwards to x[1], x[0] = 0 at
+    // the top. Each edge follows from the next one out, x(i) = f^-1(v / x(i+1)
+    // + f(x(i+1))), with f^-1(y) = sqrt(-2 log y). np.round is half-to-even,
+    // and so is nearbyint in the default rounding mode; ties do occur.
+    double x[kZigLayers];
+    ZigguratTables t{};
+    x[kZigLayers - 1] = kZigR;
+    t.fi[kZigLayers - 1] = gauss_pdf(kZigR);
+    for (int j = kZigLayers - 2; j > 0; --j) {
+        x[j] = std::sqrt(-2.0 * std::log(t.fi[j + 1] + kZigV / x[j + 1]));
+        t.fi[j] = gauss_pdf(x[j]);
+        if (j == kZigUlpLayer) t.fi[j] = std::nextafter(t.fi[j], 2.0);
+    }
+    x[0] = 0.0;
+    t.fi[0] = 1.0;
+    for (int j = 1; j < kZigLayers; ++j) {
+        t.ki[j] = static_cast<uint64_t>(std::nearbyint(x[j - 1] / x[j] * kZigScale));
+        t.wi[j] = x[j] / kZigScale;
+    }
+    // Layer 0 is the base strip plus the tail: a rectangle of area v whose
+    // width is v / f(r).
+    const double f_r = t.fi[kZigLayers - 1];
+    t.ki[0] = static_cast<uint64_t>(std::nearbyint(kZigR * f_r / kZigV * kZigScale));
+    t.wi[0] = kZigV / f_r / kZigScale;
+    return t;
+}
+
+const ZigguratTables& ziggurat() {
+    static const ZigguratTables tables = build_ziggurat();
+    return tables;
 }
 
 }  // namespace
@@ -150,6 +217,32 @@ int64_t NumpyPcg64::integers(int64_t low, int64_t high) {
         drawn = static_cast<uint64_t>(m >> 64);
     }
     return static_cast<int64_t>(static_cast<uint64_t>(low) + drawn);
+}
+
+double NumpyPcg64::standard_normal() {
+    // numpy's random_standard_normal: the low 8 bits choose the layer, the
+    // next one the sign, the 52 above it the magnitude.
+    const ZigguratTables& z = ziggurat();
+    for (;;) {
+        const uint64_t r = next_u64();
+        const auto idx = static_cast<size_t>(r & 0xffu);
+        const bool negative = ((r >> 8) & 1u) != 0;
+        const uint64_t rabs = (r >> 9) & 0x000fffffffffffffULL;
+        double x = static_cast<double>(rabs) * z.wi[idx];
+        if (negative) x = -x;
+        if (rabs < z.ki[idx]) return x;  // inside the layer's rectangle: 99.3% of draws
+        if (idx == 0) {
+            // The tail beyond r (Marsaglia's method, on 1 - U so that log
+            // never sees 0); its sign comes from another bit of the magnitude.
+            for (;;) {
+                const double xx = -kZigInvR * std::log1p(-next_double());
+                const double yy = -std::log1p(-next_double());
+                if (yy + yy > xx * xx) return ((rabs >> 8) & 1u) != 0 ? -(kZigR + xx) : kZigR + xx;
+            }
+        }
+        // The wedge between the rectangle and the curve.
+        if ((z.fi[idx - 1] - z.fi[idx]) * next_double() + z.fi[idx] < std::exp(-0.5 * x * x)) return x;
+    }
 }
 
 NumpyPcg64::State NumpyPcg64::state() const {

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "env/cartpole.hpp"
+#include "env/legged/legged_env.hpp"
 #include "env/lunar_lander.hpp"
 
 namespace pidail {
@@ -16,6 +17,10 @@ struct Entry {
 const Entry kEntries[] = {
     {"CartPole-v1", &CartPole::make},
     {"LunarLander-v3", &LunarLander::make},
+    {"HopperODE-v0", [](const char* o) { return legged::LeggedEnv::make(legged::Task::hopper, o); }},
+    {"Walker2dODE-v0", [](const char* o) { return legged::LeggedEnv::make(legged::Task::walker2d, o); }},
+    {"HalfCheetahODE-v0", [](const char* o) { return legged::LeggedEnv::make(legged::Task::half_cheetah, o); }},
+    {"AntODE-v0", [](const char* o) { return legged::LeggedEnv::make(legged::Task::ant, o); }},
 };
 
 }  // namespace

@@ -34,6 +34,8 @@ std::vector<Variant> variants() {
     for (const std::string& id : env_ids()) out.push_back({id, ""});
     out.push_back({"LunarLander-v3", "continuous=1"});
     out.push_back({"LunarLander-v3", "enable_wind=1 wind_power=20 turbulence_power=2 gravity=-11"});
+    out.push_back({"AntODE-v0", "include_cfrc_ext_in_observation=1"});
+    out.push_back({"HopperODE-v0", "exclude_current_positions_from_observation=0 terminate_when_unhealthy=0"});
     return out;
 }
 

@@ -1,5 +1,6 @@
-// numpy's SeedSequence + PCG64 + Generator, bit for bit against values numpy
-// 1.24 produced (tests/fixtures/make_env_fixtures.py).
+// numpy's SeedSequence + PCG64 + Generator (standard_normal's ziggurat
+// included), bit for bit against values numpy 1.24 produced
+// (tests/fixtures/make_env_fixtures.py).
 #include "env/numpy_random.hpp"
 
 #include <gtest/gtest.h>
@@ -63,6 +64,53 @@ TEST(NumpyRandom, IntegersShareBufferedHalfWordsLikeNumpy) {
                     << "seed " << c["seed"] << " range [" << step["low"] << ", " << step["high"] << ")";
             }
         }
+    }
+}
+
+TEST(NumpyRandom, StandardNormalMatchesNumpyBitForBit) {
+    // 2000 ziggurat draws a seed, with uniform() and integers() among them
+    // (the latter leaves a buffered half-word that standard_normal must not
+    // consume); the fixture's script checks that they take the tail and
+    // wedge branches, not only the rectangles.
+    const nlohmann::json ref = reference();  // the loop must not outlive it
+    const auto ops = ref["normal_stream_ops"].get<std::string>();
+    for (const auto& c : ref["cases"]) {
+        const auto& values = c["normal_stream"];
+        ASSERT_EQ(values.size(), ops.size());
+        NumpyPcg64 rng(c["seed"].get<uint64_t>());
+        for (size_t k = 0; k < ops.size(); ++k) {
+            if (ops[k] == 'n') {
+                EXPECT_EQ(rng.standard_normal(), values[k].get<double>()) << "seed " << c["seed"] << " draw " << k;
+            } else if (ops[k] == 'u') {
+                EXPECT_EQ(rng.uniform(-0.1, 0.1), values[k].get<double>()) << "seed " << c["seed"] << " draw " << k;
+            } else {
+                ASSERT_EQ(ops[k], 'i');
+                EXPECT_EQ(rng.integers(-9999, 9999), values[k].get<int64_t>()) << "seed " << c["seed"] << " draw " << k;
+            }
+        }
+    }
+}
+
+TEST(NumpyRandom, StandardNormalTailRetryMatchesNumpy) {
+    // A seed whose draws refuse a first candidate in the tail beyond r.
+    const nlohmann::json ref = reference();
+    const nlohmann::json& t = ref["tail_retry"];
+    NumpyPcg64 rng(t["seed"].get<uint64_t>());
+    size_t k = 0;
+    for (const auto& v : t["normal"]) EXPECT_EQ(rng.standard_normal(), v.get<double>()) << "draw " << k++;
+}
+
+TEST(NumpyRandom, MujocoAntResetNoiseMatchesGymnasium) {
+    // MujocoEnv.reset_model for Ant: uniform qpos noise, then normal qvel
+    // noise, from the one generator.
+    const nlohmann::json ref = reference();  // the loop must not outlive it
+    for (const auto& c : ref["cases"]) {
+        NumpyPcg64 rng(c["seed"].get<uint64_t>());
+        const auto& reset = c["mujoco_ant_reset"];
+        ASSERT_EQ(reset["qpos_noise"].size(), 15u);
+        ASSERT_EQ(reset["qvel_noise"].size(), 14u);
+        for (const auto& v : reset["qpos_noise"]) EXPECT_EQ(rng.uniform(-0.1, 0.1), v.get<double>());
+        for (const auto& v : reset["qvel_noise"]) EXPECT_EQ(0.1 * rng.standard_normal(), v.get<double>());
     }
 }
 

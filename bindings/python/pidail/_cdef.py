@@ -412,6 +412,8 @@ pidail_status pidail_env_step_discrete(pidail_env *env, int32_t action, float *o
 pidail_status pidail_env_get_state(const pidail_env *env, double *state_out, size_t capacity, size_t *len_out);
 pidail_status pidail_env_set_state(pidail_env *env, const double *state, size_t len);
 pidail_status pidail_env_render(const pidail_env *env, uint8_t *rgb_out, size_t capacity, int32_t width, int32_t height);
+pidail_status pidail_env_info_names(const pidail_env *env, const char **names_out, size_t capacity, size_t *count_out);
+pidail_status pidail_env_info(const pidail_env *env, double *values_out, size_t capacity, size_t *count_out);
 void pidail_env_free(pidail_env *env);
 pidail_status pidail_env_create_custom(const pidail_env_callbacks *callbacks, pidail_env **out);
 pidail_status pidail_vec_env_make(const char *id, const char *options, int32_t n, int32_t threads, pidail_vec_env **out);
@@ -525,6 +527,8 @@ FUNCTIONS = (
     "pidail_env_get_state",
     "pidail_env_set_state",
     "pidail_env_render",
+    "pidail_env_info_names",
+    "pidail_env_info",
     "pidail_env_free",
     "pidail_env_create_custom",
     "pidail_vec_env_make",

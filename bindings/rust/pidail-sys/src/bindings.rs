@@ -670,8 +670,10 @@ extern "C" {
     /// whether it ended, then the model's values — CartPole's four physics values;
     /// for LunarLander how the episode came about (the random stream before its
     /// reset and every action since, because Box2D's solver caches cannot be
-    /// written back), so its length grows with the episode. With `state_out` NULL
-    /// only the length is reported.
+    /// written back), so its length grows with the episode; for the legged robots
+    /// MuJoCo's qpos and qvel, then ODE's own body states (13 per simulated body,
+    /// and the root's unwrapped angle), which restore the world bit for bit. With
+    /// `state_out` NULL only the length is reported.
     ///
     /// @param env       the environment
     /// @param state_out receives the values, or NULL
@@ -687,8 +689,11 @@ extern "C" {
 extern "C" {
     /// Restore a state taken with pidail_env_get_state() from an environment of the
     /// same id and options (LunarLander replays the episode into a fresh world,
-    /// which gives the same world bit for bit). Values are checked first; on error
-    /// nothing changes. A host-defined environment's state lives in the host:
+    /// which gives the same world bit for bit). The legged robots also take just
+    /// the step count, the phase, qpos and qvel (2 + nq + nv values): the bodies
+    /// are then placed by forward kinematics, as MuJoCo's set_state does, and
+    /// ODE's body states in a full state are used instead of qpos and qvel when
+    /// given. Values are checked first; on error nothing changes. A host-defined environment's state lives in the host:
     /// ::PIDAIL_EUNSUPPORTED, as for pidail_env_get_state().
     ///
     /// @param env   the environment
@@ -713,6 +718,42 @@ extern "C" {
         capacity: usize,
         width: i32,
         height: i32,
+    ) -> pidail_status;
+}
+extern "C" {
+    /// The names of the values an environment reports beside its reward, as
+    /// Gymnasium's info dict has them: for the legged robots the reward terms
+    /// ("reward_forward", "reward_ctrl", "reward_survive", Ant's "reward_contact")
+    /// and positions and velocities ("x_position", "x_velocity", ...); CartPole,
+    /// LunarLander and host-defined environments have none (count 0). The strings
+    /// belong to the environment and live as long as it does. With `names_out`
+    /// NULL only the count is reported.
+    ///
+    /// @param env       the environment
+    /// @param names_out receives `count` string pointers, or NULL
+    /// @param capacity  pointers `names_out` can hold
+    /// @param count_out receives the number of names
+    pub fn pidail_env_info_names(
+        env: *const pidail_env,
+        names_out: *mut *const ::std::os::raw::c_char,
+        capacity: usize,
+        count_out: *mut usize,
+    ) -> pidail_status;
+}
+extern "C" {
+    /// The values named by pidail_env_info_names() after the last reset or step, in
+    /// that order. A reset reports the positions and 0 for the step-only values
+    /// (velocities, reward terms). With `values_out` NULL only the count is reported.
+    ///
+    /// @param env        the environment
+    /// @param values_out receives the values, or NULL
+    /// @param capacity   doubles `values_out` can hold
+    /// @param count_out  receives the number of values
+    pub fn pidail_env_info(
+        env: *const pidail_env,
+        values_out: *mut f64,
+        capacity: usize,
+        count_out: *mut usize,
     ) -> pidail_status;
 }
 extern "C" {

@@ -192,6 +192,20 @@ pidail_env_render(env, rgb_out, capacity, width, height) =
           (Ptr{pidail_env}, Ptr{UInt8}, Csize_t, Int32, Int32),
           env, rgb_out, capacity, width, height)
 
+# pidail_status pidail_env_info_names(const pidail_env* env, const char** names_out, size_t capacity,
+#                                     size_t* count_out)  [env.h]
+pidail_env_info_names(env, names_out, capacity, count_out) =
+    ccall(cfn(:pidail_env_info_names), pidail_status,
+          (Ptr{pidail_env}, Ptr{Cstring}, Csize_t, Ptr{Csize_t}),
+          env, names_out, capacity, count_out)
+
+# pidail_status pidail_env_info(const pidail_env* env, double* values_out, size_t capacity,
+#                               size_t* count_out)  [env.h]
+pidail_env_info(env, values_out, capacity, count_out) =
+    ccall(cfn(:pidail_env_info), pidail_status,
+          (Ptr{pidail_env}, Ptr{Float64}, Csize_t, Ptr{Csize_t}),
+          env, values_out, capacity, count_out)
+
 # void pidail_env_free(pidail_env* env)  [env.h]
 pidail_env_free(env) = ccall(cfn(:pidail_env_free), Cvoid, (Ptr{pidail_env},), env)
 
@@ -491,12 +505,12 @@ const C_FUNCTIONS = (:pidail_kmeans_def_init, :pidail_agglomerative_def_init, :p
                      :pidail_dataset_load, :pidail_dataset_observations, :pidail_dataset_free,
                      :pidail_env_make, :pidail_env_observation_space, :pidail_env_action_space,
                      :pidail_env_reset, :pidail_env_step, :pidail_env_step_discrete, :pidail_env_get_state,
-                     :pidail_env_set_state, :pidail_env_render, :pidail_env_free, :pidail_env_create_custom,
-                     :pidail_vec_env_make, :pidail_vec_env_size, :pidail_vec_env_observation_space,
-                     :pidail_vec_env_action_space, :pidail_vec_env_reset, :pidail_vec_env_step,
-                     :pidail_vec_env_free, :pidail_policy_observation_dim, :pidail_policy_action_space,
-                     :pidail_policy_act, :pidail_policy_act_discrete, :pidail_policy_act_batch,
-                     :pidail_policy_save, :pidail_policy_load, :pidail_policy_free,
+                     :pidail_env_set_state, :pidail_env_render, :pidail_env_info_names, :pidail_env_info,
+                     :pidail_env_free, :pidail_env_create_custom, :pidail_vec_env_make, :pidail_vec_env_size,
+                     :pidail_vec_env_observation_space, :pidail_vec_env_action_space, :pidail_vec_env_reset,
+                     :pidail_vec_env_step, :pidail_vec_env_free, :pidail_policy_observation_dim,
+                     :pidail_policy_action_space, :pidail_policy_act, :pidail_policy_act_discrete,
+                     :pidail_policy_act_batch, :pidail_policy_save, :pidail_policy_load, :pidail_policy_free,
                      :pidail_policy_create_custom, :pidail_evaluate, :pidail_expert_make,
                      :pidail_noise_def_init, :pidail_collect, :pidail_last_error_message, :pidail_clear_error,
                      :pidail_status_string, :pidail_bc_def_init, :pidail_bc_train, :pidail_tabular_def_init,
