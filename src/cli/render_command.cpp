@@ -1,10 +1,13 @@
-// pidail render: play one episode of a built-in environment with its
-// built-in expert and write every frame as a PNG file (through Cairo, which
-// the library draws with too).
+// pidail render: play one episode of a built-in environment and write every
+// frame as a PNG file (through Cairo, which the library draws with too). The
+// actions come from the environment's built-in expert, or from a seeded
+// uniform random policy, or are zero (--policy; the default is the expert
+// where there is one, else random).
 #include <cairo.h>
 #include <sys/stat.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -26,6 +29,34 @@ struct RenderArgs {
     int32_t width = 600;
     int32_t height = 400;
     int64_t max_frames = 1001;
+    std::string policy;  // "expert", "random", "zero"; empty: expert if any, else random
+};
+
+// A uniform random policy from a seeded stream (splitmix64), inside the
+// action space (infinite bounds read as +-1).
+class RandomPolicy {
+public:
+    explicit RandomPolicy(uint64_t seed) : state_(seed) {}
+    void act(const pidail_space& space, std::vector<float>& action) {
+        if (space.kind == PIDAIL_SPACE_DISCRETE) {
+            action[0] = static_cast<float>(next() % static_cast<uint64_t>(space.n));
+            return;
+        }
+        for (size_t i = 0; i < action.size(); ++i) {
+            const double lo = std::isfinite(space.low[i]) ? static_cast<double>(space.low[i]) : -1.0;
+            const double hi = std::isfinite(space.high[i]) ? static_cast<double>(space.high[i]) : 1.0;
+            action[i] = static_cast<float>(lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53);
+        }
+    }
+
+private:
+    uint64_t next() {
+        uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+    uint64_t state_;
 };
 
 bool parse_number(const std::string& text, long long min, long long max, long long& out) {
@@ -40,7 +71,7 @@ bool parse_number(const std::string& text, long long min, long long max, long lo
 int usage_error(const std::string& message) {
     std::fprintf(stderr,
                  "pidail render: %s\nusage: pidail render ENV_ID [--options \"k=v ...\"] [--seed S] "
-                 "[--size WxH] [--frames N] [--out DIR]\n",
+                 "[--size WxH] [--frames N] [--policy expert|random|zero] [--out DIR]\n",
                  message.c_str());
     return 2;
 }
@@ -78,6 +109,11 @@ int run_render(const Args& args) {
         long long n = 0;
         if (arg == "--options" && has_value) {
             a.options = args[++i];
+        } else if (arg == "--policy" && has_value) {
+            a.policy = args[++i];
+            if (a.policy != "expert" && a.policy != "random" && a.policy != "zero") {
+                return usage_error("--policy is '" + a.policy + "'; it takes expert, random or zero");
+            }
         } else if (arg == "--out" && has_value) {
             a.out = args[++i];
         } else if (arg == "--seed" && has_value) {
@@ -109,11 +145,17 @@ int run_render(const Args& args) {
     pidail_status s = pidail_env_make(a.id.c_str(), a.options.c_str(), &env);
     if (s != PIDAIL_OK) return report_failure("render", s);
     pidail_policy* expert = nullptr;
-    s = pidail_expert_make(a.id.c_str(), a.options.find("continuous=1") != std::string::npos ? "continuous=1" : nullptr,
-                           &expert);
-    if (s != PIDAIL_OK) {
-        pidail_env_free(env);
-        return report_failure("render", s);
+    if (a.policy != "random" && a.policy != "zero") {
+        s = pidail_expert_make(a.id.c_str(),
+                               a.options.find("continuous=1") != std::string::npos ? "continuous=1" : nullptr, &expert);
+        if (s == PIDAIL_ENOTFOUND && a.policy.empty()) {
+            a.policy = "random";  // no built-in expert for this environment
+        } else if (s != PIDAIL_OK) {
+            pidail_env_free(env);
+            return report_failure("render", s);
+        } else {
+            a.policy = "expert";
+        }
     }
     if (mkdir(a.out.c_str(), 0777) != 0 && errno != EEXIST) {
         std::fprintf(stderr, "pidail render: cannot create directory '%s': %s\n", a.out.c_str(), std::strerror(errno));
@@ -132,6 +174,7 @@ int run_render(const Args& args) {
     std::vector<uint8_t> rgb(static_cast<size_t>(a.width) * static_cast<size_t>(a.height) * 3);
     pidail_step_result r{};
     r.struct_size = sizeof r;
+    RandomPolicy random(a.seed);
     double total = 0.0;
     int64_t frame = 0;
     int rc = 0;
@@ -148,15 +191,19 @@ int run_render(const Args& args) {
         }
         ++frame;
         if (r.terminated || r.truncated || frame >= a.max_frames) break;
-        s = pidail_policy_act(expert, obs.data(), obs.size(), action.data(), action.size());
+        if (expert != nullptr) {
+            s = pidail_policy_act(expert, obs.data(), obs.size(), action.data(), action.size());
+        } else if (a.policy == "random") {
+            random.act(act_space, action);
+        }  // zero: the action stays all zeros
         if (s == PIDAIL_OK) s = pidail_env_step(env, action.data(), action.size(), obs.data(), obs.size(), &r);
         total += r.reward;
     }
     if (s != PIDAIL_OK) rc = report_failure("render", s);
     if (rc == 0) {
-        std::printf("wrote %lld frames (%d x %d) of %s, seed %llu, to %s/ (return %.1f)\n",
+        std::printf("wrote %lld frames (%d x %d) of %s, seed %llu, %s actions, to %s/ (return %.1f)\n",
                     static_cast<long long>(frame), a.width, a.height, a.id.c_str(),
-                    static_cast<unsigned long long>(a.seed), a.out.c_str(), total);
+                    static_cast<unsigned long long>(a.seed), a.policy.c_str(), a.out.c_str(), total);
     }
     pidail_policy_free(expert);
     pidail_env_free(env);

@@ -23,6 +23,7 @@ add_test(NAME bench.prune_smoke
 add_executable(bench_env env_bench.cpp)
 target_link_libraries(bench_env PRIVATE pidail pidail_warnings benchmark::benchmark)
 add_test(NAME bench.env_smoke COMMAND bench_env --benchmark_filter=BM_CartPoleStep --benchmark_min_time=0.01)
+add_test(NAME bench.legged_smoke COMMAND bench_env --benchmark_filter=BM_LeggedStep/0/0 --benchmark_min_time=0.01)
 
 # Neural-network training steps and batch-1 inference (internal API).
 add_executable(bench_nn nn_bench.cpp)

@@ -49,3 +49,13 @@ add_test(NAME cli.render_unknown_env COMMAND ${_pidail} render Pong-v5 --out ${_
 set_tests_properties(cli.render_unknown_env PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.render_bad_size COMMAND ${_pidail} render CartPole-v1 --size 10by10)
 set_tests_properties(cli.render_bad_size PROPERTIES WILL_FAIL TRUE)
+# The legged robots have no expert: random actions by default, --policy expert refused.
+foreach(_robot HopperODE-v0 Walker2dODE-v0 HalfCheetahODE-v0 AntODE-v0)
+  add_test(NAME cli.render_${_robot} COMMAND ${_pidail} render ${_robot} --frames 3 --size 90x60 --out ${_out}/${_robot})
+  set_tests_properties(cli.render_${_robot} PROPERTIES
+    PASS_REGULAR_EXPRESSION "wrote 3 frames \\(90 x 60\\) of ${_robot}, seed 0, random actions")
+endforeach()
+add_test(NAME cli.render_no_expert COMMAND ${_pidail} render AntODE-v0 --policy expert --out ${_out}/ant_expert)
+set_tests_properties(cli.render_no_expert PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.render_bad_policy COMMAND ${_pidail} render CartPole-v1 --policy clever --out ${_out}/frames)
+set_tests_properties(cli.render_bad_policy PROPERTIES WILL_FAIL TRUE)

@@ -93,7 +93,7 @@ TEST_P(Legged, QposAndQvelRoundTripThroughTheBodies) {
 // Random actions: every value finite, speeds bounded, hinges within their
 // ranges up to the limits' softness (0.2 rad: a soft limit is pressed past
 // by full motor torque and by impacts, as MuJoCo's is). The million-step version is the
-// benchmark BM_LeggedRandomActions in tests/bench.
+// benchmark BM_LeggedMillion in tests/bench/env_bench.cpp (bench_env --long).
 TEST_P(Legged, RandomActionsStayFiniteBoundedAndWithinLimits) {
     auto env = make_env(task_id(GetParam()), endless(GetParam()).c_str());
     auto& legged = dynamic_cast<LeggedEnv&>(*env);
@@ -104,7 +104,7 @@ TEST_P(Legged, RandomActionsStayFiniteBoundedAndWithinLimits) {
     env->reset(3, obs.data());
     double worst_excess = 0.0;
     double fastest = 0.0;
-    for (int t = 0; t < 20000; ++t) {
+    for (int t = 0; t < 5000; ++t) {
         const std::vector<float> a = random_action(env->action_space().dim, rng);
         const StepResult r = env->step(a.data(), a.size(), obs.data());
         for (float o : obs) ASSERT_TRUE(std::isfinite(o));

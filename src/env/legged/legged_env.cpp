@@ -33,7 +33,9 @@ Space unit_box(int dim) {
 
 RobotSpec robot_for(Task task, const LeggedOptions& o) {
     RobotSpec spec = task_robot(task);
-    spec.frame_skip = o.frame_skip;
+    const double dt = spec.timestep * o.frame_skip;
+    spec.frame_skip = o.physics_steps > 0 ? o.physics_steps : o.frame_skip;
+    spec.timestep = dt / spec.frame_skip;
     return spec;
 }
 
@@ -105,6 +107,7 @@ std::unique_ptr<Env> LeggedEnv::make(Task task, const char* text) {
                                      "reset_noise_scale",
                                      "exclude_current_positions_from_observation",
                                      "frame_skip",
+                                     "physics_steps",
                                      "max_episode_steps"};
     if (task != Task::half_cheetah) {
         for (const char* k : {"healthy_reward", "terminate_when_unhealthy", "healthy_z_min", "healthy_z_max"}) {
@@ -146,6 +149,7 @@ std::unique_ptr<Env> LeggedEnv::make(Task task, const char* text) {
         e.flag("exclude_current_positions_from_observation", o.exclude_current_positions_from_observation);
     o.include_cfrc_ext_in_observation = e.flag("include_cfrc_ext_in_observation", o.include_cfrc_ext_in_observation);
     o.frame_skip = static_cast<int32_t>(e.integer("frame_skip", o.frame_skip, 1, 1000));
+    o.physics_steps = static_cast<int32_t>(e.integer("physics_steps", o.physics_steps, 0, 1000));
     o.max_episode_steps = static_cast<int32_t>(e.integer("max_episode_steps", o.max_episode_steps, 0, INT32_MAX));
     const auto ordered = [&](const char* low, double lo, const char* high, double hi) {
         if (!(lo < hi)) {

@@ -38,6 +38,9 @@ struct LeggedOptions {
     // default (v4's layout, 27 values); v5 defaults to on (105).
     bool include_cfrc_ext_in_observation = false;
     int32_t frame_skip = 4;
+    // Physics steps per environment step (0: frame_skip, MuJoCo's). Fewer
+    // steps of the same total dt trade accuracy for speed (docs/environments.md).
+    int32_t physics_steps = 0;
     int32_t max_episode_steps = 1000;
 };
 

@@ -133,7 +133,7 @@ void LeggedEnv::draw(uint8_t* rgb, int32_t width, int32_t height) const {
     std::vector<Shape> shapes;
     for (size_t b = 0; b < bodies.size(); ++b) {
         const BodyMotion& m = bodies[b];
-        const bool second_limb = spec.bodies[b].name.find("_left") != std::string::npos;
+        const bool second_limb = task_ == Task::walker2d && spec.bodies[b].name.find("_left") != std::string::npos;
         for (const GeomSpec& g : spec.bodies[b].geoms) {
             const Vec3 p0 = cam.project(m.origin + m.rotation * g.from);
             const Vec3 p1 = g.shape == GeomSpec::Shape::sphere ? p0 : cam.project(m.origin + m.rotation * g.to);
