@@ -74,6 +74,10 @@ public:
     std::vector<double> state() const;
     void set_state(const double* values, size_t len);
     virtual bool has_state() const { return true; }
+    // About how long one step takes, in seconds: how the vector env decides
+    // whether a second thread is worth its hand-over cost. The default suits
+    // cheap models (CartPole) and host callbacks of unknown cost.
+    virtual double step_seconds() const { return 2e-7; }
 
     // Draws the current state into width x height pixels of packed RGB24
     // (3 bytes per pixel, rows top to bottom), as Gymnasium's rgb_array

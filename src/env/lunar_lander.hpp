@@ -36,6 +36,7 @@ public:
     static std::unique_ptr<Env> make(const char* options);
 
     const LunarLanderOptions& options() const { return options_; }
+    double step_seconds() const override { return 1e-5; }
 
 protected:
     void reset_model(uint64_t seed, float* obs) override;

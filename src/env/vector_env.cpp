@@ -1,6 +1,7 @@
 #include "env/vector_env.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -11,20 +12,26 @@ namespace pidail {
 
 namespace {
 
-// Fewer copies than this per thread are not worth a second thread: handing
+// A second thread pays for itself only with enough work per call: handing
 // work over and moving the outputs between caches costs a few microseconds
-// per call (64 copies ran 3 times slower on 2 threads than on 1).
-constexpr int64_t kMinCopiesPerThread = 256;
+// (64 CartPoles ran 3 times slower on 2 threads than on 1). Each thread gets
+// at least this many seconds of stepping, judged from the environment's own
+// estimate of a step: 250 CartPole-like copies, 5 LunarLanders, 1 or 2
+// legged robots.
+constexpr double kMinSecondsPerThread = 5e-5;
 
-int threads_for(int32_t requested, size_t copies) {
-    const auto most = static_cast<int>(std::max<size_t>(1, copies / kMinCopiesPerThread));
+int threads_for(int32_t requested, size_t copies, double step_seconds) {
+    const double per_thread = std::max(1.0, std::ceil(kMinSecondsPerThread / std::max(step_seconds, 1e-12)));
+    const auto most = static_cast<int>(std::max(1.0, std::floor(static_cast<double>(copies) / per_thread)));
     return std::min(resolve_thread_count(requested), most);
 }
 
 }  // namespace
 
 VectorEnv::VectorEnv(std::vector<std::unique_ptr<Env>> envs, int32_t threads)
-    : envs_(std::move(envs)), needs_reset_(envs_.size(), 0), pool_(threads_for(threads, envs_.size())) {
+    : envs_(std::move(envs)),
+      needs_reset_(envs_.size(), 0),
+      pool_(threads_for(threads, envs_.size(), envs_.empty() ? 0.0 : envs_.front()->step_seconds())) {
     for (const std::unique_ptr<Env>& e : envs_) {
         auto* c = dynamic_cast<CartPole*>(e.get());
         if (c == nullptr) {

@@ -23,6 +23,9 @@ public:
     VectorEnv(std::vector<std::unique_ptr<Env>> envs, int32_t threads);
 
     int32_t size() const { return static_cast<int32_t>(envs_.size()); }
+    // The threads that step the copies (at most the requested count; fewer
+    // when the copies are too cheap to share).
+    int32_t threads() const { return pool_.size(); }
     const Env& env(int32_t i) const { return *envs_[static_cast<size_t>(i)]; }
 
     // Copy i gets seed + i (kSeedNone: every copy continues its stream).

@@ -151,7 +151,10 @@ void BM_LeggedVector(benchmark::State& state) {
     const auto threads = static_cast<int32_t>(state.range(1));
     constexpr int32_t n = 64;
     pidail_vec_env* v = nullptr;
-    if (pidail_vec_env_make(id, nullptr, n, threads, &v) != PIDAIL_OK) std::abort();
+    if (pidail_vec_env_make(id, nullptr, n, threads, &v) != PIDAIL_OK) {
+        std::fprintf(stderr, "%s: %s\n", id, pidail_last_error_message());
+        std::abort();
+    }
     pidail_space obs_space{};
     obs_space.struct_size = sizeof obs_space;
     pidail_space act_space{};
@@ -169,6 +172,7 @@ void BM_LeggedVector(benchmark::State& state) {
         for (float& a : actions) a = rng.next();
         if (pidail_vec_env_step(v, actions.data(), actions.size(), obs.data(), obs.size(), rewards.data(),
                                 terminated.data(), truncated.data(), n) != PIDAIL_OK) {
+            std::fprintf(stderr, "%s: %s\n", id, pidail_last_error_message());
             std::abort();
         }
     }

@@ -261,6 +261,7 @@ TEST_P(Legged, SameSeedSameTrajectoryOnOneOrTwoThreads) {
         std::vector<std::unique_ptr<Env>> envs;
         for (int i = 0; i < 8; ++i) envs.push_back(make_env(id, ""));
         VectorEnv vec(std::move(envs), threads);
+        EXPECT_EQ(vec.threads(), threads);  // a robot is worth a thread even with 4 copies each
         const int obs_dim = vec.env(0).obs_dim();
         const int act_dim = vec.env(0).action_space().dim;
         std::vector<float> obs(static_cast<size_t>(8 * obs_dim)), trace;

@@ -60,6 +60,9 @@ public:
     Task task() const { return task_; }
     const LeggedOptions& options() const { return options_; }
     const OdeRobot& robot() const { return robot_; }
+    // A few microseconds per physics step (benchmarks: 4.5 for Hopper, 13
+    // for HalfCheetah).
+    double step_seconds() const override { return 5e-6 * robot_.spec().frame_skip; }
 
     // Gymnasium's info keys for the task, and their values after the last
     // reset or step (a reset sets the step-only ones, the velocities and

@@ -178,9 +178,14 @@ struct OdeRobot::Ode {
         if (floor != nullptr) dGeomDestroy(floor);
         if (contact_group != nullptr) dJointGroupDestroy(contact_group);
         if (world != nullptr) dWorldDestroy(world);  // its bodies and joints too
+        if (threading != nullptr) dThreadingFreeImplementation(threading);
     }
 
     dWorldID world = nullptr;
+    // Each world has a threading implementation of its own: ODE's default
+    // one is shared by every world, and stepping two worlds on two threads
+    // at once trips its internal checks.
+    dThreadingImplementationID threading = nullptr;
     dJointGroupID contact_group = nullptr;
     dGeomID floor = nullptr;
     dJointID plane = nullptr;
@@ -232,6 +237,10 @@ void OdeRobot::build() {
     // Groups: a body with a hinge (or the root) owns one; welded bodies join
     // their parent's.
     ode->world = dWorldCreate();
+    ode->threading = dThreadingAllocateSelfThreadedImplementation();
+    if (ode->threading == nullptr) fail(ErrorKind::out_of_memory, "ODE could not allocate a threading implementation");
+    dWorldSetStepThreadingImplementation(ode->world, dThreadingImplementationGetFunctions(ode->threading),
+                                         ode->threading);
     dWorldSetGravity(ode->world, 0.0, spec_.gravity, 0.0);  // ODE's y is up
     ode->contact_group = dJointGroupCreate(0);
     ode->floor = dCreatePlane(nullptr, 0.0, 1.0, 0.0, 0.0);
