@@ -14,7 +14,8 @@ namespace {
 
 thread_local std::string ode_warning;
 
-std::string format(const char* msg, va_list ap) {
+// ODE's messages are printf formats with their arguments.
+__attribute__((format(printf, 1, 0))) std::string format(const char* msg, va_list ap) {
     char text[512];
     std::vsnprintf(text, sizeof text, msg, ap);
     return text;
@@ -23,15 +24,15 @@ std::string format(const char* msg, va_list ap) {
 // ODE calls these instead of printing and exiting. Neither may return to
 // ODE (it would abort), so both throw; the environment that made the call
 // ends its episode and rebuilds its world at the next reset.
-void on_ode_error(int errnum, const char* msg, va_list ap) {
+__attribute__((format(printf, 2, 0))) void on_ode_error(int errnum, const char* msg, va_list ap) {
     fail(ErrorKind::numeric, "ODE stopped the simulation (error ", errnum, "): ", format(msg, ap));
 }
 
-void on_ode_debug(int errnum, const char* msg, va_list ap) {
+__attribute__((format(printf, 2, 0))) void on_ode_debug(int errnum, const char* msg, va_list ap) {
     fail(ErrorKind::numeric, "ODE's internal check failed (", errnum, "): ", format(msg, ap));
 }
 
-void on_ode_message(int errnum, const char* msg, va_list ap) {
+__attribute__((format(printf, 2, 0))) void on_ode_message(int errnum, const char* msg, va_list ap) {
     ode_warning = message("ODE warning ", errnum, ": ", format(msg, ap));
 }
 
