@@ -19,7 +19,7 @@ from . import _arrays
 from . import spaces
 from ._arrays import pointer
 from ._call import Guard, Handle, call, wraps_handle
-from ._cdata import address, callback, out_handle, sized, text
+from ._cdata import address, callback, out_handle, sized, string, text
 from ._enums import Status
 from ._lib import ffi, lib
 from ._options import integer, seed as seed_value
@@ -134,9 +134,12 @@ class Env:
     """A pidail environment with Gymnasium's interface.
 
     ``Env(id, **options)``: a built-in environment ("CartPole-v1",
-    "LunarLander-v3"); options are the C API's (``max_episode_steps=200``,
-    ``continuous=True``, ``enable_wind=True``, ...). ``render_width`` and
+    "LunarLander-v3", and the legged robots on ODE "HopperODE-v0",
+    "Walker2dODE-v0", "HalfCheetahODE-v0", "AntODE-v0"); options are the C
+    API's (``max_episode_steps=200``, ``continuous=True``,
+    ``terminate_when_unhealthy=False``, ...). ``render_width`` and
     ``render_height`` (default 600 x 400) set the size :meth:`render` draws.
+    :meth:`info` is Gymnasium's info dict of the last reset or step.
     """
 
     metadata = {"render_modes": ["rgb_array"]}
@@ -201,9 +204,20 @@ class Env:
         self.action_space = self._space(lib.pidail_env_action_space)
         self._obs_dim = spaces.flat_size(self.observation_space)
         self._action_len = spaces.flat_size(self.action_space)
+        self._info_names = self._read_info_names()
 
     def _space(self, getter):
         return _read_space(getter, self._ptr())
+
+    def _read_info_names(self):
+        """The names of the info values, once: the strings live as long as the C environment."""
+        count = ffi.new("size_t *")
+        call(lib.pidail_env_info_names, self._ptr(), ffi.NULL, 0, count)
+        if count[0] == 0:
+            return ()
+        names = ffi.new("const char *[]", count[0])
+        call(lib.pidail_env_info_names, self._ptr(), names, count[0], count)
+        return tuple(string(names[i]) for i in range(count[0]))
 
     def _ptr(self):
         if self._handle.closed:
@@ -216,6 +230,11 @@ class Env:
     @property
     def unwrapped(self):
         return self
+
+    @property
+    def info_names(self):
+        """The names :meth:`info` reports, in the library's order (a tuple; empty when there are none)."""
+        return self._info_names
 
     @property
     def is_host_defined(self):
@@ -260,6 +279,25 @@ class Env:
                 guards=self._guards(),
             )
         return obs, float(result.reward), bool(result.terminated), bool(result.truncated), {}
+
+    def info(self):
+        """Gymnasium's info dict of the last reset or step: ``{name: float}``.
+
+        The legged robots report their reward terms (``reward_forward``,
+        ``reward_ctrl``, ``reward_survive``, Ant's ``reward_contact``; a step's
+        reward is their sum) and positions and velocities (``x_position``,
+        ``x_velocity``, ...); a reset reports the positions and 0 for the
+        step-only values. CartPole, LunarLander and host environments report
+        nothing: ``{}``. Keys are in :attr:`info_names`' order.
+        """
+        names = self._info_names
+        if not names:
+            self._ptr()  # a closed environment is still an error
+            return {}
+        values = np.empty(len(names), dtype=np.float64)
+        count = ffi.new("size_t *")
+        call(lib.pidail_env_info, self._ptr(), pointer(values), values.size, count)
+        return dict(zip(names, values[: count[0]].tolist()))
 
     def render(self):
         """The current state as Gymnasium's rgb_array shows it: uint8 (render_height, render_width, 3)."""

@@ -182,6 +182,102 @@ class StateAndRenderTest(unittest.TestCase):
             self.assertEqual(tuple(small[0, 0]), (255, 255, 255), "a white background")
 
 
+class LeggedRobotsTest(unittest.TestCase):
+    """The legged robots on ODE: spaces, seeded stepping, and the info values beside the reward."""
+
+    ROBOTS = {
+        "HopperODE-v0": (3, 11),
+        "Walker2dODE-v0": (6, 17),
+        "HalfCheetahODE-v0": (6, 17),
+        "AntODE-v0": (8, 27),
+    }
+
+    def test_each_robot_steps_and_its_reward_is_the_sum_of_the_reward_terms(self):
+        for id, (action_dim, obs_dim) in self.ROBOTS.items():
+            with self.subTest(id=id), pidail.make(id) as env:
+                self.assertEqual(env.action_space, pidail.Box(-1.0, 1.0, (action_dim,)))
+                self.assertEqual(env.observation_space.shape, (obs_dim,))
+                names = env.info_names
+                self.assertIn("x_position", names)
+                self.assertIn("reward_forward", names)
+                self.assertIn("reward_ctrl", names)
+                obs, _ = env.reset(seed=3)
+                self.assertEqual((obs.dtype, obs.shape), (np.float32, (obs_dim,)))
+                info = env.info()
+                self.assertEqual(tuple(info), names)
+                self.assertTrue(all(type(v) is float for v in info.values()))
+                self.assertEqual(info["reward_forward"], 0.0, "a reset reports 0 for the reward terms")
+                rng = np.random.default_rng(7)
+                for _ in range(5):
+                    obs, reward, terminated, truncated, _ = env.step(env.action_space.sample(rng))
+                    self.assertEqual(obs.shape, (obs_dim,))
+                    self.assertTrue(np.all(np.isfinite(obs)))
+                    info = env.info()
+                    terms = sum(v for k, v in info.items() if k.startswith("reward_"))
+                    self.assertAlmostEqual(reward, terms, delta=1e-9 * max(1.0, abs(reward)))
+                    self.assertNotEqual(info["x_velocity"], 0.0)
+                    if terminated or truncated:
+                        break
+
+    def test_a_seed_gives_the_same_info(self):
+        with pidail.make("HalfCheetahODE-v0") as a, pidail.make("HalfCheetahODE-v0") as b:
+            a.reset(seed=11)
+            b.reset(seed=11)
+            action = np.linspace(-1.0, 1.0, 6, dtype=np.float32)
+            a.step(action)
+            b.step(action)
+            self.assertEqual(a.info(), b.info())
+
+    def test_ant_with_contact_forces_observes_105_values(self):
+        with pidail.make("AntODE-v0", include_cfrc_ext_in_observation=True) as env:
+            self.assertEqual(env.observation_space.shape, (105,))
+            obs, _ = env.reset(seed=0)
+            self.assertEqual(obs.shape, (105,))
+            env.step(np.zeros(8, np.float32))
+            self.assertIn("reward_contact", env.info())
+
+    def test_options_reach_the_robots_and_unknown_ones_are_named(self):
+        with pidail.make("HopperODE-v0", terminate_when_unhealthy=False, max_episode_steps=0) as env:
+            env.reset(seed=0)
+            for _ in range(3):
+                env.step(np.ones(3, np.float32))
+        with self.assertRaises(pidail.NotFoundError) as caught:
+            pidail.make("Walker2dODE-v0", bogus_weight=1.0)
+        self.assertIn("bogus_weight", caught.exception.message)
+        with self.assertRaises(pidail.NotFoundError) as caught:
+            pidail.make("HalfCheetahODE-v0", healthy_reward=1.0)  # the cheetah is never unhealthy
+        self.assertIn("healthy_reward", caught.exception.message)
+
+    def test_environments_without_info_report_an_empty_dict(self):
+        with pidail.make("CartPole-v1") as env:
+            self.assertEqual(env.info_names, ())
+            env.reset(seed=0)
+            self.assertEqual(env.info(), {})
+            env.step(0)
+            self.assertEqual(env.info(), {})
+        with pidail.make("LunarLander-v3") as lander:
+            self.assertEqual(lander.info_names, ())
+
+        class Still:
+            observation_space = pidail.Box(-1.0, 1.0, (1,))
+            action_space = pidail.Discrete(2)
+
+            def reset(self, seed=None):
+                return np.zeros(1, np.float32), {}
+
+            def step(self, action):
+                return np.zeros(1, np.float32), 0.0, False, False, {"ignored": 1.0}
+
+        with pidail.Env.from_python(Still()) as host:
+            host.reset(seed=0)
+            host.step(1)
+            self.assertEqual((host.info_names, host.info()), ((), {}))
+        env = pidail.make("HopperODE-v0")
+        env.close()
+        with self.assertRaises(pidail.StateError):
+            env.info()
+
+
 class VecEnvTest(unittest.TestCase):
     def test_spaces_come_from_the_vector_env(self):
         with pidail.VecEnv("LunarLander-v3", 2, continuous=1) as vec:
