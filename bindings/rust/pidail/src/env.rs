@@ -6,9 +6,12 @@ use crate::handle::out_handle;
 use crate::space::Space;
 use crate::strings::{c_string, c_string_opt, ptr_or_null};
 use pidail_sys as sys;
+use std::ffi::CStr;
 use std::fmt;
 use std::mem::size_of;
+use std::os::raw::c_char;
 use std::ptr::{self, NonNull};
+use std::sync::Arc;
 
 /// The largest width or height [`Env::render`] draws (env.h: 1 .. 8192).
 pub const MAX_RENDER_SIZE: u32 = 8192;
@@ -55,6 +58,81 @@ impl Step {
     }
 }
 
+/// What an environment reports beside its reward after a reset or step:
+/// Gymnasium's info dict as named numbers, in the library's order.
+///
+/// The legged robots report their reward terms (`reward_forward`,
+/// `reward_ctrl`, `reward_survive`, the Ant's `reward_contact`; a step's
+/// reward is their sum) and positions and velocities (`x_position`,
+/// `x_velocity`, ...); after a reset the step-only values are 0. CartPole,
+/// LunarLander and host environments report nothing (an empty `Info`).
+///
+/// ```no_run
+/// # fn main() -> pidail::Result<()> {
+/// let mut env = pidail::Env::make("HalfCheetahODE-v0", None)?;
+/// env.reset(Some(0))?;
+/// let step = env.step(&[0.5; 6])?;
+/// let info = env.info()?;
+/// let terms: f64 = info.iter().filter(|(name, _)| name.starts_with("reward_")).map(|(_, v)| v).sum();
+/// assert!((step.reward - terms).abs() < 1e-9);
+/// println!("x = {:?}", info.get("x_position"));
+/// # Ok(())
+/// # }
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Info {
+    names: Arc<[String]>,
+    values: Vec<f64>,
+}
+
+// By hand: `Arc<[T]>` implements Default only from Rust 1.80 on.
+impl Default for Info {
+    fn default() -> Info {
+        Info { names: Arc::from(Vec::new()), values: Vec::new() }
+    }
+}
+
+impl Info {
+    /// The value named `name`, if the environment reports one.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        self.names.iter().position(|n| n == name).map(|i| self.values[i])
+    }
+
+    /// The names, in the library's order (the same slice as [`Env::info_names`]).
+    pub fn names(&self) -> &[String] {
+        &self.names
+    }
+
+    /// The values, in the order of [`names`](Info::names).
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// `(name, value)` pairs in the library's order.
+    pub fn iter(&self) -> impl Iterator<Item = (&str, f64)> + '_ {
+        self.names.iter().map(String::as_str).zip(self.values.iter().copied())
+    }
+
+    /// The number of values.
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    /// Whether the environment reports nothing beside its reward.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+}
+
+/// A copy of a C string ("" for NULL); `p` must be NULL or NUL-terminated.
+unsafe fn owned_string(p: *const c_char) -> String {
+    if p.is_null() {
+        String::new()
+    } else {
+        CStr::from_ptr(p).to_string_lossy().into_owned()
+    }
+}
+
 fn seed_of(seed: Option<u64>) -> u64 {
     seed.unwrap_or(sys::PIDAIL_SEED_NONE)
 }
@@ -66,6 +144,7 @@ pub struct Env {
     raw: NonNull<sys::pidail_env>,
     obs_dim: usize,
     action_size: usize,
+    info_names: Arc<[String]>,
 }
 
 // SAFETY: distinct handles may be used from distinct threads and freed on
@@ -75,7 +154,11 @@ pub struct Env {
 unsafe impl Send for Env {}
 
 impl Env {
-    /// Make a built-in environment, e.g. `Env::make("LunarLander-v3", Some("continuous=1"))`.
+    /// Make a built-in environment, e.g. `Env::make("LunarLander-v3", Some("continuous=1"))`
+    /// or `Env::make("HopperODE-v0", Some("terminate_when_unhealthy=0"))`: "CartPole-v1",
+    /// "LunarLander-v3", and the legged robots on ODE "HopperODE-v0", "Walker2dODE-v0",
+    /// "HalfCheetahODE-v0", "AntODE-v0". An unknown id or option key is
+    /// [`Status::NotFound`](crate::Status::NotFound), its message naming it.
     pub fn make(id: &str, options: Option<&str>) -> Result<Env> {
         let id = c_string(id, "id")?;
         let options = c_string_opt(options, "options")?;
@@ -86,10 +169,27 @@ impl Env {
 
     /// Takes ownership of a handle and caches its space sizes.
     pub(crate) fn from_raw(raw: NonNull<sys::pidail_env>) -> Result<Env> {
-        let mut env = Env { raw, obs_dim: 0, action_size: 0 };
+        let mut env = Env { raw, obs_dim: 0, action_size: 0, info_names: Arc::from(Vec::new()) };
         env.obs_dim = env.observation_space()?.size();
         env.action_size = env.action_space()?.size();
+        env.info_names = env.read_info_names()?;
         Ok(env)
+    }
+
+    /// The info names, read once: the library's strings live as long as the handle.
+    fn read_info_names(&self) -> Result<Arc<[String]>> {
+        let mut count = 0usize;
+        // SAFETY: NULL names_out asks for the count only.
+        check(unsafe { sys::pidail_env_info_names(self.as_ptr(), ptr::null_mut(), 0, &mut count) })?;
+        let mut names: Vec<*const c_char> = vec![ptr::null(); count];
+        if count > 0 {
+            // SAFETY: names holds the capacity passed.
+            check(unsafe { sys::pidail_env_info_names(self.as_ptr(), names.as_mut_ptr(), names.len(), &mut count) })?;
+        }
+        names.truncate(count);
+        // SAFETY: on success each pointer is NULL or a NUL-terminated string the environment owns.
+        let names: Vec<String> = names.iter().map(|&p| unsafe { owned_string(p) }).collect();
+        Ok(Arc::from(names))
     }
 
     pub(crate) fn as_ptr(&self) -> *mut sys::pidail_env {
@@ -202,6 +302,32 @@ impl Env {
     /// Floats per action as [`step`](Env::step) takes them.
     pub fn action_size(&self) -> usize {
         self.action_size
+    }
+
+    /// The names [`info`](Env::info) reports, in the library's order; empty
+    /// for environments that report nothing beside the reward.
+    pub fn info_names(&self) -> &[String] {
+        &self.info_names
+    }
+
+    /// What the last reset or step reported beside the reward, as Gymnasium's
+    /// info dict has it (see [`Info`]).
+    pub fn info(&self) -> Result<Info> {
+        let mut values = vec![0.0f64; self.info_names.len()];
+        self.info_into(&mut values)?;
+        Ok(Info { names: Arc::clone(&self.info_names), values })
+    }
+
+    /// [`info`](Env::info)'s values into a caller's buffer of at least
+    /// `info_names().len()` doubles, in the order of
+    /// [`info_names`](Env::info_names); returns how many were written.
+    pub fn info_into(&self, values: &mut [f64]) -> Result<usize> {
+        let mut count = 0usize;
+        let mut empty = [0.0f64; 1];
+        let data = if values.is_empty() { empty.as_mut_ptr() } else { values.as_mut_ptr() };
+        // SAFETY: data holds the capacity passed (a one-element scratch when values is empty).
+        check(unsafe { sys::pidail_env_info(self.as_ptr(), data, values.len(), &mut count) })?;
+        Ok(count)
     }
 }
 

@@ -73,7 +73,7 @@ mod version;
 pub use cluster::{agglomerative, kmeans, Agglomerative, Clustering, Cut, KMeans, KMeansAlgorithm, Linkage, Metric};
 pub use dataset::{ActionKind, Actions, Dataset, DatasetLoad, DatasetView, Episode, FileFormat};
 pub use demo::{collect, Noise, NoiseKind};
-pub use env::{Env, Step, StepResult, VecEnv, VecStep, MAX_RENDER_SIZE};
+pub use env::{Env, Info, Step, StepResult, VecEnv, VecStep, MAX_RENDER_SIZE};
 pub use error::{clear_error, last_error_message, Error, Result, Status};
 pub use host_env::HostEnv;
 pub use learn::{

@@ -1,7 +1,7 @@
 //! Built-in and vector environments: spaces, seeding, stepping, state,
 //! rendering, and the order the library enforces.
 
-use pidail::{Env, Policy, Space, Status, VecEnv, MAX_RENDER_SIZE};
+use pidail::{Env, Info, Policy, Space, Status, VecEnv, MAX_RENDER_SIZE};
 
 #[test]
 fn cartpole_spaces() {
@@ -104,6 +104,122 @@ fn rendering() {
     assert!(rgb.iter().any(|&b| b < 100), "a dark cart");
     assert_eq!(env.render(0, 40).unwrap_err().status, Status::InvalidArgument);
     assert_eq!(env.render(MAX_RENDER_SIZE + 1, 1).unwrap_err().status, Status::InvalidArgument);
+}
+
+/// The legged robots: id, action size, observation size.
+const ROBOTS: [(&str, usize, usize); 4] =
+    [("HopperODE-v0", 3, 11), ("Walker2dODE-v0", 6, 17), ("HalfCheetahODE-v0", 6, 17), ("AntODE-v0", 8, 27)];
+
+/// Uniform actions in [-1, 1) from a small deterministic generator (xorshift64*).
+struct Actions(u64);
+
+impl Actions {
+    fn next(&mut self, size: usize) -> Vec<f32> {
+        (0..size)
+            .map(|_| {
+                self.0 ^= self.0 >> 12;
+                self.0 ^= self.0 << 25;
+                self.0 ^= self.0 >> 27;
+                let bits = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40; // 24 random bits
+                bits as f32 / (1u32 << 23) as f32 - 1.0
+            })
+            .collect()
+    }
+}
+
+/// The sum of the info values whose names start with "reward_".
+fn reward_terms(info: &Info) -> f64 {
+    info.iter().filter(|(name, _)| name.starts_with("reward_")).map(|(_, value)| value).sum()
+}
+
+#[test]
+fn legged_robots_step_and_their_reward_is_the_sum_of_the_reward_terms() {
+    let mut actions = Actions(0x9e37_79b9_7f4a_7c15);
+    for &(id, action_size, obs_dim) in ROBOTS.iter() {
+        let mut env = Env::make(id, None).unwrap();
+        assert_eq!(env.action_size(), action_size, "{}", id);
+        assert_eq!(env.observation_dim(), obs_dim, "{}", id);
+        assert_eq!(env.action_space().unwrap(), Space::bounded(vec![-1.0; action_size], vec![1.0; action_size]));
+        let names = env.info_names().to_vec();
+        for name in ["x_position", "x_velocity", "reward_forward", "reward_ctrl"] {
+            assert!(names.iter().any(|n| n == name), "{} has no {}: {:?}", id, name, names);
+        }
+        assert_eq!(env.reset(Some(3)).unwrap().len(), obs_dim);
+        let info = env.info().unwrap();
+        assert_eq!(info.names(), &names[..]);
+        assert_eq!(info.len(), names.len());
+        assert_eq!(info.get("reward_forward"), Some(0.0), "{}: a reset reports 0 for the reward terms", id);
+        assert_eq!(info.get("no_such_value"), None);
+        for _ in 0..5 {
+            let step = env.step(&actions.next(action_size)).unwrap();
+            assert_eq!(step.obs.len(), obs_dim);
+            assert!(step.obs.iter().all(|v| v.is_finite()), "{}: {:?}", id, step.obs);
+            let info = env.info().unwrap();
+            let terms = reward_terms(&info);
+            assert!(
+                (step.reward - terms).abs() <= 1e-9 * step.reward.abs().max(1.0),
+                "{}: {} vs {}",
+                id,
+                step.reward,
+                terms
+            );
+            assert_ne!(info.get("x_velocity"), Some(0.0), "{}", id);
+            let mut values = vec![0.0; names.len()];
+            assert_eq!(env.info_into(&mut values).unwrap(), names.len());
+            assert_eq!(values, info.values());
+            if step.done() {
+                break;
+            }
+        }
+    }
+}
+
+#[test]
+fn a_seed_gives_the_same_info() {
+    let mut a = Env::make("HalfCheetahODE-v0", None).unwrap();
+    let mut b = Env::make("HalfCheetahODE-v0", None).unwrap();
+    a.reset(Some(11)).unwrap();
+    b.reset(Some(11)).unwrap();
+    let action = [-1.0, -0.6, -0.2, 0.2, 0.6, 1.0];
+    assert_eq!(a.step(&action).unwrap(), b.step(&action).unwrap());
+    assert_eq!(a.info().unwrap(), b.info().unwrap());
+}
+
+#[test]
+fn ant_with_contact_forces_observes_105_values() {
+    let mut env = Env::make("AntODE-v0", Some("include_cfrc_ext_in_observation=1")).unwrap();
+    assert_eq!(env.observation_dim(), 105);
+    assert_eq!(env.reset(Some(0)).unwrap().len(), 105);
+    env.step(&[0.0; 8]).unwrap();
+    assert!(env.info().unwrap().get("reward_contact").is_some());
+}
+
+#[test]
+fn robot_options_are_checked_by_name() {
+    let mut env = Env::make("HopperODE-v0", Some("terminate_when_unhealthy=0 max_episode_steps=0")).unwrap();
+    env.reset(Some(0)).unwrap();
+    for _ in 0..3 {
+        env.step(&[1.0; 3]).unwrap();
+    }
+    let e = Env::make("Walker2dODE-v0", Some("bogus_weight=1")).unwrap_err();
+    assert_eq!(e.status, Status::NotFound);
+    assert!(e.message.contains("bogus_weight"), "{}", e.message);
+    // The cheetah is never unhealthy, so it has no healthy_reward.
+    let e = Env::make("HalfCheetahODE-v0", Some("healthy_reward=1")).unwrap_err();
+    assert_eq!(e.status, Status::NotFound);
+    assert!(e.message.contains("healthy_reward"), "{}", e.message);
+}
+
+#[test]
+fn environments_without_info_report_none() {
+    let mut env = Env::make("CartPole-v1", None).unwrap();
+    assert!(env.info_names().is_empty());
+    env.reset(Some(0)).unwrap();
+    assert!(env.info().unwrap().is_empty());
+    env.step_discrete(0).unwrap();
+    assert_eq!(env.info().unwrap(), Info::default());
+    assert_eq!(env.info_into(&mut []).unwrap(), 0);
+    assert!(Env::make("LunarLander-v3", None).unwrap().info_names().is_empty());
 }
 
 #[test]

@@ -123,6 +123,7 @@ fn stepping_a_host_env_directly() {
     assert_eq!(env.reset(Some(3)).unwrap(), vec![0.5]);
     let s = env.step_discrete(1).unwrap();
     assert_eq!((s.obs[0], s.reward, s.done()), (11.0 / 20.0, 0.0, false));
+    assert!(env.info_names().is_empty() && env.info().unwrap().is_empty(), "a host env reports no info");
     assert_eq!(env.step_discrete(2).unwrap_err().status, Status::InvalidArgument, "checked against the space");
 }
 
