@@ -100,6 +100,7 @@ export prune, prune_with_kmeans, prune_with_agglomerative, keep_mask, nkept, ngr
 export group, groups, quality
 # environments and policies
 export reset!, step!, observation_space, action_space, get_state, set_state!, render, host_env
+export info, info_names
 export act, save_policy, load_policy, host_policy
 # demonstrators, learners, experiments
 export expert, collect_demonstrations, train_bc, train_tabular, train_dqfd, train_sqil, evaluate

@@ -1,16 +1,20 @@
 # Environments with Gymnasium's semantics: `reset!` starts an episode, `step!` returns the reward
 # and whether the episode terminated (a terminal state) or was truncated (the time limit). Built-in
-# ones come from pidail (CartPole-v1, LunarLander-v3); host-defined ones run Julia functions
-# through callbacks (src/callbacks.jl); a VecEnv steps n built-in copies at once.
+# ones come from pidail (CartPole-v1, LunarLander-v3, the legged robots on ODE); host-defined ones
+# run Julia functions through callbacks (src/callbacks.jl); a VecEnv steps n built-in copies at once.
 
 """
     Env(id; options...)
 
-A built-in environment: `"CartPole-v1"` (options `sutton_barto_reward`, `max_episode_steps`) or
+A built-in environment: `"CartPole-v1"` (options `sutton_barto_reward`, `max_episode_steps`),
 `"LunarLander-v3"` (`continuous`, `gravity`, `enable_wind`, `wind_power`, `turbulence_power`,
-`max_episode_steps`); `docs/environments.md` describes them. Options become pidail's
-`"key=value"` string (`true`/`false` as 1/0). Use it with [`reset!`](@ref) and [`step!`](@ref);
-[`host_env`](@ref) makes one from Julia functions.
+`max_episode_steps`), or one of the legged robots on ODE, `"HopperODE-v0"`, `"Walker2dODE-v0"`,
+`"HalfCheetahODE-v0"` and `"AntODE-v0"` (Gymnasium's v5 options: `terminate_when_unhealthy`,
+`ctrl_cost_weight`, `reset_noise_scale`, the Ant's `include_cfrc_ext_in_observation`, ...);
+`docs/environments.md` describes them. Options become pidail's `"key=value"` string
+(`true`/`false` as 1/0); an unknown one throws a `PidailError` (`ENOTFOUND`) naming it. Use it
+with [`reset!`](@ref) and [`step!`](@ref), and [`info`](@ref) for what the last of them reported
+beside the reward; [`host_env`](@ref) makes one from Julia functions.
 """
 mutable struct Env <: Handle{pidail_env}
     ptr::Ptr{pidail_env}
@@ -18,10 +22,12 @@ mutable struct Env <: Handle{pidail_env}
     host::Union{Nothing,HostEnvBox}   # a host environment's callbacks, alive as long as this object
     observation_space::Space
     action_space::Space
+    info_names::Vector{String}        # read once: the names of `info(env)`, in pidail's order
     function Env(ptr::Ptr{pidail_env}, id::String, host::Union{Nothing,HostEnvBox})
         env = owned(new(ptr, id, host))
         env.observation_space = read_observation_space(env)
         env.action_space = read_action_space(env)
+        env.info_names = read_info_names(env)
         return env
     end
 end
@@ -64,6 +70,20 @@ function read_action_space(env::Env)
         space_from_c(out[])
     end
     return space
+end
+
+# The names are C strings the environment owns: copied while `env` is kept alive.
+function read_info_names(env::Env)
+    count = Ref{Csize_t}(0)
+    status = pidail_env_info_names(env, C_NULL, Csize_t(0), count)
+    check(status, :pidail_env_info_names)
+    pointers = Vector{Cstring}(undef, Int(count[]))
+    names = GC.@preserve env begin
+        status = pidail_env_info_names(env, pointers, Csize_t(length(pointers)), count)
+        check(status, :pidail_env_info_names)
+        String[unsafe_string(p) for p in pointers[1:Int(count[])]]
+    end
+    return names
 end
 
 """
@@ -122,6 +142,39 @@ function step!(env::Env, action)
     check(status, func)
     r = out[]
     return obs, r.reward, r.terminated, r.truncated, Dict{String,Any}()
+end
+
+"""
+    info_names(env) -> Vector{String}
+
+The names [`info`](@ref) reports, in pidail's order (read once, when the environment was made).
+The legged robots have their reward terms (`"reward_forward"`, `"reward_ctrl"`,
+`"reward_survive"`, the Ant's `"reward_contact"`) and positions and velocities (`"x_position"`,
+`"x_velocity"`, ...); CartPole, LunarLander and host environments have none.
+"""
+info_names(env::Env) = (handle_pointer(env); copy(env.info_names))
+
+"""
+    info(env) -> Dict{String,Float64}
+
+What the last [`reset!`](@ref) or [`step!`](@ref) reported beside the reward, as Gymnasium's info
+dict has it: name => value for each of [`info_names`](@ref). A step's reward is the sum of the
+values whose names start with `"reward_"`; after a reset the step-only values (velocities, reward
+terms) are 0. Empty for CartPole, LunarLander and host environments.
+
+```julia
+env = Env("HopperODE-v0"; terminate_when_unhealthy = false)
+reset!(env; seed = 0)
+_, reward = step!(env, fill(0.5, 3))
+info(env)["x_position"], reward ≈ sum(v for (k, v) in info(env) if startswith(k, "reward_"))
+```
+"""
+function info(env::Env)
+    out = Vector{Float64}(undef, length(env.info_names))
+    count = Ref{Csize_t}(0)
+    status = pidail_env_info(env, out, Csize_t(length(out)), count)
+    check(status, :pidail_env_info)
+    return Dict{String,Float64}(zip(env.info_names, out[1:Int(count[])]))
 end
 
 """

@@ -384,6 +384,70 @@ end
     @test length(o) == 8 && isfinite(reward)
 end
 
+@testset "legged robots and their info" begin
+    # id => (action size, observation size)
+    robots = ["HopperODE-v0" => (3, 11), "Walker2dODE-v0" => (6, 17), "HalfCheetahODE-v0" => (6, 17),
+              "AntODE-v0" => (8, 27)]
+    for (id, (action_dim, obs_dim)) in robots
+        env = Env(id)
+        @test action_space(env) == Box(fill(-1.0, action_dim), fill(1.0, action_dim))
+        @test observation_dim(env) == obs_dim
+        reported_names = info_names(env)
+        @test all(name -> name in reported_names, ["x_position", "x_velocity", "reward_forward", "reward_ctrl"])
+        obs, _ = reset!(env; seed = 3)
+        @test length(obs) == obs_dim
+        first_info = info(env)
+        @test first_info isa Dict{String,Float64} && Set(keys(first_info)) == Set(reported_names)
+        @test first_info["reward_forward"] == 0.0   # a reset reports 0 for the reward terms
+        for t in 1:5
+            # Deterministic actions in [-1, 1], different in every joint and step.
+            a = Float64[sin(1.7t + 0.9j) for j in 1:action_dim]
+            o, reward, terminated, truncated, _ = step!(env, a)
+            @test length(o) == obs_dim && all(isfinite, o)
+            reported = info(env)
+            terms = sum(v for (k, v) in reported if startswith(k, "reward_"))
+            @test isapprox(reward, terms; atol = 1e-9 * max(1.0, abs(reward)))
+            @test reported["x_velocity"] != 0.0
+            (terminated || truncated) && break
+        end
+        close(env)
+    end
+
+    # A seed gives the same info.
+    a, b = Env("HalfCheetahODE-v0"), Env("HalfCheetahODE-v0")
+    reset!(a; seed = 11)
+    reset!(b; seed = 11)
+    gait = collect(range(-1.0, 1.0; length = 6))
+    @test step!(a, gait)[1] == step!(b, gait)[1]
+    @test info(a) == info(b)
+
+    ant = Env("AntODE-v0"; include_cfrc_ext_in_observation = true)
+    @test observation_dim(ant) == 105
+    @test length(first(reset!(ant; seed = 0))) == 105
+    step!(ant, zeros(8))
+    @test haskey(info(ant), "reward_contact")
+
+    hopper = Env("HopperODE-v0"; terminate_when_unhealthy = false, max_episode_steps = 0)
+    reset!(hopper; seed = 0)
+    for _ in 1:3
+        step!(hopper, ones(3))
+    end
+    expect_pidail_error(() -> Env("Walker2dODE-v0"; bogus_weight = 1.0), Pidail.ENOTFOUND, "bogus_weight")
+    # The cheetah is never unhealthy, so it has no healthy_reward.
+    expect_pidail_error(() -> Env("HalfCheetahODE-v0"; healthy_reward = 1.0), Pidail.ENOTFOUND, "healthy_reward")
+
+    # CartPole, LunarLander and host environments report nothing beside the reward.
+    cartpole = Env("CartPole-v1")
+    @test isempty(info_names(cartpole))
+    reset!(cartpole; seed = 0)
+    @test info(cartpole) == Dict{String,Float64}()
+    step!(cartpole, 0)
+    @test isempty(info(cartpole))
+    @test isempty(info_names(Env("LunarLander-v3")))
+    close(cartpole)
+    @test caught(() -> info(cartpole)) isa ClosedHandleError
+end
+
 @testset "host environment and host policy" begin
     position = Ref(10)
     corridor = host_env(
@@ -402,6 +466,7 @@ end
     @test obs == Float32[0.5]
     o, reward, term, trunc, _ = step!(corridor, 0)
     @test o == Float32[0.45] && reward == 0.0 && !term && !trunc
+    @test isempty(info_names(corridor)) && isempty(info(corridor))   # a host env reports no info
 
     demos = collect_demonstrations(corridor, walk_left; episodes = 50, noise = (kind = NOISE_EPSILON, epsilon = 0.45))
     @test any(deviated(demos)) && !all(deviated(demos))
