@@ -91,6 +91,17 @@ if(PIDAIL_BUILD_TESTS)
     "action frequency kept [0-9]+ \\(removed: precision (0[.]9[0-9]|1[.]00).*, 1[.]00 from the pruned demonstrations")
 endif()
 
+add_executable(walk_robot c/walk_robot.c)
+target_link_libraries(walk_robot PRIVATE pidail m)
+target_compile_options(walk_robot PRIVATE -Wall -Wextra -pedantic -Werror)
+if(PIDAIL_BUILD_TESTS)
+  # HalfCheetahODE-v0 from seed 0: the hand-tuned gait must run at least 50 m
+  # farther than zero action in the 1,000 steps (about 88 m against 0.04 m).
+  add_test(NAME examples.walk_robot COMMAND walk_robot 0)
+  set_tests_properties(examples.walk_robot PROPERTIES PASS_REGULAR_EXPRESSION
+    "the gait ran ([5-9][0-9]|[1-9][0-9][0-9]+)[.][0-9]+ m farther than zero action" TIMEOUT 60)
+endif()
+
 # The same quickstart in the languages of bindings/: each prints the C
 # quickstart's table. Not in sanitizer builds (see tests/bindings).
 if(PIDAIL_BUILD_TESTS AND NOT PIDAIL_SANITIZE)
