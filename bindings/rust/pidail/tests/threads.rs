@@ -75,3 +75,26 @@ fn datasets_and_clusterings_are_read_concurrently_and_moved_across_threads() {
     let dataset_on_another_thread = std::thread::spawn(move || demos.len()).join().unwrap();
     assert_eq!(dataset_on_another_thread, 1000);
 }
+
+/// `steps` steps of a seeded cheetah under a fixed gait: the last observation and the x reached.
+fn cheetah_run(seed: u64, steps: usize) -> (Vec<f32>, Option<f64>) {
+    let mut env = Env::make("HalfCheetahODE-v0", None).unwrap();
+    let mut obs = env.reset(Some(seed)).unwrap();
+    for t in 0..steps {
+        let action: Vec<f32> = (0..6).map(|j| (0.1 * t as f32 + j as f32).sin()).collect();
+        obs = env.step(&action).unwrap().obs;
+    }
+    (obs, env.info().unwrap().get("x_position"))
+}
+
+#[test]
+fn legged_robots_on_distinct_threads_step_at_once_as_they_do_alone() {
+    // Each ODE world has its own step scheduler; a shared one fails ODE's
+    // internal checks (or crashes) when two worlds step at the same time.
+    let alone: Vec<_> = (0..3).map(|seed| cheetah_run(seed, 600)).collect();
+    let together: Vec<_> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..3).map(|seed| s.spawn(move || cheetah_run(seed, 600))).collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    assert_eq!(together, alone);
+}
