@@ -244,15 +244,19 @@ class Env:
         """Start an episode: (observation float32 array, info dict).
 
         A seed gives Gymnasium's initial state for that seed; None continues
-        the environment's random stream (never seeded: as seed 0).
+        the environment's random stream (never seeded: as seed 0). The info
+        dict is :meth:`info` (empty for environments that report none).
         """
         _no_reset_options(options)
         obs = np.empty(self._obs_dim, dtype=np.float32)
         call(lib.pidail_env_reset, self._ptr(), reset_seed(seed), pointer(obs), obs.size, guards=self._guards())
-        return obs, {}
+        return obs, self.info() if self._info_names else {}
 
     def step(self, action):
-        """One step: (observation, reward float, terminated bool, truncated bool, info dict)."""
+        """One step: (observation, reward float, terminated bool, truncated bool, info dict).
+
+        The info dict is :meth:`info` (empty for environments that report none).
+        """
         obs = np.empty(self._obs_dim, dtype=np.float32)
         result = sized("pidail_step_result")
         if isinstance(self.action_space, spaces.Discrete):
@@ -278,7 +282,8 @@ class Env:
                 result,
                 guards=self._guards(),
             )
-        return obs, float(result.reward), bool(result.terminated), bool(result.truncated), {}
+        info = self.info() if self._info_names else {}
+        return obs, float(result.reward), bool(result.terminated), bool(result.truncated), info
 
     def info(self):
         """Gymnasium's info dict of the last reset or step: ``{name: float}``.

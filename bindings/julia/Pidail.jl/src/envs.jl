@@ -109,14 +109,15 @@ seed_value(seed::Integer) = UInt64(seed)
     reset!(env; seed = nothing) -> (observation::Vector{Float32}, info::Dict{String,Any})
 
 Start an episode. A seed gives Gymnasium's initial state for that seed; `nothing` continues the
-environment's random stream (an environment never seeded starts from seed 0). `info` is empty.
+environment's random stream (an environment never seeded starts from seed 0). `info` is
+[`info`](@ref)'s values (empty for environments that report none).
 """
 function reset!(env::Env; seed::Union{Nothing,Integer} = nothing)
     obs = Vector{Float32}(undef, observation_dim(env))
     status = pidail_env_reset(env, seed_value(seed), obs, Csize_t(length(obs)))
     rethrow_pending(env)
     check(status, :pidail_env_reset)
-    return obs, Dict{String,Any}()
+    return obs, Dict{String,Any}(info(env))
 end
 
 """
@@ -125,7 +126,8 @@ end
 One step. `action` is a value of the action space: an integer `0:n-1` for a discrete space, a
 vector (or, for one dimension, a number) for a box; a float vector in pidail's form (a discrete
 action's value as one float) is accepted for either. Stepping before `reset!` or after the episode
-ended throws a `PidailError` with status `ESTATE`.
+ended throws a `PidailError` with status `ESTATE`. `info` is [`info`](@ref)'s values (empty for
+environments that report none).
 """
 function step!(env::Env, action)
     obs = Vector{Float32}(undef, observation_dim(env))
@@ -141,7 +143,7 @@ function step!(env::Env, action)
     rethrow_pending(env)
     check(status, func)
     r = out[]
-    return obs, r.reward, r.terminated, r.truncated, Dict{String,Any}()
+    return obs, r.reward, r.terminated, r.truncated, Dict{String,Any}(info(env))
 end
 
 """
