@@ -14,8 +14,12 @@
  * `max_episode_steps=N`, default 500) and `"LunarLander-v3"` (options
  * `continuous=0|1`, `gravity=G` (-12 < G < 0, default -10), `enable_wind=0|1`,
  * `wind_power=P` (0 .. 20, default 15), `turbulence_power=T` (0 .. 2,
- * default 1.5), `max_episode_steps=N`, default 1000). docs/environments.md
- * describes each.
+ * default 1.5), `max_episode_steps=N`, default 1000), and the v5 locomotion
+ * robots on ODE, `"HopperODE-v0"`, `"Walker2dODE-v0"`, `"HalfCheetahODE-v0"`
+ * and `"AntODE-v0"` (options: every v5 reward weight and health range,
+ * `reset_noise_scale`, `frame_skip`, `physics_steps`, `max_episode_steps`,
+ * Ant's `include_cfrc_ext_in_observation`; their reward terms through
+ * pidail_env_info()). docs/environments.md describes each.
  */
 #ifndef PIDAIL_ENV_H
 #define PIDAIL_ENV_H
@@ -281,6 +285,11 @@ PIDAIL_API pidail_status pidail_vec_env_reset(pidail_vec_env* v, uint64_t seed, 
  * instead (continuing its random stream): it returns its first observation
  * with reward 0 and both flags false, and ignores its action — Gymnasium's
  * "next step" autoreset. The results equal stepping the copies one by one.
+ * A bad action changes nothing. When copies fail while stepping (a robot's
+ * simulation diverging: ::PIDAIL_ENUMERIC), every other copy still steps and
+ * all outputs are written: the failed copies read as truncated with reward 0
+ * (their observation slots left as they were) and reset on the next call, and
+ * the status and message are the first failed copy's, naming its index.
  *
  * @param v            the vector environment
  * @param actions      n actions of the action space's size each, as in pidail_env_step()

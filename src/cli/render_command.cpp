@@ -135,11 +135,18 @@ int run_render(const Args& args) {
             a.height = static_cast<int32_t>(h);
         } else if (!arg.empty() && arg[0] != '-' && a.id.empty()) {
             a.id = arg;
+        } else if (!has_value && (arg == "--options" || arg == "--out" || arg == "--seed" || arg == "--frames" ||
+                                  arg == "--size" || arg == "--policy")) {
+            return usage_error(arg + " needs a value");
         } else {
             return usage_error("unexpected argument '" + arg + "'");
         }
     }
-    if (a.id.empty()) return usage_error("which environment? e.g. CartPole-v1 or LunarLander-v3");
+    if (a.id.empty()) {
+        return usage_error(
+            "which environment? CartPole-v1, LunarLander-v3, HopperODE-v0, Walker2dODE-v0, HalfCheetahODE-v0 or "
+            "AntODE-v0");
+    }
 
     pidail_env* env = nullptr;
     pidail_status s = pidail_env_make(a.id.c_str(), a.options.c_str(), &env);

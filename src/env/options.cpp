@@ -64,8 +64,11 @@ int64_t EnvOptions::integer(const std::string& key, int64_t fallback, int64_t mi
     errno = 0;
     char* end = nullptr;
     const long long parsed = std::strtoll(v->c_str(), &end, 10);
-    if (errno != 0 || end == v->c_str() || *end != '\0') {
+    if (end == v->c_str() || *end != '\0') {
         fail(ErrorKind::invalid_argument, "options: ", key, "=", *v, " is not an integer");
+    }
+    if (errno == ERANGE) {
+        fail(ErrorKind::invalid_argument, "options: ", key, "=", *v, " is out of range [", min, ", ", max, "]");
     }
     if (parsed < min || parsed > max) {
         fail(ErrorKind::invalid_argument, "options: ", key, "=", *v, " is out of range [", min, ", ", max, "]");
@@ -79,7 +82,10 @@ double EnvOptions::real(const std::string& key, double fallback, double min, dou
     errno = 0;
     char* end = nullptr;
     const double parsed = std::strtod(v->c_str(), &end);
-    if (errno != 0 || end == v->c_str() || *end != '\0' || !std::isfinite(parsed)) {
+    // ERANGE with a finite result is an underflow (a denormal, or 0): the
+    // value is finite and is taken as parsed.
+    const bool overflow = errno == ERANGE && !(std::abs(parsed) < 1.0);
+    if (overflow || end == v->c_str() || *end != '\0' || !std::isfinite(parsed)) {
         fail(ErrorKind::invalid_argument, "options: ", key, "=", *v, " is not a finite number");
     }
     if (parsed < min || parsed > max) {

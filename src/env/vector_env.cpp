@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <new>
 #include <string>
 #include <utility>
 
@@ -75,23 +77,65 @@ void VectorEnv::step(const float* actions, float* obs, double* rewards, uint8_t*
         });
         return;
     }
+    // A copy that fails (a simulation that diverges, a host callback that
+    // errs) must not stop the others, or what was stepped would depend on
+    // how the copies were shared among threads: every copy runs, failures
+    // are kept per copy and reported after.
+    failures_.assign(envs_.size(), nullptr);
     for_each_copy([&](int64_t i) {
-        Env& e = *envs_[static_cast<size_t>(i)];
-        float* o = obs + i * dim;
-        if (needs_reset_[static_cast<size_t>(i)] != 0) {
-            e.reset(kSeedNone, o);
-            needs_reset_[static_cast<size_t>(i)] = 0;
-            rewards[i] = 0.0;
-            terminated[i] = 0;
-            truncated[i] = 0;
-            return;
+        const auto c = static_cast<size_t>(i);
+        try {
+            Env& e = *envs_[c];
+            float* o = obs + i * dim;
+            if (needs_reset_[c] != 0) {
+                e.reset(kSeedNone, o);
+                needs_reset_[c] = 0;
+                rewards[i] = 0.0;
+                terminated[i] = 0;
+                truncated[i] = 0;
+                return;
+            }
+            const StepResult r = e.step_checked(actions + i * action_size, o);
+            rewards[i] = r.reward;
+            terminated[i] = r.terminated ? 1 : 0;
+            truncated[i] = r.truncated ? 1 : 0;
+            needs_reset_[c] = r.terminated || r.truncated ? 1 : 0;
+        } catch (...) {
+            failures_[c] = std::current_exception();
         }
-        const StepResult r = e.step_checked(actions + i * action_size, o);
-        rewards[i] = r.reward;
-        terminated[i] = r.terminated ? 1 : 0;
-        truncated[i] = r.truncated ? 1 : 0;
-        needs_reset_[static_cast<size_t>(i)] = r.terminated || r.truncated ? 1 : 0;
     });
+    report_failures(rewards, terminated, truncated);
+}
+
+void VectorEnv::report_failures(double* rewards, uint8_t* terminated, uint8_t* truncated) {
+    int64_t first = -1;
+    int64_t count = 0;
+    for (size_t c = 0; c < failures_.size(); ++c) {
+        if (!failures_[c]) continue;
+        // The failed copy's episode is over: it reads as cut off (reward 0,
+        // truncated) and resets on the next call like any ended episode.
+        rewards[c] = 0.0;
+        terminated[c] = 0;
+        truncated[c] = 1;
+        needs_reset_[c] = 1;
+        if (first < 0) first = static_cast<int64_t>(c);
+        ++count;
+    }
+    if (first < 0) return;
+    const std::exception_ptr failure = failures_[static_cast<size_t>(first)];
+    failures_.clear();
+    const std::string others = message(" (", count, " of ", envs_.size(),
+                                       " copies failed; every other copy stepped, and the failed ones reset on the "
+                                       "next call)");
+    try {
+        std::rethrow_exception(failure);
+    } catch (const Error& e) {
+        fail(e.kind(), "copy ", first, ": ", e.what(), others);
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& e) {
+        fail(ErrorKind::internal, "copy ", first, ": ", e.what(), others);
+    }
 }
 
 }  // namespace pidail

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -32,12 +33,19 @@ public:
     void reset(uint64_t seed, float* obs);
 
     // actions: size() x the action space's size; obs: size() x obs_dim.
-    // Error(state) before the first reset.
+    // Error(state) before the first reset. When copies fail (a diverging
+    // simulation: Error(numeric)), every other copy still steps; the failed
+    // ones read as truncated with reward 0 (their observation slots as they
+    // were) and reset on the next call, and the error names the first of
+    // them, whatever the thread count.
     void step(const float* actions, float* obs, double* rewards, uint8_t* terminated, uint8_t* truncated);
 
 private:
+    void report_failures(double* rewards, uint8_t* terminated, uint8_t* truncated);
+
     std::vector<std::unique_ptr<Env>> envs_;
-    std::vector<CartPole*> cartpoles_;  // all the copies when they are CartPoles: the fast path
+    std::vector<std::exception_ptr> failures_;  // per copy, during a step
+    std::vector<CartPole*> cartpoles_;          // all the copies when they are CartPoles: the fast path
     std::vector<uint8_t> needs_reset_;
     SpinPool pool_;
     // body(begin, end) for each thread's contiguous share of the copies.

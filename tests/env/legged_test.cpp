@@ -349,6 +349,97 @@ TEST_P(Legged, BadStatesAreRefusedAndChangeNothing) {
     EXPECT_EQ(env->state(), before);
 }
 
+// Values the simulation could not take are refused by index, before
+// anything changes: huge speeds, positions, angles, quaternions ODE cannot
+// normalise, in the short and the full form.
+TEST_P(Legged, StatesBeyondTheSimulationsLimitsAreRefused) {
+    auto env = make_env(task_id(GetParam()), "");
+    const auto& legged = dynamic_cast<const LeggedEnv&>(*env);
+    std::vector<float> obs(static_cast<size_t>(env->obs_dim()));
+    env->reset(1, obs.data());
+    const std::vector<double> before = env->state();
+    const size_t nq = static_cast<size_t>(legged.robot().nq());
+    const size_t short_len = 2 + nq + static_cast<size_t>(legged.robot().nv());
+    const auto refused = [&](size_t index, double value, size_t len) {
+        std::vector<double> bad = before;
+        bad[index] = value;
+        try {
+            env->set_state(bad.data(), len);
+            ADD_FAILURE() << "state[" << index << "] = " << value << " was taken";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.kind(), ErrorKind::invalid_argument);
+            EXPECT_NE(std::string(e.what()).find("state[" + std::to_string(index)), std::string::npos) << e.what();
+        }
+        EXPECT_EQ(env->state(), before);
+    };
+    refused(2, 1e300, short_len);                  // x
+    refused(2 + nq, 5e3, short_len);               // a root speed past 1e3 m/s
+    refused(short_len - 1, 1e5, short_len);        // a hinge rate past 1e4 rad/s
+    refused(short_len, 1e200, before.size());      // ODE body 0's position
+    refused(short_len + 7, 1e300, before.size());  // its velocity
+    refused(short_len + 3, 1e300, before.size());  // its quaternion
+    if (legged.robot().spec().root == RootKind::free) {
+        refused(5, 1e300, short_len);  // the root quaternion's w
+        std::vector<double> zero = before;
+        for (size_t k = 5; k < 9; ++k) zero[k] = 0.0;
+        EXPECT_THROW(env->set_state(zero.data(), short_len), Error);
+        EXPECT_EQ(env->state(), before);
+    }
+}
+
+// Far from the origin the floor's ticks are still counted out (x + 0.5 ==
+// x there): rendering returns.
+TEST(LeggedRender, FarFromTheOriginStillDraws) {
+    auto env = make_env("HopperODE-v0", "");
+    std::vector<float> obs(11);
+    env->reset(0, obs.data());
+    std::vector<double> s = env->state();
+    s[2] = 9e5;  // x, near the limit of 1e6
+    const auto& legged = dynamic_cast<const LeggedEnv&>(*env);
+    env->set_state(s.data(), 2 + static_cast<size_t>(legged.robot().nq() + legged.robot().nv()));
+    std::vector<uint8_t> rgb(60 * 40 * 3);
+    env->render(rgb.data(), 60, 40);
+    EXPECT_NE(rgb[0], 0);
+}
+
+// One copy that diverges does not stop the others, whatever the threads:
+// the others step, the failed copy reads as truncated with reward 0, the
+// error names it, and it resets on the next call.
+TEST(LeggedVector, AFailedCopyIsNamedAndTheOthersStep) {
+    for (int threads : {1, 2}) {
+        std::vector<std::unique_ptr<Env>> envs;
+        for (int i = 0; i < 8; ++i) envs.push_back(make_env("HopperODE-v0", "terminate_when_unhealthy=0"));
+        Env* doomed = envs[5].get();
+        VectorEnv vec(std::move(envs), threads);
+        std::vector<float> obs(8 * 11, 0.0f), actions(8 * 3, 0.0f);
+        std::vector<double> rewards(8, -1.0);
+        std::vector<uint8_t> term(8, 9), trunc(8, 9);
+        vec.reset(0, obs.data());
+        std::vector<double> s = doomed->state();
+        const OdeRobot& robot = dynamic_cast<const LeggedEnv&>(*doomed).robot();
+        const auto nq = static_cast<size_t>(robot.nq());
+        s[2] = OdeRobot::kMaxPosition - 1.0;  // copy 5 at the edge of the world, heading out
+        s[2 + nq] = 900.0;
+        doomed->set_state(s.data(), 2 + nq + static_cast<size_t>(robot.nv()));
+        try {
+            vec.step(actions.data(), obs.data(), rewards.data(), term.data(), trunc.data());
+            ADD_FAILURE() << "the step succeeded";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.kind(), ErrorKind::numeric);
+            EXPECT_EQ(std::string(e.what()).rfind("copy 5: ", 0), 0u) << e.what();
+        }
+        for (int i = 0; i < 8; ++i) {
+            EXPECT_EQ(trunc[static_cast<size_t>(i)], i == 5 ? 1 : 0) << "copy " << i << ", " << threads << " threads";
+            if (i != 5) {
+                EXPECT_NE(rewards[static_cast<size_t>(i)], -1.0);
+            }
+        }
+        EXPECT_EQ(rewards[5], 0.0);
+        vec.step(actions.data(), obs.data(), rewards.data(), term.data(), trunc.data());  // copy 5 resets
+        EXPECT_EQ(trunc[5], 0);
+    }
+}
+
 // An exploding state ends the episode with Error(numeric), and a reset
 // brings the environment back.
 TEST_P(Legged, DivergenceIsANumericErrorThatEndsTheEpisode) {
@@ -358,7 +449,9 @@ TEST_P(Legged, DivergenceIsANumericErrorThatEndsTheEpisode) {
     env->reset(1, obs.data());
     std::vector<double> s = env->state();
     const size_t qvel_at = 2 + static_cast<size_t>(legged.robot().nq());
-    s[qvel_at] = 1e7;  // a root speed no simulation survives
+    // At the edge of the world and heading out: the next step leaves it.
+    s[2] = OdeRobot::kMaxPosition - 1.0;
+    s[qvel_at] = 900.0;
     env->set_state(s.data(), 2 + static_cast<size_t>(legged.robot().nq() + legged.robot().nv()));
     const std::vector<float> zero(static_cast<size_t>(env->action_space().dim), 0.0f);
     try {

@@ -30,12 +30,21 @@ SEED_NONE = lib.PIDAIL_SEED_NONE
 
 
 def format_options(options):
-    """Keyword options as the C API's "key=value key=value" text (bools as 1/0)."""
+    """Keyword options as the C API's "key=value key=value" text (bools as 1/0).
+
+    A value whose text holds a separator (space, comma, '=') would smuggle
+    in another option, so it is an InvalidArgumentError naming the key.
+    """
     parts = []
     for key, value in options.items():
         if isinstance(value, (bool, np.bool_)):
             value = int(value)
-        parts.append(f"{key}={value}")
+        text = str(value)
+        if not text or any(c in text for c in " \t\n\r\f\v,=") or "\0" in text:
+            raise InvalidArgumentError(
+                Status.EINVAL, f"option {key}={text!r}: a value must be one word, without spaces, commas or '='"
+            )
+        parts.append(f"{key}={text}")
     return " ".join(parts) if parts else None
 
 

@@ -238,6 +238,11 @@ class LeggedRobotsTest(unittest.TestCase):
             env.step(np.zeros(8, np.float32))
             self.assertIn("reward_contact", env.info())
 
+    def test_an_option_value_cannot_smuggle_in_another_option(self):
+        for value in ("0.001 max_episode_steps=1", "0.001,frame_skip=1000", "a=b", ""):
+            with self.assertRaisesRegex(pidail.InvalidArgumentError, "ctrl_cost_weight"):
+                pidail.make("HopperODE-v0", ctrl_cost_weight=value)
+
     def test_options_reach_the_robots_and_unknown_ones_are_named(self):
         with pidail.make("HopperODE-v0", terminate_when_unhealthy=False, max_episode_steps=0) as env:
             env.reset(seed=0)

@@ -325,27 +325,63 @@ void LeggedEnv::set_model_state(const double* values, size_t len, int64_t /*elap
     const auto short_len = static_cast<size_t>(robot_.nq() + robot_.nv());
     const size_t full_len = short_len + robot_.exact_state_size();
     if (len != short_len && len != full_len) {
-        fail(ErrorKind::shape, "len is ", len + 2, " but a ", task_id(task_), " state has ", full_len + 2,
+        fail(ErrorKind::shape, "len is ", len + 2, " but the state of ", task_id(task_), " has ", full_len + 2,
              " values (or ", short_len + 2, ": the step count, the phase, qpos and qvel)");
     }
-    for (size_t i = 0; i < len; ++i) {
-        if (!std::isfinite(values[i])) fail(ErrorKind::invalid_argument, "state[", i + 2, "] is ", values[i]);
-    }
-    // Quaternions must be turnable into rotations.
-    const auto nonzero_quaternion = [&](size_t at) {
-        const double n = std::hypot(std::hypot(values[at], values[at + 1]), std::hypot(values[at + 2], values[at + 3]));
-        if (!(n > 1e-12)) {
-            fail(ErrorKind::invalid_argument, "state[", at + 2, " .. ", at + 5, "] is a zero quaternion");
-        }
-    };
-    if (robot_.spec().root == RootKind::free) nonzero_quaternion(3);
+    check_state_values(values, len, short_len);
     if (len == full_len) {
-        for (size_t at = short_len + 3; at + 4 <= full_len - 1; at += 13) nonzero_quaternion(at);
         robot_.set_exact_state(values + short_len);
     } else {
         robot_.set_qpos_qvel(values, values + robot_.nq());
     }
-    record_positions(values);
+    // The info's positions from the bodies, which a full state sets (its
+    // qpos part is what get_state reports, not an input).
+    robot_.qpos(qpos_.data());
+    record_positions(qpos_.data());
+}
+
+void LeggedEnv::check_state_values(const double* values, size_t len, size_t short_len) const {
+    // Indices in messages count the whole state: the model's start at 2.
+    const auto refuse = [&](size_t i, const char* what, double limit) {
+        fail(ErrorKind::invalid_argument, "state[", i + 2, "] is ", values[i], "; ", what, " must lie within +-",
+             limit);
+    };
+    const auto bounded = [&](size_t i, const char* what, double limit) {
+        if (!std::isfinite(values[i])) fail(ErrorKind::invalid_argument, "state[", i + 2, "] is ", values[i]);
+        if (std::abs(values[i]) > limit) refuse(i, what, limit);
+    };
+    // A quaternion ODE can normalise: its norm between 1e-6 and 1e6.
+    const auto quaternion = [&](size_t at) {
+        for (size_t k = at; k < at + 4; ++k) bounded(k, "a quaternion's components", 1e6);
+        const double n = std::hypot(std::hypot(values[at], values[at + 1]), std::hypot(values[at + 2], values[at + 3]));
+        if (!(n >= 1e-6)) {
+            fail(ErrorKind::invalid_argument, "state[", at + 2, " .. ", at + 5, "] is a quaternion of norm ", n,
+                 "; it must be at least 1e-6");
+        }
+    };
+    const auto nq = static_cast<size_t>(robot_.nq());
+    const auto nv = static_cast<size_t>(robot_.nv());
+    const bool planar = robot_.spec().root == RootKind::planar;
+    for (size_t i = 0; i < nq; ++i) bounded(i, "positions and angles", OdeRobot::kMaxPosition);
+    if (!planar) quaternion(3);
+    const size_t linear = planar ? 2 : 3;  // the root's linear velocities come first
+    for (size_t i = 0; i < nv; ++i) {
+        if (i < linear) {
+            bounded(nq + i, "linear velocities", OdeRobot::kMaxLinearSpeed);
+        } else {
+            bounded(nq + i, "angular velocities", OdeRobot::kMaxAngularSpeed);
+        }
+    }
+    if (len == short_len) return;
+    // ODE's body states: position, quaternion, linear and angular velocity
+    // per body, then the root's unwrapped angle.
+    for (size_t at = short_len; at + 13 <= len; at += 13) {
+        for (size_t k = at; k < at + 3; ++k) bounded(k, "body positions", OdeRobot::kMaxPosition);
+        quaternion(at + 3);
+        for (size_t k = at + 7; k < at + 10; ++k) bounded(k, "body velocities", OdeRobot::kMaxLinearSpeed);
+        for (size_t k = at + 10; k < at + 13; ++k) bounded(k, "body spins", OdeRobot::kMaxAngularSpeed);
+    }
+    bounded(len - 1, "the root angle", OdeRobot::kMaxPosition);
 }
 
 }  // namespace pidail::legged

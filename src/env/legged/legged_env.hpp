@@ -87,6 +87,10 @@ private:
     void observe(const double* qpos, const double* qvel, float* obs) const;
     void record_positions(const double* qpos);
     double contact_cost() const;
+    // Error(invalid_argument) naming the index for a value the simulation
+    // could not take (non-finite, beyond OdeRobot's limits, a quaternion
+    // ODE cannot normalise); `len` is the short or the full form.
+    void check_state_values(const double* values, size_t len, size_t short_len) const;
 
     Task task_;
     LeggedOptions options_;

@@ -101,10 +101,13 @@ void LeggedEnv::draw(uint8_t* rgb, int32_t width, int32_t height) const {
         const double band[] = {0, 0, view_w, 0, view_w, ground, 0, ground};
         canvas.polygon(band, 4, kFloor);
         canvas.line(0, ground, view_w, ground, kFloorLine, 2.0);
+        // Ticks every half metre, counted rather than summed: far from the
+        // origin x + 0.5 == x in floating point.
         const double step = 0.5;
-        for (double x = std::floor((torso.x() - cam.half_width) / step) * step; x <= torso.x() + cam.half_width;
-             x += step) {
-            const double px = cx + (x - cam.target.x()) * scale;
+        const double first = std::floor((torso.x() - cam.half_width) / step) * step;
+        const int ticks = static_cast<int>(2 * cam.half_width / step) + 2;
+        for (int k = 0; k < ticks; ++k) {
+            const double px = cx + (first + k * step - cam.target.x()) * scale;
             canvas.line(px, ground, px, ground - 0.08 * scale, kFloorLine, 1.5);
         }
     } else {

@@ -13,9 +13,6 @@ namespace pidail::legged {
 
 namespace {
 
-// Beyond these the simulation has blown up, whatever the robot does.
-constexpr double kMaxLinearSpeed = 1e3;   // m/s
-constexpr double kMaxAngularSpeed = 1e4;  // rad/s
 constexpr int kMaxContactsPerGeom = 3;
 
 // MuJoCo (z up) to ODE (y up) and back.
@@ -208,7 +205,19 @@ OdeRobot::OdeRobot(RobotSpec spec) : spec_(std::move(spec)), nq_(spec_.nq()), nv
     build();
 }
 
-OdeRobot::~OdeRobot() = default;
+OdeRobot::~OdeRobot() {
+    // A world ODE threw out of mid-step trips ODE's checks again when it is
+    // destroyed, from inside destructors, where a throw ends the process: it
+    // is left allocated (a few kilobytes, once per such failure).
+    if (poisoned_) (void)ode_.release();
+}
+
+void OdeRobot::recover() {
+    if (!poisoned_) return;
+    (void)ode_.release();  // as in the destructor
+    poisoned_ = false;
+    build();
+}
 
 void OdeRobot::build() {
     auto ode = std::make_unique<Ode>();
@@ -381,6 +390,7 @@ void OdeRobot::build() {
 
 void OdeRobot::set_qpos_qvel(const double* qpos, const double* qvel) {
     ensure_ode_ready();
+    recover();
     const std::vector<BodyMotion> motion = forward(spec_, qpos, qvel);
     for (const Ode::Group& g : ode_->groups) {
         const BodyMotion& m = motion[static_cast<size_t>(g.owner)];
@@ -484,6 +494,7 @@ void OdeRobot::exact_state(double* out) const {
 
 void OdeRobot::set_exact_state(const double* values) {
     ensure_ode_ready();
+    recover();
     for (const Ode::Group& g : ode_->groups) {
         dBodySetPosition(g.body, values[0], values[1], values[2]);
         const dQuaternion q = {values[3], values[4], values[5], values[6]};
@@ -603,9 +614,14 @@ void OdeRobot::step(const float* action) {
     for (size_t i = 0; i < torques.size(); ++i) {
         torques[i] = spec_.gears[i] * std::clamp(static_cast<double>(action[i]), -1.0, 1.0);
     }
-    for (int k = 0; k < spec_.frame_skip; ++k) {
-        substep(torques.data(), k + 1 == spec_.frame_skip);
-        track_root_angle();
+    try {
+        for (int k = 0; k < spec_.frame_skip; ++k) {
+            substep(torques.data(), k + 1 == spec_.frame_skip);
+            track_root_angle();
+        }
+    } catch (...) {
+        poisoned_ = true;  // ODE's hooks threw from inside the step
+        throw;
     }
     check_finite_and_bounded();
     for (const Ode::Group& g : ode_->groups) settle_quaternion(g.body);
@@ -668,6 +684,14 @@ void OdeRobot::check_finite_and_bounded() const {
                          spec_.bodies[static_cast<size_t>(g.owner)].name, "'): reset the environment");
                 }
             }
+        }
+    }
+    for (const Ode::Group& g : ode_->groups) {
+        const dReal* p = dBodyGetPosition(g.body);
+        if (std::abs(p[0]) > kMaxPosition || std::abs(p[1]) > kMaxPosition || std::abs(p[2]) > kMaxPosition) {
+            fail(ErrorKind::numeric, "the ", spec_.name, " simulation left the ", kMaxPosition,
+                 " m the robots may roam (body '", spec_.bodies[static_cast<size_t>(g.owner)].name,
+                 "'): reset the environment");
         }
     }
     const double v = max_linear_speed();

@@ -39,6 +39,13 @@ struct MassProperties {
 
 class OdeRobot {
 public:
+    // Beyond these the simulation has blown up, whatever the robot does;
+    // states set from outside must keep within them too (and positions
+    // within kMaxPosition), so that ODE never sees values it cannot take.
+    static constexpr double kMaxLinearSpeed = 1e3;   // m/s
+    static constexpr double kMaxAngularSpeed = 1e4;  // rad/s
+    static constexpr double kMaxPosition = 1e6;      // m, and rad for angles
+
     explicit OdeRobot(RobotSpec spec);
     ~OdeRobot();
     OdeRobot(const OdeRobot&) = delete;
@@ -49,8 +56,9 @@ public:
     int nv() const { return nv_; }
     int action_dim() const { return static_cast<int>(spec_.actuated_bodies.size()); }
 
-    // Places the bodies from generalised coordinates (finite values; the
-    // caller checks them).
+    // Places the bodies from generalised coordinates (the caller checks
+    // them: finite, within the limits above, a free root's quaternion of
+    // norm 1e-6 .. 1e6).
     void set_qpos_qvel(const double* qpos, const double* qvel);
     void qpos(double* out) const;
     void qvel(double* out) const;
@@ -65,7 +73,8 @@ public:
     // One environment step: frame_skip physics steps with each actuated
     // hinge driven by gear * clamp(action, -1, 1). Error(numeric) when the
     // simulation leaves finite, bounded values (or ODE fails); the robot is
-    // then unusable until the next set_qpos_qvel.
+    // then unusable until the next set_qpos_qvel or set_exact_state (which
+    // rebuild the world if ODE failed inside it).
     void step(const float* action);
 
     // Every MuJoCo body's frame and motion now.
@@ -92,6 +101,7 @@ private:
     void hold_in_plane();
     void check_finite_and_bounded() const;
     void track_root_angle();
+    void recover();
 
     RobotSpec spec_;
     int nq_ = 0;
@@ -101,6 +111,7 @@ private:
     std::unique_ptr<Ode> ode_;
     std::vector<double> contact_forces_;
     double root_angle_ = 0.0;  // planar roots: rooty, unwrapped
+    bool poisoned_ = false;    // ODE threw out of a step: its world is mid-step
 };
 
 }  // namespace pidail::legged

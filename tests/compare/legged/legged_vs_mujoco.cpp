@@ -578,7 +578,7 @@ json compare_scenario(const RobotCase& rc, const RobotSpec& spec, const mjModel*
     check(contact, contact_tol, "contact");
     if (!sine && tol.zero_free_fall_euler.height >= 0.0)
         check(euler_free, tol.zero_free_fall_euler, "free fall (Euler)");
-    if (!sine && rc.name != "ant") {  // Ant: see TOLERANCES
+    if (!sine && std::string(rc.name) != "ant") {  // Ant: see TOLERANCES
         for (size_t k = 0; k < names.size(); ++k) {
             const double coarse = free_fall.per_quantity[k];
             if (coarse > kConvergenceFloor && fine_free.per_quantity[k] > kConvergenceRatio * coarse) {

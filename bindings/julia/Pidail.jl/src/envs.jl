@@ -40,6 +40,10 @@ function options_string(options)
     parts = String[]
     for (key, value) in pairs(options)
         text = value isa Bool ? (value ? "1" : "0") : string(value)
+        # A separator in a value would smuggle in another option.
+        if isempty(text) || any(c -> isspace(c) || c == ',' || c == '=' || c == '\0', text)
+            throw(ArgumentError("option $key=$(repr(text)): a value must be one word, without spaces, commas or '='"))
+        end
         push!(parts, string(key, "=", text))
     end
     return join(parts, " ")

@@ -866,6 +866,11 @@ extern "C" {
     /// instead (continuing its random stream): it returns its first observation
     /// with reward 0 and both flags false, and ignores its action — Gymnasium's
     /// "next step" autoreset. The results equal stepping the copies one by one.
+    /// A bad action changes nothing. When copies fail while stepping (a robot's
+    /// simulation diverging: ::PIDAIL_ENUMERIC), every other copy still steps and
+    /// all outputs are written: the failed copies read as truncated with reward 0
+    /// (their observation slots left as they were) and reset on the next call, and
+    /// the status and message are the first failed copy's, naming its index.
     ///
     /// @param v            the vector environment
     /// @param actions      n actions of the action space's size each, as in pidail_env_step()
