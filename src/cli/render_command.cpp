@@ -107,6 +107,15 @@ int run_render(const Args& args) {
         const std::string& arg = args[i];
         const bool has_value = i + 1 < args.size();
         long long n = 0;
+        if (arg == "--help" || arg == "-h") {
+            std::printf(
+                "usage: pidail render ENV_ID [--options \"k=v ...\"] [--seed S] [--size WxH] [--frames N] "
+                "[--policy expert|random|zero] [--out DIR]\n"
+                "Plays one episode and writes DIR/frame_00000.png, ... (DIR defaults to frames; N counts the "
+                "reset's frame, default 1001). Actions: the built-in expert where there is one, else seeded "
+                "uniform random (--policy).\n");
+            return 0;
+        }
         if (arg == "--options" && has_value) {
             a.options = args[++i];
         } else if (arg == "--policy" && has_value) {
