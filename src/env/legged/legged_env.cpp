@@ -312,7 +312,7 @@ StepResult LeggedEnv::step_model(const float* action, int32_t /*discrete*/, floa
 }
 
 size_t LeggedEnv::model_state_size() const {
-    return static_cast<size_t>(robot_.nq() + robot_.nv()) + robot_.exact_state_size();
+    return static_cast<size_t>(robot_.nq()) + static_cast<size_t>(robot_.nv()) + robot_.exact_state_size();
 }
 
 void LeggedEnv::model_state(double* out) const {
@@ -322,7 +322,7 @@ void LeggedEnv::model_state(double* out) const {
 }
 
 void LeggedEnv::set_model_state(const double* values, size_t len, int64_t /*elapsed*/, bool /*started*/) {
-    const auto short_len = static_cast<size_t>(robot_.nq() + robot_.nv());
+    const size_t short_len = static_cast<size_t>(robot_.nq()) + static_cast<size_t>(robot_.nv());
     const size_t full_len = short_len + robot_.exact_state_size();
     if (len != short_len && len != full_len) {
         fail(ErrorKind::shape, "len is ", len + 2, " but the state of ", task_id(task_), " has ", full_len + 2,

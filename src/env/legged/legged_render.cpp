@@ -34,7 +34,7 @@ struct Shape {
 // An orthographic camera: world point -> (view x, view y, depth).
 struct Camera {
     Vec3 right, up, forward, target;
-    double half_width;  // metres from the view's centre to its side
+    double half_width = 1.0;  // metres from the view's centre to its side
 
     Vec3 project(const Vec3& p) const {
         const Vec3 d = p - target;
@@ -117,7 +117,7 @@ void LeggedEnv::draw(uint8_t* rgb, int32_t width, int32_t height) const {
         double corners[8];
         const Vec3 quad[4] = {
             {x0, y0, 0}, {x0 + 2 * reach, y0, 0}, {x0 + 2 * reach, y0 + 2 * reach, 0}, {x0, y0 + 2 * reach, 0}};
-        for (int i = 0; i < 4; ++i) {
+        for (size_t i = 0; i < 4; ++i) {
             const Vec3 p = cam.project(quad[i]);
             corners[2 * i] = cx + p.x() * scale;
             corners[2 * i + 1] = cy + p.y() * scale;

@@ -22,12 +22,16 @@ Vec3 to_ode(const Vec3& v) {
 Vec3 from_ode(const dReal* v) {
     return {v[0], -v[2], v[1]};
 }
-Mat3 frame_map() {
-    Mat3 m;
-    m << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+// M as a matrix (built on first use: a namespace-scope Eigen object could
+// throw before main).
+const Mat3& to_ode_frame() {
+    static const Mat3 m = [] {
+        Mat3 r;
+        r << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+        return r;
+    }();
     return m;
 }
-const Mat3 kToOde = frame_map();
 
 void to_ode_matrix(const Mat3& r, dMatrix3 out) {
     for (int i = 0; i < 3; ++i) {
@@ -282,7 +286,6 @@ void OdeRobot::build() {
         dMassTranslate(&m, -m.c[0], -m.c[1], -m.c[2]);  // ODE wants the centre at the body origin
         g.body = dBodyCreate(ode->world);
         dBodySetMass(g.body, &m);
-        dBodySetData(g.body, reinterpret_cast<void*>(static_cast<intptr_t>(gi)));
     }
     ode_ = std::move(ode);
 
@@ -404,7 +407,7 @@ void OdeRobot::set_qpos_qvel(const double* qpos, const double* qvel) {
         if (g.owner == 0 && spec_.root == RootKind::free) {
             turn = Eigen::Quaterniond(qpos[3], qpos[4], qpos[5], qpos[6]).normalized();
         }
-        const Eigen::Quaterniond ode_turn = Eigen::Quaterniond(kToOde) * turn;
+        const Eigen::Quaterniond ode_turn = Eigen::Quaterniond(to_ode_frame()) * turn;
         const dQuaternion q = {ode_turn.w(), ode_turn.x(), ode_turn.y(), ode_turn.z()};
         dBodySetPosition(g.body, centre.x(), centre.y(), centre.z());
         dBodySetQuaternion(g.body, q);
@@ -421,7 +424,7 @@ std::vector<BodyMotion> OdeRobot::bodies() const {
     for (size_t b = 0; b < out.size(); ++b) {
         const Ode::Group& g = ode_->groups[static_cast<size_t>(ode_->group_of[b])];
         BodyMotion& m = out[b];
-        m.rotation = kToOde.transpose() * from_ode_matrix(dBodyGetRotation(g.body));
+        m.rotation = to_ode_frame().transpose() * from_ode_matrix(dBodyGetRotation(g.body));
         const Vec3 centre = from_ode(dBodyGetPosition(g.body));
         m.angular_velocity = from_ode(dBodyGetAngularVel(g.body));
         m.origin = centre + m.rotation * (ode_->weld_offset[b] - g.centre);
@@ -432,7 +435,7 @@ std::vector<BodyMotion> OdeRobot::bodies() const {
 
 void OdeRobot::qpos(double* out) const {
     const Ode::Group& root = ode_->groups[0];
-    const Mat3 rotation = kToOde.transpose() * from_ode_matrix(dBodyGetRotation(root.body));
+    const Mat3 rotation = to_ode_frame().transpose() * from_ode_matrix(dBodyGetRotation(root.body));
     const Vec3 origin = from_ode(dBodyGetPosition(root.body)) - rotation * root.centre;
     int i = 0;
     if (spec_.root == RootKind::planar) {
@@ -447,7 +450,7 @@ void OdeRobot::qpos(double* out) const {
         // the sign continuous from step to step.
         const dReal* q = dBodyGetQuaternion(root.body);
         const Eigen::Quaterniond ode_q(q[0], q[1], q[2], q[3]);
-        const Eigen::Quaterniond mujoco_q = Eigen::Quaterniond(kToOde).conjugate() * ode_q;
+        const Eigen::Quaterniond mujoco_q = Eigen::Quaterniond(to_ode_frame()).conjugate() * ode_q;
         out[i++] = mujoco_q.w();
         out[i++] = mujoco_q.x();
         out[i++] = mujoco_q.y();
@@ -458,7 +461,7 @@ void OdeRobot::qpos(double* out) const {
 
 void OdeRobot::qvel(double* out) const {
     const Ode::Group& root = ode_->groups[0];
-    const Mat3 rotation = kToOde.transpose() * from_ode_matrix(dBodyGetRotation(root.body));
+    const Mat3 rotation = to_ode_frame().transpose() * from_ode_matrix(dBodyGetRotation(root.body));
     const Vec3 spin = from_ode(dBodyGetAngularVel(root.body));
     const Vec3 velocity = from_ode(dBodyGetLinearVel(root.body)) + spin.cross(-(rotation * root.centre));
     int i = 0;
@@ -577,12 +580,12 @@ void OdeRobot::hold_in_plane() {
     // Plane-2D holds the root's height off the plane and its off-plane
     // spin; the orientation it lets drift is put back to a turn about y.
     const dBodyID root = ode_->groups[0].body;
-    const Mat3 rotation = kToOde.transpose() * from_ode_matrix(dBodyGetRotation(root));
+    const Mat3 rotation = to_ode_frame().transpose() * from_ode_matrix(dBodyGetRotation(root));
     const double angle = std::atan2(rotation(0, 2), rotation(0, 0));
     // Set as a quaternion: ODE then derives the matrix from it, as it does
     // after a step, so the state read out (quaternions) is the whole story.
     const Eigen::Quaterniond turned =
-        Eigen::Quaterniond(kToOde) * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Vec3::UnitY()));
+        Eigen::Quaterniond(to_ode_frame()) * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Vec3::UnitY()));
     const dQuaternion q = {turned.w(), turned.x(), turned.y(), turned.z()};
     dBodySetQuaternion(root, q);
     const dReal* w = dBodyGetAngularVel(root);
@@ -603,7 +606,7 @@ void OdeRobot::substep(const double* torques, bool record_contacts) {
 
 void OdeRobot::track_root_angle() {
     if (spec_.root != RootKind::planar) return;
-    const Mat3 rotation = kToOde.transpose() * from_ode_matrix(dBodyGetRotation(ode_->groups[0].body));
+    const Mat3 rotation = to_ode_frame().transpose() * from_ode_matrix(dBodyGetRotation(ode_->groups[0].body));
     const double wrapped = std::atan2(rotation(0, 2), rotation(0, 0));
     root_angle_ += std::remainder(wrapped - root_angle_, 2.0 * M_PI);
 }

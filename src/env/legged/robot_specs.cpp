@@ -22,7 +22,8 @@ namespace {
 
 constexpr double kDegree = M_PI / 180.0;
 
-GeomSpec capsule(const char* name, Vec3 from, Vec3 to, double radius, double friction, double margin = 0.0) {
+GeomSpec capsule(const char* name, const Vec3& from, const Vec3& to, double radius, double friction,
+                 double margin = 0.0) {
     GeomSpec g;
     g.name = name;
     g.shape = GeomSpec::Shape::capsule;
@@ -36,14 +37,14 @@ GeomSpec capsule(const char* name, Vec3 from, Vec3 to, double radius, double fri
 
 // MuJoCo's capsule given by a centre, a rotation of `angle` radians about y
 // (axisangle="0 1 0 angle") and a half-length along the rotated z axis.
-GeomSpec capsule_about_y(const char* name, Vec3 centre, double angle, double half_length, double radius,
+GeomSpec capsule_about_y(const char* name, const Vec3& centre, double angle, double half_length, double radius,
                          double friction) {
     const Vec3 direction(std::sin(angle), 0.0, std::cos(angle));
     return capsule(name, centre - half_length * direction, centre + half_length * direction, radius, friction);
 }
 
-HingeSpec hinge(const char* name, Vec3 anchor, Vec3 axis, double lower, double upper, double damping, double armature,
-                double stiffness = 0.0) {
+HingeSpec hinge(const char* name, const Vec3& anchor, const Vec3& axis, double lower, double upper, double damping,
+                double armature, double stiffness = 0.0) {
     HingeSpec h;
     h.name = name;
     h.anchor = anchor;
@@ -56,7 +57,7 @@ HingeSpec hinge(const char* name, Vec3 anchor, Vec3 axis, double lower, double u
     return h;
 }
 
-BodySpec body(const char* name, int parent, Vec3 pos, std::vector<GeomSpec> geoms) {
+BodySpec body(const char* name, int parent, const Vec3& pos, std::vector<GeomSpec> geoms) {
     BodySpec b;
     b.name = name;
     b.parent = parent;
@@ -65,7 +66,7 @@ BodySpec body(const char* name, int parent, Vec3 pos, std::vector<GeomSpec> geom
     return b;
 }
 
-BodySpec hinged(const char* name, int parent, Vec3 pos, std::vector<GeomSpec> geoms, HingeSpec h) {
+BodySpec hinged(const char* name, int parent, const Vec3& pos, std::vector<GeomSpec> geoms, HingeSpec h) {
     BodySpec b = body(name, parent, pos, std::move(geoms));
     b.has_hinge = true;
     b.hinge = std::move(h);
