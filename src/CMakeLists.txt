@@ -53,6 +53,7 @@ add_library(pidail_internal STATIC
   env/lunar_lander.cpp
   env/numpy_random.cpp
   env/options.cpp
+  env/pendulum.cpp
   env/policy.cpp
   env/registry.cpp
   env/space.cpp

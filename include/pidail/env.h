@@ -14,7 +14,8 @@
  * `max_episode_steps=N`, default 500) and `"LunarLander-v3"` (options
  * `continuous=0|1`, `gravity=G` (-12 < G < 0, default -10), `enable_wind=0|1`,
  * `wind_power=P` (0 .. 20, default 15), `turbulence_power=T` (0 .. 2,
- * default 1.5), `max_episode_steps=N`, default 1000), and the v5 locomotion
+ * default 1.5), `max_episode_steps=N`, default 1000), `"Pendulum-v1"` (options
+ * `g=G` (default 10), `max_episode_steps=N`, default 200), and the v5 locomotion
  * robots on ODE, `"HopperODE-v0"`, `"Walker2dODE-v0"`, `"HalfCheetahODE-v0"`
  * and `"AntODE-v0"` (options: every v5 reward weight and health range,
  * `reset_noise_scale`, `frame_skip`, `physics_steps`, `max_episode_steps`,

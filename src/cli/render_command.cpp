@@ -153,8 +153,8 @@ int run_render(const Args& args) {
     }
     if (a.id.empty()) {
         return usage_error(
-            "which environment? CartPole-v1, LunarLander-v3, HopperODE-v0, Walker2dODE-v0, HalfCheetahODE-v0 or "
-            "AntODE-v0");
+            "which environment? CartPole-v1, Pendulum-v1, LunarLander-v3, HopperODE-v0, Walker2dODE-v0, "
+            "HalfCheetahODE-v0 or AntODE-v0");
     }
 
     pidail_env* env = nullptr;

@@ -4,6 +4,7 @@
 #include "env/cartpole.hpp"
 #include "env/legged/legged_env.hpp"
 #include "env/lunar_lander.hpp"
+#include "env/pendulum.hpp"
 
 namespace pidail {
 
@@ -17,6 +18,7 @@ struct Entry {
 const Entry kEntries[] = {
     {"CartPole-v1", &CartPole::make},
     {"LunarLander-v3", &LunarLander::make},
+    {"Pendulum-v1", &Pendulum::make},
     {"HopperODE-v0", [](const char* o) { return legged::LeggedEnv::make(legged::Task::hopper, o); }},
     {"Walker2dODE-v0", [](const char* o) { return legged::LeggedEnv::make(legged::Task::walker2d, o); }},
     {"HalfCheetahODE-v0", [](const char* o) { return legged::LeggedEnv::make(legged::Task::half_cheetah, o); }},

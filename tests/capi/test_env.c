@@ -67,7 +67,7 @@ static void test_cartpole_basics(void) {
 
 static void test_make_errors(void) {
     pidail_env* env = SENTINEL(pidail_env);
-    CHECK_STATUS(pidail_env_make("Pendulum-v1", NULL, &env), PIDAIL_ENOTFOUND);
+    CHECK_STATUS(pidail_env_make("NoSuchEnv-v0", NULL, &env), PIDAIL_ENOTFOUND);
     CHECK_MESSAGE_HAS("CartPole-v1");
     CHECK_STATUS(pidail_env_make("CartPole-v1", "wind=1", &env), PIDAIL_ENOTFOUND);
     CHECK_MESSAGE_HAS("sutton_barto_reward, max_episode_steps");
