@@ -57,14 +57,6 @@ std::vector<BodyMotion> forward(const RobotSpec& spec, const double* qpos, const
     return bodies;
 }
 
-double hinge_angle(const Mat3& parent, const Mat3& child, const Vec3& axis) {
-    const Mat3 relative = parent.transpose() * child;
-    // Any direction across the axis, and where the relative turn takes it.
-    const Vec3 across = axis.unitOrthogonal();
-    const Vec3 turned = relative * across;
-    return std::atan2(axis.dot(across.cross(turned)), across.dot(turned));
-}
-
 std::vector<double> initial_qpos(const RobotSpec& spec) {
     std::vector<double> q(static_cast<size_t>(spec.nq()), 0.0);
     if (spec.root == RootKind::planar) {

@@ -31,10 +31,6 @@ Mat3 axis_rotation(const Vec3& axis, double angle);
 // need not be normalised (it is, first).
 std::vector<BodyMotion> forward(const RobotSpec& spec, const double* qpos, const double* qvel);
 
-// The hinge's angle: the rotation of `child` relative to `parent` about the
-// hinge axis (in the child's frame), in (-pi, pi].
-double hinge_angle(const Mat3& parent, const Mat3& child, const Vec3& axis);
-
 // qpos0: where MuJoCo's model starts (root at its spawn pose, hinges at 0).
 std::vector<double> initial_qpos(const RobotSpec& spec);
 

@@ -613,6 +613,7 @@ void OdeRobot::track_root_angle() {
 
 void OdeRobot::step(const float* action) {
     ensure_ode_ready();
+    clear_ode_warning();  // a failure below names only this step's warning
     std::vector<double> torques(ode_->actuated.size());
     for (size_t i = 0; i < torques.size(); ++i) {
         torques[i] = spec_.gears[i] * std::clamp(static_cast<double>(action[i]), -1.0, 1.0);
@@ -684,7 +685,8 @@ void OdeRobot::check_finite_and_bounded() const {
             for (int c = 0; c < (k == 3 ? 4 : 3); ++c) {
                 if (!std::isfinite(values[k][c])) {
                     fail(ErrorKind::numeric, "the ", spec_.name, " simulation produced a non-finite value (body '",
-                         spec_.bodies[static_cast<size_t>(g.owner)].name, "'): reset the environment");
+                         spec_.bodies[static_cast<size_t>(g.owner)].name, "'): reset the environment",
+                         ode_warning_note());
                 }
             }
         }
@@ -694,14 +696,15 @@ void OdeRobot::check_finite_and_bounded() const {
         if (std::abs(p[0]) > kMaxPosition || std::abs(p[1]) > kMaxPosition || std::abs(p[2]) > kMaxPosition) {
             fail(ErrorKind::numeric, "the ", spec_.name, " simulation left the ", kMaxPosition,
                  " m the robots may roam (body '", spec_.bodies[static_cast<size_t>(g.owner)].name,
-                 "'): reset the environment");
+                 "'): reset the environment", ode_warning_note());
         }
     }
     const double v = max_linear_speed();
     const double w = max_angular_speed();
     if (v > kMaxLinearSpeed || w > kMaxAngularSpeed) {
         fail(ErrorKind::numeric, "the ", spec_.name, " simulation diverged (a body moves at ", v, " m/s, spins at ", w,
-             " rad/s; the limits are ", kMaxLinearSpeed, " and ", kMaxAngularSpeed, "): reset the environment");
+             " rad/s; the limits are ", kMaxLinearSpeed, " and ", kMaxAngularSpeed, "): reset the environment",
+             ode_warning_note());
     }
 }
 

@@ -33,7 +33,7 @@ __attribute__((format(printf, 2, 0))) void on_ode_debug(int errnum, const char* 
 }
 
 __attribute__((format(printf, 2, 0))) void on_ode_message(int errnum, const char* msg, va_list ap) {
-    ode_warning = message("ODE warning ", errnum, ": ", format(msg, ap));
+    ode_warning = message("ODE warned (", errnum, "): ", format(msg, ap));
 }
 
 }  // namespace
@@ -55,8 +55,8 @@ void ensure_ode_ready() {
     }
 }
 
-const std::string& last_ode_warning() {
-    return ode_warning;
+std::string ode_warning_note() {
+    return ode_warning.empty() ? std::string() : " (" + ode_warning + ")";
 }
 
 void clear_ode_warning() {

@@ -13,8 +13,9 @@ namespace pidail::legged {
 // Call before any ODE function, in every thread that calls ODE.
 void ensure_ode_ready();
 
-// The last warning ODE printed in this thread ("" if none), and clearing it.
-const std::string& last_ode_warning();
+// The last warning ODE gave in this thread since clear_ode_warning(), as
+// " (ODE warned: ...)" for the end of a failure's message, or "".
+std::string ode_warning_note();
 void clear_ode_warning();
 
 }  // namespace pidail::legged
