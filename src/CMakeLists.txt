@@ -15,6 +15,7 @@ add_library(pidail_internal STATIC
   cluster/single_linkage.cpp
   cluster/ward_linkage.cpp
   core/atomic_file.cpp
+  core/bounded_json.cpp
   core/file_status.cpp
   core/huge_pages.cpp
   core/random.cpp

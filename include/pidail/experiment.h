@@ -32,7 +32,8 @@ PIDAIL_EXTERN_C_BEGIN
  *
  * @param config_json the configuration's JSON text
  * @param source      names it in messages (a file name, say), or NULL
- * @return ::PIDAIL_EINVAL naming the field's path for anything invalid
+ * @return ::PIDAIL_EINVAL naming the field's path for anything invalid, including a number out of
+ *         double's range; also for a text over 4 MiB or nested more than 32 lists and objects deep
  */
 PIDAIL_API pidail_status pidail_experiment_check(const char* config_json, const char* source);
 

@@ -1,8 +1,10 @@
 // `pidail experiment CONFIG [--out DIR] [--no-plots]`: run the
 // with/without-pruning comparison a JSON file describes (docs/experiments.md),
 // with a progress bar; Ctrl-C stops after writing what finished.
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -20,6 +22,33 @@ int32_t on_progress(const pidail_progress* p, void* user_data) {
     auto* bar = static_cast<ProgressBar*>(user_data);
     bar->update(p->done, p->total);
     return interrupt_requested() ? 1 : 0;
+}
+
+// Reads at most one byte past the library's 4 MiB limit on a config, so
+// that `pidail experiment /dev/zero` is refused instead of filling memory.
+bool read_config(const std::string& path, std::string* text) {
+    constexpr size_t kLimit = (size_t{4} << 20) + 1;
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (f == nullptr) {
+        std::fprintf(stderr, "pidail experiment: cannot read '%s': %s\n", path.c_str(), std::strerror(errno));
+        return false;
+    }
+    text->resize(kLimit);
+    const size_t got = std::fread(&(*text)[0], 1, kLimit, f);
+    const bool failed = std::ferror(f) != 0;
+    const int error = errno;
+    std::fclose(f);
+    if (failed) {
+        std::fprintf(stderr, "pidail experiment: cannot read '%s': %s\n", path.c_str(), std::strerror(error));
+        return false;
+    }
+    if (got == kLimit) {
+        std::fprintf(stderr, "pidail experiment: '%s' is larger than 4 MiB, the most an experiment config may be\n",
+                     path.c_str());
+        return false;
+    }
+    text->resize(got);
+    return true;
 }
 
 }  // namespace
@@ -83,21 +112,16 @@ int run_experiment(const Args& args) {
         std::fprintf(stderr, "usage: pidail experiment CONFIG.json [--out DIR] [--no-plots]\n");
         return 2;
     }
-    std::ifstream in(config);
-    if (!in) {
-        std::fprintf(stderr, "pidail experiment: cannot read '%s'\n", config.c_str());
-        return 1;
-    }
-    std::stringstream text;
-    text << in.rdbuf();
+    std::string text;
+    if (!read_config(config, &text)) return 1;
     if (out_dir.empty()) {
         const size_t slash = config.find_last_of('/');
         const std::string base = config.substr(slash == std::string::npos ? 0 : slash + 1);
         out_dir = "results/" + base.substr(0, base.rfind(".json"));
     }
-    const pidail_status s = pidail_experiment_check(text.str().c_str(), config.c_str());
+    const pidail_status s = pidail_experiment_check(text.c_str(), config.c_str());
     if (s != PIDAIL_OK) return report_failure("experiment", s);
-    return run_experiment_file(config, text.str(), out_dir, plots);
+    return run_experiment_file(config, text, out_dir, plots);
 }
 
 }  // namespace pidail::cli

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 
+#include "core/bounded_json.hpp"
 #include "core/error.hpp"
 #include "data/python_json.hpp"
 
@@ -47,33 +48,19 @@ bool read_text(const std::string& path, std::string* text) {
 }
 
 // Real metadata nests a few levels (a Box over images: a list per axis).
-// The parse itself keeps its own stack, but copying, printing and comparing
-// a json value recurse once per level, so deeper input could overflow the
-// caller's stack.
 constexpr int kMaxMetadataDepth = 256;
 
 json parse(const std::string& text, const std::string& path, const char* what) {
-    // `depth` is the number of containers around the one being opened.
-    const json::parser_callback_t limit_depth = [&](int depth, json::parse_event_t event, json&) {
-        if ((event == json::parse_event_t::object_start || event == json::parse_event_t::array_start) &&
-            depth >= kMaxMetadataDepth) {
-            fail(ErrorKind::format, "'", path, "': ", what, " nests lists and objects more than ", kMaxMetadataDepth,
-                 " levels deep");
-        }
-        return true;
-    };
-    try {
-        return json::parse(python_json_to_rfc8259(text), limit_depth);
-    } catch (const json::exception& e) {
-        fail(ErrorKind::format, "'", path, "': ", what, " is not valid JSON: ", e.what());
-    }
+    return parse_bounded_json(python_json_to_rfc8259(text), path,
+                              JsonLimits{kMaxMetadataDepth, ErrorKind::format, what});
 }
 
 int64_t integer_field(const json& space, const char* key, const std::string& path, const char* space_key) {
     const json& v = space.at(key);
     if (!v.is_number_integer() ||
         (v.is_number_unsigned() && v.get<uint64_t>() > uint64_t{std::numeric_limits<int64_t>::max()})) {
-        fail(ErrorKind::format, "'", path, "': ", space_key, ".", key, " is ", v.dump(), "; expected an integer");
+        fail(ErrorKind::format, "'", path, "': ", space_key, ".", key, " is ", describe_json(v),
+             "; expected an integer");
     }
     return v.get<int64_t>();
 }
@@ -86,7 +73,7 @@ MinariSpace parse_space(const json& root, const char* key, const std::string& pa
     // object too, as a hand-written file might hold one.
     const json value = it->is_string() ? parse(it->get<std::string>(), path, key) : *it;
     if (!value.is_object()) {
-        fail(ErrorKind::format, "'", path, "': ", key, " is ", it->dump(), "; expected a space description");
+        fail(ErrorKind::format, "'", path, "': ", key, " is ", describe_json(*it), "; expected a space description");
     }
     const auto type = value.find("type");
     if (type == value.end() || !type->is_string()) {
@@ -102,11 +89,11 @@ MinariSpace parse_space(const json& root, const char* key, const std::string& pa
     } else if (space.type == "Box" && value.contains("shape")) {
         const json& shape = value.at("shape");
         if (!shape.is_array()) {
-            fail(ErrorKind::format, "'", path, "': ", key, ".shape is ", shape.dump(), "; expected a list");
+            fail(ErrorKind::format, "'", path, "': ", key, ".shape is ", describe_json(shape), "; expected a list");
         }
         for (const json& d : shape) {
             if (!d.is_number_unsigned()) {
-                fail(ErrorKind::format, "'", path, "': ", key, ".shape is ", shape.dump(),
+                fail(ErrorKind::format, "'", path, "': ", key, ".shape is ", describe_json(shape),
                      "; expected non-negative integers");
             }
             space.shape.push_back(static_cast<int64_t>(std::min<uint64_t>(d.get<uint64_t>(), uint64_t{1} << 62)));

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "core/bounded_json.hpp"
 #include "core/error.hpp"
 #include "learn/fitted_q.hpp"
 
@@ -14,6 +15,12 @@ namespace pidail {
 namespace {
 
 using nlohmann::json;
+
+// A real config is a few kilobytes and nests four or five levels; these
+// bounds leave a wide margin and keep a hostile file from taking the memory
+// or the stack (see core/bounded_json.hpp).
+constexpr size_t kMaxConfigBytes = size_t{4} << 20;
+constexpr int kMaxConfigDepth = 32;
 
 const char* metric_key(Metric m) {
     switch (m) {
@@ -39,7 +46,8 @@ const char* linkage_key(Linkage l) {
 class Fields {
 public:
     Fields(const json& j, std::string path) : j_(j), path_(std::move(path)) {
-        if (!j.is_object()) fail(ErrorKind::invalid_argument, where(""), " is ", j.dump(), "; expected an object");
+        if (!j.is_object())
+            fail(ErrorKind::invalid_argument, where(""), " is ", describe_json(j), "; expected an object");
     }
     ~Fields() = default;
     Fields(const Fields&) = delete;
@@ -56,7 +64,8 @@ public:
         if (!has(key)) return;
         const json& v = raw(key);
         if (!v.is_number() || !(v.get<double>() >= lo && v.get<double>() <= hi)) {
-            fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected a number ", lo, " .. ", hi);
+            fail(ErrorKind::invalid_argument, where(key), " is ", describe_json(v), "; expected a number ", lo, " .. ",
+                 hi);
         }
         out = v.get<double>();
     }
@@ -65,7 +74,8 @@ public:
         if (!has(key)) return;
         const json& v = raw(key);
         if (!v.is_number_integer() || v.get<int64_t>() < lo || v.get<int64_t>() > hi) {
-            fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected an integer ", lo, " .. ", hi);
+            fail(ErrorKind::invalid_argument, where(key), " is ", describe_json(v), "; expected an integer ", lo,
+                 " .. ", hi);
         }
         out = static_cast<Int>(v.get<int64_t>());
     }
@@ -73,7 +83,8 @@ public:
         if (!has(key)) return;
         const json& v = raw(key);
         if (!v.is_number_unsigned() || v.get<uint64_t>() >= (uint64_t{1} << 53)) {
-            fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected an integer 0 .. 2^53 - 1");
+            fail(ErrorKind::invalid_argument, where(key), " is ", describe_json(v),
+                 "; expected an integer 0 .. 2^53 - 1");
         }
         out = v.get<uint64_t>();
     }
@@ -81,13 +92,14 @@ public:
         if (!has(key)) return;
         const json& v = raw(key);
         if (!v.is_boolean())
-            fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected true or false");
+            fail(ErrorKind::invalid_argument, where(key), " is ", describe_json(v), "; expected true or false");
         out = v.get<bool>();
     }
     void text(const std::string& key, std::string& out) {
         if (!has(key)) return;
         const json& v = raw(key);
-        if (!v.is_string()) fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected a string");
+        if (!v.is_string())
+            fail(ErrorKind::invalid_argument, where(key), " is ", describe_json(v), "; expected a string");
         out = v.get<std::string>();
     }
     template <class E>
@@ -97,7 +109,7 @@ public:
         std::string list;
         for (const auto& [name, value] : names) list += (list.empty() ? "" : ", ") + name;
         if (!v.is_string() || names.count(v.get<std::string>()) == 0) {
-            fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected one of ", list);
+            fail(ErrorKind::invalid_argument, where(key), " is ", describe_json(v), "; expected one of ", list);
         }
         out = names.at(v.get<std::string>());
     }
@@ -105,12 +117,13 @@ public:
         if (!has(key)) return;
         const json& v = raw(key);
         if (!v.is_array() || v.empty() || v.size() > 8) {
-            fail(ErrorKind::invalid_argument, where(key), " is ", v.dump(), "; expected 1 .. 8 layer widths");
+            fail(ErrorKind::invalid_argument, where(key), " is ", describe_json(v), "; expected 1 .. 8 layer widths");
         }
         out.clear();
         for (size_t i = 0; i < v.size(); ++i) {
             if (!v[i].is_number_integer() || v[i].get<int64_t>() < 1 || v[i].get<int64_t>() > (1 << 16)) {
-                fail(ErrorKind::invalid_argument, where(key), "[", i, "] is ", v[i].dump(), "; expected 1 .. 65536");
+                fail(ErrorKind::invalid_argument, where(key), "[", i, "] is ", describe_json(v[i]),
+                     "; expected 1 .. 65536");
             }
             out.push_back(static_cast<int32_t>(v[i].get<int64_t>()));
         }
@@ -432,12 +445,11 @@ std::string experiment_config_json(const ExperimentConfig& c) {
 }
 
 ExperimentConfig parse_experiment_config(const std::string& text, const std::string& source) {
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        fail(ErrorKind::invalid_argument, "'", source, "' is not valid JSON: ", e.what());
+    if (text.size() > kMaxConfigBytes) {
+        fail(ErrorKind::invalid_argument, "'", source, "' is ", text.size(), " bytes; an experiment config is at most ",
+             kMaxConfigBytes, " bytes");
     }
+    const json j = parse_bounded_json(text, source, JsonLimits{kMaxConfigDepth, ErrorKind::invalid_argument, "config"});
     ExperimentConfig c;
     Fields f(j, "config");
     f.text("name", c.name);
@@ -450,7 +462,7 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
     auto list = [&](const std::string& key) -> const json& {
         const json& v = f.raw(key);
         if (!v.is_array() || v.empty()) {
-            fail(ErrorKind::invalid_argument, f.where(key), " is ", v.dump(), "; expected a non-empty list");
+            fail(ErrorKind::invalid_argument, f.where(key), " is ", describe_json(v), "; expected a non-empty list");
         }
         return v;
     };
@@ -487,13 +499,13 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
         } else if (v.is_array() && !v.empty()) {
             for (size_t i = 0; i < v.size(); ++i) {
                 if (!v[i].is_number_unsigned() || v[i].get<uint64_t>() >= 1000000) {
-                    fail(ErrorKind::invalid_argument, f.where("seeds"), "[", i, "] is ", v[i].dump(),
+                    fail(ErrorKind::invalid_argument, f.where("seeds"), "[", i, "] is ", describe_json(v[i]),
                          "; expected an integer 0 .. 999999");
                 }
                 c.seeds.push_back(v[i].get<uint64_t>());
             }
         } else {
-            fail(ErrorKind::invalid_argument, f.where("seeds"), " is ", v.dump(),
+            fail(ErrorKind::invalid_argument, f.where("seeds"), " is ", describe_json(v),
                  "; expected a count 1 .. 10000 or a list of seeds");
         }
     }

@@ -51,6 +51,21 @@ static void test_experiment(void) {
     CHECK_MESSAGE_HAS("config.pruners[0].horizon is 0");
     CHECK_STATUS(pidail_experiment_check("{\"learner\": {\"kind\": \"ppo\"}}", NULL), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("config.learner.kind is \"ppo\"");
+    /* Hostile texts: a number past double's range, nesting 100,000 deep. */
+    CHECK_STATUS(pidail_experiment_check("{\"seeds\": 1e999}", "bad.json"), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("config.seeds holds a number out of range");
+    {
+        enum { kDepth = 100000 };
+        char* deep = malloc(2 * kDepth + 16);
+        REQUIRE(deep != NULL);
+        strcpy(deep, "{\"seeds\": ");
+        memset(deep + 10, '[', kDepth);
+        memset(deep + 10 + kDepth, ']', kDepth);
+        strcpy(deep + 10 + 2 * kDepth, "}");
+        CHECK_STATUS(pidail_experiment_check(deep, "deep.json"), PIDAIL_EINVAL);
+        CHECK_MESSAGE_HAS("more than 32 levels deep");
+        free(deep);
+    }
     CHECK_STATUS(pidail_experiment_check(kConfig, "small.json"), PIDAIL_OK);
     CHECK_STATUS(pidail_experiment_run(kConfig, NULL, NULL, NULL, NULL), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("output_dir");

@@ -23,6 +23,18 @@ add_test(NAME cli.experiment_bad_config COMMAND ${_pidail} experiment ${CMAKE_CU
   --out ${_out}/bad)
 set_tests_properties(cli.experiment_bad_config PROPERTIES
   PASS_REGULAR_EXPRESSION "config.learner.epochs is 0; expected an integer 1 .. 1000000")
+# Hostile configs: an endless file is refused at 4 MiB, a missing one says
+# why, and a number past double's range names its field.
+add_test(NAME cli.experiment_endless_config COMMAND ${_pidail} experiment /dev/zero --out ${_out}/zero)
+set_tests_properties(cli.experiment_endless_config PROPERTIES
+  PASS_REGULAR_EXPRESSION "'/dev/zero' is larger than 4 MiB")
+add_test(NAME cli.experiment_missing_config COMMAND ${_pidail} experiment ${_out}/no-such-config.json)
+set_tests_properties(cli.experiment_missing_config PROPERTIES
+  PASS_REGULAR_EXPRESSION "cannot read '.*no-such-config.json': No such file or directory")
+add_test(NAME cli.experiment_number_overflow COMMAND ${_pidail} experiment ${CMAKE_CURRENT_SOURCE_DIR}/overflow_experiment.json
+  --out ${_out}/overflow)
+set_tests_properties(cli.experiment_number_overflow PROPERTIES
+  PASS_REGULAR_EXPRESSION "config.seeds holds a number out of range")
 
 add_test(NAME cli.dataset_convert COMMAND ${_pidail} dataset convert ${_out}/demo/cartpole-demonstrations.npz ${_out}/converted.npz)
 set_tests_properties(cli.dataset_convert PROPERTIES

@@ -65,7 +65,7 @@ TEST(ExperimentConfig, BadFieldsNameTheirPath) {
     auto rejects = [](const char* text, const char* message) {
         EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, message, parse_experiment_config(text, "bad.json"));
     };
-    rejects("{", "'bad.json' is not valid JSON");
+    rejects("{", "'bad.json': config is not valid JSON");
     rejects("[]", "config is []; expected an object");
     rejects(R"({"seed": 3})", "config.seed is not a field here");
     rejects(R"({"pruners": [{}, {"remove_above_percentile": 120}]})",
@@ -86,6 +86,29 @@ TEST(ExperimentConfig, BadFieldsNameTheirPath) {
     rejects(R"({"seeds": 0})", "config.seeds is 0; expected a count 1 .. 10000 or a list of seeds");
     rejects(R"({"demonstrators": []})", "config.demonstrators is []; expected a non-empty list");
     rejects(R"({"evaluation": {"episodes": "ten"}})", "config.evaluation.episodes is \"ten\"");
+}
+
+// Hostile configs: each refused with invalid_argument and a message that
+// names the field, none allowed to take the stack or the memory.
+TEST(ExperimentConfig, HostileConfigsAreRefusedByName) {
+    auto rejects = [](const std::string& text, const char* message) {
+        EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, message, parse_experiment_config(text, "bad.json"));
+    };
+    rejects(R"({"seeds": 1e999})", "config.seeds holds a number out of range");
+    rejects("{\"seeds\": " + std::string(100000, '[') + std::string(100000, ']') + "}",
+            "nests lists and objects more than 32 levels deep");
+    rejects(std::string(size_t{4} << 20, ' ') + "{}", "bytes; an experiment config is at most 4194304 bytes");
+    // A wrong value is described in a few words, however large it is.
+    std::string seeds = "[";
+    for (int i = 0; i < 200000; ++i) seeds += "-1,";
+    seeds += "-1]";
+    try {
+        parse_experiment_config("{\"name\": " + seeds + "}", "bad.json");
+        FAIL() << "accepted";
+    } catch (const Error& e) {
+        EXPECT_LT(std::string(e.what()).size(), 300u) << e.what();
+        EXPECT_NE(std::string(e.what()).find("config.name is [-1,-1"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

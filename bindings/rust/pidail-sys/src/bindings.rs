@@ -1906,7 +1906,8 @@ extern "C" {
     ///
     /// @param config_json the configuration's JSON text
     /// @param source      names it in messages (a file name, say), or NULL
-    /// @return ::PIDAIL_EINVAL naming the field's path for anything invalid
+    /// @return ::PIDAIL_EINVAL naming the field's path for anything invalid, including a number out of
+    ///         double's range; also for a text over 4 MiB or nested more than 32 lists and objects deep
     pub fn pidail_experiment_check(
         config_json: *const ::std::os::raw::c_char,
         source: *const ::std::os::raw::c_char,
