@@ -1,6 +1,9 @@
 #include "core/spin_pool.hpp"
 
 #include <chrono>
+#include <system_error>
+
+#include "core/thread_pool.hpp"
 
 namespace pidail {
 
@@ -18,17 +21,23 @@ inline void cpu_relax() {
 }  // namespace
 
 SpinPool::SpinPool(int threads) : failures_(static_cast<size_t>(threads < 1 ? 1 : threads)) {
-    try {
-        for (int p = 1; p < threads; ++p) workers_.emplace_back([this, p] { worker_loop(p); });
-    } catch (...) {
-        // A thread that could not start: stop and join the ones that did
-        // (destroying a joinable thread would terminate the process).
+    // A thread that could not start: stop and join the ones that did
+    // (destroying a joinable thread would terminate the process).
+    const auto stop_started = [this] {
         {
             std::lock_guard<std::mutex> lock(mutex_);
             stopping_.store(true, std::memory_order_release);
         }
         wake_.notify_all();
         for (std::thread& t : workers_) t.join();
+    };
+    try {
+        for (int p = 1; p < threads; ++p) workers_.emplace_back([this, p] { worker_loop(p); });
+    } catch (const std::system_error& e) {
+        stop_started();
+        fail_thread_start(static_cast<int>(workers_.size()), threads - 1, e);
+    } catch (...) {
+        stop_started();
         throw;
     }
 }

@@ -1,6 +1,9 @@
 #include "core/thread_pool.hpp"
 
 #include <algorithm>
+#include <system_error>
+
+#include "core/error.hpp"
 
 namespace pidail {
 
@@ -10,20 +13,31 @@ int resolve_thread_count(int32_t requested) {
     return cores == 0 ? 1 : static_cast<int>(std::min(cores, static_cast<unsigned>(kMaxThreads)));
 }
 
+void fail_thread_start(int started, int wanted, const std::exception& cause) {
+    fail(ErrorKind::out_of_memory, "could not start worker thread ", started + 1, " of ", wanted, ": ", cause.what(),
+         " (a limit on threads, processes or address space); ask for fewer threads");
+}
+
 ThreadPool::ThreadPool(int threads) {
     const int extra = std::max(threads, 1) - 1;
     workers_.reserve(static_cast<size_t>(extra));
-    try {
-        for (int i = 0; i < extra; ++i) workers_.emplace_back([this] { worker_loop(); });
-    } catch (...) {
-        // Could not start every thread (resource limits): stop the ones that
-        // did start, then report the failure.
+    const auto stop_started = [this] {
         {
             std::lock_guard<std::mutex> lock(mutex_);
             stopping_ = true;
         }
         wake_.notify_all();
         for (std::thread& w : workers_) w.join();
+    };
+    try {
+        for (int i = 0; i < extra; ++i) workers_.emplace_back([this] { worker_loop(); });
+    } catch (const std::system_error& e) {
+        // Could not start every thread (resource limits): stop the ones that
+        // did start, then report the failure.
+        stop_started();
+        fail_thread_start(static_cast<int>(workers_.size()), extra, e);
+    } catch (...) {
+        stop_started();
         throw;
     }
 }

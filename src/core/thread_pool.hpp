@@ -23,6 +23,12 @@ constexpr int32_t kMaxThreads = 256;
 // kMaxThreads.
 int resolve_thread_count(int32_t requested);
 
+// What a pool throws when the system refuses a thread (a limit on threads,
+// processes or address space): Error(out_of_memory) naming how many of how
+// many started and the system's reason, instead of a bare std::system_error
+// that the C API could only call a bug.
+[[noreturn]] void fail_thread_start(int started, int wanted, const std::exception& cause);
+
 class ThreadPool {
 public:
     explicit ThreadPool(int threads);

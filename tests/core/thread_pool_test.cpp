@@ -4,16 +4,24 @@
 #include "core/thread_pool.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <mutex>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "core/error.hpp"
+#include "core/spin_pool.hpp"
 
 namespace pidail {
 namespace {
@@ -211,6 +219,50 @@ TEST(ThreadPool, ManyPoolsStartAndStop) {
         ASSERT_EQ(n.load(), 5);
     }
 }
+
+// Under a limit the system refuses threads: the pools report out_of_memory
+// with the system's reason instead of a std::system_error (which the C API
+// would call a bug). Run in a child process, since the limit is the
+// process's; sanitizers reserve more address space than any limit leaves.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+TEST(ThreadPool, ARefusedThreadIsOutOfMemory) {
+    GTEST_SKIP() << "address-space limits and sanitizers do not mix";
+}
+#else
+template <class Pool>
+int start_under_a_limit() {
+    const pid_t child = fork();
+    if (child == 0) {
+        long pages = 0;
+        std::FILE* statm = std::fopen("/proc/self/statm", "r");
+        if (statm == nullptr || std::fscanf(statm, "%ld", &pages) != 1) _exit(10);
+        std::fclose(statm);
+        // Room for a few threads' 8 MiB stacks, not for 200.
+        const rlim_t room =
+            static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) + (rlim_t{48} << 20);
+        const rlimit limit{room, room};
+        if (setrlimit(RLIMIT_AS, &limit) != 0) _exit(11);
+        try {
+            Pool pool(200);
+            _exit(12);  // the limit did not bite
+        } catch (const Error& e) {
+            const bool named = std::strstr(e.what(), "could not start worker thread") != nullptr &&
+                               std::strstr(e.what(), "of 199") != nullptr;
+            _exit(e.kind() == ErrorKind::out_of_memory && named ? 0 : 13);
+        } catch (...) {
+            _exit(14);
+        }
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 100 + WTERMSIG(status);
+}
+
+TEST(ThreadPool, ARefusedThreadIsOutOfMemory) {
+    EXPECT_EQ(start_under_a_limit<ThreadPool>(), 0);
+    EXPECT_EQ(start_under_a_limit<SpinPool>(), 0);
+}
+#endif
 
 }  // namespace
 }  // namespace pidail
