@@ -54,7 +54,10 @@ typedef struct pidail_kmeans_def {
     bool standardize;                  /**< cluster z-scores of the features (constant features are only
                                             centred); predict applies the same scaling; default false */
     int32_t threads;                   /**< 0 (default): one per core, at most 256; results do not depend on it */
-    pidail_progress_fn progress;       /**< optional; stage "kmeans", one call per iteration */
+    pidail_progress_fn progress;       /**< optional; stage "kmeans", one call per iteration; before
+                                            each run's iterations, when seeding is long (n x k large),
+                                            stage "kmeans_seeding" every few milliseconds (done =
+                                            centres chosen, total = k, metric "run") */
     void* user_data;                   /**< passed to progress */
     pidail_kmeans_algorithm algorithm; /**< default ::PIDAIL_KMEANS_AUTO */
     const float* init;                 /**< optional k x cols row-major initial centres in the input's

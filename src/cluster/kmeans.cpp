@@ -362,7 +362,7 @@ KMeansResult fit_kmeans(const PointMatrix& x, const KMeansOptions& o, const char
     KMeansResult best;
     for (int32_t r = 0; r < runs; ++r) {
         std::vector<float> initial =
-            o.init.empty() ? kmeans_plus_plus(x, o.k, o.seed, static_cast<uint64_t>(r), pool) : o.init;
+            o.init.empty() ? kmeans_plus_plus(x, o.k, o.seed, static_cast<uint64_t>(r), pool, o.progress) : o.init;
         KMeansResult result = run_lloyd(x, std::move(initial), o, tol, pool, r, report);
         if (r == 0 || result.inertia < best.inertia) best = std::move(result);
     }

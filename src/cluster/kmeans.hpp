@@ -45,8 +45,11 @@ std::vector<int32_t> nearest_centers(const PointMatrix& x, const std::vector<flo
 
 // scikit-learn's greedy k-means++ seeding (2 + floor(ln k) candidates per
 // centre, the one lowering the potential most is kept), drawing from `seed`
-// and `stream`; returns k x cols centres.
+// and `stream`; returns k x cols centres. When seeding is long (large n x k)
+// it reports stage "kmeans_seeding" to `progress` (done = centres chosen,
+// total = k) every so many centres, and stops there if asked to; the
+// reports do not change the result.
 std::vector<float> kmeans_plus_plus(const PointMatrix& x, int32_t k, uint64_t seed, uint64_t stream,
-                                    class ThreadPool& pool);
+                                    class ThreadPool& pool, const Progress& progress = Progress());
 
 }  // namespace pidail

@@ -17,6 +17,11 @@ namespace {
 
 constexpr int64_t kBlock = 2048;
 
+// Seeding reports progress about once per this many point-coordinate
+// distance terms (a few milliseconds), so a small problem is never slowed
+// by calls and a large one can be watched and cancelled.
+constexpr int64_t kTermsPerReport = int64_t{1} << 24;
+
 // numpy's searchsorted(cumsum(weights), target) (the first index whose
 // running sum reaches the target), clipped to the last index, over weights
 // summed block by block so that the sums do not depend on threads.
@@ -40,7 +45,8 @@ int64_t draw_index(const std::vector<double>& weights, const std::vector<double>
 
 }  // namespace
 
-std::vector<float> kmeans_plus_plus(const PointMatrix& x, int32_t k, uint64_t seed, uint64_t stream, ThreadPool& pool) {
+std::vector<float> kmeans_plus_plus(const PointMatrix& x, int32_t k, uint64_t seed, uint64_t stream, ThreadPool& pool,
+                                    const Progress& progress) {
     const int64_t n = x.rows;
     const int32_t d = x.cols;
     const int32_t trials = 2 + static_cast<int32_t>(std::log(static_cast<double>(k)));
@@ -107,7 +113,21 @@ std::vector<float> kmeans_plus_plus(const PointMatrix& x, int32_t k, uint64_t se
 
     std::vector<int64_t> ids(static_cast<size_t>(trials));
     std::vector<double> pots(static_cast<size_t>(trials));
+    const int64_t terms_per_centre = std::max<int64_t>(1, n * d * trials);
+    const int64_t report_every = std::max<int64_t>(1, kTermsPerReport / terms_per_centre);
     for (int32_t c = 1; c < k; ++c) {
+        if (progress.enabled() && c % report_every == 0) {
+            static const char* const names[] = {"run"};
+            const double values[] = {static_cast<double>(stream)};
+            ProgressReport r;
+            r.stage = "kmeans_seeding";
+            r.done = c;
+            r.total = k;
+            r.n_metrics = 1;
+            r.metric_names = names;
+            r.metric_values = values;
+            progress.report(r, "k-means++ seeding");
+        }
         for (int64_t& id : ids) id = draw_index(weights, block_sums, rng.uniform01() * potential);
         score_candidates(ids);
         const auto padded = static_cast<size_t>(panel.padded());

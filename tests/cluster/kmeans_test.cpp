@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -15,6 +16,7 @@
 
 #include "../data/expect_pidail_error.hpp"
 #include "cluster/clustering.hpp"
+#include "core/random.hpp"
 #include "cluster_fixtures.hpp"
 #include "synthetic_points.hpp"
 
@@ -394,6 +396,41 @@ TEST(KMeans, CancellingFromTheProgressCallback) {
     o.progress = Progress([&](const ProgressReport&) { return ++calls < 3; });
     EXPECT_PIDAIL_ERROR(ErrorKind::cancelled, "cancelled", Clustering::fit_kmeans(view(b), o, false));
     EXPECT_EQ(calls, 3);
+}
+
+// Long seeding (here 20,000 points x 500 centres) reports as it goes and
+// can be cancelled before the first iteration; the reports change nothing.
+TEST(KMeans, LongSeedingReportsAndCanBeCancelled) {
+    Rng rng(7, 0);
+    std::vector<float> values(20000 * 8);
+    for (float& v : values) v = static_cast<float>(rng.uniform01());
+    const StridedPoints x = row_major(values, 20000, 8);
+    KMeansOptions o = options(500);
+    o.n_init = 1;
+    o.max_iter = 2;
+    std::vector<int64_t> seeding;
+    o.progress = Progress([&](const ProgressReport& r) {
+        if (std::string(r.stage) == "kmeans_seeding") {
+            EXPECT_EQ(r.total, 500);
+            seeding.push_back(r.done);
+        }
+        return true;
+    });
+    const Clustering watched = Clustering::fit_kmeans(x, o, false);
+    ASSERT_GE(seeding.size(), 10u);
+    EXPECT_TRUE(std::is_sorted(seeding.begin(), seeding.end()));
+    EXPECT_LT(seeding.back(), 500);
+
+    o.progress = Progress();
+    EXPECT_EQ(Clustering::fit_kmeans(x, o, false).centers(), watched.centers());
+
+    bool iterated = false;
+    o.progress = Progress([&](const ProgressReport& r) {
+        iterated = iterated || std::string(r.stage) == "kmeans";
+        return false;
+    });
+    EXPECT_PIDAIL_ERROR(ErrorKind::cancelled, "cancelled k-means++ seeding", Clustering::fit_kmeans(x, o, false));
+    EXPECT_FALSE(iterated);
 }
 
 TEST(KMeans, BadOptionsAreNamed) {

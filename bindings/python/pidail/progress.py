@@ -25,7 +25,7 @@ class Progress:
     """What a long call reported.
 
     Attributes:
-        stage: "kmeans", "agglomerative", "prune", "bc", "dqfd", "sqil", "tabular", "experiment", ...
+        stage: "kmeans", "kmeans_seeding", "agglomerative", "prune", "bc", "dqfd", "sqil", "tabular", "experiment", ...
         done: units finished (iterations, epochs, steps, runs).
         total: units planned; 0 when unknown.
         metrics: named values, e.g. {"loss": 0.12, "eval_return": 500.0}.

@@ -26,7 +26,7 @@ end
 """
     Progress
 
-What a long call reports to a `progress` callback: `stage` ("kmeans", "bc", "dqfd", "prune",
+What a long call reports to a `progress` callback: `stage` ("kmeans", "kmeans_seeding", "bc", "dqfd", "prune",
 "experiment", ...), `done` and `total` units (`total` 0 when unknown) and `metrics`, name => value
 pairs such as `"loss" => 0.31`. Return `false` from the callback to stop the work (the call then
 throws a `PidailError` with status `ECANCELLED`); any other value continues.

@@ -131,7 +131,10 @@ pub struct pidail_kmeans_def {
     pub standardize: bool,
     /// 0 (default): one per core, at most 256; results do not depend on it
     pub threads: i32,
-    /// optional; stage "kmeans", one call per iteration
+    /// optional; stage "kmeans", one call per iteration; before
+    /// each run's iterations, when seeding is long (n x k large),
+    /// stage "kmeans_seeding" every few milliseconds (done =
+    /// centres chosen, total = k, metric "run")
     pub progress: pidail_progress_fn,
     /// passed to progress
     pub user_data: *mut ::std::os::raw::c_void,

@@ -42,7 +42,7 @@ pub struct KMeans<'a> {
     /// Initial centres, `k x cols` row-major in the input's feature space,
     /// instead of k-means++ (one run).
     pub init: Option<&'a [f32]>,
-    /// Called once per iteration (stage "kmeans").
+    /// Called once per iteration (stage "kmeans"), and while seeding a large problem (stage "kmeans_seeding").
     pub progress: ProgressFn<'a>,
 }
 

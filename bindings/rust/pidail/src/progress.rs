@@ -16,7 +16,7 @@ pub struct Progress<'a> {
 }
 
 impl<'a> Progress<'a> {
-    /// The stage reporting: "kmeans", "agglomerative", "prune", "bc", "tabular", "dqfd", "sqil", "experiment".
+    /// The stage reporting: "kmeans", "kmeans_seeding", "agglomerative", "prune", "bc", "tabular", "dqfd", "sqil", "experiment".
     pub fn stage(&self) -> &'a str {
         c_text(self.raw.stage)
     }
