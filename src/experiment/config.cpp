@@ -163,7 +163,12 @@ DemonstratorConfig read_demonstrator(const json& j, const std::string& path) {
     DemonstratorConfig d;
     Fields f(j, path);
     f.text("policy", d.policy);
-    f.integer("episodes", d.episodes, 0, 1000000);
+    f.text("options", d.options);
+    if (!d.options.empty() && d.policy != "expert") {
+        fail(ErrorKind::invalid_argument, f.where("options"), " is set but ", f.where("policy"), " is \"", d.policy,
+             "\"; options are for the built-in expert");
+    }
+    f.integer("episodes", d.episodes, 1, 1000000);
     f.seed("seed", d.seed);
     if (f.has("noise")) {
         Fields n(f.raw("noise"), f.where("noise"));
@@ -199,6 +204,10 @@ ClustererConfig read_clusterer(const json& j, const std::string& path) {
                            {"ward", Linkage::ward}});
         f.choice<Metric>("metric", c.agglomerative.metric,
                          {{"l2", Metric::l2}, {"l1", Metric::l1}, {"cosine", Metric::cosine}});
+        if (c.agglomerative.linkage == Linkage::ward && c.agglomerative.metric != Metric::l2) {
+            fail(ErrorKind::invalid_argument, f.where("metric"), " is \"", metric_key(c.agglomerative.metric),
+                 "\" but Ward linkage is defined for \"l2\" only; use \"l2\" or another linkage");
+        }
         if (f.has("distance_threshold")) {
             c.cut.n_clusters = 0;
             f.number("distance_threshold", c.cut.distance_threshold, 1e-300, 1e300);
@@ -360,6 +369,7 @@ std::string experiment_config_json(const ExperimentConfig& c) {
     for (const DemonstratorConfig& d : c.demonstrators) {
         const NoiseOptions& n = d.noise;
         j["demonstrators"].push_back(json{{"policy", d.policy},
+                                          {"options", d.options},
                                           {"episodes", d.episodes},
                                           {"seed", d.seed},
                                           {"noise",
@@ -444,6 +454,29 @@ std::string experiment_config_json(const ExperimentConfig& c) {
     return j.dump(2);
 }
 
+// Names head the rows of summary.md and runs.csv: one line each, and no
+// two alike, or two rows would read as one.
+template <class Item>
+void check_names(const std::vector<Item>& items, const std::string& list) {
+    for (size_t i = 0; i < items.size(); ++i) {
+        const std::string& name = items[i].name;
+        const std::string where = list + "[" + std::to_string(i) + "].name";
+        if (name.size() > 100) fail(ErrorKind::invalid_argument, where, " is ", name.size(), " bytes; at most 100");
+        for (const char ch : name) {
+            if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f || ch == '|') {
+                fail(ErrorKind::invalid_argument, where, " is ", describe_json(json(name)),
+                     "; names are one line without control characters or '|'");
+            }
+        }
+        for (size_t j = 0; j < i; ++j) {
+            if (items[j].name == name) {
+                fail(ErrorKind::invalid_argument, where, " is ", describe_json(json(name)), ", as is ", list, "[", j,
+                     "].name; give each a name of its own");
+            }
+        }
+    }
+}
+
 ExperimentConfig parse_experiment_config(const std::string& text, const std::string& source) {
     if (text.size() > kMaxConfigBytes) {
         fail(ErrorKind::invalid_argument, "'", source, "' is ", text.size(), " bytes; an experiment config is at most ",
@@ -514,6 +547,8 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
         Fields e(f.has("evaluation") ? f.raw("evaluation") : none, f.where("evaluation"));
         read_eval(e, c.evaluation, c.learner.kind == LearnerConfig::Kind::bc);
     }
+    check_names(c.clusterers, "config.clusterers");
+    check_names(c.pruners, "config.pruners");
     f.done();
     return c;
 }

@@ -21,6 +21,7 @@ namespace pidail {
 
 struct DemonstratorConfig {
     std::string policy = "expert";  // "expert", or the path of a saved policy file
+    std::string options;            // the expert's own options (the env's go to the env only)
     int32_t episodes = 20;
     uint64_t seed = 0;  // reset seeds of the episodes, before the per-seed offset
     NoiseOptions noise;

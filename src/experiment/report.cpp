@@ -1,15 +1,20 @@
 #include "experiment/report.hpp"
 
+#include <fcntl.h>
 #include <nlohmann/json.hpp>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -52,6 +57,51 @@ void write_text(const std::string& path, const std::string& text) {
         out.flush();
         if (!out) fail(ErrorKind::io, "cannot write '", tmp, "'");
     });
+}
+
+// Writes every file into a staging folder inside `dir` first and moves
+// them into place only once all are on disk, so that a failure while
+// writing (a full disk, say) leaves the previous run's set as it was
+// instead of a mixture of two runs. Files of `dir` not in the set are left
+// alone: `dir` may be a folder the user keeps other things in.
+void write_file_set(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+    // A name taken by something other than a file would fail its move after
+    // others had moved: refuse before writing anything.
+    for (const auto& f : files) {
+        struct stat st {};
+        const std::string to = dir + "/" + f.first;
+        if (::lstat(to.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+            fail(ErrorKind::io, "'", to, "' exists and is not a file; the results cannot replace it");
+        }
+    }
+    std::string staging = dir + "/.pidail-staging-XXXXXX";
+    if (::mkdtemp(&staging[0]) == nullptr) {
+        fail(ErrorKind::io, "cannot create a staging folder in '", dir, "': ", std::strerror(errno));
+    }
+    const auto clean_up = [&] {
+        for (const auto& f : files) std::remove((staging + "/" + f.first).c_str());
+        ::rmdir(staging.c_str());
+    };
+    try {
+        for (const auto& [name, text] : files) write_text(staging + "/" + name, text);
+        for (const auto& f : files) {
+            const std::string from = staging + "/" + f.first;
+            const std::string to = dir + "/" + f.first;
+            if (std::rename(from.c_str(), to.c_str()) != 0) {
+                fail(ErrorKind::io, "cannot move '", from, "' to '", to, "': ", std::strerror(errno));
+            }
+        }
+    } catch (...) {
+        clean_up();
+        throw;
+    }
+    clean_up();
+    // The moves are on disk once the folder is.
+    const int folder = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+    if (folder >= 0) {
+        ::fsync(folder);
+        ::close(folder);
+    }
 }
 
 void make_directory(const std::string& dir) {
@@ -184,7 +234,8 @@ std::string summary_markdown(const ExperimentResults& results) {
 
 void write_experiment_outputs(const ExperimentResults& results, const std::string& dir) {
     make_directory(dir);
-    write_text(dir + "/config.json", experiment_config_json(results.config) + "\n");
+    std::vector<std::pair<std::string, std::string>> files;
+    files.emplace_back("config.json", experiment_config_json(results.config) + "\n");
     std::ostringstream runs;
     runs << "setting,clusterer,pruner,seed,transitions,kept,precision,recall,f1,final_return,final_stderr,"
             "best_return,auc,seconds\n";
@@ -240,10 +291,11 @@ void write_experiment_outputs(const ExperimentResults& results, const std::strin
                                     {"f1", s.f1},
                                     {"verdict", s.verdict}});
     }
-    write_text(dir + "/runs.csv", runs.str());
-    write_text(dir + "/curves.csv", curves.str());
-    write_text(dir + "/results.json", j.dump(2) + "\n");
-    write_text(dir + "/summary.md", summary_markdown(results));
+    files.emplace_back("runs.csv", runs.str());
+    files.emplace_back("curves.csv", curves.str());
+    files.emplace_back("results.json", j.dump(2) + "\n");
+    files.emplace_back("summary.md", summary_markdown(results));
+    write_file_set(dir, files);
 }
 
 }  // namespace pidail

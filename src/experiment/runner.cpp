@@ -14,6 +14,8 @@
 #include "learn/evaluate.hpp"
 #include "learn/fitted_q.hpp"
 #include "learn/policy_file.hpp"
+#include "learn/q_learner.hpp"
+#include "nn/mlp.hpp"
 
 namespace pidail {
 
@@ -58,7 +60,9 @@ public:
             const std::string field = "config.demonstrators[" + std::to_string(i) + "]";
             const DemonstratorConfig& d = c.demonstrators[i];
             policies_.push_back(with_field(field + ".policy", [&] {
-                return d.policy == "expert" ? make_expert(c.env_id, options_of(c)) : load_policy(d.policy);
+                return d.policy == "expert"
+                           ? make_expert_for(c.env_id, *env_, d.options.empty() ? nullptr : d.options.c_str())
+                           : load_policy(d.policy);
             }));
             with_field(field + ".noise", [&] {
                 check_noise(d.noise, env_->action_space(), "noise");
@@ -69,6 +73,14 @@ public:
                 return 0;
             });
         }
+        with_field("config.learner", [&] {
+            check_learner_fits_env();
+            return 0;
+        });
+        with_field("config.learner.hidden", [&] {
+            check_network_size(network_sizes());
+            return 0;
+        });
         r_.config = c;
         r_.planned = static_cast<int64_t>(c.seeds.size() * (1 + c.clusterers.size() * c.pruners.size()));
     }
@@ -86,6 +98,25 @@ public:
     }
 
 private:
+    // What training would refuse, found before the first run: a value
+    // learner on an env it cannot act in, and a network too large to
+    // allocate.
+    void check_learner_fits_env() const {
+        if (c_.learner.kind == LearnerConfig::Kind::dqfd) check_q_learner(*env_, nullptr, c_.learner.dqfd, "learner");
+        if (c_.learner.kind == LearnerConfig::Kind::sqil) check_q_learner(*env_, nullptr, c_.learner.sqil, "learner");
+    }
+    std::vector<int32_t> network_sizes() const {
+        const LearnerConfig& l = c_.learner;
+        const std::vector<int32_t>& hidden = l.kind == LearnerConfig::Kind::bc     ? l.bc.hidden
+                                             : l.kind == LearnerConfig::Kind::dqfd ? l.dqfd.hidden
+                                                                                   : l.sqil.hidden;
+        const Space& actions = env_->action_space();
+        std::vector<int32_t> sizes{env_->obs_dim()};
+        sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+        sizes.push_back(actions.kind == SpaceKind::discrete ? static_cast<int32_t>(actions.n) : actions.dim);
+        return sizes;
+    }
+
     void report() const {
         outer_.report(
             ProgressReport{"experiment", static_cast<int64_t>(r_.runs.size()), r_.planned, 0, nullptr, nullptr},

@@ -73,6 +73,19 @@ void activation_backward(Activation a, const typename BasicMlp<T>::Matrix& y, ty
 
 }  // namespace
 
+void check_network_size(const std::vector<int32_t>& sizes) {
+    int64_t total = 0;
+    std::string shape;
+    for (size_t l = 0; l < sizes.size(); ++l) {
+        shape += (l == 0 ? "" : " x ") + std::to_string(sizes[l]);
+        if (l > 0) total += static_cast<int64_t>(sizes[l]) * (static_cast<int64_t>(sizes[l - 1]) + 1);
+    }
+    if (total > kMaxNetworkParameters) {
+        fail(ErrorKind::out_of_memory, "a network of ", shape, " holds ", total, " parameters; at most ",
+             kMaxNetworkParameters, " (2^27) are allowed");
+    }
+}
+
 template <class T>
 BasicMlp<T>::BasicMlp(std::vector<int32_t> sizes, Activation activation)
     : sizes_(std::move(sizes)), activation_(activation) {
@@ -83,6 +96,7 @@ BasicMlp<T>::BasicMlp(std::vector<int32_t> sizes, Activation activation)
             fail(ErrorKind::invalid_argument, "layer size ", i, " is ", sizes_[i], "; expected 1 .. ", kMaxWidth);
         }
     }
+    check_network_size(sizes_);
     allocate();
 }
 

@@ -18,6 +18,15 @@
 namespace pidail {
 
 enum class Activation { tanh, relu };
+
+// Most parameters one network may hold: 2^27, 512 MiB of floats (training
+// keeps about four times that, with the gradients and Adam's two moments).
+// Layer widths alone (up to 65,536 each) would allow 4 x 10^9 per layer.
+constexpr int64_t kMaxNetworkParameters = int64_t{1} << 27;
+
+// Error(out_of_memory) naming the sizes when a network of `sizes` (input,
+// hidden..., output) would hold more than kMaxNetworkParameters.
+void check_network_size(const std::vector<int32_t>& sizes);
 enum class Init { orthogonal, xavier, he };
 
 template <class T>

@@ -95,6 +95,15 @@ TEST(ExperimentConfig, HostileConfigsAreRefusedByName) {
         EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, message, parse_experiment_config(text, "bad.json"));
     };
     rejects(R"({"seeds": 1e999})", "config.seeds holds a number out of range");
+    rejects(R"({"clusterers": [{"kind": "agglomerative", "linkage": "ward", "metric": "l1"}]})",
+            "config.clusterers[0].metric is \"l1\" but Ward linkage is defined for \"l2\" only");
+    rejects(R"({"demonstrators": [{"episodes": 0}]})", "config.demonstrators[0].episodes is 0");
+    rejects(R"({"demonstrators": [{"policy": "p.npz", "options": "a=1"}]})",
+            "config.demonstrators[0].options is set but config.demonstrators[0].policy is \"p.npz\"");
+    rejects(R"({"clusterers": [{"name": "a\nb"}]})", "config.clusterers[0].name is \"a\\nb\"; names are one line");
+    rejects(R"({"pruners": [{"name": "a|b"}]})", "config.pruners[0].name is \"a|b\"");
+    rejects(R"({"clusterers": [{"k": 10}, {"k": 10, "n_init": 3}]})",
+            "config.clusterers[1].name is \"k-means k=10\", as is config.clusterers[0].name");
     rejects("{\"seeds\": " + std::string(100000, '[') + std::string(100000, ']') + "}",
             "nests lists and objects more than 32 levels deep");
     rejects(std::string(size_t{4} << 20, ' ') + "{}", "bytes; an experiment config is at most 4194304 bytes");

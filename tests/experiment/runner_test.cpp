@@ -5,8 +5,14 @@
 #include "experiment/runner.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -99,7 +105,69 @@ TEST(ExperimentRunner, WhatCannotRunIsFoundBeforeRunningWithItsField) {
             "config.demonstrators[0].noise: noise.kind is Gaussian noise, which needs continuous actions");
     rejects(R"({"demonstrators": [{"policy": "/tmp/pidail-no-such-policy.npz"}]})", ErrorKind::not_found,
             "config.demonstrators[0].policy: ");
+    rejects(R"({"env": {"id": "LunarLander-v3", "options": "continuous=1"}, "learner": {"kind": "dqfd"}})",
+            ErrorKind::shape, "config.learner: the env's actions are Box(2); the value learners need discrete actions");
+    rejects(R"({"learner": {"hidden": [65536, 65536, 65536]}})", ErrorKind::out_of_memory,
+            "config.learner.hidden: a network of 4 x 65536 x 65536 x 65536 x 2 holds 8590524418 parameters");
+    // The env's options go to the env, not to the expert (which takes none).
+    validate_experiment(parse_experiment_config(R"({"env": {"options": "max_episode_steps=100"}})", "ok"));
+    // An env with continuous actions gets the expert that acts in it.
+    validate_experiment(
+        parse_experiment_config(R"({"env": {"id": "LunarLander-v3", "options": "continuous=1"}})", "ok"));
     validate_experiment(small());
+}
+
+std::string read_all(const std::string& path) {
+    std::stringstream s;
+    s << std::ifstream(path).rdbuf();
+    return s.str();
+}
+
+// A results folder holds one run's set or the previous one, never a mix:
+// a write that fails part-way (a file-size limit standing in for a full
+// disk, in a child process) or a name taken by a folder leaves the old set.
+TEST(ExperimentRunner, AFailedWriteLeavesThePreviousResults) {
+    const std::string dir = ::testing::TempDir() + "pidail-experiment-swap-test";
+    ExperimentConfig first = small();
+    first.seeds = {0};
+    const ExperimentResults a = run_experiment(first, Progress());
+    write_experiment_outputs(a, dir);
+    const std::vector<std::string> names = {"config.json", "runs.csv", "curves.csv", "results.json", "summary.md"};
+    std::vector<std::string> before;
+    for (const std::string& n : names) before.push_back(read_all(dir + "/" + n));
+
+    ExperimentConfig second = first;
+    second.name = "the second run";
+    second.seeds = {1, 2};
+    const ExperimentResults b = run_experiment(second, Progress());
+    const pid_t child = fork();
+    if (child == 0) {
+        std::signal(SIGXFSZ, SIG_IGN);               // a write past the limit then fails with EFBIG
+        const rlim_t bytes = before[0].size() + 64;  // the new config.json fits, results.json does not
+        const rlimit limit{bytes, bytes};
+        setrlimit(RLIMIT_FSIZE, &limit);
+        try {
+            write_experiment_outputs(b, dir);
+            _exit(1);
+        } catch (const Error& e) {
+            _exit(e.kind() == ErrorKind::io ? 0 : 2);
+        }
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0);
+    for (size_t i = 0; i < names.size(); ++i) EXPECT_EQ(read_all(dir + "/" + names[i]), before[i]) << names[i];
+
+    ASSERT_EQ(std::remove((dir + "/summary.md").c_str()), 0);
+    ASSERT_EQ(::mkdir((dir + "/summary.md").c_str(), 0777), 0);
+    EXPECT_PIDAIL_ERROR(ErrorKind::io, "summary.md' exists and is not a file", write_experiment_outputs(b, dir));
+    for (size_t i = 0; i < 4; ++i) EXPECT_EQ(read_all(dir + "/" + names[i]), before[i]) << names[i];
+    ::rmdir((dir + "/summary.md").c_str());
+
+    write_experiment_outputs(b, dir);
+    EXPECT_NE(read_all(dir + "/config.json").find("the second run"), std::string::npos);
+    EXPECT_NE(read_all(dir + "/summary.md"), before[4]);
 }
 
 TEST(MeanSe, SampleStandardErrorAndOneValue) {

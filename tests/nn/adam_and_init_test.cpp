@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "../data/expect_pidail_error.hpp"
 #include "core/random.hpp"
 #include "nn/adam.hpp"
 #include "nn/mlp.hpp"
@@ -76,6 +77,15 @@ TEST(Init, OrthogonalXavierAndHe) {
     n1.initialise(Init::orthogonal, a, 1.0);
     n2.initialise(Init::orthogonal, b, 1.0);
     EXPECT_EQ(n1.parameters(), n2.parameters());
+}
+
+// Widths up to 65,536 each could still ask for billions of parameters: the
+// network is refused by its size before anything is allocated.
+TEST(Mlp, ANetworkPastTheParameterLimitIsRefused) {
+    EXPECT_PIDAIL_ERROR(ErrorKind::out_of_memory, "a network of 4 x 65536 x 65536 x 2 holds 4295491586 parameters",
+                        Mlp({4, 65536, 65536, 2}, Activation::relu));
+    EXPECT_NO_THROW(check_network_size({8191, 16384}));  // 16,384 x 8,192 = 2^27 exactly
+    EXPECT_PIDAIL_ERROR(ErrorKind::out_of_memory, "at most 134217728 (2^27)", check_network_size({8192, 16384}));
 }
 
 TEST(Mlp, BatchAndSingleForwardAgree) {
