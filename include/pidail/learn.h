@@ -228,7 +228,7 @@ typedef struct pidail_sqil_def {
     pidail_off_policy_def off_policy; /**< defaults as DQfD's (the batch is half demonstrations, half
                                           agent transitions); stage "sqil" */
     double temperature;               /**< alpha of the soft value alpha log sum exp(Q / alpha) and of the
-                                           Boltzmann exploration, > 0; default 1 */
+                                           Boltzmann exploration, > 0 and at most 1e6; default 1 */
 } pidail_sqil_def;
 
 /** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */

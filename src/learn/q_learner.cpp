@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "core/system_memory.hpp"
 #include "learn/evaluate.hpp"
 
 namespace pidail {
@@ -17,6 +18,24 @@ AdamOptions adam_options(const QLearnerOptions& o, double weight_decay) {
     a.weight_decay = weight_decay;
     a.max_grad_norm = o.max_grad_norm;
     return a;
+}
+
+// The replay buffer allocates its whole capacity up front: a capacity the
+// machine cannot hold is refused by its size, before the allocation (which
+// would fail without saying why, or be killed by the OS).
+void check_replay_memory(const QLearnerOptions& o, int32_t obs_dim, const Dataset* demos, const char* name) {
+    // Per slot: obs and next_obs, reward, action, termination flag, successor
+    // link, and the priority tree's two doubles.
+    const double per_slot = 8.0 * obs_dim + 4 + 4 + 1 + 8 + 16;
+    const double slots =
+        static_cast<double>(o.buffer_size) + (demos != nullptr ? static_cast<double>(demos->size()) : 0);
+    const double bytes = per_slot * slots;
+    const auto limit = static_cast<double>(default_memory_limit());
+    if (bytes > limit) {
+        fail(ErrorKind::out_of_memory, name, ".off_policy.replay.buffer_size is ", o.buffer_size, ": ", bytes / 1e9,
+             " GB for ", obs_dim, " observation values per step, above the limit of ", limit / 1e9,
+             " GB (half the physical memory)");
+    }
 }
 
 }  // namespace
@@ -83,6 +102,7 @@ void check_q_options(const QLearnerOptions& o, const char* name) {
 
 void check_q_learner(const Env& env, const Dataset* demos, const QLearnerOptions& o, const char* name) {
     check_q_options(o, name);
+    check_replay_memory(o, env.obs_dim(), demos, name);
     if (env.action_space().kind != SpaceKind::discrete) {
         fail(ErrorKind::shape, "the env's actions are ", env.action_space().describe(),
              "; the value learners need discrete actions");

@@ -110,7 +110,8 @@ namespace {
 void check_sqil(const Dataset& demos, const SqilOptions& options, const char* name) {
     if (demos.size() == 0) fail(ErrorKind::invalid_argument, "SQIL needs demonstrations; the dataset is empty");
     if (!(options.temperature > 0.0 && options.temperature <= 1e6)) {
-        fail(ErrorKind::invalid_argument, name, ".temperature is ", options.temperature, "; expected > 0");
+        fail(ErrorKind::invalid_argument, name, ".temperature is ", options.temperature,
+             "; expected > 0 and at most 1e6");
     }
 }
 

@@ -479,6 +479,12 @@ static void test_value_learners_elsewhere(void) {
     CHECK_STATUS(pidail_dqfd_train_vec(vec, demos, &def, &q), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("def.off_policy.replay.buffer_size is 4 for 4 copies");
     CHECK(q == SENTINEL(pidail_policy));
+    /* A buffer no machine here holds is refused by its size, not by the allocation. */
+    def.off_policy.replay.buffer_size = (int64_t)1 << 32;
+    CHECK_STATUS(pidail_dqfd_train_vec(vec, demos, &def, &q), PIDAIL_ENOMEM);
+    CHECK_MESSAGE_HAS("def.off_policy.replay.buffer_size is 4294967296: ");
+    CHECK_MESSAGE_HAS("(half the physical memory)");
+    CHECK(q == SENTINEL(pidail_policy));
     pidail_vec_env_free(vec);
     pidail_env_free(eval_env);
     pidail_policy_free(expert);

@@ -1543,7 +1543,7 @@ pub struct pidail_sqil_def {
     /// agent transitions); stage "sqil"
     pub off_policy: pidail_off_policy_def,
     /// alpha of the soft value alpha log sum exp(Q / alpha) and of the
-    /// Boltzmann exploration, > 0; default 1
+    /// Boltzmann exploration, > 0 and at most 1e6; default 1
     pub temperature: f64,
 }
 impl Default for pidail_sqil_def {
