@@ -155,7 +155,10 @@ PIDAIL_API pidail_status pidail_env_get_state(const pidail_env* env, double* sta
  * the step count, the phase, qpos and qvel (2 + nq + nv values): the bodies
  * are then placed by forward kinematics, as MuJoCo's set_state does, and
  * ODE's body states in a full state are used instead of qpos and qvel when
- * given. Values are checked first; on error nothing changes. A host-defined environment's state lives in the host:
+ * given. Values are checked first; on error nothing changes. A state whose
+ * phase says running must be one the episode could still be running at: a
+ * CartPole past |x| = 2.4 or |theta| = 12 degrees is ::PIDAIL_EINVAL (give
+ * phase 2, ended, instead). A host-defined environment's state lives in the host:
  * ::PIDAIL_EUNSUPPORTED, as for pidail_env_get_state().
  *
  * @param env   the environment

@@ -127,6 +127,20 @@ void CartPole::set_model_state(const double* values, size_t len, int64_t /*elaps
     for (int i = 0; i < 4; ++i) state_[i] = values[i];
 }
 
+void CartPole::check_running_state(const double* values, size_t /*len*/) const {
+    // Gymnasium's termination test, on the float64 state as step() makes it.
+    if (values[0] < -kXThreshold || values[0] > kXThreshold) {
+        fail(ErrorKind::invalid_argument, "state[2] (x) is ", values[0],
+             " with phase 1 (running), but an episode ends past ", "|x| = ", kXThreshold,
+             ": give phase 2 (ended) or a position inside");
+    }
+    if (values[2] < -kThetaThreshold || values[2] > kThetaThreshold) {
+        fail(ErrorKind::invalid_argument, "state[4] (theta) is ", values[2],
+             " with phase 1 (running), but an episode ends past |theta| = ", kThetaThreshold,
+             " rad (12 degrees): give phase 2 (ended) or a smaller angle");
+    }
+}
+
 void CartPole::draw(uint8_t* rgb, int32_t width, int32_t height) const {
     // Gymnasium's picture: a 600 x 400 view of the track, 4.8 units wide,
     // the cart's top at 100 px, a pole as long as the real one.

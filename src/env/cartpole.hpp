@@ -43,6 +43,7 @@ protected:
     size_t model_state_size() const override { return 4; }
     void model_state(double* out) const override;
     void set_model_state(const double* values, size_t len, int64_t elapsed, bool started) override;
+    void check_running_state(const double* values, size_t len) const override;
     void draw(uint8_t* rgb, int32_t width, int32_t height) const override;
 
 private:

@@ -137,6 +137,11 @@ void Env::set_state(const double* values, size_t len) {
         fail(ErrorKind::invalid_argument, "state[1] (phase) is ", phase,
              "; expected 0 (not reset), 1 (running) or 2 (ended)");
     }
+    if (phase == 1.0 && len - 2 == model_state_size()) {
+        bool finite = true;
+        for (size_t i = 2; i < len; ++i) finite = finite && std::isfinite(values[i]);
+        if (finite) check_running_state(values + 2, len - 2);  // else set_model_state names the value
+    }
     set_model_state(values + 2, len - 2, static_cast<int64_t>(elapsed), phase != 0.0);
     elapsed_ = static_cast<int64_t>(elapsed);
     phase_ = static_cast<Phase>(static_cast<int>(phase));

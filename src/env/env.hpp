@@ -111,6 +111,11 @@ protected:
     // count) before changing anything. `elapsed` is the state's step count,
     // `started` whether its phase says an episode was begun (running or ended).
     virtual void set_model_state(const double* values, size_t len, int64_t elapsed, bool started) = 0;
+    // Called before set_model_state for a state whose phase says running:
+    // Error(invalid_argument) when the model's values (already checked for
+    // count and finiteness) are ones the episode would have ended at, since
+    // a running episode there could not be. The default accepts any.
+    virtual void check_running_state(const double* /*values*/, size_t /*len*/) const {}
     // The drawing itself; the default draws nothing (Error(unsupported)).
     virtual void draw(uint8_t* rgb, int32_t width, int32_t height) const;
 

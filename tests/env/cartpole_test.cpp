@@ -108,6 +108,22 @@ TEST(CartPole, SuttonBartoRewardAndStateRoundTrip) {
     broken[1] = 7;
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "(phase) is 7", env->set_state(broken.data(), 6));
     EXPECT_PIDAIL_ERROR(ErrorKind::shape, "len is 4 but a CartPole state has 6", env->set_state(saved.data(), 4));
+    // A running episode cannot be past the termination thresholds; an
+    // ended one can, and the state taken when it ended goes back in.
+    const std::vector<double> current = env->state();
+    broken = saved;
+    broken[1] = 1;
+    broken[4] = 0.3;
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "state[4] (theta) is 0.3 with phase 1 (running)",
+                        env->set_state(broken.data(), 6));
+    broken[4] = 0.0;
+    broken[2] = -2.5;
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "state[2] (x) is -2.5 with phase 1",
+                        env->set_state(broken.data(), 6));
+    EXPECT_EQ(env->state(), current) << "a refused state changes nothing";
+    broken[1] = 2;
+    env->set_state(broken.data(), 6);
+    EXPECT_EQ(env->state(), broken);
 }
 
 TEST(Registry, UnknownIdsAndOptionsNameTheValidOnes) {
