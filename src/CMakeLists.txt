@@ -64,10 +64,15 @@ add_library(pidail_internal STATIC
   learn/fitted_q.cpp
   learn/mlp_policy.cpp
   learn/policy_file.cpp
+  learn/ppo.cpp
+  learn/ppo_model.cpp
+  learn/ppo_rollout.cpp
+  learn/ppo_trainer.cpp
   learn/q_learner.cpp
   learn/q_losses.cpp
   learn/q_network.cpp
   learn/replay_buffer.cpp
+  learn/running_norm.cpp
   learn/sqil.cpp
   learn/sum_tree.cpp
   learn/tabular.cpp

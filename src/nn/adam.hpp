@@ -27,6 +27,8 @@ public:
     void step(std::vector<T>& params, std::vector<T>& grads);
     int64_t steps() const { return t_; }
     const AdamOptions& options() const { return options_; }
+    // For schedules that change the step size between updates (PPO's linear one).
+    void set_learning_rate(double learning_rate) { options_.learning_rate = learning_rate; }
 
 private:
     AdamOptions options_;
