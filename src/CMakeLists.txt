@@ -127,6 +127,7 @@ add_library(pidail SHARED
   capi/env_api.cpp
   capi/learn_api.cpp
   capi/policy_api.cpp
+  capi/ppo_api.cpp
 )
 add_library(pidail::pidail ALIAS pidail)
 target_link_libraries(pidail PRIVATE pidail_internal pidail_warnings)

@@ -1,6 +1,6 @@
 /**
  * @file learn.h
- * @brief Learners: behavior cloning, tabular learners, DQfD and SQIL.
+ * @brief Learners: behavior cloning, tabular learners, DQfD, SQIL and PPO.
  *
  * Each learner takes demonstrations (and, when it interacts, an
  * environment) and hands back a ::pidail_policy (policy.h). Options come in
@@ -266,6 +266,101 @@ PIDAIL_API pidail_status pidail_dqfd_train_vec(pidail_vec_env* env, const pidail
 /** pidail_sqil_train() acting in every copy of a vector environment; see pidail_dqfd_train_vec(). */
 PIDAIL_API pidail_status pidail_sqil_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
                                                const pidail_sqil_def* def, pidail_policy** out);
+
+/** How a PPO option changes over training. */
+typedef enum pidail_schedule_shape {
+    PIDAIL_SCHEDULE_CONSTANT = 0, /**< the value throughout */
+    PIDAIL_SCHEDULE_LINEAR = 1    /**< from the value at the start to 0 at total_steps (rl-baselines3-zoo's lin_) */
+} pidail_schedule_shape;
+
+/**
+ * Options of pidail_ppo_train(); fill with pidail_ppo_def_init(). The
+ * defaults are stable-baselines3's PPO (2 x 64 tanh actor and critic, lr
+ * 3e-4, n_steps 2048, batch 64, 10 epochs, gamma 0.99, GAE lambda 0.95,
+ * clip 0.2, advantages normalised, ent_coef 0, vf_coef 0.5, gradients
+ * clipped to 0.5); rl-baselines3-zoo's tuned settings map onto the fields
+ * one to one (docs/learning.md).
+ */
+typedef struct pidail_ppo_def {
+    uint32_t struct_size;                         /**< set by pidail_ppo_def_init() */
+    pidail_network_def policy_network;            /**< the actor's hidden layers; default 2 x 64 tanh */
+    pidail_network_def value_network;             /**< the critic's (a separate network); default 2 x 64 tanh */
+    pidail_optimizer_def optimizer;               /**< Adam (eps 1e-5): default step 3e-4, the global
+                                                       gradient norm clipped to 0.5 */
+    pidail_schedule_shape learning_rate_schedule; /**< default constant */
+    int64_t total_steps;                          /**< environment steps of all copies, >= 0; rollouts
+                                                       are taken until it is reached; default 100,000 */
+    int32_t n_steps;                              /**< steps per copy per rollout, >= 1; default 2048 */
+    int32_t batch_size;                           /**< minibatch size, >= 2 (>= 1 without
+                                                       normalize_advantage); default 64 */
+    int32_t n_epochs;                             /**< passes over each rollout, >= 1; default 10 */
+    double gamma;                                 /**< discount, 0 .. 1; default 0.99 */
+    double gae_lambda;                            /**< GAE's lambda, 0 .. 1; default 0.95 */
+    double clip_range;                            /**< the surrogate's clip range, > 0; default 0.2 */
+    pidail_schedule_shape clip_range_schedule;    /**< default constant */
+    double clip_range_vf;                         /**< clip the value's change around the rollout's value
+                                                       to this, >= 0; default 0: no clipping */
+    bool normalize_advantage;                     /**< standardise advantages per minibatch; default true */
+    double ent_coef;                              /**< weight of the entropy bonus, >= 0; default 0 */
+    double vf_coef;                               /**< weight of the value loss, >= 0; default 0.5 */
+    double target_kl;                             /**< > 0: stop a rollout's epochs when the approximate
+                                                       KL passes 1.5 target_kl; default 0: never */
+    double log_std_init;                          /**< continuous actions: the Gaussian's initial log-std,
+                                                       -20 .. 20; default 0 */
+    bool normalize_observations;                  /**< running observation normalisation (VecNormalize),
+                                                       its mean and std stored in the policy; default false */
+    bool normalize_rewards;                       /**< scale rewards by the std of the discounted return;
+                                                       default false */
+    double clip_observations;                     /**< normalised observations clipped to +-this during
+                                                       training, > 0; default 10 */
+    double clip_rewards;                          /**< scaled rewards clipped to +-this, > 0; default 10 */
+    uint64_t seed;                                /**< weights, sampling, minibatches and the first reset
+                                                       (copy i: seed + i); default 0 */
+    pidail_eval_def eval;                         /**< optional deterministic evaluation each time the steps
+                                                       pass a multiple of eval.every, and at the end */
+    pidail_progress_fn progress;                  /**< optional; stage "ppo", after each rollout's update,
+                                                       done = environment steps; see pidail_ppo_train() */
+    void* user_data;                              /**< passed to progress */
+} pidail_ppo_def;
+
+/** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
+PIDAIL_API pidail_status pidail_ppo_def_init(pidail_ppo_def* def, size_t size);
+/** pidail_ppo_def_init() with the size of the struct `def` points to. */
+#define PIDAIL_PPO_DEF_INIT(def) pidail_ppo_def_init((def), sizeof *(def))
+
+/**
+ * Proximal policy optimisation with stable-baselines3's semantics: rollouts
+ * of n_steps, GAE(lambda) with the value bootstrapped where the time limit
+ * cut an episode off, n_epochs over shuffled minibatches of the clipped
+ * surrogate plus vf_coef times the (optionally clipped) value loss minus
+ * ent_coef times the entropy, one global gradient-norm clip, Adam. Discrete
+ * actions: a categorical policy (acts by argmax); continuous: a diagonal
+ * Gaussian with a state-independent log-std whose samples are clipped to
+ * the bounds when acting (the policy acts by its mean). Progress metrics:
+ * "loss", "policy_loss", "value_loss", "entropy_loss", "approx_kl",
+ * "clip_fraction", "train_return" (mean of the last 100 training episodes,
+ * NaN before the first ends), and "eval_return" right after an evaluation.
+ * The policy keeps the observation normalisation's mean and std but not its
+ * clip: it sees (obs - mean) / std unclipped.
+ *
+ * @param env the training environment (built-in or a host's), reset from def->seed
+ * @param def options, or NULL for defaults
+ * @param out receives the policy (a network policy: save, load, evaluate)
+ * @return ::PIDAIL_EINVAL for a bad option; ::PIDAIL_ESHAPE for an evaluation
+ *         env that does not match; ::PIDAIL_ENUMERIC if the loss diverges;
+ *         ::PIDAIL_ECANCELLED on request
+ */
+PIDAIL_API pidail_status pidail_ppo_train(pidail_env* env, const pidail_ppo_def* def, pidail_policy** out);
+
+/**
+ * pidail_ppo_train() acting in every copy of a vector environment each
+ * step (n_steps per copy per rollout); copy i starts from reset(def->seed +
+ * i). A copy's self-reset step after its episode ended is no transition: it
+ * is left out of the rollout's advantages and minibatches, though it counts
+ * towards total_steps. The result does not depend on the vector env's
+ * thread count.
+ */
+PIDAIL_API pidail_status pidail_ppo_train_vec(pidail_vec_env* env, const pidail_ppo_def* def, pidail_policy** out);
 
 PIDAIL_EXTERN_C_END
 

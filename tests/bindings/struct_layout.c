@@ -233,6 +233,35 @@ int main(void) {
     FIELD(pidail_sqil_def, off_policy);
     FIELD(pidail_sqil_def, temperature);
 
+    STRUCT(pidail_ppo_def);
+    FIELD(pidail_ppo_def, struct_size);
+    FIELD(pidail_ppo_def, policy_network);
+    FIELD(pidail_ppo_def, value_network);
+    FIELD(pidail_ppo_def, optimizer);
+    FIELD(pidail_ppo_def, learning_rate_schedule);
+    FIELD(pidail_ppo_def, total_steps);
+    FIELD(pidail_ppo_def, n_steps);
+    FIELD(pidail_ppo_def, batch_size);
+    FIELD(pidail_ppo_def, n_epochs);
+    FIELD(pidail_ppo_def, gamma);
+    FIELD(pidail_ppo_def, gae_lambda);
+    FIELD(pidail_ppo_def, clip_range);
+    FIELD(pidail_ppo_def, clip_range_schedule);
+    FIELD(pidail_ppo_def, clip_range_vf);
+    FIELD(pidail_ppo_def, normalize_advantage);
+    FIELD(pidail_ppo_def, ent_coef);
+    FIELD(pidail_ppo_def, vf_coef);
+    FIELD(pidail_ppo_def, target_kl);
+    FIELD(pidail_ppo_def, log_std_init);
+    FIELD(pidail_ppo_def, normalize_observations);
+    FIELD(pidail_ppo_def, normalize_rewards);
+    FIELD(pidail_ppo_def, clip_observations);
+    FIELD(pidail_ppo_def, clip_rewards);
+    FIELD(pidail_ppo_def, seed);
+    FIELD(pidail_ppo_def, eval);
+    FIELD(pidail_ppo_def, progress);
+    FIELD(pidail_ppo_def, user_data);
+
     STRUCT(pidail_prune_def);
     FIELD(pidail_prune_def, struct_size);
     FIELD(pidail_prune_def, method);

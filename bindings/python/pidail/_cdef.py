@@ -38,6 +38,7 @@ typedef struct pidail_schedule_def pidail_schedule_def;
 typedef struct pidail_off_policy_def pidail_off_policy_def;
 typedef struct pidail_dqfd_def pidail_dqfd_def;
 typedef struct pidail_sqil_def pidail_sqil_def;
+typedef struct pidail_ppo_def pidail_ppo_def;
 typedef struct pidail_prune_def pidail_prune_def;
 typedef struct pidail_prune_group pidail_prune_group;
 typedef struct pidail_prune_quality pidail_prune_quality;
@@ -100,6 +101,10 @@ typedef enum pidail_activation {
     PIDAIL_ACTIVATION_TANH = 0,
     PIDAIL_ACTIVATION_RELU = 1
 } pidail_activation;
+typedef enum pidail_schedule_shape {
+    PIDAIL_SCHEDULE_CONSTANT = 0,
+    PIDAIL_SCHEDULE_LINEAR = 1
+} pidail_schedule_shape;
 typedef enum pidail_prune_method {
     PIDAIL_PRUNE_GROUP_DISPERSION = 0,
     PIDAIL_PRUNE_OUTCOME_DISPERSION = 1,
@@ -337,6 +342,35 @@ struct pidail_sqil_def {
     pidail_off_policy_def off_policy;
     double temperature;
 };
+struct pidail_ppo_def {
+    uint32_t struct_size;
+    pidail_network_def policy_network;
+    pidail_network_def value_network;
+    pidail_optimizer_def optimizer;
+    pidail_schedule_shape learning_rate_schedule;
+    int64_t total_steps;
+    int32_t n_steps;
+    int32_t batch_size;
+    int32_t n_epochs;
+    double gamma;
+    double gae_lambda;
+    double clip_range;
+    pidail_schedule_shape clip_range_schedule;
+    double clip_range_vf;
+    bool normalize_advantage;
+    double ent_coef;
+    double vf_coef;
+    double target_kl;
+    double log_std_init;
+    bool normalize_observations;
+    bool normalize_rewards;
+    double clip_observations;
+    double clip_rewards;
+    uint64_t seed;
+    pidail_eval_def eval;
+    pidail_progress_fn progress;
+    void *user_data;
+};
 struct pidail_prune_def {
     uint32_t struct_size;
     pidail_prune_method method;
@@ -453,6 +487,9 @@ pidail_status pidail_sqil_def_init(pidail_sqil_def *def, size_t size);
 pidail_status pidail_sqil_train(pidail_env *env, const pidail_dataset *demos, const pidail_sqil_def *def, pidail_policy **out);
 pidail_status pidail_dqfd_train_vec(pidail_vec_env *env, const pidail_dataset *demos, const pidail_dqfd_def *def, pidail_policy **out);
 pidail_status pidail_sqil_train_vec(pidail_vec_env *env, const pidail_dataset *demos, const pidail_sqil_def *def, pidail_policy **out);
+pidail_status pidail_ppo_def_init(pidail_ppo_def *def, size_t size);
+pidail_status pidail_ppo_train(pidail_env *env, const pidail_ppo_def *def, pidail_policy **out);
+pidail_status pidail_ppo_train_vec(pidail_vec_env *env, const pidail_ppo_def *def, pidail_policy **out);
 /* prune.h */
 pidail_status pidail_prune_def_init(pidail_prune_def *def, size_t size);
 pidail_status pidail_prune(const pidail_dataset *ds, const int32_t *labels, size_t n, const pidail_prune_def *def, pidail_prune_report **out);
@@ -564,6 +601,9 @@ FUNCTIONS = (
     "pidail_sqil_train",
     "pidail_dqfd_train_vec",
     "pidail_sqil_train_vec",
+    "pidail_ppo_def_init",
+    "pidail_ppo_train",
+    "pidail_ppo_train_vec",
     "pidail_prune_def_init",
     "pidail_prune",
     "pidail_prune_report_keep",

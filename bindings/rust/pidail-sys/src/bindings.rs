@@ -1598,6 +1598,141 @@ extern "C" {
         out: *mut *mut pidail_policy,
     ) -> pidail_status;
 }
+/// the value throughout
+pub const PIDAIL_SCHEDULE_CONSTANT: pidail_schedule_shape = 0;
+/// from the value at the start to 0 at total_steps (rl-baselines3-zoo's lin_)
+pub const PIDAIL_SCHEDULE_LINEAR: pidail_schedule_shape = 1;
+/// How a PPO option changes over training.
+pub type pidail_schedule_shape = u32;
+/// Options of pidail_ppo_train(); fill with pidail_ppo_def_init(). The
+/// defaults are stable-baselines3's PPO (2 x 64 tanh actor and critic, lr
+/// 3e-4, n_steps 2048, batch 64, 10 epochs, gamma 0.99, GAE lambda 0.95,
+/// clip 0.2, advantages normalised, ent_coef 0, vf_coef 0.5, gradients
+/// clipped to 0.5); rl-baselines3-zoo's tuned settings map onto the fields
+/// one to one (docs/learning.md).
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_ppo_def {
+    /// set by pidail_ppo_def_init()
+    pub struct_size: u32,
+    /// the actor's hidden layers; default 2 x 64 tanh
+    pub policy_network: pidail_network_def,
+    /// the critic's (a separate network); default 2 x 64 tanh
+    pub value_network: pidail_network_def,
+    /// Adam (eps 1e-5): default step 3e-4, the global
+    /// gradient norm clipped to 0.5
+    pub optimizer: pidail_optimizer_def,
+    /// default constant
+    pub learning_rate_schedule: pidail_schedule_shape,
+    /// environment steps of all copies, >= 0; rollouts
+    /// are taken until it is reached; default 100,000
+    pub total_steps: i64,
+    /// steps per copy per rollout, >= 1; default 2048
+    pub n_steps: i32,
+    /// minibatch size, >= 2 (>= 1 without
+    /// normalize_advantage); default 64
+    pub batch_size: i32,
+    /// passes over each rollout, >= 1; default 10
+    pub n_epochs: i32,
+    /// discount, 0 .. 1; default 0.99
+    pub gamma: f64,
+    /// GAE's lambda, 0 .. 1; default 0.95
+    pub gae_lambda: f64,
+    /// the surrogate's clip range, > 0; default 0.2
+    pub clip_range: f64,
+    /// default constant
+    pub clip_range_schedule: pidail_schedule_shape,
+    /// clip the value's change around the rollout's value
+    /// to this, >= 0; default 0: no clipping
+    pub clip_range_vf: f64,
+    /// standardise advantages per minibatch; default true
+    pub normalize_advantage: bool,
+    /// weight of the entropy bonus, >= 0; default 0
+    pub ent_coef: f64,
+    /// weight of the value loss, >= 0; default 0.5
+    pub vf_coef: f64,
+    /// \> 0: stop a rollout's epochs when the approximate
+    /// KL passes 1.5 target_kl; default 0: never
+    pub target_kl: f64,
+    /// continuous actions: the Gaussian's initial log-std,
+    /// -20 .. 20; default 0
+    pub log_std_init: f64,
+    /// running observation normalisation (VecNormalize),
+    /// its mean and std stored in the policy; default false
+    pub normalize_observations: bool,
+    /// scale rewards by the std of the discounted return;
+    /// default false
+    pub normalize_rewards: bool,
+    /// normalised observations clipped to +-this during
+    /// training, > 0; default 10
+    pub clip_observations: f64,
+    /// scaled rewards clipped to +-this, > 0; default 10
+    pub clip_rewards: f64,
+    /// weights, sampling, minibatches and the first reset
+    /// (copy i: seed + i); default 0
+    pub seed: u64,
+    /// optional deterministic evaluation each time the steps
+    /// pass a multiple of eval.every, and at the end
+    pub eval: pidail_eval_def,
+    /// optional; stage "ppo", after each rollout's update,
+    /// done = environment steps; see pidail_ppo_train()
+    pub progress: pidail_progress_fn,
+    /// passed to progress
+    pub user_data: *mut ::std::os::raw::c_void,
+}
+impl Default for pidail_ppo_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+extern "C" {
+    /// Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`.
+    pub fn pidail_ppo_def_init(def: *mut pidail_ppo_def, size: usize) -> pidail_status;
+}
+extern "C" {
+    /// Proximal policy optimisation with stable-baselines3's semantics: rollouts
+    /// of n_steps, GAE(lambda) with the value bootstrapped where the time limit
+    /// cut an episode off, n_epochs over shuffled minibatches of the clipped
+    /// surrogate plus vf_coef times the (optionally clipped) value loss minus
+    /// ent_coef times the entropy, one global gradient-norm clip, Adam. Discrete
+    /// actions: a categorical policy (acts by argmax); continuous: a diagonal
+    /// Gaussian with a state-independent log-std whose samples are clipped to
+    /// the bounds when acting (the policy acts by its mean). Progress metrics:
+    /// "loss", "policy_loss", "value_loss", "entropy_loss", "approx_kl",
+    /// "clip_fraction", "train_return" (mean of the last 100 training episodes,
+    /// NaN before the first ends), and "eval_return" right after an evaluation.
+    /// The policy keeps the observation normalisation's mean and std but not its
+    /// clip: it sees (obs - mean) / std unclipped.
+    ///
+    /// @param env the training environment (built-in or a host's), reset from def->seed
+    /// @param def options, or NULL for defaults
+    /// @param out receives the policy (a network policy: save, load, evaluate)
+    /// @return ::PIDAIL_EINVAL for a bad option; ::PIDAIL_ESHAPE for an evaluation
+    ///         env that does not match; ::PIDAIL_ENUMERIC if the loss diverges;
+    ///         ::PIDAIL_ECANCELLED on request
+    pub fn pidail_ppo_train(
+        env: *mut pidail_env,
+        def: *const pidail_ppo_def,
+        out: *mut *mut pidail_policy,
+    ) -> pidail_status;
+}
+extern "C" {
+    /// pidail_ppo_train() acting in every copy of a vector environment each
+    /// step (n_steps per copy per rollout); copy i starts from reset(def->seed +
+    /// i). A copy's self-reset step after its episode ended is no transition: it
+    /// is left out of the rollout's advantages and minibatches, though it counts
+    /// towards total_steps. The result does not depend on the vector env's
+    /// thread count.
+    pub fn pidail_ppo_train_vec(
+        env: *mut pidail_vec_env,
+        def: *const pidail_ppo_def,
+        out: *mut *mut pidail_policy,
+    ) -> pidail_status;
+}
 /// remove groups whose actions disperse most
 pub const PIDAIL_PRUNE_GROUP_DISPERSION: pidail_prune_method = 0;
 /// remove groups whose observations `horizon` steps later disperse most

@@ -418,6 +418,44 @@ struct pidail_sqil_def
     temperature::Float64
 end
 
+"""C enum `pidail_schedule_shape` (learn.h): `SCHEDULE_CONSTANT` (0), `SCHEDULE_LINEAR` (1)."""
+@enum ScheduleShape::Int32 begin
+    SCHEDULE_CONSTANT = 0
+    SCHEDULE_LINEAR = 1
+end
+export ScheduleShape, SCHEDULE_CONSTANT, SCHEDULE_LINEAR
+
+"""Mirror of C `pidail_ppo_def` (learn.h)."""
+struct pidail_ppo_def
+    struct_size::UInt32
+    policy_network::pidail_network_def
+    value_network::pidail_network_def
+    optimizer::pidail_optimizer_def
+    learning_rate_schedule::ScheduleShape
+    total_steps::Int64
+    n_steps::Int32
+    batch_size::Int32
+    n_epochs::Int32
+    gamma::Float64
+    gae_lambda::Float64
+    clip_range::Float64
+    clip_range_schedule::ScheduleShape
+    clip_range_vf::Float64
+    normalize_advantage::Bool
+    ent_coef::Float64
+    vf_coef::Float64
+    target_kl::Float64
+    log_std_init::Float64
+    normalize_observations::Bool
+    normalize_rewards::Bool
+    clip_observations::Float64
+    clip_rewards::Float64
+    seed::UInt64
+    eval::pidail_eval_def
+    progress::pidail_progress_fn
+    user_data::Ptr{Cvoid}
+end
+
 # ---- prune.h ---------------------------------------------------------------------------------------------
 
 """C enum `pidail_prune_method` (prune.h): `PRUNE_GROUP_DISPERSION` (0), `PRUNE_OUTCOME_DISPERSION` (1),

@@ -1,0 +1,168 @@
+// C shims for PPO (pidail/learn.h): the def's defaults from PpoOptions,
+// the def read into options, the training run on an env or a vector env.
+#include <memory>
+
+#include "capi/barrier.hpp"
+#include "capi/defs.hpp"
+#include "capi/handles.hpp"
+#include "capi/progress_adapter.hpp"
+#include "learn/ppo.hpp"
+
+namespace pidail::capi {
+
+namespace {
+
+void write_network(pidail_network_def& n, const std::vector<int32_t>& hidden, Activation activation) {
+    n.n_hidden = static_cast<int32_t>(hidden.size());
+    for (size_t i = 0; i < hidden.size(); ++i) n.hidden[i] = hidden[i];
+    n.activation = activation == Activation::tanh ? PIDAIL_ACTIVATION_TANH : PIDAIL_ACTIVATION_RELU;
+}
+
+// The layer widths are checked by the learner (naming the same fields);
+// here only what C can get wrong that C++ cannot: the count and the enum.
+void read_network(const pidail_network_def& n, const char* path, std::vector<int32_t>& hidden, Activation& activation) {
+    if (n.n_hidden < 1 || n.n_hidden > 8) {
+        fail(ErrorKind::invalid_argument, path, ".n_hidden is ", n.n_hidden, "; expected 1 .. 8");
+    }
+    hidden.assign(n.hidden, n.hidden + n.n_hidden);
+    const int32_t a = enum_value(n.activation);
+    switch (a) {
+        case PIDAIL_ACTIVATION_TANH: activation = Activation::tanh; break;
+        case PIDAIL_ACTIVATION_RELU: activation = Activation::relu; break;
+        default:
+            fail(ErrorKind::invalid_argument, path, ".activation is ", a,
+                 "; expected PIDAIL_ACTIVATION_TANH or _RELU (0..1)");
+    }
+}
+
+pidail_schedule_shape write_schedule(ScheduleShape s) {
+    return s == ScheduleShape::linear ? PIDAIL_SCHEDULE_LINEAR : PIDAIL_SCHEDULE_CONSTANT;
+}
+
+ScheduleShape read_schedule(pidail_schedule_shape s, const char* path) {
+    const int32_t v = enum_value(s);
+    if (v == PIDAIL_SCHEDULE_CONSTANT) return ScheduleShape::constant;
+    if (v == PIDAIL_SCHEDULE_LINEAR) return ScheduleShape::linear;
+    fail(ErrorKind::invalid_argument, path, " is ", v, "; expected PIDAIL_SCHEDULE_CONSTANT or _LINEAR (0..1)");
+}
+
+}  // namespace
+
+template <>
+struct DefTraits<pidail_ppo_def> {
+    static constexpr const char* name = "pidail_ppo_def";
+    static pidail_ppo_def defaults() {
+        const PpoOptions o;
+        pidail_ppo_def d{};
+        d.struct_size = sizeof d;
+        write_network(d.policy_network, o.policy_hidden, o.policy_activation);
+        write_network(d.value_network, o.value_hidden, o.value_activation);
+        d.optimizer.learning_rate = o.learning_rate;
+        d.optimizer.max_grad_norm = o.max_grad_norm;
+        d.learning_rate_schedule = write_schedule(o.learning_rate_schedule);
+        d.total_steps = o.total_steps;
+        d.n_steps = o.n_steps;
+        d.batch_size = o.batch_size;
+        d.n_epochs = o.n_epochs;
+        d.gamma = o.gamma;
+        d.gae_lambda = o.gae_lambda;
+        d.clip_range = o.clip_range;
+        d.clip_range_schedule = write_schedule(o.clip_range_schedule);
+        d.clip_range_vf = o.clip_range_vf;
+        d.normalize_advantage = o.normalize_advantage;
+        d.ent_coef = o.ent_coef;
+        d.vf_coef = o.vf_coef;
+        d.target_kl = o.target_kl;
+        d.log_std_init = o.log_std_init;
+        d.normalize_observations = o.normalize_observations;
+        d.normalize_rewards = o.normalize_rewards;
+        d.clip_observations = o.clip_observations;
+        d.clip_rewards = o.clip_rewards;
+        d.seed = o.seed;
+        d.eval.env = nullptr;
+        d.eval.episodes = o.eval_episodes;
+        d.eval.every = o.eval_every;
+        d.eval.seed = o.eval_seed;
+        d.progress = nullptr;
+        d.user_data = nullptr;
+        return d;
+    }
+};
+
+namespace {
+
+PpoOptions ppo_options(const pidail_ppo_def& d) {
+    PpoOptions o;
+    read_network(d.policy_network, "def->policy_network", o.policy_hidden, o.policy_activation);
+    read_network(d.value_network, "def->value_network", o.value_hidden, o.value_activation);
+    o.learning_rate = d.optimizer.learning_rate;
+    o.max_grad_norm = d.optimizer.max_grad_norm;
+    o.learning_rate_schedule = read_schedule(d.learning_rate_schedule, "def->learning_rate_schedule");
+    o.total_steps = d.total_steps;
+    o.n_steps = d.n_steps;
+    o.batch_size = d.batch_size;
+    o.n_epochs = d.n_epochs;
+    o.gamma = d.gamma;
+    o.gae_lambda = d.gae_lambda;
+    o.clip_range = d.clip_range;
+    o.clip_range_schedule = read_schedule(d.clip_range_schedule, "def->clip_range_schedule");
+    o.clip_range_vf = d.clip_range_vf;
+    o.normalize_advantage = d.normalize_advantage;
+    o.ent_coef = d.ent_coef;
+    o.vf_coef = d.vf_coef;
+    o.target_kl = d.target_kl;
+    o.log_std_init = d.log_std_init;
+    o.normalize_observations = d.normalize_observations;
+    o.normalize_rewards = d.normalize_rewards;
+    o.clip_observations = d.clip_observations;
+    o.clip_rewards = d.clip_rewards;
+    o.seed = d.seed;
+    if (d.eval.env != nullptr) {
+        o.eval_env = d.eval.env->value.get();
+        o.eval_episodes = d.eval.episodes;
+        o.eval_every = d.eval.every;
+        o.eval_seed = d.eval.seed;
+    }
+    o.progress = progress_from(d.progress, d.user_data);
+    return o;
+}
+
+// What both shims share: out checked, the def read, the run, the policy handed out.
+template <class Train>
+void train(const pidail_ppo_def* def, pidail_policy** out, const Train& run) {
+    require_non_null(out, "out");
+    const pidail_ppo_def d = read_def(def);
+    const PpoOptions o = ppo_options(d);
+    PpoResult r = run(o, def == nullptr ? "def (NULL, so the default)" : "def");
+    *out = std::make_unique<pidail_policy>(std::move(r.policy)).release();
+}
+
+}  // namespace
+}  // namespace pidail::capi
+
+using pidail::capi::guarded;
+using pidail::capi::require_non_null;
+
+PIDAIL_DEFINE_DEF_INIT(ppo);
+
+extern "C" {
+
+PIDAIL_API pidail_status pidail_ppo_train(pidail_env* env, const pidail_ppo_def* def, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        pidail::capi::train(def, out, [&](const pidail::PpoOptions& o, const char* name) {
+            return pidail::train_ppo(*env->value, o, name);
+        });
+    });
+}
+
+PIDAIL_API pidail_status pidail_ppo_train_vec(pidail_vec_env* env, const pidail_ppo_def* def, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        pidail::capi::train(def, out, [&](const pidail::PpoOptions& o, const char* name) {
+            return pidail::train_ppo(*env->value, o, name);
+        });
+    });
+}
+
+}  // extern "C"
