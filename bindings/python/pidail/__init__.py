@@ -42,6 +42,7 @@ from .errors import (
 )
 from .experiment import check_experiment, run_experiment  # the experimental tier: see pidail.experiment
 from .learn import EvalResult, bc, dqfd, evaluate, sqil, tabular
+from .on_policy import ppo
 from .policy import Policy, expert
 from .progress import Progress
 from .pruning import PruneGroup, PruneQuality, PruneReport, prune, prune_with_agglomerative, prune_with_kmeans
@@ -124,6 +125,7 @@ __all__ = [
     "kmeans",
     "library_path",
     "make",
+    "ppo",
     "prune",
     "prune_with_agglomerative",
     "prune_with_kmeans",

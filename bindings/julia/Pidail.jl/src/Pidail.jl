@@ -79,6 +79,7 @@ include("envs.jl")
 include("policies.jl")
 include("demonstrators.jl")
 include("learners.jl")
+include("ppo.jl")
 include("experiments.jl")
 
 # The C enums (`Status` among them) and their constants are exported where they are generated,
@@ -104,6 +105,7 @@ export info, info_names
 export act, save_policy, load_policy, host_policy
 # demonstrators, learners, experiments
 export expert, collect_demonstrations, train_bc, train_tabular, train_dqfd, train_sqil, evaluate
+export train_ppo
 export check_experiment, run_experiment
 
 function __init__()

@@ -131,8 +131,9 @@ function with_path(x::T, path, name::Symbol, value) where {T}
 end
 
 """Nested defs the wrappers set through keywords of their own (`hidden` and `activation`,
-`eval_env` and `eval_*`), whose fields are therefore not options themselves."""
-const SPELLED_OUT = (:network, :eval)
+`eval_env` and `eval_*`; PPO's `policy_hidden`, `value_hidden`, ...), whose fields are therefore
+not options themselves."""
+const SPELLED_OUT = (:network, :eval, :policy_network, :value_network)
 
 """The names of a def's plain options: its number, Bool and enum fields other than struct_size,
 and those of the defs nested in it (except `SPELLED_OUT`), each name once."""

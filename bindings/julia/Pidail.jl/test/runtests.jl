@@ -585,6 +585,30 @@ end
                         "def.epsilon is 2")
 end
 
+@testset "PPO (tiny budgets)" begin
+    env = Env("CartPole-v1")
+    eval_env = Env("CartPole-v1")
+    seen_eval = Ref(false)
+    p = train_ppo(env; total_steps = 256, n_steps = 64, batch_size = 32, n_epochs = 2, policy_network_hidden = (16,),
+                  value_network_hidden = (16, 16), value_network_activation = ACTIVATION_RELU, seed = 1, eval_env = eval_env,
+                  eval_episodes = 1, eval_every = 128, normalize_observations = true,
+                  learning_rate_schedule = SCHEDULE_LINEAR,
+                  progress = pr -> (any(m -> first(m) == "eval_return", pr.metrics) && (seen_eval[] = true); nothing))
+    @test seen_eval[]
+    @test observation_dim(p) == 4 && action_space(p) == Discrete(2)
+    v = VecEnv("Pendulum-v1"; n = 2)
+    q = train_ppo(v; total_steps = 256, n_steps = 64, batch_size = 32, n_epochs = 1, log_std_init = -0.5)
+    @test action_space(q) isa Box
+    expect_pidail_error(() -> train_ppo(env; n_steps = 0), Pidail.EINVAL, "def.n_steps is 0")
+    expect_pidail_error(() -> train_ppo(env; clip_range = -1.0), Pidail.EINVAL, "def.clip_range is -1")
+    expect_pidail_error(() -> train_ppo(env; total_steps = 10, eval_env = env), Pidail.EINVAL,
+                        "def.eval.env is the training env")
+    expect_pidail_error(() -> train_ppo(env; policy_network_hidden = (16, 0)), Pidail.EINVAL,
+                        "def.policy_network.hidden[1] is 0")
+    @test caught(() -> train_ppo(env; hidden = (16,))) isa ArgumentError
+    @test caught(() -> train_ppo(env; activation = ACTIVATION_RELU)) isa ArgumentError
+end
+
 @testset "DQfD and SQIL (tiny budgets)" begin
     env = Env("CartPole-v1")
     eval_env = Env("CartPole-v1")
