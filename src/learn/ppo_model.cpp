@@ -85,14 +85,21 @@ PpoLossTerms ppo_loss(ActorCritic<T>& model, const PpoMinibatch<T>& batch, const
     if (standardise) moments(batch.advantages, adv_mean, adv_sd);
 
     // Everything per sample in double; the gradients go back as T.
-    Matrix d_out(k, b);
-    Matrix d_value(1, b);
-    std::vector<double> log_std(static_cast<size_t>(model.log_std().size()));
-    for (size_t d = 0; d < log_std.size(); ++d)
-        log_std[d] = static_cast<double>(model.log_std()(static_cast<Eigen::Index>(d)));
-    std::vector<double> d_log_std(log_std.size(), 0.0);
-    std::vector<double> z(static_cast<size_t>(k));
-    std::vector<double> p(static_cast<size_t>(k));
+    typename ActorCritic<T>::Scratch& w = model.scratch();
+    Matrix& d_out = w.d_out;
+    Matrix& d_value = w.d_value;
+    d_out.resize(k, b);
+    d_value.resize(1, b);
+    const auto dims = static_cast<size_t>(model.log_std().size());
+    std::vector<double>& log_std = w.log_std;
+    log_std.resize(dims);
+    for (size_t d = 0; d < dims; ++d) log_std[d] = static_cast<double>(model.log_std()(static_cast<Eigen::Index>(d)));
+    std::vector<double>& d_log_std = w.d_log_std;
+    d_log_std.assign(dims, 0.0);
+    std::vector<double>& z = w.z;
+    std::vector<double>& p = w.p;
+    z.resize(static_cast<size_t>(k));
+    p.resize(static_cast<size_t>(k));
     PpoLossTerms t;
     for (int64_t i = 0; i < b; ++i) {
         const auto si = static_cast<size_t>(i);

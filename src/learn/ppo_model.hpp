@@ -41,12 +41,21 @@ public:
     const Vector& log_std() const { return log_std_; }
     Vector& log_std_gradient() { return log_std_grad_; }
 
+    // What ppo_loss() works in, kept so that an update allocates nothing
+    // once the batch size settles.
+    struct Scratch {
+        Matrix d_out, d_value;
+        std::vector<double> log_std, d_log_std, z, p;
+    };
+    Scratch& scratch() { return scratch_; }
+
 private:
     bool discrete_;
     BasicMlp<T> actor_;
     BasicMlp<T> critic_;
     Vector log_std_;
     Vector log_std_grad_;
+    Scratch scratch_;
 };
 
 // log pi(a) of one sample from the actor's outputs: logits and an index,
