@@ -35,3 +35,8 @@ add_executable(bench_value_learning value_learning_bench.cpp)
 target_link_libraries(bench_value_learning PRIVATE pidail_internal pidail_warnings benchmark::benchmark)
 add_test(NAME bench.value_learning_smoke
   COMMAND bench_value_learning --benchmark_filter=BM_SqilTrainingLoop --benchmark_min_time=0.01)
+
+# One PPO minibatch update (internal API); compare/compare_ppo_torch.py runs it against PyTorch.
+add_executable(bench_ppo ppo_bench.cpp)
+target_link_libraries(bench_ppo PRIVATE pidail_internal pidail_warnings benchmark::benchmark)
+add_test(NAME bench.ppo_smoke COMMAND bench_ppo --benchmark_filter=BM_PpoUpdate_discrete_64 --benchmark_min_time=0.01)
