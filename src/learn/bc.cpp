@@ -113,6 +113,7 @@ public:
             }
             report_epoch(epoch, epoch_loss / static_cast<double>(batches));
         }
+        check_finite_parameters(net_.parameters(), "BC's network");
         return std::make_unique<MlpPolicy>(std::move(net_), action_space(), std::move(mean_), std::move(sd_),
                                            log_std_values());
     }

@@ -300,7 +300,11 @@ std::unique_ptr<Policy> load_tabular(const NpzReader& r, const std::string& path
 }  // namespace
 
 void save_policy(const Policy& policy, const std::string& path) {
-    if (const auto* mlp = dynamic_cast<const MlpPolicy*>(&policy)) return save_mlp(*mlp, path);
+    if (const auto* mlp = dynamic_cast<const MlpPolicy*>(&policy)) {
+        // The loader refuses them, so a file holding them could never be read.
+        check_finite_parameters(mlp->network().parameters(), "the policy's network");
+        return save_mlp(*mlp, path);
+    }
     if (const auto* table = dynamic_cast<const TabularPolicy*>(&policy)) return save_tabular(*table, path);
     fail(ErrorKind::unsupported,
          "only trained networks and tabular policies are saved: a built-in expert is made again by name with "

@@ -368,6 +368,8 @@ std::unique_ptr<MlpPolicy> PpoTrainer::policy() const {
         sd = obs_norm_.std();
     }
     std::vector<float> log_std(model_.log_std().data(), model_.log_std().data() + model_.log_std().size());
+    check_finite_parameters(model_.actor().parameters(), "PPO's policy network");
+    check_finite_parameters(log_std, "PPO's log standard deviation");
     return std::make_unique<MlpPolicy>(model_.actor(), shape_.action_space(), std::move(mean), std::move(sd),
                                        std::move(log_std));
 }

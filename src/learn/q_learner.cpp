@@ -187,6 +187,12 @@ void QLearner::gather_next(const ReplayBuffer& b, const std::vector<int64_t>& sl
 }
 
 void QLearner::apply_gradients(const QLossTerms& loss) {
+    // A NaN loss would turn every weight to NaN and training would still
+    // "succeed": stop at the first one instead.
+    if (!std::isfinite(loss.total)) {
+        fail(ErrorKind::numeric, stage_, ": the loss became ", loss.total, " at update ", updates_ + 1,
+             " (training diverged; a smaller off_policy.optimizer.learning_rate or max_grad_norm usually helps)");
+    }
     adam_.step(online_.network().parameters(), online_.network().gradients());
     ++updates_;
     if (updates_ % o_.target_update == 0) {
@@ -262,6 +268,7 @@ void QLearner::after_step(int64_t done, int64_t total, int64_t env_steps, bool l
 }
 
 QTrainingResult QLearner::finish() {
+    check_finite_parameters(online_.network().parameters(), (std::string(stage_) + "'s Q-network").c_str());
     QTrainingResult r;
     r.policy = online_.to_policy();
     r.curve = curve_;

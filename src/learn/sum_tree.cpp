@@ -16,7 +16,11 @@ SumTree::SumTree(int64_t capacity) : capacity_(capacity) {
 
 void SumTree::set(int64_t index, double priority) {
     if (index < 0 || index >= capacity_ || !(priority >= 0.0) || priority == std::numeric_limits<double>::infinity()) {
-        fail(ErrorKind::internal, "sum tree: leaf ", index, " of ", capacity_, " set to ", priority);
+        // A bad index is pidail's bug; a NaN or infinite priority comes from
+        // TD errors that diverged.
+        const bool bad_index = index < 0 || index >= capacity_;
+        fail(bad_index ? ErrorKind::internal : ErrorKind::numeric, "prioritised replay: leaf ", index, " of ",
+             capacity_, " set to priority ", priority, bad_index ? "" : " (the TD errors diverged)");
     }
     auto node = static_cast<size_t>(leaves_ + index);
     sums_[node] = priority;

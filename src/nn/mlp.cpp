@@ -86,6 +86,15 @@ void check_network_size(const std::vector<int32_t>& sizes) {
     }
 }
 
+void check_finite_parameters(const std::vector<float>& parameters, const char* what) {
+    for (size_t i = 0; i < parameters.size(); ++i) {
+        if (!std::isfinite(parameters[i])) {
+            fail(ErrorKind::numeric, what, " diverged: parameter ", i, " of ", parameters.size(), " is ", parameters[i],
+                 " (a smaller learning rate or gradient-norm clip usually helps)");
+        }
+    }
+}
+
 template <class T>
 BasicMlp<T>::BasicMlp(std::vector<int32_t> sizes, Activation activation)
     : sizes_(std::move(sizes)), activation_(activation) {

@@ -27,6 +27,11 @@ constexpr int64_t kMaxNetworkParameters = int64_t{1} << 27;
 // Error(out_of_memory) naming the sizes when a network of `sizes` (input,
 // hidden..., output) would hold more than kMaxNetworkParameters.
 void check_network_size(const std::vector<int32_t>& sizes);
+
+// Error(numeric) when a value in `parameters` is NaN or infinite: training
+// diverged. `what` names the learner and the network for the message
+// ("SQIL's Q-network"); the message names the first bad index and value.
+void check_finite_parameters(const std::vector<float>& parameters, const char* what);
 enum class Init { orthogonal, xavier, he };
 
 template <class T>

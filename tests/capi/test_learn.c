@@ -491,8 +491,52 @@ static void test_value_learners_elsewhere(void) {
     pidail_dataset_free(demos);
 }
 
+/* A learning rate of 1e30 diverges at once: every learner says so with
+ * PIDAIL_ENUMERIC instead of returning a policy of NaNs (which saved, and
+ * then failed to load). DQfD without prioritised replay too. */
+static void test_divergence_is_numeric(void) {
+    pidail_env* env = NULL;
+    pidail_policy* expert = NULL;
+    pidail_dataset* demos = NULL;
+    pidail_policy* out = SENTINEL(pidail_policy);
+    pidail_sqil_def sqil;
+    pidail_dqfd_def dqfd;
+    pidail_bc_def bc;
+    REQUIRE_STATUS(pidail_env_make("CartPole-v1", NULL, &env), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_expert_make("CartPole-v1", NULL, &expert), PIDAIL_OK);
+    REQUIRE_STATUS(pidail_collect(env, expert, NULL, 3, 0, 0, &demos), PIDAIL_OK);
+
+    REQUIRE_STATUS(PIDAIL_SQIL_DEF_INIT(&sqil), PIDAIL_OK);
+    sqil.off_policy.schedule.total_steps = 2000;
+    sqil.off_policy.optimizer.learning_rate = 1e30;
+    CHECK_STATUS(pidail_sqil_train(env, demos, &sqil, &out), PIDAIL_ENUMERIC);
+    CHECK_MESSAGE_HAS("the loss became");
+    CHECK(out == SENTINEL(pidail_policy));
+
+    REQUIRE_STATUS(PIDAIL_DQFD_DEF_INIT(&dqfd), PIDAIL_OK);
+    dqfd.off_policy.schedule.total_steps = 2000;
+    dqfd.pretrain_steps = 200;
+    dqfd.off_policy.optimizer.learning_rate = 1e30;
+    CHECK_STATUS(pidail_dqfd_train(env, demos, &dqfd, &out), PIDAIL_ENUMERIC);
+    dqfd.per_alpha = 0.0;
+    CHECK_STATUS(pidail_dqfd_train(env, demos, &dqfd, &out), PIDAIL_ENUMERIC);
+    CHECK_MESSAGE_HAS("diverged");
+    CHECK(out == SENTINEL(pidail_policy));
+
+    REQUIRE_STATUS(PIDAIL_BC_DEF_INIT(&bc), PIDAIL_OK);
+    bc.epochs = 3;
+    bc.optimizer.learning_rate = 3e38; /* weights overflow to inf after two steps */
+    CHECK_STATUS(pidail_bc_train(demos, &bc, &out), PIDAIL_ENUMERIC);
+    CHECK(out == SENTINEL(pidail_policy));
+
+    pidail_dataset_free(demos);
+    pidail_policy_free(expert);
+    pidail_env_free(env);
+}
+
 int main(void) {
     RUN(test_clone_cartpole);
+    RUN(test_divergence_is_numeric);
     RUN(test_bad_defs);
     RUN(test_policy_files);
     RUN(test_tabular);

@@ -19,6 +19,7 @@
 #include "demo/collect.hpp"
 #include "demo/experts.hpp"
 #include "env/registry.hpp"
+#include "learn/mlp_policy.hpp"
 #include "learn/tabular.hpp"
 
 namespace pidail {
@@ -68,6 +69,20 @@ void expect_round_trip(const TabularPolicy& p, const Dataset& ds, const char* na
     EXPECT_EQ(table->action_space().describe(), p.action_space().describe()) << name;
     expect_same_actions(p, *back, ds, name);
     std::remove(path.c_str());
+}
+
+// The loader refuses non-finite weights, so the saver does too: a file that
+// could never be read back is never written, and an old file stays.
+TEST(MlpPolicyFile, NonFiniteWeightsAreNotSaved) {
+    Mlp net({4, 8, 2}, Activation::tanh);
+    Rng rng(1, 0);
+    net.initialise(Init::orthogonal, rng, 1.0f);
+    const std::string path = ::testing::TempDir() + "pidail-nan-policy.npz";
+    save_policy(MlpPolicy(net, Space::discrete(2), {}, {}, {}), path);
+    net.parameters()[5] = std::nanf("");
+    EXPECT_PIDAIL_ERROR(ErrorKind::numeric, "the policy's network diverged: parameter 5 of 58 is nan",
+                        save_policy(MlpPolicy(net, Space::discrete(2), {}, {}, {}), path));
+    EXPECT_NO_THROW(load_policy(path));
 }
 
 TEST(TabularPolicyFile, EveryDiscretisationRoundTripsToTheSameActions) {
