@@ -15,6 +15,7 @@ add_library(pidail_internal STATIC
   cluster/single_linkage.cpp
   cluster/ward_linkage.cpp
   core/atomic_file.cpp
+  core/blas_threads.cpp
   core/bounded_json.cpp
   core/file_status.cpp
   core/huge_pages.cpp
@@ -92,9 +93,11 @@ add_library(pidail_internal STATIC
   prune/thinning.cpp
   prune/thresholds.cpp
 )
-# The network's matrix products go to BLAS (Debian's OpenBLAS picks its
-# kernels for the CPU at run time: AVX2, AVX-512), the rest stays Eigen.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/nn/mlp.cpp PROPERTIES COMPILE_DEFINITIONS EIGEN_USE_BLAS)
+# The network's batch products go to BLAS through nn/gemm.cpp (Debian's
+# OpenBLAS picks its kernels for the CPU at run time: AVX2, AVX-512), which
+# keeps BLAS on one thread; everything else, one observation's forward pass
+# and the orthogonal initialisation included, stays in Eigen's own code, so
+# that BLAS's threads never change a result.
 # Adam's square roots vectorise only when they need not set errno (nothing
 # here reads it).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/nn/adam.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
@@ -108,7 +111,7 @@ target_include_directories(pidail_internal PUBLIC
 target_link_libraries(pidail_internal
   PUBLIC Threads::Threads
   PUBLIC Eigen3::Eigen
-  PRIVATE pidail_warnings BLAS::BLAS box2d::box2d PkgConfig::PIDAIL_ODE PkgConfig::PIDAIL_CAIRO PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
+  PRIVATE pidail_warnings BLAS::BLAS ${CMAKE_DL_LIBS} box2d::box2d PkgConfig::PIDAIL_ODE PkgConfig::PIDAIL_CAIRO PkgConfig::PIDAIL_LAPACKE PkgConfig::PIDAIL_ZIP ZLIB::ZLIB PkgConfig::PIDAIL_HDF5 nlohmann_json::nlohmann_json)
 target_compile_definitions(pidail_internal PUBLIC PIDAIL_BUILDING_LIBRARY)
 
 # The shared library: the C shims over pidail_internal. Only pidail_* is

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 
+#include "core/blas_threads.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "nn/losses.hpp"
@@ -293,6 +294,7 @@ private:
 }  // namespace
 
 std::unique_ptr<MlpPolicy> train_bc(const Dataset& demos, const BcOptions& o, const char* name) {
+    const SingleThreadedBlas one_blas_thread;  // held for the whole run, not toggled per product
     check_options(o, name);
     if (demos.size() == 0) fail(ErrorKind::invalid_argument, "the demonstrations are empty");
     check_eval_env(demos, o, name);

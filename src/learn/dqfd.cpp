@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/blas_threads.hpp"
 #include "core/denormals.hpp"
 #include "core/error.hpp"
 #include "learn/q_learner.hpp"
@@ -196,6 +197,7 @@ private:
 }  // namespace
 
 QTrainingResult train_dqfd(Env& env, const Dataset* demos, const DqfdOptions& options, const char* name) {
+    const SingleThreadedBlas one_blas_thread;  // held for the whole run, not toggled per product
     check_q_learner(env, demos, options, name);
     check_dqfd(options, name);
     const Dataset* stored = demos != nullptr && demos->size() > 0 ? demos : nullptr;
@@ -205,6 +207,7 @@ QTrainingResult train_dqfd(Env& env, const Dataset* demos, const DqfdOptions& op
 }
 
 QTrainingResult train_dqfd(VectorEnv& vec, const Dataset* demos, const DqfdOptions& options, const char* name) {
+    const SingleThreadedBlas one_blas_thread;  // held for the whole run, not toggled per product
     check_q_learner(vec, demos, options, name);
     check_dqfd(options, name);
     const Dataset* stored = demos != nullptr && demos->size() > 0 ? demos : nullptr;

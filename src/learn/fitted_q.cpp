@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/blas_threads.hpp"
 #include "core/denormals.hpp"
 #include "core/error.hpp"
 #include "core/random.hpp"
@@ -150,6 +151,7 @@ private:
 }  // namespace
 
 std::vector<double> fitted_q_values(const Dataset& ds, const FittedQOptions& o, const char* name) {
+    const SingleThreadedBlas one_blas_thread;  // held for the whole run, not toggled per product
     if (ds.size() == 0) fail(ErrorKind::invalid_argument, "fitting Q needs transitions; the dataset is empty");
     if (o.steps < 1) fail(ErrorKind::invalid_argument, name, ".fitted_q_steps is ", o.steps, "; expected >= 1");
     if (!(o.gamma >= 0.0 && o.gamma <= 1.0)) {

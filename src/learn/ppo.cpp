@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/blas_threads.hpp"
 #include "core/error.hpp"
 #include "learn/ppo_trainer.hpp"
 
@@ -103,6 +104,7 @@ void check_ppo_options(const PpoOptions& o, const Env& env, int32_t copies, cons
 }
 
 PpoResult train_ppo(Env& env, const PpoOptions& options, const char* name) {
+    const SingleThreadedBlas one_blas_thread;  // held for the whole run, not toggled per product
     PpoTrainer trainer(env, options, name);
     while (!trainer.finished()) {
         trainer.collect();
@@ -112,6 +114,7 @@ PpoResult train_ppo(Env& env, const PpoOptions& options, const char* name) {
 }
 
 PpoResult train_ppo(VectorEnv& vec, const PpoOptions& options, const char* name) {
+    const SingleThreadedBlas one_blas_thread;  // held for the whole run, not toggled per product
     PpoTrainer trainer(vec, options, name);
     while (!trainer.finished()) {
         trainer.collect();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/blas_threads.hpp"
 #include "core/denormals.hpp"
 #include "core/error.hpp"
 #include "learn/q_learner.hpp"
@@ -118,6 +119,7 @@ void check_sqil(const Dataset& demos, const SqilOptions& options, const char* na
 }  // namespace
 
 QTrainingResult train_sqil(Env& env, const Dataset& demos, const SqilOptions& options, const char* name) {
+    const SingleThreadedBlas one_blas_thread;  // held for the whole run, not toggled per product
     check_q_learner(env, &demos, options, name);
     check_sqil(demos, options, name);
     const FlushDenormals fast_tiny_values;
@@ -126,6 +128,7 @@ QTrainingResult train_sqil(Env& env, const Dataset& demos, const SqilOptions& op
 }
 
 QTrainingResult train_sqil(VectorEnv& vec, const Dataset& demos, const SqilOptions& options, const char* name) {
+    const SingleThreadedBlas one_blas_thread;  // held for the whole run, not toggled per product
     check_q_learner(vec, &demos, options, name);
     check_sqil(demos, options, name);
     const FlushDenormals fast_tiny_values;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/blas_threads.hpp"
+
 namespace pidail {
 
 namespace {
@@ -25,14 +27,17 @@ CBLAS_TRANSPOSE op(bool transpose) {
     return transpose ? CblasTrans : CblasNoTrans;
 }
 
+// Every call holds BLAS to one thread (core/blas_threads.hpp).
 void blas(bool ta, bool tb, GemmShape s, const float* a, int64_t lda, const float* b, int64_t ldb, float beta, float* c,
           int64_t ldc) {
+    const SingleThreadedBlas one_thread;
     cblas_sgemm(CblasColMajor, op(ta), op(tb), blas_int(s.m), blas_int(s.n), blas_int(s.k), 1.0f, a, blas_int(lda), b,
                 blas_int(ldb), beta, c, blas_int(ldc));
 }
 
 void blas(bool ta, bool tb, GemmShape s, const double* a, int64_t lda, const double* b, int64_t ldb, double beta,
           double* c, int64_t ldc) {
+    const SingleThreadedBlas one_thread;
     cblas_dgemm(CblasColMajor, op(ta), op(tb), blas_int(s.m), blas_int(s.n), blas_int(s.k), 1.0, a, blas_int(lda), b,
                 blas_int(ldb), beta, c, blas_int(ldc));
 }

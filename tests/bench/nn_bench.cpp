@@ -66,9 +66,13 @@ void BM_TrainMse(benchmark::State& state) {
 }
 BENCHMARK(BM_TrainMse);
 
+// One observation through the network, as acting does: the 64 x 64 tanh
+// net of BC's benchmarks, and (argument 256) the 256 x 256 ReLU net of the
+// value learners and SAC.
 void BM_ActOne(benchmark::State& state) {
     pidail::Rng rng(3, 0);
-    pidail::Mlp net({8, 64, 64, 4}, Activation::tanh);
+    const auto width = static_cast<int32_t>(state.range(0));
+    pidail::Mlp net({8, width, width, 4}, width > 64 ? Activation::relu : Activation::tanh);
     net.initialise(pidail::Init::orthogonal, rng, 0.01f);
     std::vector<float> scratch(static_cast<size_t>(net.scratch_size()));
     float obs[8] = {0.1f, -0.2f, 0.3f, 0.0f, 0.5f, -0.6f, 0.7f, 0.8f};
@@ -80,7 +84,7 @@ void BM_ActOne(benchmark::State& state) {
     }
     state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_ActOne);
+BENCHMARK(BM_ActOne)->Arg(64)->Arg(256);
 
 }  // namespace
 
