@@ -7,6 +7,10 @@
 #                     double-encoded spaces
 #   hdf5_load         load_dataset (format automatic) on a file holding the
 #                     bytes: the Minari and D4RL importers and libhdf5
+#   experiment_config an experiment configuration: the bounded JSON reader,
+#                     every field's check, and the written-back config
+#   env_options       an env id (first line) and option string: made,
+#                     reset and stepped once, or rejected
 #
 # - Always (gcc or clang): replay_<name>, replay_main.cpp compiled with the
 #   target's entry point and a plain main(), and these ctest tests:
@@ -20,6 +24,9 @@
 #     fuzz.replay_hdf5_fixtures      every HDF5 file under tests/fixtures/hdf5 (good and
 #                                    malformed) runs through the entry point: no crash,
 #                                    no escaping exception, no identifier left open
+#     fuzz.replay_experiment_config  corpus/experiment_config and corpus/env_options:
+#     fuzz.replay_env_options        good_* accepted, bad_* rejected as the matching
+#                                    corpus/<target>_reasons.tsv says
 # - With -DPIDAIL_FUZZ=ON and clang: fuzz_<name>, the libFuzzer programs
 #   (with another compiler PIDAIL_FUZZ only warns).
 #   They link pidail_internal_fuzz, a copy of pidail_internal compiled with
@@ -104,6 +111,8 @@ endfunction()
 
 pidail_add_fuzz_target(npz_load)
 pidail_add_fuzz_target(minari_metadata)
+pidail_add_fuzz_target(experiment_config)
+pidail_add_fuzz_target(env_options)
 # The HDF5 target asks HDF5 itself whether a load left identifiers open.
 pidail_add_fuzz_target(hdf5_load PkgConfig::PIDAIL_HDF5)
 
@@ -116,3 +125,11 @@ add_test(NAME fuzz.replay_minari_metadata
           --expect=loaded ${PIDAIL_METADATA_FIXTURES} --prefix=good_ ${PIDAIL_METADATA_CORPUS}
           --reasons=${PIDAIL_METADATA_REASONS} --expect=rejected --prefix=bad_ ${PIDAIL_METADATA_CORPUS})
 add_test(NAME fuzz.replay_hdf5_fixtures COMMAND replay_hdf5_load ${PIDAIL_HDF5_FIXTURES})
+# Experiment configs and env option strings: good_* seeds accepted, bad_*
+# rejected with the kind and message their reasons file gives.
+foreach(_target experiment_config env_options)
+  set(_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${_target})
+  add_test(NAME fuzz.replay_${_target}
+    COMMAND replay_${_target} ${_corpus} --expect=loaded --prefix=good_ ${_corpus}
+            --reasons=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${_target}_reasons.tsv --expect=rejected --prefix=bad_ ${_corpus})
+endforeach()

@@ -10,7 +10,7 @@
 //   --expect=any       (default) feed each file to LLVMFuzzerTestOneInput;
 //                      only a crash or an escaping exception fails
 //   --expect=rejected  each file must be rejected with pidail::Error of kind
-//                      format or out_of_memory
+//                      format or out_of_memory (with --reasons: of its listed kind)
 //   --expect=loaded    each file must be accepted
 //   --prefix=P         directories contribute only files whose names start with P
 //   --reasons=TSV      lines "file<TAB>kind<TAB>fragment": every rejected file
@@ -176,7 +176,10 @@ private:
                 failure(path.string(), "must be accepted but was rejected (" + kind + "): " + e.what());
                 return;
             }
-            if (e.kind() != pidail::ErrorKind::format && e.kind() != pidail::ErrorKind::out_of_memory) {
+            // Files are rejected as format errors (or over a memory limit); with
+            // a reasons file, the kind it lists for each file decides.
+            if (reasons_.empty() && e.kind() != pidail::ErrorKind::format &&
+                e.kind() != pidail::ErrorKind::out_of_memory) {
                 failure(path.string(),
                         "rejected with kind " + kind + " (format or out_of_memory expected): " + e.what());
                 return;
