@@ -55,7 +55,7 @@ void write_text(const std::string& path, const std::string& text) {
         std::ofstream out(tmp, std::ios::binary);
         out << text;
         out.flush();
-        if (!out) fail(ErrorKind::io, "cannot write '", tmp, "'");
+        if (!out) fail(ErrorKind::io, "cannot write '", tmp, "': ", std::strerror(errno));
     });
 }
 

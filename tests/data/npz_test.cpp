@@ -557,6 +557,9 @@ TEST_F(NpzFiles, SaveFailingMidwayLeavesTheOldFile) {
     } catch (const Error& e) {
         failed = true;
         EXPECT_EQ(e.kind(), ErrorKind::io) << e.what();
+        // The system's reason is in the message (here the file-size limit; on
+        // a full disk "No space left on device").
+        EXPECT_NE(std::string(e.what()).find("File too large"), std::string::npos) << e.what();
     }
     setrlimit(RLIMIT_FSIZE, &saved);
     sigaction(SIGXFSZ, &old_action, nullptr);

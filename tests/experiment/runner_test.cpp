@@ -150,7 +150,9 @@ TEST(ExperimentRunner, AFailedWriteLeavesThePreviousResults) {
             write_experiment_outputs(b, dir);
             _exit(1);
         } catch (const Error& e) {
-            _exit(e.kind() == ErrorKind::io ? 0 : 2);
+            // The system's reason is in the message.
+            const bool reason = std::string(e.what()).find("File too large") != std::string::npos;
+            _exit(e.kind() == ErrorKind::io ? (reason ? 0 : 3) : 2);
         }
     }
     int status = 0;
