@@ -22,7 +22,7 @@ build_and_test=(
   clang libclang-rt-14-dev
   python3 python3-numpy python3-h5py python3-matplotlib
   python3-cffi python3-pycparser bindgen
-  doxygen binutils
+  doxygen binutils abigail-tools  # abidiff: the ABI check against the last release
   libmujoco-dev  # only the MuJoCo comparison programs under tests/compare link it, never the library
 )
 extras=(python3-sklearn python3-fastcluster python3-torch)

@@ -135,6 +135,10 @@ add_library(pidail SHARED
 )
 add_library(pidail::pidail ALIAS pidail)
 target_link_libraries(pidail PRIVATE pidail_internal pidail_warnings)
+# Debug information for the shims alone: it describes every public type and
+# function, which is what the ABI check (tests/abi, abidiff) compares; the
+# rest of the library is unaffected.
+target_compile_options(pidail PRIVATE -g)
 target_include_directories(pidail PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
