@@ -63,6 +63,8 @@ add_library(pidail_internal STATIC
   learn/dqfd.cpp
   learn/evaluate.cpp
   learn/fitted_q.cpp
+  learn/gail.cpp
+  learn/gail_presets.cpp
   learn/mlp_policy.cpp
   learn/policy_file.cpp
   learn/ppo.cpp
@@ -73,6 +75,7 @@ add_library(pidail_internal STATIC
   learn/q_losses.cpp
   learn/q_network.cpp
   learn/replay_buffer.cpp
+  learn/reward_net.cpp
   learn/running_norm.cpp
   learn/sqil.cpp
   learn/sum_tree.cpp

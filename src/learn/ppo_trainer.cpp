@@ -348,12 +348,7 @@ void PpoTrainer::evaluate_and_report(int64_t previous_steps) {
     if (!o_.progress.enabled()) return;
     static const char* const names[8] = {"loss",      "policy_loss",   "value_loss",   "entropy_loss",
                                          "approx_kl", "clip_fraction", "train_return", "eval_return"};
-    double train_return = std::nan("");
-    if (!finished_returns_.empty()) {
-        train_return = 0.0;
-        for (const double v : finished_returns_) train_return += v;
-        train_return /= static_cast<double>(finished_returns_.size());
-    }
+    const double train_return = this->train_return();
     const double metrics[8] = {last_loss_.total,     last_loss_.policy,        last_loss_.value, last_loss_.entropy,
                                last_loss_.approx_kl, last_loss_.clip_fraction, train_return,     last_eval_};
     const int64_t done = std::min(steps_, o_.total_steps);
@@ -379,13 +374,15 @@ PpoResult PpoTrainer::finish() {
     out.final_loss = last_loss_;
     out.env_steps = steps_;
     out.updates = updates_;
-    out.train_return = std::nan("");
-    if (!finished_returns_.empty()) {
-        out.train_return = 0.0;
-        for (const double v : finished_returns_) out.train_return += v;
-        out.train_return /= static_cast<double>(finished_returns_.size());
-    }
+    out.train_return = train_return();
     return out;
+}
+
+double PpoTrainer::train_return() const {
+    if (finished_returns_.empty()) return std::nan("");
+    double sum = 0.0;
+    for (const double v : finished_returns_) sum += v;
+    return sum / static_cast<double>(finished_returns_.size());
 }
 
 }  // namespace pidail

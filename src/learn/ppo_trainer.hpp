@@ -55,6 +55,12 @@ public:
     std::unique_ptr<MlpPolicy> policy() const;
     ActorCritic<float>& model() { return model_; }
     const PpoLossTerms& last_loss() const { return last_loss_; }
+    // The evaluations so far, and whether the last update() ended with one
+    // (its mean return is then curve().mean_returns.back()).
+    const LearningCurve& curve() const { return curve_; }
+    bool evaluated_now() const { return evaluated_now_; }
+    // Mean env return of the last 100 finished training episodes; NaN before one ends.
+    double train_return() const;
     PpoResult finish();
 
 private:
