@@ -128,6 +128,7 @@ add_library(pidail SHARED
   capi/dataset_api.cpp
   capi/demo_api.cpp
   capi/experiment_api.cpp
+  capi/gail_api.cpp
   capi/env_api.cpp
   capi/learn_api.cpp
   capi/policy_api.cpp

@@ -1,16 +1,15 @@
 // C shims for PPO (pidail/learn.h): the def's defaults from PpoOptions,
 // the def read into options, the training run on an env or a vector env.
 #include <memory>
+#include <string>
 
 #include "capi/barrier.hpp"
-#include "capi/defs.hpp"
 #include "capi/handles.hpp"
+#include "capi/ppo_def.hpp"
 #include "capi/progress_adapter.hpp"
 #include "learn/ppo.hpp"
 
 namespace pidail::capi {
-
-namespace {
 
 void write_network(pidail_network_def& n, const std::vector<int32_t>& hidden, Activation activation) {
     n.n_hidden = static_cast<int32_t>(hidden.size());
@@ -35,6 +34,8 @@ void read_network(const pidail_network_def& n, const char* path, std::vector<int
     }
 }
 
+namespace {
+
 pidail_schedule_shape write_schedule(ScheduleShape s) {
     return s == ScheduleShape::linear ? PIDAIL_SCHEDULE_LINEAR : PIDAIL_SCHEDULE_CONSTANT;
 }
@@ -48,56 +49,50 @@ ScheduleShape read_schedule(pidail_schedule_shape s, const char* path) {
 
 }  // namespace
 
-template <>
-struct DefTraits<pidail_ppo_def> {
-    static constexpr const char* name = "pidail_ppo_def";
-    static pidail_ppo_def defaults() {
-        const PpoOptions o;
-        pidail_ppo_def d{};
-        d.struct_size = sizeof d;
-        write_network(d.policy_network, o.policy_hidden, o.policy_activation);
-        write_network(d.value_network, o.value_hidden, o.value_activation);
-        d.optimizer.learning_rate = o.learning_rate;
-        d.optimizer.max_grad_norm = o.max_grad_norm;
-        d.learning_rate_schedule = write_schedule(o.learning_rate_schedule);
-        d.total_steps = o.total_steps;
-        d.n_steps = o.n_steps;
-        d.batch_size = o.batch_size;
-        d.n_epochs = o.n_epochs;
-        d.gamma = o.gamma;
-        d.gae_lambda = o.gae_lambda;
-        d.clip_range = o.clip_range;
-        d.clip_range_schedule = write_schedule(o.clip_range_schedule);
-        d.clip_range_vf = o.clip_range_vf;
-        d.normalize_advantage = o.normalize_advantage;
-        d.ent_coef = o.ent_coef;
-        d.vf_coef = o.vf_coef;
-        d.target_kl = o.target_kl;
-        d.log_std_init = o.log_std_init;
-        d.normalize_observations = o.normalize_observations;
-        d.normalize_rewards = o.normalize_rewards;
-        d.clip_observations = o.clip_observations;
-        d.clip_rewards = o.clip_rewards;
-        d.seed = o.seed;
-        d.eval.env = nullptr;
-        d.eval.episodes = o.eval_episodes;
-        d.eval.every = o.eval_every;
-        d.eval.seed = o.eval_seed;
-        d.progress = nullptr;
-        d.user_data = nullptr;
-        return d;
-    }
-};
+pidail_ppo_def DefTraits<pidail_ppo_def>::defaults() {
+    const PpoOptions o;
+    pidail_ppo_def d{};
+    d.struct_size = sizeof d;
+    write_network(d.policy_network, o.policy_hidden, o.policy_activation);
+    write_network(d.value_network, o.value_hidden, o.value_activation);
+    d.optimizer.learning_rate = o.learning_rate;
+    d.optimizer.max_grad_norm = o.max_grad_norm;
+    d.learning_rate_schedule = write_schedule(o.learning_rate_schedule);
+    d.total_steps = o.total_steps;
+    d.n_steps = o.n_steps;
+    d.batch_size = o.batch_size;
+    d.n_epochs = o.n_epochs;
+    d.gamma = o.gamma;
+    d.gae_lambda = o.gae_lambda;
+    d.clip_range = o.clip_range;
+    d.clip_range_schedule = write_schedule(o.clip_range_schedule);
+    d.clip_range_vf = o.clip_range_vf;
+    d.normalize_advantage = o.normalize_advantage;
+    d.ent_coef = o.ent_coef;
+    d.vf_coef = o.vf_coef;
+    d.target_kl = o.target_kl;
+    d.log_std_init = o.log_std_init;
+    d.normalize_observations = o.normalize_observations;
+    d.normalize_rewards = o.normalize_rewards;
+    d.clip_observations = o.clip_observations;
+    d.clip_rewards = o.clip_rewards;
+    d.seed = o.seed;
+    d.eval.env = nullptr;
+    d.eval.episodes = o.eval_episodes;
+    d.eval.every = o.eval_every;
+    d.eval.seed = o.eval_seed;
+    d.progress = nullptr;
+    d.user_data = nullptr;
+    return d;
+}
 
-namespace {
-
-PpoOptions ppo_options(const pidail_ppo_def& d) {
+PpoOptions ppo_options(const pidail_ppo_def& d, const std::string& path) {
     PpoOptions o;
-    read_network(d.policy_network, "def->policy_network", o.policy_hidden, o.policy_activation);
-    read_network(d.value_network, "def->value_network", o.value_hidden, o.value_activation);
+    read_network(d.policy_network, (path + "policy_network").c_str(), o.policy_hidden, o.policy_activation);
+    read_network(d.value_network, (path + "value_network").c_str(), o.value_hidden, o.value_activation);
     o.learning_rate = d.optimizer.learning_rate;
     o.max_grad_norm = d.optimizer.max_grad_norm;
-    o.learning_rate_schedule = read_schedule(d.learning_rate_schedule, "def->learning_rate_schedule");
+    o.learning_rate_schedule = read_schedule(d.learning_rate_schedule, (path + "learning_rate_schedule").c_str());
     o.total_steps = d.total_steps;
     o.n_steps = d.n_steps;
     o.batch_size = d.batch_size;
@@ -105,7 +100,7 @@ PpoOptions ppo_options(const pidail_ppo_def& d) {
     o.gamma = d.gamma;
     o.gae_lambda = d.gae_lambda;
     o.clip_range = d.clip_range;
-    o.clip_range_schedule = read_schedule(d.clip_range_schedule, "def->clip_range_schedule");
+    o.clip_range_schedule = read_schedule(d.clip_range_schedule, (path + "clip_range_schedule").c_str());
     o.clip_range_vf = d.clip_range_vf;
     o.normalize_advantage = d.normalize_advantage;
     o.ent_coef = d.ent_coef;
@@ -127,12 +122,14 @@ PpoOptions ppo_options(const pidail_ppo_def& d) {
     return o;
 }
 
+namespace {
+
 // What both shims share: out checked, the def read, the run, the policy handed out.
 template <class Train>
 void train(const pidail_ppo_def* def, pidail_policy** out, const Train& run) {
     require_non_null(out, "out");
     const pidail_ppo_def d = read_def(def);
-    const PpoOptions o = ppo_options(d);
+    const PpoOptions o = ppo_options(d, "def->");
     PpoResult r = run(o, def == nullptr ? "def (NULL, so the default)" : "def");
     *out = std::make_unique<pidail_policy>(std::move(r.policy)).release();
 }

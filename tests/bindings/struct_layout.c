@@ -262,6 +262,21 @@ int main(void) {
     FIELD(pidail_ppo_def, progress);
     FIELD(pidail_ppo_def, user_data);
 
+    STRUCT(pidail_reward_net_def);
+    FIELD(pidail_reward_net_def, network);
+    FIELD(pidail_reward_net_def, use_next_obs);
+    FIELD(pidail_reward_net_def, use_done);
+    FIELD(pidail_reward_net_def, normalize_input);
+
+    STRUCT(pidail_gail_def);
+    FIELD(pidail_gail_def, struct_size);
+    FIELD(pidail_gail_def, ppo);
+    FIELD(pidail_gail_def, reward_net);
+    FIELD(pidail_gail_def, disc_optimizer);
+    FIELD(pidail_gail_def, demo_batch_size);
+    FIELD(pidail_gail_def, n_disc_updates_per_round);
+    FIELD(pidail_gail_def, gen_replay_buffer_capacity);
+
     STRUCT(pidail_prune_def);
     FIELD(pidail_prune_def, struct_size);
     FIELD(pidail_prune_def, method);

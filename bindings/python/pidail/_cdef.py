@@ -39,6 +39,8 @@ typedef struct pidail_off_policy_def pidail_off_policy_def;
 typedef struct pidail_dqfd_def pidail_dqfd_def;
 typedef struct pidail_sqil_def pidail_sqil_def;
 typedef struct pidail_ppo_def pidail_ppo_def;
+typedef struct pidail_reward_net_def pidail_reward_net_def;
+typedef struct pidail_gail_def pidail_gail_def;
 typedef struct pidail_prune_def pidail_prune_def;
 typedef struct pidail_prune_group pidail_prune_group;
 typedef struct pidail_prune_quality pidail_prune_quality;
@@ -371,6 +373,21 @@ struct pidail_ppo_def {
     pidail_progress_fn progress;
     void *user_data;
 };
+struct pidail_reward_net_def {
+    pidail_network_def network;
+    bool use_next_obs;
+    bool use_done;
+    bool normalize_input;
+};
+struct pidail_gail_def {
+    uint32_t struct_size;
+    pidail_ppo_def ppo;
+    pidail_reward_net_def reward_net;
+    pidail_optimizer_def disc_optimizer;
+    int32_t demo_batch_size;
+    int32_t n_disc_updates_per_round;
+    int64_t gen_replay_buffer_capacity;
+};
 struct pidail_prune_def {
     uint32_t struct_size;
     pidail_prune_method method;
@@ -490,6 +507,10 @@ pidail_status pidail_sqil_train_vec(pidail_vec_env *env, const pidail_dataset *d
 pidail_status pidail_ppo_def_init(pidail_ppo_def *def, size_t size);
 pidail_status pidail_ppo_train(pidail_env *env, const pidail_ppo_def *def, pidail_policy **out);
 pidail_status pidail_ppo_train_vec(pidail_vec_env *env, const pidail_ppo_def *def, pidail_policy **out);
+pidail_status pidail_gail_def_init(pidail_gail_def *def, size_t size);
+pidail_status pidail_gail_def_preset(pidail_gail_def *def, size_t size, const char *name);
+pidail_status pidail_gail_train(pidail_env *env, const pidail_dataset *demos, const pidail_gail_def *def, pidail_policy **out);
+pidail_status pidail_gail_train_vec(pidail_vec_env *env, const pidail_dataset *demos, const pidail_gail_def *def, pidail_policy **out);
 /* prune.h */
 pidail_status pidail_prune_def_init(pidail_prune_def *def, size_t size);
 pidail_status pidail_prune(const pidail_dataset *ds, const int32_t *labels, size_t n, const pidail_prune_def *def, pidail_prune_report **out);
@@ -604,6 +625,10 @@ FUNCTIONS = (
     "pidail_ppo_def_init",
     "pidail_ppo_train",
     "pidail_ppo_train_vec",
+    "pidail_gail_def_init",
+    "pidail_gail_def_preset",
+    "pidail_gail_train",
+    "pidail_gail_train_vec",
     "pidail_prune_def_init",
     "pidail_prune",
     "pidail_prune_report_keep",

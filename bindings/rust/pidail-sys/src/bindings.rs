@@ -1739,6 +1739,132 @@ extern "C" {
         out: *mut *mut pidail_policy,
     ) -> pidail_status;
 }
+/// GAIL's discriminator (imitation's BasicRewardNet), embedded in ::pidail_gail_def.
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_reward_net_def {
+    /// hidden layers; default 2 x 32 ReLU (imitation's build_mlp)
+    pub network: pidail_network_def,
+    /// the next observation among the inputs; default false
+    pub use_next_obs: bool,
+    /// the episode-end flag (terminated or truncated) among the inputs; default false
+    pub use_done: bool,
+    /// a running normalisation of the inputs (imitation's RunningNorm: mean 0,
+    /// variance 1, updated by each discriminator batch); default false
+    pub normalize_input: bool,
+}
+impl Default for pidail_reward_net_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+/// Options of pidail_gail_train(); fill with pidail_gail_def_init() (the
+/// `imitation` library's defaults) or pidail_gail_def_preset() (its docs
+/// example and tuned settings by name). The embedded PPO def is the
+/// generator's; its total_steps, seed, eval and progress are the whole
+/// run's.
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_gail_def {
+    /// set by pidail_gail_def_init()
+    pub struct_size: u32,
+    /// the generator: stable-baselines3's PPO defaults; its progress
+    /// callback hears stage "gail" once a round (see pidail_gail_train())
+    pub ppo: pidail_ppo_def,
+    /// the discriminator
+    pub reward_net: pidail_reward_net_def,
+    /// the discriminator's Adam: default step 1e-3, no clipping
+    pub disc_optimizer: pidail_optimizer_def,
+    /// demonstrated transitions per discriminator update (as many generator
+    /// transitions join them), 1 .. the demonstrations' size; default 1024
+    /// (imitation requires it; 1024 is its scripts' default)
+    pub demo_batch_size: i32,
+    /// discriminator updates after each rollout, >= 1; default 2
+    pub n_disc_updates_per_round: i32,
+    /// the newest generator transitions the discriminator samples from,
+    /// 0 .. 2^26; default 0: one rollout (n_steps x copies)
+    pub gen_replay_buffer_capacity: i64,
+}
+impl Default for pidail_gail_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+extern "C" {
+    /// Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`.
+    pub fn pidail_gail_def_init(def: *mut pidail_gail_def, size: usize) -> pidail_status;
+}
+extern "C" {
+    /// Fill `def` (of `size` bytes, as for pidail_gail_def_init()) with a named
+    /// setting from the `imitation` library (docs/learning.md gives each
+    /// number's source): "default" (as pidail_gail_def_init()),
+    /// "docs_cartpole" (its documentation's CartPole example: PPO batch 64,
+    /// ent_coef 0, lr 4e-4, gamma 0.95, 5 epochs; RunningNorm inputs;
+    /// demo_batch_size 1024, replay 512, 8 updates; 800,000 steps; for an
+    /// 8-copy vector env), and its tuned seals settings "hopper", "walker2d",
+    /// "halfcheetah", "ant" (for an 8-copy vector env: n_steps is an eighth of
+    /// their rollout; 10^7 steps).
+    ///
+    /// @return ::PIDAIL_ENOTFOUND listing the names for any other name;
+    ///         ::PIDAIL_EDEF for a bad size
+    pub fn pidail_gail_def_preset(
+        def: *mut pidail_gail_def,
+        size: usize,
+        name: *const ::std::os::raw::c_char,
+    ) -> pidail_status;
+}
+extern "C" {
+    /// Generative adversarial imitation learning as `imitation` runs it: rounds
+    /// of one PPO rollout (see pidail_ppo_train()) whose rewards are replaced by
+    /// the discriminator's softplus(logit) = -log(1 - D(s, a)), then
+    /// n_disc_updates_per_round Adam steps of the discriminator's binary
+    /// cross-entropy on demo_batch_size demonstrated transitions (label 1;
+    /// epochs over the demonstrations in shuffled order) against as many drawn
+    /// from the generator replay (label 0), then PPO's update of the rollout;
+    /// until ppo.total_steps is reached. Discrete actions enter the
+    /// discriminator one-hot, continuous ones as the values the env received.
+    /// Progress (after each round, stage "gail", done = environment steps):
+    /// "disc_loss", "disc_acc", "disc_acc_expert", "disc_acc_gen" (means over
+    /// the round's updates; a logit >= 0 predicts expert), "gen_reward" (the
+    /// rollout's mean learned reward), "policy_loss", "value_loss",
+    /// "entropy_loss", "approx_kl", "train_return" (the env's true return of
+    /// the last 100 training episodes, NaN before one ends), and "eval_return"
+    /// right after an evaluation (ppo.eval, on the env's true reward).
+    ///
+    /// @param env   the training environment (built-in or a host's), discrete or continuous actions
+    /// @param demos demonstrations with the env's spaces (not empty)
+    /// @param def   options, or NULL for defaults
+    /// @param out   receives the generator's deterministic policy (a network policy: save, load, evaluate)
+    /// @return ::PIDAIL_EINVAL for a bad option; ::PIDAIL_ESHAPE for
+    ///         demonstrations or an evaluation env whose spaces differ from the
+    ///         env's; ::PIDAIL_ENUMERIC if a loss diverges; ::PIDAIL_ECANCELLED on request
+    pub fn pidail_gail_train(
+        env: *mut pidail_env,
+        demos: *const pidail_dataset,
+        def: *const pidail_gail_def,
+        out: *mut *mut pidail_policy,
+    ) -> pidail_status;
+}
+extern "C" {
+    /// pidail_gail_train() acting in every copy of a vector environment each
+    /// step, with pidail_ppo_train_vec()'s semantics (copy i starts from
+    /// reset(def->ppo.seed + i); self-reset steps are no transitions). The
+    /// result does not depend on the vector env's thread count.
+    pub fn pidail_gail_train_vec(
+        env: *mut pidail_vec_env,
+        demos: *const pidail_dataset,
+        def: *const pidail_gail_def,
+        out: *mut *mut pidail_policy,
+    ) -> pidail_status;
+}
 /// remove groups whose actions disperse most
 pub const PIDAIL_PRUNE_GROUP_DISPERSION: pidail_prune_method = 0;
 /// remove groups whose observations `horizon` steps later disperse most

@@ -420,6 +420,30 @@ pidail_ppo_train_vec(env, def, out) =
           (Ptr{pidail_vec_env}, Ptr{pidail_ppo_def}, Ptr{Ptr{pidail_policy}}),
           env, def, out)
 
+# pidail_status pidail_gail_def_init(pidail_gail_def* def, size_t size)  [learn.h]
+pidail_gail_def_init(def, size) =
+    ccall(cfn(:pidail_gail_def_init), pidail_status, (Ptr{pidail_gail_def}, Csize_t), def, size)
+
+# pidail_status pidail_gail_def_preset(pidail_gail_def* def, size_t size, const char* name)  [learn.h]
+pidail_gail_def_preset(def, size, name) =
+    ccall(cfn(:pidail_gail_def_preset), pidail_status,
+          (Ptr{pidail_gail_def}, Csize_t, Cstring),
+          def, size, name)
+
+# pidail_status pidail_gail_train(pidail_env* env, const pidail_dataset* demos, const pidail_gail_def* def,
+#                                 pidail_policy** out)  [learn.h]
+pidail_gail_train(env, demos, def, out) =
+    ccall(cfn(:pidail_gail_train), pidail_status,
+          (Ptr{pidail_env}, Ptr{pidail_dataset}, Ptr{pidail_gail_def}, Ptr{Ptr{pidail_policy}}),
+          env, demos, def, out)
+
+# pidail_status pidail_gail_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
+#                                     const pidail_gail_def* def, pidail_policy** out)  [learn.h]
+pidail_gail_train_vec(env, demos, def, out) =
+    ccall(cfn(:pidail_gail_train_vec), pidail_status,
+          (Ptr{pidail_vec_env}, Ptr{pidail_dataset}, Ptr{pidail_gail_def}, Ptr{Ptr{pidail_policy}}),
+          env, demos, def, out)
+
 # ---- prune.h ---------------------------------------------------------------------------------------------
 
 # pidail_status pidail_prune_def_init(pidail_prune_def* def, size_t size)  [prune.h]
@@ -533,7 +557,8 @@ const C_FUNCTIONS = (:pidail_kmeans_def_init, :pidail_agglomerative_def_init, :p
                      :pidail_status_string, :pidail_bc_def_init, :pidail_bc_train, :pidail_tabular_def_init,
                      :pidail_tabular_train, :pidail_dqfd_def_init, :pidail_dqfd_train, :pidail_sqil_def_init,
                      :pidail_sqil_train, :pidail_dqfd_train_vec, :pidail_sqil_train_vec, :pidail_ppo_def_init,
-                     :pidail_ppo_train, :pidail_ppo_train_vec, :pidail_prune_def_init, :pidail_prune,
+                     :pidail_ppo_train, :pidail_ppo_train_vec, :pidail_gail_def_init, :pidail_gail_def_preset,
+                     :pidail_gail_train, :pidail_gail_train_vec, :pidail_prune_def_init, :pidail_prune,
                      :pidail_prune_report_keep, :pidail_prune_report_size, :pidail_prune_report_kept,
                      :pidail_prune_report_group_count, :pidail_prune_report_threshold,
                      :pidail_prune_report_group, :pidail_prune_report_quality, :pidail_prune_report_free,

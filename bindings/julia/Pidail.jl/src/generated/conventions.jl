@@ -17,6 +17,7 @@ def_init_function(::Type{pidail_tabular_def}) = pidail_tabular_def_init
 def_init_function(::Type{pidail_dqfd_def}) = pidail_dqfd_def_init
 def_init_function(::Type{pidail_sqil_def}) = pidail_sqil_def_init
 def_init_function(::Type{pidail_ppo_def}) = pidail_ppo_def_init
+def_init_function(::Type{pidail_gail_def}) = pidail_gail_def_init
 def_init_function(::Type{pidail_prune_def}) = pidail_prune_def_init
 
 """The C function that releases a handle of the opaque C type `T`."""

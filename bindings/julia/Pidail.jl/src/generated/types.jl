@@ -456,6 +456,25 @@ struct pidail_ppo_def
     user_data::Ptr{Cvoid}
 end
 
+"""Mirror of C `pidail_reward_net_def` (learn.h)."""
+struct pidail_reward_net_def
+    network::pidail_network_def
+    use_next_obs::Bool
+    use_done::Bool
+    normalize_input::Bool
+end
+
+"""Mirror of C `pidail_gail_def` (learn.h)."""
+struct pidail_gail_def
+    struct_size::UInt32
+    ppo::pidail_ppo_def
+    reward_net::pidail_reward_net_def
+    disc_optimizer::pidail_optimizer_def
+    demo_batch_size::Int32
+    n_disc_updates_per_round::Int32
+    gen_replay_buffer_capacity::Int64
+end
+
 # ---- prune.h ---------------------------------------------------------------------------------------------
 
 """C enum `pidail_prune_method` (prune.h): `PRUNE_GROUP_DISPERSION` (0), `PRUNE_OUTCOME_DISPERSION` (1),

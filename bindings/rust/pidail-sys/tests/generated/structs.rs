@@ -146,6 +146,16 @@ rust_layouts![
         progress,
         user_data,
     },
+    pidail_reward_net_def { network, use_next_obs, use_done, normalize_input },
+    pidail_gail_def {
+        struct_size,
+        ppo,
+        reward_net,
+        disc_optimizer,
+        demo_batch_size,
+        n_disc_updates_per_round,
+        gen_replay_buffer_capacity,
+    },
     pidail_prune_def {
         struct_size,
         method,
