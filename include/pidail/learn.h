@@ -383,7 +383,9 @@ typedef struct pidail_gail_def {
     pidail_ppo_def ppo;                /**< the generator: stable-baselines3's PPO defaults; its progress
                                             callback hears stage "gail" once a round (see pidail_gail_train()) */
     pidail_reward_net_def reward_net;  /**< the discriminator */
-    pidail_optimizer_def disc_optimizer; /**< the discriminator's Adam: default step 1e-3, no clipping */
+    double disc_learning_rate;         /**< the discriminator's Adam step, > 0; default 1e-3 */
+    double disc_max_grad_norm;         /**< clip the discriminator's gradient norm to this, >= 0; default 0: no
+                                            clipping */
     int32_t demo_batch_size;           /**< demonstrated transitions per discriminator update (as many generator
                                             transitions join them), 1 .. the demonstrations' size; default 1024
                                             (imitation requires it; 1024 is its scripts' default) */

@@ -39,8 +39,8 @@ pidail_gail_def write_gail(const GailOptions& o) {
     d.reward_net.use_next_obs = o.reward_net.use_next_obs;
     d.reward_net.use_done = o.reward_net.use_done;
     d.reward_net.normalize_input = o.reward_net.normalize_input;
-    d.disc_optimizer.learning_rate = o.disc_learning_rate;
-    d.disc_optimizer.max_grad_norm = o.disc_max_grad_norm;
+    d.disc_learning_rate = o.disc_learning_rate;
+    d.disc_max_grad_norm = o.disc_max_grad_norm;
     d.demo_batch_size = o.demo_batch_size;
     d.n_disc_updates_per_round = o.n_disc_updates_per_round;
     d.gen_replay_buffer_capacity = o.gen_replay_buffer_capacity;
@@ -70,8 +70,8 @@ GailOptions gail_options(const pidail_gail_def& d) {
     o.reward_net.use_next_obs = d.reward_net.use_next_obs;
     o.reward_net.use_done = d.reward_net.use_done;
     o.reward_net.normalize_input = d.reward_net.normalize_input;
-    o.disc_learning_rate = d.disc_optimizer.learning_rate;
-    o.disc_max_grad_norm = d.disc_optimizer.max_grad_norm;
+    o.disc_learning_rate = d.disc_learning_rate;
+    o.disc_max_grad_norm = d.disc_max_grad_norm;
     o.demo_batch_size = d.demo_batch_size;
     o.n_disc_updates_per_round = d.n_disc_updates_per_round;
     o.gen_replay_buffer_capacity = d.gen_replay_buffer_capacity;

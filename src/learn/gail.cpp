@@ -326,11 +326,10 @@ void check_gail(const Env& env, int32_t copies, const Dataset& demos, const Gail
              "; expected 1 .. 1000000");
     }
     if (!(std::isfinite(o.disc_learning_rate) && o.disc_learning_rate > 0.0)) {
-        fail(ErrorKind::invalid_argument, name, ".disc_optimizer.learning_rate is ", o.disc_learning_rate,
-             "; expected > 0");
+        fail(ErrorKind::invalid_argument, name, ".disc_learning_rate is ", o.disc_learning_rate, "; expected > 0");
     }
     if (!(std::isfinite(o.disc_max_grad_norm) && o.disc_max_grad_norm >= 0.0)) {
-        fail(ErrorKind::invalid_argument, name, ".disc_optimizer.max_grad_norm is ", o.disc_max_grad_norm,
+        fail(ErrorKind::invalid_argument, name, ".disc_max_grad_norm is ", o.disc_max_grad_norm,
              "; expected >= 0 (0: no clipping)");
     }
     if (o.gen_replay_buffer_capacity < 0 || o.gen_replay_buffer_capacity > kMaxGenReplay) {

@@ -272,7 +272,8 @@ int main(void) {
     FIELD(pidail_gail_def, struct_size);
     FIELD(pidail_gail_def, ppo);
     FIELD(pidail_gail_def, reward_net);
-    FIELD(pidail_gail_def, disc_optimizer);
+    FIELD(pidail_gail_def, disc_learning_rate);
+    FIELD(pidail_gail_def, disc_max_grad_norm);
     FIELD(pidail_gail_def, demo_batch_size);
     FIELD(pidail_gail_def, n_disc_updates_per_round);
     FIELD(pidail_gail_def, gen_replay_buffer_capacity);

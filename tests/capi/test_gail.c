@@ -41,7 +41,7 @@ static void test_defaults_and_presets(void) {
     CHECK(def.reward_net.network.n_hidden == 2 && def.reward_net.network.hidden[0] == 32 &&
           def.reward_net.network.activation == PIDAIL_ACTIVATION_RELU);
     CHECK(!def.reward_net.use_next_obs && !def.reward_net.use_done && !def.reward_net.normalize_input);
-    CHECK(def.disc_optimizer.learning_rate == 1e-3 && def.disc_optimizer.max_grad_norm == 0.0);
+    CHECK(def.disc_learning_rate == 1e-3 && def.disc_max_grad_norm == 0.0);
     CHECK(def.demo_batch_size == 1024 && def.n_disc_updates_per_round == 2 && def.gen_replay_buffer_capacity == 0);
     CHECK(def.ppo.eval.env == NULL && def.ppo.progress == NULL);
 
@@ -243,10 +243,10 @@ static void test_bad_options(void) {
     CHECK_STATUS(pidail_gail_train(env, demos, &def, &p), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("def.n_disc_updates_per_round is -1");
     def.n_disc_updates_per_round = 2;
-    def.disc_optimizer.learning_rate = 0.0;
+    def.disc_learning_rate = 0.0;
     CHECK_STATUS(pidail_gail_train(env, demos, &def, &p), PIDAIL_EINVAL);
-    CHECK_MESSAGE_HAS("def.disc_optimizer.learning_rate is 0");
-    def.disc_optimizer.learning_rate = 1e-3;
+    CHECK_MESSAGE_HAS("def.disc_learning_rate is 0");
+    def.disc_learning_rate = 1e-3;
     def.reward_net.network.n_hidden = 0;
     CHECK_STATUS(pidail_gail_train(env, demos, &def, &p), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("def->reward_net.network.n_hidden is 0");

@@ -299,8 +299,7 @@ TEST(GailOptions, BadOptionsAreRefusedByName) {
                         train_gail(*env, demos, o));
     o = tiny_options();
     o.disc_learning_rate = std::nan("");
-    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.disc_optimizer.learning_rate is nan",
-                        train_gail(*env, demos, o));
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.disc_learning_rate is nan", train_gail(*env, demos, o));
     o = tiny_options();
     o.gen_replay_buffer_capacity = -1;
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "options.gen_replay_buffer_capacity is -1",

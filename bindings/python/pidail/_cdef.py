@@ -383,7 +383,8 @@ struct pidail_gail_def {
     uint32_t struct_size;
     pidail_ppo_def ppo;
     pidail_reward_net_def reward_net;
-    pidail_optimizer_def disc_optimizer;
+    double disc_learning_rate;
+    double disc_max_grad_norm;
     int32_t demo_batch_size;
     int32_t n_disc_updates_per_round;
     int64_t gen_replay_buffer_capacity;

@@ -1777,8 +1777,11 @@ pub struct pidail_gail_def {
     pub ppo: pidail_ppo_def,
     /// the discriminator
     pub reward_net: pidail_reward_net_def,
-    /// the discriminator's Adam: default step 1e-3, no clipping
-    pub disc_optimizer: pidail_optimizer_def,
+    /// the discriminator's Adam step, > 0; default 1e-3
+    pub disc_learning_rate: f64,
+    /// clip the discriminator's gradient norm to this, >= 0; default 0: no
+    /// clipping
+    pub disc_max_grad_norm: f64,
     /// demonstrated transitions per discriminator update (as many generator
     /// transitions join them), 1 .. the demonstrations' size; default 1024
     /// (imitation requires it; 1024 is its scripts' default)

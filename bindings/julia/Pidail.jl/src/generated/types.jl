@@ -469,7 +469,8 @@ struct pidail_gail_def
     struct_size::UInt32
     ppo::pidail_ppo_def
     reward_net::pidail_reward_net_def
-    disc_optimizer::pidail_optimizer_def
+    disc_learning_rate::Float64
+    disc_max_grad_norm::Float64
     demo_batch_size::Int32
     n_disc_updates_per_round::Int32
     gen_replay_buffer_capacity::Int64
