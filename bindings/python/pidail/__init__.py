@@ -42,7 +42,7 @@ from .errors import (
 )
 from .experiment import check_experiment, run_experiment  # the experimental tier: see pidail.experiment
 from .learn import EvalResult, bc, dqfd, evaluate, sqil, tabular
-from .on_policy import ppo
+from .on_policy import GAIL_PRESETS, gail, ppo
 from .policy import Policy, expert
 from .progress import Progress
 from .pruning import PruneGroup, PruneQuality, PruneReport, prune, prune_with_agglomerative, prune_with_kmeans
@@ -95,6 +95,7 @@ __all__ = [
     "Error",
     "EvalResult",
     "FormatError",
+    "GAIL_PRESETS",
     "InputOutputError",
     "InternalError",
     "InvalidArgumentError",
@@ -122,6 +123,7 @@ __all__ = [
     "dqfd",
     "evaluate",
     "expert",
+    "gail",
     "kmeans",
     "library_path",
     "make",

@@ -273,16 +273,20 @@ def _fill(value, struct, options, where, prefix, referenced):
             raise InvalidArgumentError.here(f"{prefix}{key}={given!r} must be a dict of {valid}")
 
 
-def make_def(struct, options, where):
+def make_def(struct, options, where, init=None):
     """(def, referenced): the def `struct` (a C type name) filled with the library's defaults, then `options`.
 
-    `referenced` lists the Python objects whose handles the def now points at
-    (an eval_env): the caller keeps them alive during the call and gathers
-    their guards.
+    `init(value, size)`, when given, fills the def instead of its ``_init``
+    (a preset's filler). `referenced` lists the Python objects whose handles
+    the def now points at (an eval_env): the caller keeps them alive during
+    the call and gathers their guards.
     """
     value = ffi.new(f"{struct} *")
     referenced = []
-    call(getattr(lib, f"{struct}_init"), value, ffi.sizeof(struct))
+    if init is None:
+        call(getattr(lib, f"{struct}_init"), value, ffi.sizeof(struct))
+    else:
+        init(value, ffi.sizeof(struct))
     _fill(value, ffi.typeof(struct), options, where, "", referenced)
     return value, referenced
 

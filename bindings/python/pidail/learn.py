@@ -43,10 +43,10 @@ class EvalResult:
     mean_length: float
 
 
-def _learner_def(struct, options, where):
+def _learner_def(struct, options, where, init=None):
     """(def, objects to keep alive during the call, guards) from the keywords, progress included."""
     progress_hook = hook(options.pop("progress", None))
-    value, referenced = make_def(struct, options, where)
+    value, referenced = make_def(struct, options, where, init)
     install(value, progress_hook)
     return value, (progress_hook, referenced), [guard_of(progress_hook)] + guards_of(referenced)
 

@@ -80,6 +80,7 @@ include("policies.jl")
 include("demonstrators.jl")
 include("learners.jl")
 include("ppo.jl")
+include("gail.jl")
 include("experiments.jl")
 
 # The C enums (`Status` among them) and their constants are exported where they are generated,
@@ -106,6 +107,7 @@ export act, save_policy, load_policy, host_policy
 # demonstrators, learners, experiments
 export expert, collect_demonstrations, train_bc, train_tabular, train_dqfd, train_sqil, evaluate
 export train_ppo
+export train_gail, GAIL_PRESETS
 export check_experiment, run_experiment
 
 function __init__()

@@ -609,6 +609,31 @@ end
     @test caught(() -> train_ppo(env; activation = ACTIVATION_RELU)) isa ArgumentError
 end
 
+@testset "GAIL (tiny budgets)" begin
+    env = Env("CartPole-v1")
+    eval_env = Env("CartPole-v1")
+    demos = collect_demonstrations(env, expert("CartPole-v1"); episodes = 2, seed = 7)
+    seen = Ref(0)
+    p = train_gail(env, demos; total_steps = 256, n_steps = 64, batch_size = 32, n_epochs = 2, demo_batch_size = 64,
+                   network_hidden = (8,), use_next_obs = true, normalize_input = true, policy_network_hidden = (16,),
+                   seed = 1, eval_env = eval_env, eval_episodes = 1, eval_every = 128,
+                   progress = pr -> (pr.stage == "gail" && (seen[] += 1); nothing))
+    @test seen[] == 4
+    @test observation_dim(p) == 4 && action_space(p) == Discrete(2)
+    v = VecEnv("CartPole-v1"; n = 2)
+    q = train_gail(v, demos; preset = "docs_cartpole", total_steps = 256, n_steps = 64, demo_batch_size = 64,
+                   gen_replay_buffer_capacity = 100)
+    @test action_space(q) == Discrete(2)
+    @test "docs_cartpole" in GAIL_PRESETS
+    expect_pidail_error(() -> train_gail(env, demos; demo_batch_size = 0), Pidail.EINVAL, "def.demo_batch_size is 0")
+    expect_pidail_error(() -> train_gail(env, demos; preset = "humanoid"), Pidail.ENOTFOUND, "docs_cartpole")
+    expect_pidail_error(() -> train_gail(env, demos; n_steps = 0, demo_batch_size = 64), Pidail.EINVAL,
+                        "def.ppo.n_steps is 0")
+    expect_pidail_error(() -> train_gail(Env("Pendulum-v1"), demos; demo_batch_size = 64), Pidail.ESHAPE,
+                        "do not match the env's")
+    @test caught(() -> train_gail(env, demos; hidden = (16,))) isa ArgumentError
+end
+
 @testset "DQfD and SQIL (tiny budgets)" begin
     env = Env("CartPole-v1")
     eval_env = Env("CartPole-v1")

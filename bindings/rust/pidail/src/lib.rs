@@ -80,6 +80,7 @@ pub use learn::{
     bc_train, dqfd_train, dqfd_train_vec, evaluate, sqil_train, sqil_train_vec, tabular_train, Activation, Bc, Dqfd,
     EvalResult, Evaluation, Network, OffPolicy, Optimizer, Replay, Schedule, Sqil, Tabular, TargetNetwork,
 };
+pub use learn::{gail_train, gail_train_vec, Gail, RewardNet};
 pub use learn::{ppo_train, ppo_train_vec, Ppo, ScheduleShape};
 pub use matrix::Matrix;
 pub use policy::{HostPolicy, Policy};

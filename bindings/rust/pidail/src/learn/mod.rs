@@ -1,8 +1,9 @@
-//! Learners (behavior cloning, tabular, DQfD, SQIL, PPO) and evaluation.
+//! Learners (behavior cloning, tabular, DQfD, SQIL, PPO, GAIL) and evaluation.
 
 mod bc;
 mod dqfd;
 mod evaluation;
+mod gail;
 mod network;
 mod off_policy;
 mod optimizer;
@@ -13,6 +14,7 @@ mod tabular;
 pub use bc::{bc_train, Bc};
 pub use dqfd::{dqfd_train, dqfd_train_vec, Dqfd};
 pub use evaluation::{evaluate, EvalResult, Evaluation};
+pub use gail::{gail_train, gail_train_vec, Gail, RewardNet};
 pub use network::{Activation, Network};
 pub use off_policy::{OffPolicy, Replay, Schedule, TargetNetwork};
 pub use optimizer::Optimizer;

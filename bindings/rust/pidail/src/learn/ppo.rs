@@ -113,7 +113,7 @@ pub struct Ppo<'a> {
     pub progress: ProgressFn<'a>,
 }
 
-shared_fields!(Ppo<'a>, sys::pidail_ppo_def,
+shared_fields!(pub(crate) Ppo<'a>, sys::pidail_ppo_def,
     |d| {
         policy_network: Network::from_raw(&d.policy_network),
         value_network: Network::from_raw(&d.value_network),
@@ -145,7 +145,12 @@ impl<'a> Ppo<'a> {
 
     fn to_def(&self) -> Result<sys::pidail_ppo_def> {
         // SAFETY: the def and its own def_init.
-        let mut d = unsafe { library_defaults(sys::pidail_ppo_def_init) }?;
+        self.to_raw(unsafe { library_defaults(sys::pidail_ppo_def_init) }?)
+    }
+
+    /// `d` (a filled def: the defaults, or GAIL's embedded one) with these
+    /// options written over it, the progress left as it was.
+    pub(crate) fn to_raw(&self, mut d: sys::pidail_ppo_def) -> Result<sys::pidail_ppo_def> {
         self.copy_shared(&mut d);
         d.policy_network = self.policy_network.to_raw().map_err(|e| invalid(format!("policy_{}", e.message)))?;
         d.value_network = self.value_network.to_raw().map_err(|e| invalid(format!("value_{}", e.message)))?;
