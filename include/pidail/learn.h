@@ -376,7 +376,9 @@ typedef struct pidail_reward_net_def {
  * `imitation` library's defaults) or pidail_gail_def_preset() (its docs
  * example and tuned settings by name). The embedded PPO def is the
  * generator's; its total_steps, seed, eval and progress are the whole
- * run's.
+ * run's. Embedded by value, it fixes pidail_ppo_def's layout as the nested
+ * parts' are fixed: PPO options to come are appended to both defs as a new
+ * part, never inside pidail_ppo_def.
  */
 typedef struct pidail_gail_def {
     uint32_t struct_size;              /**< set by pidail_gail_def_init() */
