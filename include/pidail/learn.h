@@ -381,17 +381,17 @@ typedef struct pidail_reward_net_def {
  * part, never inside pidail_ppo_def.
  */
 typedef struct pidail_gail_def {
-    uint32_t struct_size;              /**< set by pidail_gail_def_init() */
-    pidail_ppo_def ppo;                /**< the generator: stable-baselines3's PPO defaults; its progress
-                                            callback hears stage "gail" once a round (see pidail_gail_train()) */
-    pidail_reward_net_def reward_net;  /**< the discriminator */
-    double disc_learning_rate;         /**< the discriminator's Adam step, > 0; default 1e-3 */
-    double disc_max_grad_norm;         /**< clip the discriminator's gradient norm to this, >= 0; default 0: no
-                                            clipping */
-    int32_t demo_batch_size;           /**< demonstrated transitions per discriminator update (as many generator
-                                            transitions join them), 1 .. the demonstrations' size; default 1024
-                                            (imitation requires it; 1024 is its scripts' default) */
-    int32_t n_disc_updates_per_round;  /**< discriminator updates after each rollout, >= 1; default 2 */
+    uint32_t struct_size;               /**< set by pidail_gail_def_init() */
+    pidail_ppo_def ppo;                 /**< the generator: stable-baselines3's PPO defaults; its progress
+                                             callback hears stage "gail" once a round (see pidail_gail_train()) */
+    pidail_reward_net_def reward_net;   /**< the discriminator */
+    double disc_learning_rate;          /**< the discriminator's Adam step, > 0; default 1e-3 */
+    double disc_max_grad_norm;          /**< clip the discriminator's gradient norm to this, >= 0; default 0: no
+                                             clipping */
+    int32_t demo_batch_size;            /**< demonstrated transitions per discriminator update (as many generator
+                                             transitions join them), 1 .. the demonstrations' size; default 1024
+                                             (imitation requires it; 1024 is its scripts' default) */
+    int32_t n_disc_updates_per_round;   /**< discriminator updates after each rollout, >= 1; default 2 */
     int64_t gen_replay_buffer_capacity; /**< the newest generator transitions the discriminator samples from,
                                              0 .. 2^26; default 0: one rollout (n_steps x copies) */
 } pidail_gail_def;
