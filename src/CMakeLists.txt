@@ -64,6 +64,8 @@ add_library(pidail_internal STATIC
   learn/dqfd.cpp
   learn/evaluate.cpp
   learn/fitted_q.cpp
+  learn/gail.cpp
+  learn/gail_presets.cpp
   learn/mlp_policy.cpp
   learn/policy_file.cpp
   learn/ppo.cpp
@@ -74,6 +76,7 @@ add_library(pidail_internal STATIC
   learn/q_losses.cpp
   learn/q_network.cpp
   learn/replay_buffer.cpp
+  learn/reward_net.cpp
   learn/running_norm.cpp
   learn/sqil.cpp
   learn/sum_tree.cpp
@@ -128,6 +131,7 @@ add_library(pidail SHARED
   capi/dataset_api.cpp
   capi/demo_api.cpp
   capi/experiment_api.cpp
+  capi/gail_api.cpp
   capi/env_api.cpp
   capi/learn_api.cpp
   capi/policy_api.cpp
