@@ -62,7 +62,9 @@ add_library(pidail_internal STATIC
   learn/dqfd.cpp
   learn/evaluate.cpp
   learn/fitted_q.cpp
+  learn/interaction.cpp
   learn/mlp_policy.cpp
+  learn/off_policy.cpp
   learn/policy_file.cpp
   learn/q_learner.cpp
   learn/q_losses.cpp
@@ -71,6 +73,7 @@ add_library(pidail_internal STATIC
   learn/sqil.cpp
   learn/sum_tree.cpp
   learn/tabular.cpp
+  learn/training_monitor.cpp
   nn/adam.cpp
   nn/fast_math.cpp
   nn/gemm.cpp

@@ -214,7 +214,7 @@ QTrainingResult train_dqfd(VectorEnv& vec, const Dataset* demos, const DqfdOptio
 }
 
 QTrainingResult fit_q_offline(const Dataset& demos, const DqfdOptions& options, const char* name) {
-    check_q_options(options, name);
+    check_off_policy_options(options, name);
     check_dqfd(options, name);
     if (demos.size() == 0) fail(ErrorKind::invalid_argument, "fitting Q needs transitions; the dataset is empty");
     if (demos.shape().kind != ActionKind::discrete) {

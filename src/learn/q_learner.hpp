@@ -1,7 +1,7 @@
 // The machinery DQfD and SQIL share: the online and target Q networks with
-// Adam, batches gathered from the replay buffer, target updates, the
-// environment loop's bookkeeping (episodes, links between consecutive
-// transitions), periodic greedy evaluation and progress reports.
+// Adam, batches gathered from the replay buffer, target updates, and on top
+// of the off-policy learners' shared acting (interaction.hpp) and reporting
+// (training_monitor.hpp) the links between consecutive transitions.
 #pragma once
 
 #include <cstdint>
@@ -10,29 +10,16 @@
 #include "core/random.hpp"
 #include "env/env.hpp"
 #include "env/vector_env.hpp"
+#include "learn/interaction.hpp"
 #include "learn/q_network.hpp"
 #include "learn/replay_buffer.hpp"
+#include "learn/training_monitor.hpp"
 #include "learn/value_learners.hpp"
 #include "nn/adam.hpp"
 
 namespace pidail {
 
-// The mean of the last `window` values added.
-class RunningMean {
-public:
-    explicit RunningMean(size_t window = 1000) : window_(window) {}
-    void add(double v);
-    double mean() const;
-
-private:
-    size_t window_;
-    size_t next_ = 0;
-    std::vector<double> values_;
-};
-
-// Checks the shared options; throws Error(invalid_argument) naming `name`'s field.
-void check_q_options(const QLearnerOptions& o, const char* name);
-// The same, and the env's, the demonstrations' and the evaluation env's
+// The shared options (check_off_policy_options), and the env's, the demonstrations' and the evaluation env's
 // spaces (Error(shape)).
 void check_q_learner(const Env& env, const Dataset* demos, const QLearnerOptions& o, const char* name);
 // For a vector env: its first copy's spaces (all copies share them), and a
@@ -74,11 +61,17 @@ public:
     // slots written go to `slots`, in copy order.
     template <class Choose>
     void act_and_store(const Choose& choose, ReplayBuffer& b, std::vector<int64_t>& slots) {
-        for (int32_t i = 0; i < copies_; ++i) {
-            chosen_[static_cast<size_t>(i)] = static_cast<float>(choose(&obs_[static_cast<size_t>(i) * dim_]));
+        for (int32_t i = 0; i < interaction_->copies(); ++i) {
+            interaction_->action(i)[0] = static_cast<float>(choose(interaction_->obs(i)));
         }
-        step_all();
-        store_all(b, slots);
+        slots.clear();
+        interaction_->step([&](const Transition& t) {
+            const auto k = static_cast<size_t>(t.copy);
+            const int64_t slot = b.add(t.obs, static_cast<int32_t>(t.action[0]), static_cast<float>(t.reward),
+                                       t.next_obs, t.terminated, previous_[k]);
+            slots.push_back(slot);
+            previous_[k] = t.terminated || t.truncated ? ReplayBuffer::kNone : slot;
+        });
     }
 
     // Evaluates every eval_every steps (and at `last`) and reports every
@@ -88,31 +81,21 @@ public:
     QTrainingResult finish();
 
 private:
-    void step_all();
-    void store_all(ReplayBuffer& b, std::vector<int64_t>& slots);
-
-    Env* env_;
-    VectorEnv* vec_;
-    int32_t copies_ = 1;
-    size_t dim_ = 0;
     const QLearnerOptions& o_;
-    const char* stage_;
     int32_t actions_;
     QNetwork online_;
     QNetwork target_;
     Adam adam_;
     Rng rng_;
     int64_t updates_ = 0;
-    // Per copy: the observation, the step's result, the slot of the
-    // episode's last stored transition, whether the episode just ended.
-    std::vector<float> obs_, next_, scratch_, chosen_;
-    std::vector<double> rewards_;
-    std::vector<uint8_t> terminated_, truncated_, ended_;
+    // Acting: absent when learning from stored transitions alone.
+    std::unique_ptr<Interaction> interaction_;
+    // Per copy: the slot of its episode's last stored transition.
     std::vector<int64_t> previous_;
+    std::vector<float> scratch_;
     // The last 1,000 losses, for the reports and the final figures.
     RunningMean total_, td_, n_step_, margin_;
-    LearningCurve curve_;
-    double last_eval_ = 0.0;
+    TrainingMonitor monitor_;
 };
 
 }  // namespace pidail

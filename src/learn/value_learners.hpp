@@ -16,34 +16,15 @@
 #include "env/env.hpp"
 #include "env/vector_env.hpp"
 #include "learn/mlp_policy.hpp"
+#include "learn/off_policy.hpp"
+#include "learn/training_monitor.hpp"
 #include "nn/mlp.hpp"
 
 namespace pidail {
 
-// What DQfD and SQIL share.
-struct QLearnerOptions {
-    std::vector<int32_t> hidden{256, 256};  // rl-baselines3-zoo's DQN network for CartPole and LunarLander
-    Activation activation = Activation::relu;
-    int64_t total_steps = 100000;  // environment steps
-    int32_t batch_size = 64;
-    double learning_rate = 5e-4;
-    double gamma = 0.99;
-    // Every target_update gradient steps: target <- tau * online + (1 - tau)
-    // * target (tau = 1: a hard copy).
-    int64_t target_update = 500;
-    double target_tau = 1.0;
-    int64_t buffer_size = 100000;  // agent transitions kept (demonstrations are kept apart)
-    int32_t train_every = 1;       // environment steps per gradient step
-    double max_grad_norm = 10.0;   // global gradient-norm clipping (SB3's DQN default); 0: none
-    uint64_t seed = 0;
-    // Optional greedy evaluation every eval_every environment steps (and at
-    // the end), reported as the metric eval_return and kept in the curve.
-    Env* eval_env = nullptr;
-    int32_t eval_episodes = 10;
-    int64_t eval_every = 10000;
-    uint64_t eval_seed = 0;
-    Progress progress;
-};
+// What DQfD and SQIL share: the options of every off-policy learner, with
+// the value learners' defaults.
+using QLearnerOptions = OffPolicyOptions;
 
 struct DqfdOptions : QLearnerOptions {
     bool dueling = true;
@@ -64,12 +45,6 @@ struct DqfdOptions : QLearnerOptions {
 
 struct SqilOptions : QLearnerOptions {
     double temperature = 1.0;  // alpha of the soft value alpha log sum exp(Q / alpha)
-};
-
-// Greedy-policy returns measured during training.
-struct LearningCurve {
-    std::vector<int64_t> steps;
-    std::vector<double> mean_returns;
 };
 
 // Means over the last 1,000 gradient steps: the whole loss and DQfD's
