@@ -63,4 +63,28 @@ double standard_normal(Rng& rng) {
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
 }
 
+namespace {
+
+template <class T>
+void fill_normals(Rng& rng, T* out, int64_t n) {
+    for (int64_t i = 0; i < n; i += 2) {
+        const double u1 = 1.0 - rng.uniform01();
+        const double u2 = rng.uniform01();
+        const double r = std::sqrt(-2.0 * std::log(u1));
+        const double angle = 6.283185307179586 * u2;
+        out[i] = static_cast<T>(r * std::cos(angle));
+        if (i + 1 < n) out[i + 1] = static_cast<T>(r * std::sin(angle));
+    }
+}
+
+}  // namespace
+
+void standard_normals(Rng& rng, float* out, int64_t n) {
+    fill_normals(rng, out, n);
+}
+
+void standard_normals(Rng& rng, double* out, int64_t n) {
+    fill_normals(rng, out, n);
+}
+
 }  // namespace pidail

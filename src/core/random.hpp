@@ -28,4 +28,10 @@ private:
 // call; libm's log and cos, so the last bits may differ between platforms).
 double standard_normal(Rng& rng);
 
+// n standard normal draws, both of each Box-Muller pair used (half the
+// uniforms and logarithms of n standard_normal calls; a stream of its own,
+// not standard_normal's values).
+void standard_normals(Rng& rng, float* out, int64_t n);
+void standard_normals(Rng& rng, double* out, int64_t n);
+
 }  // namespace pidail

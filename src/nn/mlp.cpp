@@ -137,6 +137,17 @@ void BasicMlp<T>::initialise(Init init, Rng& rng, T output_gain) {
             }
             continue;
         }
+        if (init == Init::torch_linear) {
+            // kaiming_uniform_(a = sqrt(5)) gives the weights' bound 1 / sqrt(fan-in), and the bias
+            // takes the same bound.
+            const double bound = 1.0 / std::sqrt(static_cast<double>(in));
+            for (int64_t j = 0; j < in; ++j) {
+                for (int64_t i = 0; i < out; ++i) w(i, j) = static_cast<T>(bound * (2.0 * rng.uniform01() - 1.0));
+            }
+            VectorMap b = biases(l);
+            for (int64_t i = 0; i < out; ++i) b(i) = static_cast<T>(bound * (2.0 * rng.uniform01() - 1.0));
+            continue;
+        }
         if (init == Init::he) {
             const double sd = std::sqrt(2.0 / static_cast<double>(in));
             for (int64_t j = 0; j < in; ++j) {
@@ -212,6 +223,28 @@ void BasicMlp<T>::backward(const Eigen::Ref<const Matrix>& d_output, Matrix* d_i
         if (l == 0) {
             *d_input = back;
         } else {
+            delta_.swap(back);
+        }
+    }
+}
+
+template <class T>
+void BasicMlp<T>::backward_input(const Eigen::Ref<const Matrix>& d_output, Matrix& d_input) {
+    if (activations_.empty() || d_output.rows() != outputs() || d_output.cols() != activations_.back().cols()) {
+        fail(ErrorKind::state, "backward_input needs the gradient of the last forward batch's outputs");
+    }
+    delta_ = d_output;
+    back_.resize(2);
+    for (int l = layers() - 1; l >= 0; --l) {
+        const Matrix& in = activations_[static_cast<size_t>(l)];
+        const int64_t out = sizes_[static_cast<size_t>(l) + 1];
+        const int64_t batch = delta_.cols();
+        Matrix& back = l == 0 ? d_input : back_[static_cast<size_t>(l % 2)];
+        back.resize(in.rows(), batch);
+        gemm(true, false, {in.rows(), batch, out}, weights(l).data(), out, delta_.data(), out, T(0), back.data(),
+             in.rows());
+        if (l > 0) {
+            activation_backward<T>(activation_, in, back);
             delta_.swap(back);
         }
     }

@@ -18,7 +18,7 @@
 namespace pidail {
 
 enum class Activation { tanh, relu };
-enum class Init { orthogonal, xavier, he };
+enum class Init { orthogonal, xavier, he, torch_linear };
 
 template <class T>
 class BasicMlp {
@@ -55,7 +55,9 @@ public:
 
     // Fresh weights from `rng`; biases 0. Orthogonal (SB3's default): hidden
     // layers with gain sqrt(2), the output layer with `output_gain`; Xavier
-    // (Glorot uniform) and He (normal, fan-in) ignore the gains.
+    // (Glorot uniform) and He (normal, fan-in) ignore the gains. torch_linear
+    // is torch.nn.Linear's own initialisation, which SB3's SAC keeps: weights
+    // and biases uniform in +-1 / sqrt(fan-in) (no gains either).
     void initialise(Init init, Rng& rng, T output_gain);
 
     // Forward pass over a batch (inputs() x B); keeps what backward needs.
@@ -63,6 +65,10 @@ public:
     // Given dL/d(output) for the last forward batch, sets gradients() to
     // dL/d(parameters) (overwriting) and returns dL/d(input) if asked.
     void backward(const Eigen::Ref<const Matrix>& d_output, Matrix* d_input = nullptr);
+    // dL/d(input) alone, gradients() left as they were: what a loss needs
+    // from a network it reads but does not train (SAC's actor from its
+    // critics), at half the products of backward().
+    void backward_input(const Eigen::Ref<const Matrix>& d_output, Matrix& d_input);
 
     // One sample, no allocation: `scratch` must hold scratch_size() values.
     void forward_one(const T* x, T* y, T* scratch) const;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <set>
 #include <vector>
@@ -152,6 +153,35 @@ TEST(Rng, Uniform01UsesFiftyThreeBits) {
         low_bits_seen = low_bits_seen || (as_int & 0xff) != 0;
     }
     EXPECT_TRUE(low_bits_seen);  // not 32 bits shifted up
+}
+
+// Both values of every Box-Muller pair: mean 0, variance 1, tails of a
+// normal, an odd count filled, the same seed the same draws in float and
+// double.
+TEST(Rng, StandardNormalsAreNormal) {
+    Rng rng(6, 1);
+    const int64_t n = 200001;
+    std::vector<double> v(static_cast<size_t>(n));
+    standard_normals(rng, v.data(), n);
+    double sum = 0.0;
+    double squares = 0.0;
+    int64_t beyond_two = 0;
+    for (const double x : v) {
+        sum += x;
+        squares += x * x;
+        beyond_two += std::fabs(x) > 2.0 ? 1 : 0;
+    }
+    EXPECT_NEAR(sum / n, 0.0, 0.01);
+    EXPECT_NEAR(squares / n, 1.0, 0.01);
+    EXPECT_NEAR(static_cast<double>(beyond_two) / n, 0.0455, 0.003);
+    EXPECT_NE(v.back(), 0.0);
+    Rng a(8, 0);
+    Rng b(8, 0);
+    std::vector<float> f(7);
+    std::vector<double> d(7);
+    standard_normals(a, f.data(), 7);
+    standard_normals(b, d.data(), 7);
+    for (size_t i = 0; i < 7; ++i) EXPECT_EQ(f[i], static_cast<float>(d[i]));
 }
 
 }  // namespace

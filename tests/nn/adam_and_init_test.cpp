@@ -78,6 +78,22 @@ TEST(Init, OrthogonalXavierAndHe) {
     EXPECT_EQ(n1.parameters(), n2.parameters());
 }
 
+// torch.nn.Linear's initialisation: weights and biases uniform in
+// +-1 / sqrt(fan-in), so their variance is 1 / (3 fan-in).
+TEST(Init, TorchLinear) {
+    Rng rng(3, 0);
+    BasicMlp<double> net({400, 300, 2}, Activation::relu);
+    net.initialise(Init::torch_linear, rng, 5.0);  // the gain is ignored
+    const double bound0 = 1.0 / std::sqrt(400.0);
+    EXPECT_LE(net.weights(0).cwiseAbs().maxCoeff(), bound0);
+    EXPECT_NEAR(net.weights(0).array().square().mean(), bound0 * bound0 / 3.0, 0.02 * bound0 * bound0);
+    EXPECT_LE(net.biases(0).cwiseAbs().maxCoeff(), bound0);
+    EXPECT_GT(net.biases(0).cwiseAbs().maxCoeff(), 0.9 * bound0);  // biases drawn too, not 0
+    const double bound1 = 1.0 / std::sqrt(300.0);
+    EXPECT_LE(net.weights(1).cwiseAbs().maxCoeff(), bound1);
+    EXPECT_GT(net.weights(1).cwiseAbs().maxCoeff(), 0.9 * bound1);
+}
+
 TEST(Mlp, BatchAndSingleForwardAgree) {
     Rng rng(2, 0);
     Mlp net({8, 64, 64, 4}, Activation::tanh);

@@ -61,6 +61,25 @@ TEST_P(MlpGradients, ParametersAndInputsMatchFiniteDifferences) {
     }
 }
 
+// backward_input: the same input gradient as backward's, and the
+// parameters' gradients left as the last backward set them.
+TEST_P(MlpGradients, InputAloneMatchesTheFullBackwardAndLeavesTheGradients) {
+    Rng rng(5, 0);
+    BasicMlp<double> net({4, 9, 8, 2}, GetParam());
+    net.initialise(Init::torch_linear, rng, 1.0);
+    const Matrix x = random_matrix(4, 6, rng);
+    const Matrix w = random_matrix(2, 6, rng);
+    net.forward(x);
+    Matrix full;
+    net.backward(w, &full);
+    const std::vector<double> kept = net.gradients();
+    Matrix alone;
+    net.forward(x);
+    net.backward_input(2.0 * w, alone);
+    EXPECT_TRUE(alone.isApprox(2.0 * full, 1e-14));
+    EXPECT_EQ(net.gradients(), kept);
+}
+
 INSTANTIATE_TEST_SUITE_P(Activations, MlpGradients, ::testing::Values(Activation::tanh, Activation::relu));
 
 TEST(LossGradients, CrossEntropyAndCategoricalEntropy) {
