@@ -1,19 +1,41 @@
 #include "learn/mlp_policy.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "core/error.hpp"
 
 namespace pidail {
 
+void scale_to_bounds(const Space& box, const float* unit, float* action) {
+    for (int32_t i = 0; i < box.dim; ++i) {
+        const float low = box.low[static_cast<size_t>(i)];
+        const float high = box.high[static_cast<size_t>(i)];
+        action[i] = std::clamp(low + 0.5f * (unit[i] + 1.0f) * (high - low), low, high);
+    }
+}
+
 MlpPolicy::MlpPolicy(Mlp network, Space actions, std::vector<float> obs_mean, std::vector<float> obs_std,
-                     std::vector<float> log_std)
+                     std::vector<float> log_std, ActionSquash squash)
     : Policy(network.inputs(), std::move(actions)),
       network_(std::move(network)),
       obs_mean_(std::move(obs_mean)),
       obs_std_(std::move(obs_std)),
-      log_std_(std::move(log_std)) {
+      log_std_(std::move(log_std)),
+      squash_(squash) {
+    if (squash_ == ActionSquash::tanh) {
+        const Space& box = action_space();
+        if (box.kind != SpaceKind::box) fail(ErrorKind::invalid_argument, "a tanh-squashed policy needs box actions");
+        for (int32_t i = 0; i < box.dim; ++i) {
+            const float low = box.low[static_cast<size_t>(i)];
+            const float high = box.high[static_cast<size_t>(i)];
+            if (!std::isfinite(low) || !std::isfinite(high) || !std::isfinite(high - low)) {
+                fail(ErrorKind::invalid_argument, "a tanh-squashed policy needs finite action bounds; [", i, "] is [",
+                     low, ", ", high, "]");
+            }
+        }
+    }
     const int32_t want = action_space().kind == SpaceKind::discrete ? action_space().n : action_space().dim;
     if (network_.outputs() != want) {
         fail(ErrorKind::shape, "the network has ", network_.outputs(), " outputs but the action space ",
@@ -55,7 +77,22 @@ void MlpPolicy::act(const float* obs, float* action) const {
         action[0] = static_cast<float>(act_discrete(obs));
         return;
     }
-    output(obs, action);  // the Gaussian's mean: the deterministic action
+    if (squash_ == ActionSquash::none) {
+        output(obs, action);  // the Gaussian's mean: the deterministic action
+        return;
+    }
+    // The squashed Gaussian's deterministic action: tanh of its mean, onto the bounds.
+    float small[64];
+    thread_local std::vector<float> wide;
+    const int32_t dim = action_space().dim;
+    float* unit = small;
+    if (dim > 64) {
+        wide.resize(static_cast<size_t>(dim));
+        unit = wide.data();
+    }
+    output(obs, unit);
+    for (int32_t i = 0; i < dim; ++i) unit[i] = std::tanh(unit[i]);
+    scale_to_bounds(action_space(), unit, action);
 }
 
 void MlpPolicy::act_batch(const float* obs, int64_t rows, float* actions) const {

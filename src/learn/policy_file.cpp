@@ -22,6 +22,9 @@ constexpr int32_t kCentreStates = 1;
 constexpr int32_t kMetricL2 = 0;
 constexpr int32_t kMetricL1 = 1;
 constexpr int32_t kMetricCosine = 2;
+// action_squash as stored.
+constexpr int32_t kSquashNone = 0;
+constexpr int32_t kSquashTanh = 1;
 
 // A member of the given shape, every value finite, as float or double.
 template <class T>
@@ -99,7 +102,9 @@ Space read_action_space(const NpzReader& r, const std::string& path, int64_t box
 
 void save_mlp(const MlpPolicy& mlp, const std::string& path) {
     const Mlp& net = mlp.network();
-    const int32_t version = kPolicyFormatVersion;
+    const bool squashed = mlp.squash() == ActionSquash::tanh;
+    const int32_t version = squashed ? 2 : 1;
+    const int32_t squash = kSquashTanh;
     const int32_t kind = kMlpPolicy;
     const int32_t activation = net.activation() == Activation::tanh ? 0 : 1;
     const ActionMembers actions = action_members(mlp.action_space());
@@ -115,9 +120,10 @@ void save_mlp(const MlpPolicy& mlp, const std::string& path) {
         plan.push_back(column("obs_mean", mlp.obs_mean(), {mlp.obs_mean().size()}));
         plan.push_back(column("obs_std", mlp.obs_std(), {mlp.obs_std().size()}));
     }
-    if (mlp.action_space().kind == SpaceKind::box) {
+    if (mlp.action_space().kind == SpaceKind::box && !mlp.log_std().empty()) {
         plan.push_back(column("log_std", mlp.log_std(), {mlp.log_std().size()}));
     }
+    if (squashed) plan.push_back(PlannedMember{"action_squash", dtype_of<int32_t>(), {}, &squash});
     replace_file_atomically(path, [&](const std::string& tmp) { write_archive(tmp, plan); });
 }
 
@@ -131,7 +137,7 @@ int32_t metric_code(Metric m) {
 }
 
 void save_tabular(const TabularPolicy& policy, const std::string& path) {
-    const int32_t version = kPolicyFormatVersion;
+    const int32_t version = 1;  // nothing of version 2's
     const int32_t kind = kTabularPolicy;
     const int32_t obs_dim = policy.obs_dim();
     const ActionMembers actions = action_members(policy.action_space());
@@ -168,7 +174,22 @@ void save_tabular(const TabularPolicy& policy, const std::string& path) {
     replace_file_atomically(path, [&](const std::string& tmp) { write_archive(tmp, plan); });
 }
 
-std::unique_ptr<Policy> load_mlp(const NpzReader& r, const std::string& path) {
+// A network file's action squash: absent (version 1 files never have it)
+// or 0 is none.
+ActionSquash read_squash(const NpzReader& r, const std::string& path, int64_t version) {
+    if (!r.has("action_squash")) return ActionSquash::none;
+    if (version < 2) {
+        fail(ErrorKind::format, "'", path, "' has action_squash, which needs policy_format_version 2, but says ",
+             version);
+    }
+    const int64_t squash = r.scalar("action_squash");
+    if (squash == kSquashNone) return ActionSquash::none;
+    if (squash == kSquashTanh) return ActionSquash::tanh;
+    fail(ErrorKind::format, "'", path, "': action_squash is ", squash, "; expected 0 (none) or 1 (tanh)");
+}
+
+std::unique_ptr<Policy> load_mlp(const NpzReader& r, const std::string& path, int64_t version) {
+    const ActionSquash squash = read_squash(r, path, version);
     const int64_t activation = read_scalar(r, "activation");
     if (activation != 0 && activation != 1) {
         fail(ErrorKind::format, "'", path, "': activation is ", activation, "; expected 0 (tanh) or 1 (relu)");
@@ -211,10 +232,21 @@ std::unique_ptr<Policy> load_mlp(const NpzReader& r, const std::string& path) {
         }
     }
     Space space = read_action_space(r, path, outputs);
+    if (squash != ActionSquash::none && space.kind != SpaceKind::box) {
+        fail(ErrorKind::format, "'", path, "': action_squash is 1 but the actions are ", space.describe(),
+             "; only box actions are squashed");
+    }
+    // A squashed policy's log-std depends on the state and is not kept.
     std::vector<float> log_std;
-    if (space.kind == SpaceKind::box) log_std = read_floats(r, "log_std", {static_cast<uint64_t>(outputs)});
-    return std::make_unique<MlpPolicy>(std::move(net), std::move(space), std::move(mean), std::move(sd),
-                                       std::move(log_std));
+    if (space.kind == SpaceKind::box && (squash == ActionSquash::none || r.has("log_std"))) {
+        log_std = read_floats(r, "log_std", {static_cast<uint64_t>(outputs)});
+    }
+    try {
+        return std::make_unique<MlpPolicy>(std::move(net), std::move(space), std::move(mean), std::move(sd),
+                                           std::move(log_std), squash);
+    } catch (const Error& e) {
+        fail(ErrorKind::format, "'", path, "': ", e.what());
+    }
 }
 
 Metric metric_of_code(int64_t code, const std::string& path) {
@@ -310,12 +342,12 @@ void save_policy(const Policy& policy, const std::string& path) {
 std::unique_ptr<Policy> load_policy(const std::string& path, const LoadOptions& options) {
     const NpzReader r(open_npz_archive(path), path, options);
     const int64_t version = read_scalar(r, "policy_format_version");
-    if (version != kPolicyFormatVersion) {
-        fail(ErrorKind::format, "'", path, "' has policy_format_version ", version, "; this pidail reads ",
+    if (version < 1 || version > kPolicyFormatVersion) {
+        fail(ErrorKind::format, "'", path, "' has policy_format_version ", version, "; this pidail reads 1 .. ",
              kPolicyFormatVersion);
     }
     const int64_t kind = read_scalar(r, "kind");
-    if (kind == kMlpPolicy) return load_mlp(r, path);
+    if (kind == kMlpPolicy) return load_mlp(r, path, version);
     if (kind == kTabularPolicy) return load_tabular(r, path);
     fail(ErrorKind::format, "'", path, "': policy kind ", kind, " is unknown; expected 0 (network) or 1 (tabular)");
 }

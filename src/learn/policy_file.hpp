@@ -12,8 +12,12 @@
 
 namespace pidail {
 
-// The layout version written into `policy_format_version` and the only one read.
-constexpr int kPolicyFormatVersion = 1;
+// The newest layout version, read with every older one. A file is written
+// with the oldest version that can describe it, so that an older pidail
+// still reads every policy it can act with: version 2 added the member
+// `action_squash` (SAC's tanh-squashed policies), which a version-1 reader
+// would otherwise ignore and act wrongly.
+constexpr int kPolicyFormatVersion = 2;
 
 // Error(unsupported) for a policy that is not a trained network (a built-in
 // expert is made by name, not saved).
