@@ -70,6 +70,13 @@ add_library(pidail_internal STATIC
   learn/q_losses.cpp
   learn/q_network.cpp
   learn/replay_buffer.cpp
+  learn/sac/continuous_replay.cpp
+  learn/sac/sac.cpp
+  learn/sac/sac_agent.cpp
+  learn/sac/sac_losses.cpp
+  learn/sac/sac_options.cpp
+  learn/sac/squashed_gaussian.cpp
+  learn/sac/twin_critic.cpp
   learn/sqil.cpp
   learn/sum_tree.cpp
   learn/tabular.cpp
