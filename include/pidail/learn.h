@@ -1,6 +1,6 @@
 /**
  * @file learn.h
- * @brief Learners: behavior cloning, tabular learners, DQfD and SQIL.
+ * @brief Learners: behavior cloning, tabular learners, DQfD, SQIL and SAC.
  *
  * Each learner takes demonstrations (and, when it interacts, an
  * environment) and hands back a ::pidail_policy (policy.h). Options come in
@@ -42,7 +42,7 @@ typedef struct pidail_network_def {
 typedef struct pidail_eval_def {
     pidail_env* env;  /**< NULL: no evaluation */
     int32_t episodes; /**< episodes per evaluation, >= 1 */
-    int64_t every;    /**< evaluate every this many epochs (BC) or environment steps (DQfD, SQIL), >= 1 */
+    int64_t every;    /**< evaluate every this many epochs (BC) or environment steps (DQfD, SQIL, SAC), >= 1 */
     uint64_t seed;    /**< episode i of each evaluation starts from reset(seed + i) */
 } pidail_eval_def;
 
@@ -148,22 +148,24 @@ typedef struct pidail_schedule_def {
 } pidail_schedule_def;
 
 /**
- * What every learner that learns from a replay of transitions (DQfD, SQIL;
- * the continuous learners to come) shares, embedded as `off_policy` in its
- * def.
+ * What every learner that learns from a replay of transitions (DQfD, SQIL,
+ * SAC; continuous SQIL to come) shares, embedded as `off_policy` in its def.
  */
 typedef struct pidail_off_policy_def {
-    pidail_network_def network;     /**< the Q network's hidden layers */
+    pidail_network_def network;     /**< the hidden layers: of the Q network (DQfD, SQIL), of the actor and of
+                                         each critic (SAC) */
     pidail_optimizer_def optimizer; /**< Adam */
     pidail_replay_def replay;       /**< the agent's buffer and the batch size */
     pidail_target_def target;       /**< the target network */
     pidail_schedule_def schedule;   /**< interaction budget and training frequency */
     double gamma;                   /**< discount, 0 .. 1 */
     uint64_t seed;                  /**< weights, sampling, exploration and the first reset */
-    pidail_eval_def eval;           /**< optional greedy evaluation every eval.every environment steps
-                                         (eval.env must not be the training env) */
+    pidail_eval_def eval;           /**< optional evaluation of the deterministic (greedy) policy every
+                                         eval.every environment steps and at the end (eval.env must not be
+                                         the training env) */
     pidail_progress_fn progress;    /**< optional; done counts environment steps (DQfD: pretraining
-                                         updates first); metrics "loss" and, once evaluated, "eval_return" */
+                                         updates first); metrics "loss" (SAC: then "actor_loss" and
+                                         "ent_coef") and, in the report after an evaluation, "eval_return" */
     void* user_data;                /**< passed to progress */
 } pidail_off_policy_def;
 
@@ -266,6 +268,71 @@ PIDAIL_API pidail_status pidail_dqfd_train_vec(pidail_vec_env* env, const pidail
 /** pidail_sqil_train() acting in every copy of a vector environment; see pidail_dqfd_train_vec(). */
 PIDAIL_API pidail_status pidail_sqil_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
                                                const pidail_sqil_def* def, pidail_policy** out);
+
+/**
+ * Options of pidail_sac_train(); fill with pidail_sac_def_init(). The
+ * defaults are stable-baselines3's SAC (v2.x).
+ */
+typedef struct pidail_sac_def {
+    uint32_t struct_size;             /**< set by pidail_sac_def_init() */
+    pidail_off_policy_def off_policy; /**< defaults: 2 x 256 ReLU for the actor and each critic; Adam 3e-4 for
+                                          the actor, the critics and the temperature, no gradient clipping;
+                                          buffer 1,000,000, batch 256; targets Polyak-averaged with tau 0.005
+                                          after every gradient step (target.update_every 1); 100,000
+                                          environment steps, train_every 1; gamma 0.99; seed 0; no evaluation;
+                                          stage "sac" */
+    int64_t learning_starts;          /**< uniformly random actions and no training for this many environment
+                                           steps first, >= 0; default 100 */
+    int32_t gradient_steps;           /**< gradient steps each time training is due (every train_every steps),
+                                           1 .. 10000; default 1 */
+    bool learn_ent_coef;              /**< learn the entropy temperature alpha (SB3's ent_coef "auto"), starting
+                                           from ent_coef; false: alpha stays ent_coef; default true */
+    double ent_coef;                  /**< the temperature alpha: its start when learned, else its value,
+                                           (0, 1e6]; default 1 */
+    bool auto_target_entropy;         /**< the learned temperature steers the policy's entropy towards
+                                           -dim(A) (SB3's "auto"); false: towards target_entropy; default true */
+    double target_entropy;            /**< the target entropy when auto_target_entropy is false, finite; default 0 */
+} pidail_sac_def;
+
+/** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
+PIDAIL_API pidail_status pidail_sac_def_init(pidail_sac_def* def, size_t size);
+/** pidail_sac_def_init() with the size of the struct `def` points to. */
+#define PIDAIL_SAC_DEF_INIT(def) pidail_sac_def_init((def), sizeof *(def))
+
+/**
+ * Soft Actor-Critic (Haarnoja et al. 2018) for box actions, as
+ * stable-baselines3 runs it. The actor is a diagonal Gaussian whose mean and
+ * log-std (clamped to [-20, 2]) are one network's outputs, its samples
+ * squashed by tanh and mapped linearly onto the env's bounds, with the
+ * log-probability corrected for the squash; two critics Q(s, a) learn the
+ * soft Bellman targets r + gamma (min_k Q'_k(s', a') - alpha log pi(a'|s'))
+ * from Polyak-averaged target copies (no bootstrap after a terminated step;
+ * a truncated one bootstraps); the actor minimises
+ * mean(alpha log pi - min_k Q_k); alpha is learned towards the target
+ * entropy or fixed. The first learning_starts steps act uniformly at random;
+ * then every train_every steps, gradient_steps updates on batches drawn
+ * uniformly from the replay. The policy handed back acts deterministically:
+ * tanh of the mean on the bounds (a network policy: save, load, evaluate).
+ *
+ * @param env the training environment (built-in or a host's), box actions with finite bounds
+ * @param def options, or NULL for defaults
+ * @param out receives the policy
+ * @return ::PIDAIL_EINVAL for a bad option (the message names the field and
+ *         its value) or infinite action bounds; ::PIDAIL_ESHAPE for discrete
+ *         actions or a mismatched eval.env; ::PIDAIL_ENUMERIC if a loss
+ *         diverges; ::PIDAIL_ECANCELLED on request
+ */
+PIDAIL_API pidail_status pidail_sac_train(pidail_env* env, const pidail_sac_def* def, pidail_policy** out);
+
+/**
+ * pidail_sac_train() acting in every copy of a vector environment each
+ * step: total_steps, learning_starts and train_every count the stored
+ * transitions of all copies, a copy's self-reset step stores nothing, and
+ * the first reset gives copy i the seed def->off_policy.seed + i;
+ * buffer_size must exceed the copy count. The copies' threads do not change
+ * the weights trained.
+ */
+PIDAIL_API pidail_status pidail_sac_train_vec(pidail_vec_env* env, const pidail_sac_def* def, pidail_policy** out);
 
 PIDAIL_EXTERN_C_END
 

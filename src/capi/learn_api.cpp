@@ -1,5 +1,5 @@
 // C shims for the learners of pidail/learn.h: behavior cloning, tabular
-// learners, DQfD and SQIL.
+// learners, DQfD, SQIL and SAC.
 #include <memory>
 
 #include "capi/barrier.hpp"
@@ -8,6 +8,7 @@
 #include "capi/outputs.hpp"
 #include "capi/progress_adapter.hpp"
 #include "learn/bc.hpp"
+#include "learn/sac/sac.hpp"
 #include "learn/tabular.hpp"
 #include "learn/value_learners.hpp"
 
@@ -68,7 +69,7 @@ struct DefTraits<pidail_tabular_def> {
 };
 
 // The defaults of the part every off-policy learner's def shares.
-pidail_off_policy_def off_policy_defaults(const QLearnerOptions& o) {
+pidail_off_policy_def off_policy_defaults(const OffPolicyOptions& o) {
     pidail_off_policy_def d{};
     fill_network_and_eval(d, o);
     d.replay.buffer_size = o.buffer_size;
@@ -117,6 +118,24 @@ struct DefTraits<pidail_sqil_def> {
         d.struct_size = sizeof d;
         d.off_policy = off_policy_defaults(o);
         d.temperature = o.temperature;
+        return d;
+    }
+};
+
+template <>
+struct DefTraits<pidail_sac_def> {
+    static constexpr const char* name = "pidail_sac_def";
+    static pidail_sac_def defaults() {
+        const SacOptions o;
+        pidail_sac_def d{};
+        d.struct_size = sizeof d;
+        d.off_policy = off_policy_defaults(o);
+        d.learning_starts = o.learning_starts;
+        d.gradient_steps = o.gradient_steps;
+        d.learn_ent_coef = o.learn_ent_coef;
+        d.ent_coef = o.ent_coef;
+        d.auto_target_entropy = o.auto_target_entropy;
+        d.target_entropy = o.target_entropy;
         return d;
     }
 };
@@ -170,7 +189,7 @@ BcOptions bc_options(const pidail_bc_def& d) {
 }
 
 // The off-policy part of a def, into the options every such learner shares.
-void read_off_policy(const pidail_off_policy_def& d, QLearnerOptions& o) {
+void read_off_policy(const pidail_off_policy_def& d, OffPolicyOptions& o) {
     read_network(d.network, "def->off_policy.network", &o.hidden, &o.activation);
     o.learning_rate = d.optimizer.learning_rate;
     o.max_grad_norm = d.optimizer.max_grad_norm;
@@ -218,6 +237,28 @@ SqilOptions sqil_options(const pidail_sqil_def& d) {
     return o;
 }
 
+SacOptions sac_options(const pidail_sac_def& d) {
+    SacOptions o;
+    read_off_policy(d.off_policy, o);
+    o.learning_starts = d.learning_starts;
+    o.gradient_steps = d.gradient_steps;
+    o.learn_ent_coef = d.learn_ent_coef;
+    o.ent_coef = d.ent_coef;
+    o.auto_target_entropy = d.auto_target_entropy;
+    o.target_entropy = d.target_entropy;
+    return o;
+}
+
+// What the two SAC shims share (the value learners' below, without demonstrations).
+template <class Train>
+void train_sac_learner(const pidail_sac_def* def, pidail_policy** out, const Train& train) {
+    require_non_null(out, "out");
+    const pidail_sac_def d = read_def(def);
+    const SacOptions o = sac_options(d);
+    SacResult r = train(o, def == nullptr ? "def (NULL, so the default)" : "def");
+    *out = std::make_unique<pidail_policy>(std::move(r.policy)).release();
+}
+
 // What the four value-learner shims share: out checked, the def read and
 // turned into options, the training run, the policy handed out.
 template <class Def, class Options, class Train>
@@ -239,6 +280,7 @@ PIDAIL_DEFINE_DEF_INIT(bc);
 PIDAIL_DEFINE_DEF_INIT(tabular);
 PIDAIL_DEFINE_DEF_INIT(dqfd);
 PIDAIL_DEFINE_DEF_INIT(sqil);
+PIDAIL_DEFINE_DEF_INIT(sac);
 
 extern "C" {
 
@@ -292,6 +334,24 @@ PIDAIL_API pidail_status pidail_sqil_train_vec(pidail_vec_env* env, const pidail
         require_non_null(demos, "demos");
         pidail::capi::train_value_learner(def, out, pidail::capi::sqil_options, [&](const auto& o, const char* name) {
             return pidail::train_sqil(*env->value, demos->value, o, name);
+        });
+    });
+}
+
+PIDAIL_API pidail_status pidail_sac_train(pidail_env* env, const pidail_sac_def* def, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        pidail::capi::train_sac_learner(def, out, [&](const pidail::SacOptions& o, const char* name) {
+            return pidail::train_sac(*env->value, o, name);
+        });
+    });
+}
+
+PIDAIL_API pidail_status pidail_sac_train_vec(pidail_vec_env* env, const pidail_sac_def* def, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        pidail::capi::train_sac_learner(def, out, [&](const pidail::SacOptions& o, const char* name) {
+            return pidail::train_sac(*env->value, o, name);
         });
     });
 }

@@ -233,6 +233,16 @@ int main(void) {
     FIELD(pidail_sqil_def, off_policy);
     FIELD(pidail_sqil_def, temperature);
 
+    STRUCT(pidail_sac_def);
+    FIELD(pidail_sac_def, struct_size);
+    FIELD(pidail_sac_def, off_policy);
+    FIELD(pidail_sac_def, learning_starts);
+    FIELD(pidail_sac_def, gradient_steps);
+    FIELD(pidail_sac_def, learn_ent_coef);
+    FIELD(pidail_sac_def, ent_coef);
+    FIELD(pidail_sac_def, auto_target_entropy);
+    FIELD(pidail_sac_def, target_entropy);
+
     STRUCT(pidail_prune_def);
     FIELD(pidail_prune_def, struct_size);
     FIELD(pidail_prune_def, method);

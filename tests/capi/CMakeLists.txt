@@ -35,3 +35,9 @@ add_test(NAME capi.exports_only_pidail
     -DLIBRARY=$<TARGET_FILE:pidail>
     -DNM=${CMAKE_NM}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
+
+# SAC's test computes Pendulum observations with cosf and sinf. Its
+# products are small: one OpenBLAS thread is faster on 2 cores, and keeps
+# the learning run's time steady beside the other tests.
+target_link_libraries(capi_test_sac PRIVATE m)
+set_tests_properties(capi.test_sac PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")

@@ -38,6 +38,7 @@ typedef struct pidail_schedule_def pidail_schedule_def;
 typedef struct pidail_off_policy_def pidail_off_policy_def;
 typedef struct pidail_dqfd_def pidail_dqfd_def;
 typedef struct pidail_sqil_def pidail_sqil_def;
+typedef struct pidail_sac_def pidail_sac_def;
 typedef struct pidail_prune_def pidail_prune_def;
 typedef struct pidail_prune_group pidail_prune_group;
 typedef struct pidail_prune_quality pidail_prune_quality;
@@ -337,6 +338,16 @@ struct pidail_sqil_def {
     pidail_off_policy_def off_policy;
     double temperature;
 };
+struct pidail_sac_def {
+    uint32_t struct_size;
+    pidail_off_policy_def off_policy;
+    int64_t learning_starts;
+    int32_t gradient_steps;
+    bool learn_ent_coef;
+    double ent_coef;
+    bool auto_target_entropy;
+    double target_entropy;
+};
 struct pidail_prune_def {
     uint32_t struct_size;
     pidail_prune_method method;
@@ -453,6 +464,9 @@ pidail_status pidail_sqil_def_init(pidail_sqil_def *def, size_t size);
 pidail_status pidail_sqil_train(pidail_env *env, const pidail_dataset *demos, const pidail_sqil_def *def, pidail_policy **out);
 pidail_status pidail_dqfd_train_vec(pidail_vec_env *env, const pidail_dataset *demos, const pidail_dqfd_def *def, pidail_policy **out);
 pidail_status pidail_sqil_train_vec(pidail_vec_env *env, const pidail_dataset *demos, const pidail_sqil_def *def, pidail_policy **out);
+pidail_status pidail_sac_def_init(pidail_sac_def *def, size_t size);
+pidail_status pidail_sac_train(pidail_env *env, const pidail_sac_def *def, pidail_policy **out);
+pidail_status pidail_sac_train_vec(pidail_vec_env *env, const pidail_sac_def *def, pidail_policy **out);
 /* prune.h */
 pidail_status pidail_prune_def_init(pidail_prune_def *def, size_t size);
 pidail_status pidail_prune(const pidail_dataset *ds, const int32_t *labels, size_t n, const pidail_prune_def *def, pidail_prune_report **out);
@@ -564,6 +578,9 @@ FUNCTIONS = (
     "pidail_sqil_train",
     "pidail_dqfd_train_vec",
     "pidail_sqil_train_vec",
+    "pidail_sac_def_init",
+    "pidail_sac_train",
+    "pidail_sac_train_vec",
     "pidail_prune_def_init",
     "pidail_prune",
     "pidail_prune_report_keep",

@@ -103,7 +103,7 @@ export reset!, step!, observation_space, action_space, get_state, set_state!, re
 export info, info_names
 export act, save_policy, load_policy, host_policy
 # demonstrators, learners, experiments
-export expert, collect_demonstrations, train_bc, train_tabular, train_dqfd, train_sqil, evaluate
+export expert, collect_demonstrations, train_bc, train_tabular, train_dqfd, train_sqil, train_sac, evaluate
 export check_experiment, run_experiment
 
 function __init__()

@@ -1,4 +1,4 @@
-# Learners (behavior cloning, tabular BC and Q-learning, DQfD, SQIL) and evaluation. Options are
+# Learners (behavior cloning, tabular BC and Q-learning, DQfD, SQIL, SAC) and evaluation. Options are
 # keywords over pidail's defaults; three groups are spelled out rather than given as C structs:
 # the network (`hidden`, `activation`), evaluation during training (`eval_env`, `eval_episodes`,
 # `eval_every`, `eval_seed`) and the `progress` callback.
@@ -163,6 +163,51 @@ function train_sqil(env::VecEnv, demos::Dataset; hidden = nothing, activation = 
     rethrow_pending(box, eval_env)
     check(status, :pidail_sqil_train_vec)
     return Policy(take_pointer(out, :pidail_sqil_train_vec), nothing)
+end
+
+"""
+    train_sac(env; total_steps = 100_000, learning_starts = 100, batch_size = 256,
+              learning_rate = 3e-4, gamma = 0.99, tau = 0.005, ent_coef = 1.0, ...,
+              hidden = (256, 256), eval_env = nothing, progress = nothing) -> Policy
+
+Soft Actor-Critic (box actions with finite bounds) in `env`, an `Env` (built-in or host-defined)
+or a `VecEnv` (acting in every copy each step), with stable-baselines3's defaults: a
+tanh-squashed Gaussian actor, twin critics with Polyak-averaged targets, the entropy temperature
+learned towards -dim(A). The policy acts deterministically, tanh of the mean on the action
+bounds. Every field of `pidail_sac_def` is a keyword: SAC's own (`learning_starts`,
+`gradient_steps`, `learn_ent_coef`, `ent_coef`, `auto_target_entropy`, `target_entropy`) and
+those of its nested `off_policy` part by their own names, as for [`train_dqfd`](@ref)
+(`total_steps`, `train_every`, `buffer_size`, `batch_size`, `learning_rate`, `max_grad_norm`,
+`update_every` and `tau`, also accepted as `target_update` and `target_tau`, `gamma`, `seed`);
+`hidden` and `activation` shape the actor and each critic. `progress` sees stage "sac" and the
+metrics "loss" (the critics'), "actor_loss", "ent_coef" and, after an evaluation, "eval_return".
+"""
+function train_sac(env::Env; hidden = nothing, activation = nothing, eval_env = nothing, eval_episodes = nothing,
+                   eval_every = nothing, eval_seed = nothing, progress = nothing, options...)
+    box = progress_box(progress)
+    def = with_options(defaults(pidail_sac_def), options, "train_sac")
+    def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
+    out = out_ref(Policy)
+    status = GC.@preserve box eval_env begin
+        pidail_sac_train(env, def_ref, out)
+    end
+    rethrow_pending(box, env, eval_env)
+    check(status, :pidail_sac_train)
+    return Policy(take_pointer(out, :pidail_sac_train), nothing)
+end
+
+function train_sac(env::VecEnv; hidden = nothing, activation = nothing, eval_env = nothing, eval_episodes = nothing,
+                   eval_every = nothing, eval_seed = nothing, progress = nothing, options...)
+    box = progress_box(progress)
+    def = with_options(defaults(pidail_sac_def), options, "train_sac")
+    def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
+    out = out_ref(Policy)
+    status = GC.@preserve box eval_env begin
+        pidail_sac_train_vec(env, def_ref, out)
+    end
+    rethrow_pending(box, eval_env)
+    check(status, :pidail_sac_train_vec)
+    return Policy(take_pointer(out, :pidail_sac_train_vec), nothing)
 end
 
 """

@@ -623,6 +623,37 @@ end
                         "need discrete actions")
 end
 
+@testset "SAC (tiny budgets)" begin
+    env = Env("Pendulum-v1")
+    eval_env = Env("Pendulum-v1")
+    stages = String[]
+    names = Vector{String}[]
+    policy = train_sac(env; total_steps = 400, learning_starts = 50, batch_size = 32, hidden = (16, 16), seed = 3,
+                       eval_env = eval_env, eval_episodes = 1, eval_every = 200,
+                       progress = p -> (push!(stages, p.stage); push!(names, first.(p.metrics)); nothing))
+    @test all(==("sac"), stages)
+    @test names[1][1:3] == ["loss", "actor_loss", "ent_coef"]
+    @test any(n -> length(n) == 4 && n[4] == "eval_return", names)
+    @test observation_dim(policy) == 3
+    space = action_space(policy)
+    @test space isa Box && space.low == Float32[-2] && space.high == Float32[2]
+    a = act(policy, Float32[1, 0, 0])
+    @test length(a) == 1 && -2 <= a[1] <= 2
+    # The same seed trains the same policy.
+    again = train_sac(env; total_steps = 400, learning_starts = 50, batch_size = 32, hidden = (16, 16), seed = 3)
+    @test act(again, Float32[0.3, 0.9, -1]) == act(policy, Float32[0.3, 0.9, -1])
+    v = VecEnv("LunarLander-v3"; n = 2, continuous = true)
+    @test train_sac(v; total_steps = 200, batch_size = 32, hidden = (8,)) isa Policy
+    expect_pidail_error(() -> train_sac(env; learning_starts = -1), Pidail.EINVAL, "def.learning_starts is -1")
+    expect_pidail_error(() -> train_sac(env; gradient_steps = 0), Pidail.EINVAL, "def.gradient_steps is 0")
+    expect_pidail_error(() -> train_sac(env; ent_coef = 0.0), Pidail.EINVAL, "def.ent_coef is 0")
+    expect_pidail_error(() -> train_sac(env; batch_size = 1), Pidail.EINVAL, "def.off_policy.replay.batch_size is 1")
+    expect_pidail_error(() -> train_sac(env; target_tau = 0.0), Pidail.EINVAL, "def.off_policy.target.tau is 0")
+    expect_pidail_error(() -> train_sac(env; total_steps = 1000, progress = p -> false), Pidail.ECANCELLED)
+    expect_pidail_error(() -> train_sac(Env("CartPole-v1")), Pidail.ESHAPE, "SAC needs box actions")
+    @test caught(() -> train_sac(env; temperature = 1.0)) isa ArgumentError   # SQIL's option, not SAC's
+end
+
 @testset "experiments" begin
     expect_pidail_error(() -> check_experiment("{\"pruners\": [{\"horizon\": 0}]}"; source = "bad.json"),
                         Pidail.EINVAL, "config.pruners[0].horizon is 0")

@@ -1238,7 +1238,7 @@ pub struct pidail_eval_def {
     pub env: *mut pidail_env,
     /// episodes per evaluation, >= 1
     pub episodes: i32,
-    /// evaluate every this many epochs (BC) or environment steps (DQfD, SQIL), >= 1
+    /// evaluate every this many epochs (BC) or environment steps (DQfD, SQIL, SAC), >= 1
     pub every: i64,
     /// episode i of each evaluation starts from reset(seed + i)
     pub seed: u64,
@@ -1411,13 +1411,13 @@ pub struct pidail_schedule_def {
     /// environment steps per gradient step, >= 1
     pub train_every: i32,
 }
-/// What every learner that learns from a replay of transitions (DQfD, SQIL;
-/// the continuous learners to come) shares, embedded as `off_policy` in its
-/// def.
+/// What every learner that learns from a replay of transitions (DQfD, SQIL,
+/// SAC; continuous SQIL to come) shares, embedded as `off_policy` in its def.
 #[repr(C)]
 #[derive(Debug, Copy, Clone)]
 pub struct pidail_off_policy_def {
-    /// the Q network's hidden layers
+    /// the hidden layers: of the Q network (DQfD, SQIL), of the actor and of
+    /// each critic (SAC)
     pub network: pidail_network_def,
     /// Adam
     pub optimizer: pidail_optimizer_def,
@@ -1431,11 +1431,13 @@ pub struct pidail_off_policy_def {
     pub gamma: f64,
     /// weights, sampling, exploration and the first reset
     pub seed: u64,
-    /// optional greedy evaluation every eval.every environment steps
-    /// (eval.env must not be the training env)
+    /// optional evaluation of the deterministic (greedy) policy every
+    /// eval.every environment steps and at the end (eval.env must not be
+    /// the training env)
     pub eval: pidail_eval_def,
     /// optional; done counts environment steps (DQfD: pretraining
-    /// updates first); metrics "loss" and, once evaluated, "eval_return"
+    /// updates first); metrics "loss" (SAC: then "actor_loss" and
+    /// "ent_coef") and, in the report after an evaluation, "eval_return"
     pub progress: pidail_progress_fn,
     /// passed to progress
     pub user_data: *mut ::std::os::raw::c_void,
@@ -1595,6 +1597,92 @@ extern "C" {
         env: *mut pidail_vec_env,
         demos: *const pidail_dataset,
         def: *const pidail_sqil_def,
+        out: *mut *mut pidail_policy,
+    ) -> pidail_status;
+}
+/// Options of pidail_sac_train(); fill with pidail_sac_def_init(). The
+/// defaults are stable-baselines3's SAC (v2.x).
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_sac_def {
+    /// set by pidail_sac_def_init()
+    pub struct_size: u32,
+    /// defaults: 2 x 256 ReLU for the actor and each critic; Adam 3e-4 for
+    /// the actor, the critics and the temperature, no gradient clipping;
+    /// buffer 1,000,000, batch 256; targets Polyak-averaged with tau 0.005
+    /// after every gradient step (target.update_every 1); 100,000
+    /// environment steps, train_every 1; gamma 0.99; seed 0; no evaluation;
+    /// stage "sac"
+    pub off_policy: pidail_off_policy_def,
+    /// uniformly random actions and no training for this many environment
+    /// steps first, >= 0; default 100
+    pub learning_starts: i64,
+    /// gradient steps each time training is due (every train_every steps),
+    /// 1 .. 10000; default 1
+    pub gradient_steps: i32,
+    /// learn the entropy temperature alpha (SB3's ent_coef "auto"), starting
+    /// from ent_coef; false: alpha stays ent_coef; default true
+    pub learn_ent_coef: bool,
+    /// the temperature alpha: its start when learned, else its value,
+    /// (0, 1e6]; default 1
+    pub ent_coef: f64,
+    /// the learned temperature steers the policy's entropy towards
+    /// -dim(A) (SB3's "auto"); false: towards target_entropy; default true
+    pub auto_target_entropy: bool,
+    /// the target entropy when auto_target_entropy is false, finite; default 0
+    pub target_entropy: f64,
+}
+impl Default for pidail_sac_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+extern "C" {
+    /// Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`.
+    pub fn pidail_sac_def_init(def: *mut pidail_sac_def, size: usize) -> pidail_status;
+}
+extern "C" {
+    /// Soft Actor-Critic (Haarnoja et al. 2018) for box actions, as
+    /// stable-baselines3 runs it. The actor is a diagonal Gaussian whose mean and
+    /// log-std (clamped to [-20, 2]) are one network's outputs, its samples
+    /// squashed by tanh and mapped linearly onto the env's bounds, with the
+    /// log-probability corrected for the squash; two critics Q(s, a) learn the
+    /// soft Bellman targets r + gamma (min_k Q'_k(s', a') - alpha log pi(a'|s'))
+    /// from Polyak-averaged target copies (no bootstrap after a terminated step;
+    /// a truncated one bootstraps); the actor minimises
+    /// mean(alpha log pi - min_k Q_k); alpha is learned towards the target
+    /// entropy or fixed. The first learning_starts steps act uniformly at random;
+    /// then every train_every steps, gradient_steps updates on batches drawn
+    /// uniformly from the replay. The policy handed back acts deterministically:
+    /// tanh of the mean on the bounds (a network policy: save, load, evaluate).
+    ///
+    /// @param env the training environment (built-in or a host's), box actions with finite bounds
+    /// @param def options, or NULL for defaults
+    /// @param out receives the policy
+    /// @return ::PIDAIL_EINVAL for a bad option (the message names the field and
+    ///         its value) or infinite action bounds; ::PIDAIL_ESHAPE for discrete
+    ///         actions or a mismatched eval.env; ::PIDAIL_ENUMERIC if a loss
+    ///         diverges; ::PIDAIL_ECANCELLED on request
+    pub fn pidail_sac_train(
+        env: *mut pidail_env,
+        def: *const pidail_sac_def,
+        out: *mut *mut pidail_policy,
+    ) -> pidail_status;
+}
+extern "C" {
+    /// pidail_sac_train() acting in every copy of a vector environment each
+    /// step: total_steps, learning_starts and train_every count the stored
+    /// transitions of all copies, a copy's self-reset step stores nothing, and
+    /// the first reset gives copy i the seed def->off_policy.seed + i;
+    /// buffer_size must exceed the copy count. The copies' threads do not change
+    /// the weights trained.
+    pub fn pidail_sac_train_vec(
+        env: *mut pidail_vec_env,
+        def: *const pidail_sac_def,
         out: *mut *mut pidail_policy,
     ) -> pidail_status;
 }

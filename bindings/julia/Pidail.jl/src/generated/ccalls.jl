@@ -403,6 +403,23 @@ pidail_sqil_train_vec(env, demos, def, out) =
           (Ptr{pidail_vec_env}, Ptr{pidail_dataset}, Ptr{pidail_sqil_def}, Ptr{Ptr{pidail_policy}}),
           env, demos, def, out)
 
+# pidail_status pidail_sac_def_init(pidail_sac_def* def, size_t size)  [learn.h]
+pidail_sac_def_init(def, size) =
+    ccall(cfn(:pidail_sac_def_init), pidail_status, (Ptr{pidail_sac_def}, Csize_t), def, size)
+
+# pidail_status pidail_sac_train(pidail_env* env, const pidail_sac_def* def, pidail_policy** out)  [learn.h]
+pidail_sac_train(env, def, out) =
+    ccall(cfn(:pidail_sac_train), pidail_status,
+          (Ptr{pidail_env}, Ptr{pidail_sac_def}, Ptr{Ptr{pidail_policy}}),
+          env, def, out)
+
+# pidail_status pidail_sac_train_vec(pidail_vec_env* env, const pidail_sac_def* def,
+#                                    pidail_policy** out)  [learn.h]
+pidail_sac_train_vec(env, def, out) =
+    ccall(cfn(:pidail_sac_train_vec), pidail_status,
+          (Ptr{pidail_vec_env}, Ptr{pidail_sac_def}, Ptr{Ptr{pidail_policy}}),
+          env, def, out)
+
 # ---- prune.h ---------------------------------------------------------------------------------------------
 
 # pidail_status pidail_prune_def_init(pidail_prune_def* def, size_t size)  [prune.h]
@@ -515,10 +532,11 @@ const C_FUNCTIONS = (:pidail_kmeans_def_init, :pidail_agglomerative_def_init, :p
                      :pidail_noise_def_init, :pidail_collect, :pidail_last_error_message, :pidail_clear_error,
                      :pidail_status_string, :pidail_bc_def_init, :pidail_bc_train, :pidail_tabular_def_init,
                      :pidail_tabular_train, :pidail_dqfd_def_init, :pidail_dqfd_train, :pidail_sqil_def_init,
-                     :pidail_sqil_train, :pidail_dqfd_train_vec, :pidail_sqil_train_vec,
-                     :pidail_prune_def_init, :pidail_prune, :pidail_prune_report_keep,
-                     :pidail_prune_report_size, :pidail_prune_report_kept, :pidail_prune_report_group_count,
-                     :pidail_prune_report_threshold, :pidail_prune_report_group, :pidail_prune_report_quality,
-                     :pidail_prune_report_free, :pidail_prune_with_kmeans, :pidail_prune_with_agglomerative,
-                     :pidail_version_number, :pidail_version_string, :pidail_abi_version,
-                     :pidail_experiment_check, :pidail_experiment_run,)
+                     :pidail_sqil_train, :pidail_dqfd_train_vec, :pidail_sqil_train_vec, :pidail_sac_def_init,
+                     :pidail_sac_train, :pidail_sac_train_vec, :pidail_prune_def_init, :pidail_prune,
+                     :pidail_prune_report_keep, :pidail_prune_report_size, :pidail_prune_report_kept,
+                     :pidail_prune_report_group_count, :pidail_prune_report_threshold,
+                     :pidail_prune_report_group, :pidail_prune_report_quality, :pidail_prune_report_free,
+                     :pidail_prune_with_kmeans, :pidail_prune_with_agglomerative, :pidail_version_number,
+                     :pidail_version_string, :pidail_abi_version, :pidail_experiment_check,
+                     :pidail_experiment_run,)

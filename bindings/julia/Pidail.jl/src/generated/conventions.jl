@@ -16,6 +16,7 @@ def_init_function(::Type{pidail_bc_def}) = pidail_bc_def_init
 def_init_function(::Type{pidail_tabular_def}) = pidail_tabular_def_init
 def_init_function(::Type{pidail_dqfd_def}) = pidail_dqfd_def_init
 def_init_function(::Type{pidail_sqil_def}) = pidail_sqil_def_init
+def_init_function(::Type{pidail_sac_def}) = pidail_sac_def_init
 def_init_function(::Type{pidail_prune_def}) = pidail_prune_def_init
 
 """The C function that releases a handle of the opaque C type `T`."""

@@ -418,6 +418,18 @@ struct pidail_sqil_def
     temperature::Float64
 end
 
+"""Mirror of C `pidail_sac_def` (learn.h)."""
+struct pidail_sac_def
+    struct_size::UInt32
+    off_policy::pidail_off_policy_def
+    learning_starts::Int64
+    gradient_steps::Int32
+    learn_ent_coef::Bool
+    ent_coef::Float64
+    auto_target_entropy::Bool
+    target_entropy::Float64
+end
+
 # ---- prune.h ---------------------------------------------------------------------------------------------
 
 """C enum `pidail_prune_method` (prune.h): `PRUNE_GROUP_DISPERSION` (0), `PRUNE_OUTCOME_DISPERSION` (1),

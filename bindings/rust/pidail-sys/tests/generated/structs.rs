@@ -117,6 +117,16 @@ rust_layouts![
         epsilon_decay_steps,
     },
     pidail_sqil_def { struct_size, off_policy, temperature },
+    pidail_sac_def {
+        struct_size,
+        off_policy,
+        learning_starts,
+        gradient_steps,
+        learn_ent_coef,
+        ent_coef,
+        auto_target_entropy,
+        target_entropy,
+    },
     pidail_prune_def {
         struct_size,
         method,
