@@ -41,7 +41,7 @@ from .errors import (
     UnsupportedError,
 )
 from .experiment import check_experiment, run_experiment  # the experimental tier: see pidail.experiment
-from .learn import EvalResult, bc, dqfd, evaluate, sqil, tabular
+from .learn import EvalResult, bc, dqfd, evaluate, sac, sqil, tabular
 from .policy import Policy, expert
 from .progress import Progress
 from .pruning import PruneGroup, PruneQuality, PruneReport, prune, prune_with_agglomerative, prune_with_kmeans
@@ -128,6 +128,7 @@ __all__ = [
     "prune_with_agglomerative",
     "prune_with_kmeans",
     "run_experiment",
+    "sac",
     "sqil",
     "status_string",
     "tabular",

@@ -19,8 +19,8 @@ once the cdef is regenerated:
   ``seed`` of its own), the most deeply nested struct first, until every
   keyword is unique. A nested struct can also be given whole as a dict
   (``eval={"episodes": 5}``);
-- except the target network's part (``pidail_target_def``, in DQfD's and
-  SQIL's ``off_policy``), whose fields ``update_every`` and ``tau`` say what
+- except the target network's part (``pidail_target_def``, in DQfD's, SQIL's
+  and SAC's ``off_policy``), whose fields ``update_every`` and ``tau`` say what
   they set only with the part's name: they are the keywords
   ``target_update`` and ``target_tau`` (the names of pidail 0.1 and of the
   experiment configuration) in every def that embeds the part

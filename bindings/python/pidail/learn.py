@@ -1,4 +1,4 @@
-"""Learners (behavior cloning, tabular, DQfD, SQIL) and evaluation.
+"""Learners (behavior cloning, tabular, DQfD, SQIL, SAC) and evaluation.
 
 Options are keywords over the library's own defaults (docs/learning.md), so
 ``bc(demos)`` trains exactly what ``pidail_bc_train(demos, NULL, ...)`` does.
@@ -11,7 +11,7 @@ Shared keywords:
 - ``progress=callable``: see :mod:`pidail.progress`.
 
 The keywords are the fields of each learner's def, its nested parts' fields
-by their own names (see :mod:`pidail._options`). DQfD and SQIL hold their
+by their own names (see :mod:`pidail._options`). DQfD, SQIL and SAC hold their
 shared options in one part, ``off_policy`` (network, optimizer, replay
 ``buffer_size``/``batch_size``, target network, schedule
 ``total_steps``/``train_every``, ``gamma``, ``seed``, eval), whose fields are
@@ -145,6 +145,31 @@ def sqil(env, demos, **options):
         out,
         guards=guards + env._guards(),
     )
+    del keep
+    return Policy(out[0])
+
+
+def sac(env, **options):
+    """Soft Actor-Critic for box actions with finite bounds, with stable-baselines3's defaults.
+
+    `env` is an Env (built-in or host-defined) or a VecEnv. The policy acts
+    deterministically: tanh of the Gaussian's mean, on the action bounds.
+    Options (library defaults), first those of the off_policy part: hidden
+    (256, 256) for the actor and each critic, activation "relu",
+    learning_rate 3e-4 (actor, critics and temperature), max_grad_norm 0,
+    buffer_size 1000000, batch_size 256, target_update 1 (gradient steps),
+    target_tau 0.005, total_steps 100000, train_every 1, gamma 0.99, seed 0,
+    the eval_* keywords (eval_every counts environment steps); then SAC's
+    own: learning_starts 100 (random actions, no training), gradient_steps
+    1, learn_ent_coef True, ent_coef 1 (the temperature, or its start when
+    learned), auto_target_entropy True (-dim(A)), target_entropy 0 (used
+    when auto_target_entropy is False); and progress (stage "sac", metrics
+    "loss", "actor_loss", "ent_coef" and, after an evaluation, "eval_return").
+    """
+    sac_def, keep, guards = _learner_def("pidail_sac_def", options, "sac")
+    train = lib.pidail_sac_train_vec if isinstance(env, VecEnv) else lib.pidail_sac_train
+    out = out_handle("pidail_policy")
+    call(train, ptr_of(env, (Env, VecEnv), "env"), sac_def, out, guards=guards + env._guards())
     del keep
     return Policy(out[0])
 

@@ -25,7 +25,7 @@ class Progress:
     """What a long call reported.
 
     Attributes:
-        stage: "kmeans", "agglomerative", "prune", "bc", "dqfd", "sqil", "tabular", "experiment", ...
+        stage: "kmeans", "agglomerative", "prune", "bc", "dqfd", "sqil", "sac", "tabular", "experiment", ...
         done: units finished (iterations, epochs, steps, runs).
         total: units planned; 0 when unknown.
         metrics: named values, e.g. {"loss": 0.12, "eval_return": 500.0}.
@@ -78,7 +78,7 @@ def _progress_path(struct):
     """The field names leading to the struct that holds `struct`'s progress callback and user_data.
 
     () for a def with its own ``progress`` (most of them); ("off_policy",) for
-    DQfD's and SQIL's, whose callback is in their shared part. Read from the
+    DQfD's, SQIL's and SAC's, whose callback is in their shared part. Read from the
     cdef: the first struct, depth first, with a ``progress`` field.
     """
     fields = dict(struct.fields)

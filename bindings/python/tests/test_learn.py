@@ -223,6 +223,25 @@ class ValueLearningTest(unittest.TestCase):
                     self.assertIn(repr(c_name), str(caught.exception))
                     self.assertIn("target_update", str(caught.exception))
 
+    def test_sac_takes_the_off_policy_keywords_and_its_own(self):
+        from pidail._options import make_def, read_def
+
+        defaults = read_def(make_def("pidail_sac_def", {}, "sac")[0])
+        # SB3's SAC defaults, as the library fills them.
+        self.assertEqual((defaults["hidden"], int(defaults["activation"])), ((256, 256), 1))  # ReLU
+        self.assertEqual((defaults["learning_rate"], defaults["max_grad_norm"]), (3e-4, 0.0))
+        self.assertEqual((defaults["buffer_size"], defaults["batch_size"]), (1000000, 256))
+        self.assertEqual((defaults["target_update"], defaults["target_tau"]), (1, 0.005))
+        self.assertEqual((defaults["total_steps"], defaults["train_every"], defaults["gamma"]), (100000, 1, 0.99))
+        self.assertEqual((defaults["learning_starts"], defaults["gradient_steps"]), (100, 1))
+        self.assertEqual((defaults["learn_ent_coef"], defaults["ent_coef"]), (True, 1.0))
+        self.assertEqual((defaults["auto_target_entropy"], defaults["target_entropy"]), (True, 0.0))
+        value, _ = make_def("pidail_sac_def", dict(ent_coef=0.2, learn_ent_coef=False, target_tau=0.01,
+                                                   gradient_steps=4, auto_target_entropy=False,
+                                                   target_entropy=-3.0), "sac")
+        self.assertEqual((value.ent_coef, value.learn_ent_coef, value.off_policy.target.tau), (0.2, False, 0.01))
+        self.assertEqual((value.gradient_steps, value.auto_target_entropy, value.target_entropy), (4, False, -3.0))
+
     def test_bc_reads_the_optimizer_keywords(self):
         from pidail._options import make_def, read_def
 
@@ -245,6 +264,84 @@ class ValueLearningTest(unittest.TestCase):
                 pidail.bc(self.demos, epochs=1, eval_env=vec)
             with self.assertRaises(TypeError):
                 pidail.bc(self.demos.obs)
+
+
+class Reach:
+    """A point on [-1, 1] from -0.5 moves by the action (a box of [-0.5, 0.5]); the reward is minus
+    its distance to 0.5. Only the time limit ends an episode (tests/capi/test_sac.c's task)."""
+
+    observation_space = pidail.Box(-1.0, 1.0, (1,))
+    action_space = pidail.Box(-0.5, 0.5, (1,))
+
+    def reset(self, seed=None, options=None):
+        self.x = -0.5
+        return np.array([self.x], np.float32), {}
+
+    def step(self, action):
+        self.x = float(np.clip(self.x + float(action[0]), -1.0, 1.0))
+        return np.array([self.x], np.float32), -abs(self.x - 0.5), False, False, {}
+
+
+class SacTest(unittest.TestCase):
+    def test_sac_learns_pendulum_in_a_short_run(self):
+        with pidail.make("Pendulum-v1") as env, pidail.make("Pendulum-v1") as eval_env:
+            seen = []
+            policy = pidail.sac(env, total_steps=4000, hidden=(32, 32), learning_rate=1e-3, seed=0,
+                                eval_env=eval_env, eval_every=2000, eval_episodes=2, progress=seen.append)
+            score = pidail.evaluate(policy, eval_env, 10, seed=1000).mean_return
+        self.assertGreater(score, -600.0)  # random play: about -1200
+        self.assertEqual({p.stage for p in seen}, {"sac"})
+        self.assertEqual(list(seen[0].metrics)[:3], ["loss", "actor_loss", "ent_coef"])
+        self.assertEqual(sum("eval_return" in p.metrics for p in seen), 2)
+        self.assertLess(seen[-1].metrics["ent_coef"], 1.0)
+        self.assertEqual(policy.action_space, pidail.Box([-2.0], [2.0]))
+
+    def test_actions_stay_in_the_bounds_and_survive_files(self):
+        with pidail.make("Pendulum-v1") as env:
+            policy = pidail.sac(env, total_steps=300, learning_starts=50, batch_size=32, hidden=(16,), seed=4)
+            again = pidail.sac(env, total_steps=300, learning_starts=50, batch_size=32, hidden=(16,), seed=4)
+        obs = np.random.default_rng(0).uniform(-8, 8, size=(50, 3)).astype(np.float32)
+        actions = policy.act_batch(obs)
+        self.assertEqual(actions.shape, (50, 1))
+        self.assertTrue(np.all((actions >= -2.0) & (actions <= 2.0)))
+        np.testing.assert_array_equal(again.act_batch(obs), actions)  # the same seed, the same policy
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "sac.npz")
+            policy.save(path)
+            np.testing.assert_array_equal(pidail.Policy.load(path).act_batch(obs), actions)
+            with np.load(path) as z:
+                self.assertEqual((int(z["policy_format_version"]), int(z["action_squash"])), (2, 1))
+
+    def test_vector_envs_and_host_envs(self):
+        with pidail.VecEnv("LunarLander-v3", 2, continuous=True) as vec:
+            policy = pidail.sac(vec, total_steps=200, batch_size=32, hidden=(8,))
+        self.assertEqual(policy.observation_dim, 8)
+        with pidail.Env.from_python(Reach(), max_episode_steps=10) as host:
+            policy = pidail.sac(host, total_steps=2000, batch_size=64, hidden=(32, 32), learning_rate=1e-3, seed=7)
+        # Left of the goal it moves right, right of it left, within the host's bounds.
+        self.assertGreater(policy.act([-0.6])[0], 0.25)
+        self.assertLess(policy.act([0.95])[0], -0.2)
+        self.assertTrue(np.all(np.abs(policy.act_batch(np.linspace(-1, 1, 21)[:, None])) <= 0.5))
+
+    def test_bad_options_are_named(self):
+        with pidail.make("Pendulum-v1") as env, pidail.make("CartPole-v1") as cartpole:
+            for options, message in ((dict(learning_starts=-1), "def.learning_starts is -1"),
+                                     (dict(gradient_steps=0), "def.gradient_steps is 0"),
+                                     (dict(ent_coef=0.0), "def.ent_coef is 0"),
+                                     (dict(target_entropy=float("nan")), "def.target_entropy is nan"),
+                                     (dict(batch_size=1), "def.off_policy.replay.batch_size is 1"),
+                                     (dict(target_tau=1.5), "def.off_policy.target.tau is 1.5")):
+                with self.subTest(options=options), self.assertRaises(pidail.InvalidArgumentError) as caught:
+                    pidail.sac(env, **options)
+                self.assertIn(message, caught.exception.message)
+            with self.assertRaises(TypeError) as caught:
+                pidail.sac(env, temperature=1.0)  # SQIL's option
+            self.assertIn("'temperature'", str(caught.exception))
+            with self.assertRaises(pidail.ShapeError) as caught:
+                pidail.sac(cartpole)
+            self.assertIn("SAC needs box actions", caught.exception.message)
+            with self.assertRaises(pidail.CancelledError):
+                pidail.sac(env, total_steps=500, progress=lambda p: True)
 
 
 if __name__ == "__main__":
