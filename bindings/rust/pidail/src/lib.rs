@@ -12,9 +12,9 @@
 //!   views ([`DatasetView`]) and matrices ([`Matrix`], row-major, column-major
 //!   or strided) whose lifetimes the compiler checks;
 //! - option structs ([`KMeans`], [`Agglomerative`], [`Prune`], [`Noise`],
-//!   [`Bc`], [`Tabular`], [`Dqfd`], [`Sqil`], [`DatasetLoad`]) whose
+//!   [`Bc`], [`Tabular`], [`Dqfd`], [`Sqil`], [`Sac`], [`DatasetLoad`]) whose
 //!   `Default` comes from the library's own `pidail_<x>_def_init`, so the
-//!   defaults live in one place; the off-policy learners (DQfD, SQIL) share
+//!   defaults live in one place; the off-policy learners (DQfD, SQIL, SAC) share
 //!   one [`OffPolicy`] part (network, [`Optimizer`], [`Replay`],
 //!   [`TargetNetwork`], [`Schedule`], evaluation, progress), as their C defs
 //!   share `pidail_off_policy_def`;
@@ -77,8 +77,9 @@ pub use env::{Env, Info, Step, StepResult, VecEnv, VecStep, MAX_RENDER_SIZE};
 pub use error::{clear_error, last_error_message, Error, Result, Status};
 pub use host_env::HostEnv;
 pub use learn::{
-    bc_train, dqfd_train, dqfd_train_vec, evaluate, sqil_train, sqil_train_vec, tabular_train, Activation, Bc, Dqfd,
-    EvalResult, Evaluation, Network, OffPolicy, Optimizer, Replay, Schedule, Sqil, Tabular, TargetNetwork,
+    bc_train, dqfd_train, dqfd_train_vec, evaluate, sac_train, sac_train_vec, sqil_train, sqil_train_vec,
+    tabular_train, Activation, Bc, Dqfd, EvalResult, Evaluation, Network, OffPolicy, Optimizer, Replay, Sac, Schedule,
+    Sqil, Tabular, TargetNetwork,
 };
 pub use matrix::Matrix;
 pub use policy::{HostPolicy, Policy};

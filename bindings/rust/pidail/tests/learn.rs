@@ -1,11 +1,11 @@
-//! Learners: behavior cloning, tabular, DQfD and SQIL (with their vector
-//! forms), evaluation, and what a trained policy can do.
+//! Learners: behavior cloning, tabular, DQfD, SQIL and SAC (with their
+//! vector forms), evaluation, and what a trained policy can do.
 
 mod common;
 
 use pidail::{
-    Activation, Bc, Dqfd, Env, Evaluation, KMeans, Matrix, Network, Noise, Optimizer, Policy, Replay, Schedule, Space,
-    Sqil, Status, Tabular, TargetNetwork, VecEnv,
+    Activation, Bc, Dqfd, Env, Evaluation, HostEnv, KMeans, Matrix, Network, Noise, Optimizer, Policy, Replay, Sac,
+    Schedule, Space, Sqil, Status, StepResult, Tabular, TargetNetwork, VecEnv,
 };
 
 fn expert_demos(episodes: i32) -> pidail::Dataset {
@@ -261,4 +261,121 @@ fn the_vector_forms_train_in_every_copy() {
     small_buffer.off_policy.replay = Replay { buffer_size: 4, ..small_buffer.off_policy.replay };
     let e = pidail::dqfd_train_vec(&mut v, Some(&demos), &small_buffer).unwrap_err();
     assert_eq!(e.status, Status::InvalidArgument, "the buffer must exceed the copies: {}", e.message);
+}
+
+#[test]
+fn sac_defaults_are_stable_baselines3_s() {
+    let sac = Sac::default();
+    let part = &sac.off_policy;
+    assert_eq!(part.network, Network { hidden: vec![256, 256], activation: Activation::Relu });
+    assert_eq!(part.optimizer, Optimizer { learning_rate: 3e-4, max_grad_norm: 0.0 });
+    assert_eq!(part.replay, Replay { buffer_size: 1_000_000, batch_size: 256 });
+    assert_eq!(part.target, TargetNetwork { update_every: 1, tau: 0.005 });
+    assert_eq!(part.schedule, Schedule { total_steps: 100_000, train_every: 1 });
+    assert_eq!((part.gamma, part.seed), (0.99, 0));
+    assert_eq!((sac.learning_starts, sac.gradient_steps), (100, 1));
+    assert!(sac.learn_ent_coef && sac.auto_target_entropy);
+    assert_eq!((sac.ent_coef, sac.target_entropy), (1.0, 0.0));
+}
+
+fn small_sac<'a>(steps: i64, width: i32) -> Sac<'a> {
+    let mut sac = Sac::default();
+    sac.off_policy.network = Network { hidden: vec![width, width], activation: Activation::Relu };
+    sac.off_policy.optimizer.learning_rate = 1e-3;
+    sac.off_policy.schedule.total_steps = steps;
+    sac
+}
+
+#[test]
+fn sac_learns_pendulum_in_a_short_run() {
+    let mut env = Env::make("Pendulum-v1", None).unwrap();
+    let mut eval_env = Env::make("Pendulum-v1", None).unwrap();
+    let mut names = Vec::new();
+    let mut stages = Vec::new();
+    let sac = small_sac(4000, 32).with_progress(|p| {
+        stages.push(p.stage().to_string());
+        names = p.metrics().map(|(name, _)| name.to_string()).collect();
+        true
+    });
+    let policy = pidail::sac_train(&mut env, &sac).unwrap();
+    drop(sac);
+    assert!(stages.iter().all(|s| s == "sac"));
+    assert_eq!(names[..3], ["loss", "actor_loss", "ent_coef"]);
+    let r = pidail::evaluate(&policy, &mut eval_env, 10, 1000).unwrap();
+    assert!(r.mean_return > -600.0, "random play scores about -1200: {}", r.mean_return);
+    assert_eq!(policy.action_space().unwrap(), Space::bounded(vec![-2.0], vec![2.0]));
+    let a = policy.act(&[1.0, 0.0, 3.0]).unwrap();
+    assert!(a.len() == 1 && (-2.0..=2.0).contains(&a[0]));
+}
+
+/// A point on [-1, 1] from -0.5 moves by the action (a box of [-0.5, 0.5]);
+/// the reward is minus its distance to 0.5. Only the time limit ends an
+/// episode (tests/capi/test_sac.c's task).
+struct Reach {
+    x: f32,
+}
+
+impl HostEnv for Reach {
+    fn observation_space(&self) -> Space {
+        Space::bounded(vec![-1.0], vec![1.0])
+    }
+
+    fn action_space(&self) -> Space {
+        Space::bounded(vec![-0.5], vec![0.5])
+    }
+
+    fn max_episode_steps(&self) -> i32 {
+        10
+    }
+
+    fn reset(&mut self, _seed: Option<u64>, obs: &mut [f32]) -> pidail::Result<()> {
+        self.x = -0.5;
+        obs[0] = self.x;
+        Ok(())
+    }
+
+    fn step(&mut self, action: &[f32], obs: &mut [f32]) -> pidail::Result<StepResult> {
+        self.x = (self.x + action[0]).clamp(-1.0, 1.0);
+        obs[0] = self.x;
+        Ok(StepResult { reward: -f64::from((self.x - 0.5).abs()), terminated: false, truncated: false })
+    }
+}
+
+#[test]
+fn sac_in_a_host_env_and_every_copy_of_a_vector_env() {
+    let mut host = Env::custom(Reach { x: 0.0 }).unwrap();
+    let mut sac = small_sac(2000, 32);
+    sac.off_policy.replay.batch_size = 64;
+    sac.off_policy.seed = 7;
+    let policy = pidail::sac_train(&mut host, &sac).unwrap();
+    assert!(policy.act(&[-0.6]).unwrap()[0] > 0.25, "left of the goal it moves right");
+    assert!(policy.act(&[0.95]).unwrap()[0] < -0.2, "right of the goal it moves left");
+    let mut v = VecEnv::make("LunarLander-v3", Some("continuous=1"), 2, 1).unwrap();
+    let mut tiny = small_sac(200, 8);
+    tiny.off_policy.replay.batch_size = 32;
+    assert_eq!(pidail::sac_train_vec(&mut v, &tiny).unwrap().observation_dim(), 8);
+}
+
+#[test]
+fn bad_sac_options_are_named() {
+    let mut env = Env::make("Pendulum-v1", None).unwrap();
+    let mut sac = small_sac(100, 8);
+    sac.learning_starts = -1;
+    let e = pidail::sac_train(&mut env, &sac).unwrap_err();
+    assert_eq!(e.status, Status::InvalidArgument);
+    assert!(e.message.contains("def.learning_starts is -1"), "{}", e.message);
+    let mut sac = small_sac(100, 8);
+    sac.ent_coef = 0.0;
+    let e = pidail::sac_train(&mut env, &sac).unwrap_err();
+    assert!(e.message.contains("def.ent_coef is 0"), "{}", e.message);
+    let mut sac = small_sac(100, 8);
+    sac.off_policy.target.tau = 0.0;
+    let e = pidail::sac_train(&mut env, &sac).unwrap_err();
+    assert!(e.message.contains("def.off_policy.target.tau is 0"), "{}", e.message);
+    let mut cartpole = Env::make("CartPole-v1", None).unwrap();
+    let e = pidail::sac_train(&mut cartpole, &small_sac(100, 8)).unwrap_err();
+    assert_eq!(e.status, Status::Shape);
+    assert!(e.message.contains("SAC needs box actions"), "{}", e.message);
+    let cancel = small_sac(500, 8).with_progress(|_| false);
+    assert_eq!(pidail::sac_train(&mut env, &cancel).unwrap_err().status, Status::Cancelled);
 }

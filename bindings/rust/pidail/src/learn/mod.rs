@@ -1,4 +1,4 @@
-//! Learners (behavior cloning, tabular, DQfD, SQIL) and evaluation.
+//! Learners (behavior cloning, tabular, DQfD, SQIL, SAC) and evaluation.
 
 mod bc;
 mod dqfd;
@@ -6,6 +6,7 @@ mod evaluation;
 mod network;
 mod off_policy;
 mod optimizer;
+mod sac;
 mod sqil;
 mod tabular;
 
@@ -15,6 +16,7 @@ pub use evaluation::{evaluate, EvalResult, Evaluation};
 pub use network::{Activation, Network};
 pub use off_policy::{OffPolicy, Replay, Schedule, TargetNetwork};
 pub use optimizer::Optimizer;
+pub use sac::{sac_train, sac_train_vec, Sac};
 pub use sqil::{sqil_train, sqil_train_vec, Sqil};
 pub use tabular::{tabular_train, Tabular};
 

@@ -1,5 +1,5 @@
 //! What every learner that learns from a replay of transitions shares
-//! (DQfD and SQIL today; the continuous learners to come): one option part,
+//! (DQfD, SQIL and SAC; continuous SQIL to come): one option part,
 //! embedded as `off_policy` in their options as `pidail_off_policy_def` is in
 //! their C defs.
 
@@ -45,8 +45,8 @@ pub struct Schedule {
 
 shared_fields!(pub(super) Schedule, sys::pidail_schedule_def, |d| {}, [total_steps, train_every]);
 
-/// The options every off-policy learner shares, as [`Dqfd::off_policy`](crate::Dqfd::off_policy)
-/// and [`Sqil::off_policy`](crate::Sqil::off_policy). It has no `Default` of
+/// The options every off-policy learner shares, as [`Dqfd::off_policy`](crate::Dqfd::off_policy),
+/// [`Sqil::off_policy`](crate::Sqil::off_policy) and [`Sac::off_policy`](crate::Sac::off_policy). It has no `Default` of
 /// its own: each learner's `Default` fills it with that learner's defaults
 /// (`Dqfd::default().off_policy`), so start from those.
 ///
@@ -59,7 +59,8 @@ shared_fields!(pub(super) Schedule, sys::pidail_schedule_def, |d| {}, [total_ste
 /// ```
 #[derive(Debug)]
 pub struct OffPolicy<'a> {
-    /// The Q network's hidden layers.
+    /// The hidden layers: of the Q network (DQfD, SQIL), of the actor and
+    /// each critic (SAC).
     pub network: Network,
     /// Adam.
     pub optimizer: Optimizer,
@@ -73,11 +74,13 @@ pub struct OffPolicy<'a> {
     pub gamma: f64,
     /// Weights, sampling, exploration and the first reset.
     pub seed: u64,
-    /// Greedy evaluation every `every` environment steps (not in the training env); `None`: none.
+    /// Evaluation of the deterministic (greedy) policy every `every` environment steps and at the
+    /// end (not in the training env); `None`: none.
     pub eval: Option<Evaluation<'a>>,
-    /// Called as training goes (stage "dqfd" or "sqil"; done counts
+    /// Called as training goes (stage "dqfd", "sqil" or "sac"; done counts
     /// environment steps, DQfD's pretraining updates first; metrics "loss"
-    /// and, once evaluated, "eval_return").
+    /// (SAC: then "actor_loss" and "ent_coef") and, after an evaluation,
+    /// "eval_return").
     pub progress: ProgressFn<'a>,
 }
 
@@ -143,6 +146,12 @@ impl OffPolicyDef for sys::pidail_dqfd_def {
 }
 
 impl OffPolicyDef for sys::pidail_sqil_def {
+    fn off_policy_mut(&mut self) -> &mut sys::pidail_off_policy_def {
+        &mut self.off_policy
+    }
+}
+
+impl OffPolicyDef for sys::pidail_sac_def {
     fn off_policy_mut(&mut self) -> &mut sys::pidail_off_policy_def {
         &mut self.off_policy
     }
