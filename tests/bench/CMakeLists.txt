@@ -35,3 +35,8 @@ add_executable(bench_value_learning value_learning_bench.cpp)
 target_link_libraries(bench_value_learning PRIVATE pidail_internal pidail_warnings benchmark::benchmark)
 add_test(NAME bench.value_learning_smoke
   COMMAND bench_value_learning --benchmark_filter=BM_SqilTrainingLoop --benchmark_min_time=0.01)
+
+# SAC: one gradient step (SB3's networks, batch 256) and the training loop.
+add_executable(bench_sac sac_bench.cpp)
+target_link_libraries(bench_sac PRIVATE pidail_internal pidail_warnings benchmark::benchmark)
+add_test(NAME bench.sac_smoke COMMAND bench_sac --benchmark_filter=BM_SacUpdate/3/1 --benchmark_min_time=0.01)
