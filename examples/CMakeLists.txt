@@ -131,3 +131,16 @@ if(PIDAIL_BUILD_TESTS AND NOT PIDAIL_SANITIZE)
     set_tests_properties(examples.julia_quickstart PROPERTIES PASS_REGULAR_EXPRESSION "${_quickstart_table}")
   endif()
 endif()
+
+add_executable(train_sac c/train_sac.c)
+target_link_libraries(train_sac PRIVATE pidail)
+target_compile_options(train_sac PRIVATE -Wall -Wextra -pedantic -Werror)
+if(PIDAIL_BUILD_TESTS)
+  # Pendulum-v1 in 6,000 steps with 2 x 64 networks and rl-zoo's learning
+  # rate: the deterministic policy must score better than -400 over 100
+  # episodes (random play: about -1200). One OpenBLAS thread: these products
+  # are small, and the run's time stays steady beside the other tests.
+  add_test(NAME examples.train_sac COMMAND train_sac Pendulum-v1 6000 1e-3 64 1)
+  set_tests_properties(examples.train_sac PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
+    PASS_REGULAR_EXPRESSION "final policy over 100 episodes: -([1-3][0-9][0-9]|[0-9][0-9]?)[.][0-9]")
+endif()
