@@ -19,3 +19,10 @@ if(TARGET clone_expert AND PIDAIL_PYTHON AND NOT PIDAIL_SANITIZE)
     COMMAND ${PIDAIL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/policy_numpy.py
             --example $<TARGET_FILE:clone_expert> --lib $<TARGET_FILE:pidail> --workdir ${CMAKE_CURRENT_BINARY_DIR}/policy)
 endif()
+
+# The same for a SAC policy: numpy recomputes the tanh-squashed actions.
+if(TARGET train_sac AND PIDAIL_PYTHON AND NOT PIDAIL_SANITIZE)
+  add_test(NAME interop.sac_policy_numpy
+    COMMAND ${PIDAIL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sac_policy_numpy.py
+            --example $<TARGET_FILE:train_sac> --lib $<TARGET_FILE:pidail> --workdir ${CMAKE_CURRENT_BINARY_DIR}/sac-policy)
+endif()
