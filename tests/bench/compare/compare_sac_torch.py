@@ -21,7 +21,9 @@ pidail runs build/release/tests/bench/bench_sac (Google Benchmark, JSON out).
 Both sides run on one thread (torch.set_num_threads(1), and
 OMP_NUM_THREADS=OPENBLAS_NUM_THREADS=1 before import: Debian's torch uses
 OpenBLAS), the same batch every step, best of --repeats runs of about
---seconds each.
+--seconds each; with --rounds > 1 the two sides take turns that many times
+and each keeps its best (on a shared machine, other work slows whichever side
+runs beside it; turns spread that over both).
 
 usage: /usr/bin/python3 tests/bench/compare/compare_sac_torch.py build/release/tests/bench/bench_sac
 """
@@ -160,15 +162,29 @@ def main():
     ap.add_argument("bench_sac", help="path to the bench_sac binary")
     ap.add_argument("--seconds", type=float, default=2.0)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--rounds", type=int, default=1)
     args = ap.parse_args()
-    mine = pidail_rates(args.bench_sac, args.seconds, args.repeats)
-    print(f"one SAC gradient step, batch 256, 2 x 256 ReLU actor and twin critics; one thread each; "
-          f"best of {args.repeats}")
+    best = {}
+    version = ""
+
+    def keep(key, rate):
+        best[key] = max(best.get(key, 0.0), rate)
+
+    for r in range(args.rounds):
+        for size, rate in pidail_rates(args.bench_sac, args.seconds, args.repeats).items():
+            keep(("pidail",) + size, rate)
+        for obs_dim, act_dim in SIZES:
+            for frozen in (False, True):
+                rate, version = torch_rates(obs_dim, act_dim, args.seconds, args.repeats, frozen)
+                keep(("frozen" if frozen else "sb3", obs_dim, act_dim), rate)
+        if args.rounds > 1:
+            print(f"round {r + 1}: " + ", ".join(f"{k[0]} {k[1]}/{k[2]} {1e3 / v:.2f} ms" for k, v in best.items()),
+                  flush=True)
+    print(f"one SAC gradient step, batch 256, 2 x 256 ReLU actor and twin critics; one thread each; torch {version}; "
+          f"best of {args.repeats} x {args.rounds}")
     for obs_dim, act_dim in SIZES:
-        sb3, version = torch_rates(obs_dim, act_dim, args.seconds, args.repeats, frozen=False)
-        frozen, _ = torch_rates(obs_dim, act_dim, args.seconds, args.repeats, frozen=True)
-        a = mine[(obs_dim, act_dim)]
-        print(f"obs {obs_dim}, actions {act_dim} (torch {version})\n"
+        a, sb3, frozen = (best[(k, obs_dim, act_dim)] for k in ("pidail", "sb3", "frozen"))
+        print(f"obs {obs_dim}, actions {act_dim}\n"
               f"  pidail                  {a:8.1f} steps/s ({1e3 / a:6.2f} ms)\n"
               f"  torch, as SB3           {sb3:8.1f} steps/s ({1e3 / sb3:6.2f} ms)   pidail / torch {a / sb3:.2f}\n"
               f"  torch, critics frozen   {frozen:8.1f} steps/s ({1e3 / frozen:6.2f} ms)   "
