@@ -55,14 +55,13 @@ int main(int argc, char** argv) {
     if (pidail_env_make(id, options, &env) != PIDAIL_OK) return fail("pidail_env_make");
     if (pidail_env_make(id, options, &eval_env) != PIDAIL_OK) return fail("pidail_env_make");
     PIDAIL_SAC_DEF_INIT(&def);
-    if (argc > 2) def.off_policy.schedule.total_steps = atoll(argv[2]);
-    else def.off_policy.schedule.total_steps = 20000;
+    def.off_policy.schedule.total_steps = argc > 2 ? atoll(argv[2]) : 20000;
     if (argc > 3) def.off_policy.optimizer.learning_rate = atof(argv[3]);
     if (argc > 4) def.off_policy.network.hidden[0] = def.off_policy.network.hidden[1] = atoi(argv[4]);
     if (argc > 5) def.off_policy.seed = strtoull(argv[5], NULL, 10);
     def.off_policy.eval.env = eval_env;
     def.off_policy.eval.episodes = 10;
-    def.off_policy.eval.every = def.off_policy.schedule.total_steps / 4 > 0 ? def.off_policy.schedule.total_steps / 4 : 1;
+    def.off_policy.eval.every = def.off_policy.schedule.total_steps >= 4 ? def.off_policy.schedule.total_steps / 4 : 1;
     def.off_policy.eval.seed = 100000;
     def.off_policy.progress = report;
     start = now();

@@ -23,7 +23,10 @@ OMP_NUM_THREADS=OPENBLAS_NUM_THREADS=1 before import: Debian's torch uses
 OpenBLAS), the same batch every step, best of --repeats runs of about
 --seconds each; with --rounds > 1 the two sides take turns that many times
 and each keeps its best (on a shared machine, other work slows whichever side
-runs beside it; turns spread that over both).
+runs beside it; turns spread that over both). Steps are timed in the
+process's CPU time (Google Benchmark's cpu_time, Python's process_time): with
+one thread a side, that is the work done, whatever else shares the cores;
+--wall times them by the clock instead.
 
 usage: /usr/bin/python3 tests/bench/compare/compare_sac_torch.py build/release/tests/bench/bench_sac
 """
@@ -42,7 +45,7 @@ os.environ["OPENBLAS_NUM_THREADS"] = "1"
 SIZES = [(17, 6), (3, 1)]  # HalfCheetah's observation and action sizes, and Pendulum's
 
 
-def torch_rates(obs_dim, act_dim, seconds, repeats, frozen):
+def torch_rates(obs_dim, act_dim, seconds, repeats, frozen, wall):
     import torch
     from torch import nn
 
@@ -133,17 +136,18 @@ def torch_rates(obs_dim, act_dim, seconds, repeats, frozen):
 
     for _ in range(5):
         step()
+    clock = time.perf_counter if wall else time.process_time
     best = 0.0
     for _ in range(repeats):
-        n, t0 = 0, time.perf_counter()
-        while time.perf_counter() - t0 < seconds:
+        n, t0 = 0, clock()
+        while clock() - t0 < seconds:
             step()
             n += 1
-        best = max(best, n / (time.perf_counter() - t0))
+        best = max(best, n / (clock() - t0))
     return best, torch.__version__
 
 
-def pidail_rates(binary, seconds, repeats):
+def pidail_rates(binary, seconds, repeats, wall):
     env = dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1")
     res = subprocess.run([binary, "--benchmark_filter=BM_SacUpdate", "--benchmark_format=json",
                           f"--benchmark_min_time={seconds}", f"--benchmark_repetitions={repeats}"],
@@ -153,7 +157,9 @@ def pidail_rates(binary, seconds, repeats):
         if b.get("run_type") != "iteration":
             continue
         obs_dim, act_dim = (int(v) for v in b["run_name"].split("/")[1:3])
-        best[(obs_dim, act_dim)] = max(best.get((obs_dim, act_dim), 0.0), b["items_per_second"])
+        assert b["time_unit"] == "ms"
+        rate = 1e3 / (b["real_time"] if wall else b["cpu_time"])
+        best[(obs_dim, act_dim)] = max(best.get((obs_dim, act_dim), 0.0), rate)
     return best
 
 
@@ -163,6 +169,7 @@ def main():
     ap.add_argument("--seconds", type=float, default=2.0)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--rounds", type=int, default=1)
+    ap.add_argument("--wall", action="store_true", help="time by the clock, not the process's CPU time")
     args = ap.parse_args()
     best = {}
     version = ""
@@ -171,17 +178,17 @@ def main():
         best[key] = max(best.get(key, 0.0), rate)
 
     for r in range(args.rounds):
-        for size, rate in pidail_rates(args.bench_sac, args.seconds, args.repeats).items():
+        for size, rate in pidail_rates(args.bench_sac, args.seconds, args.repeats, args.wall).items():
             keep(("pidail",) + size, rate)
         for obs_dim, act_dim in SIZES:
             for frozen in (False, True):
-                rate, version = torch_rates(obs_dim, act_dim, args.seconds, args.repeats, frozen)
+                rate, version = torch_rates(obs_dim, act_dim, args.seconds, args.repeats, frozen, args.wall)
                 keep(("frozen" if frozen else "sb3", obs_dim, act_dim), rate)
         if args.rounds > 1:
             print(f"round {r + 1}: " + ", ".join(f"{k[0]} {k[1]}/{k[2]} {1e3 / v:.2f} ms" for k, v in best.items()),
                   flush=True)
     print(f"one SAC gradient step, batch 256, 2 x 256 ReLU actor and twin critics; one thread each; torch {version}; "
-          f"best of {args.repeats} x {args.rounds}")
+          f"{'wall-clock' if args.wall else 'CPU'} time, best of {args.repeats} x {args.rounds}")
     for obs_dim, act_dim in SIZES:
         a, sb3, frozen = (best[(k, obs_dim, act_dim)] for k in ("pidail", "sb3", "frozen"))
         print(f"obs {obs_dim}, actions {act_dim}\n"
