@@ -7,8 +7,9 @@
 //     critics' loss, backward and Adam, the actor's loss through the updated
 //     critics, backward and Adam, the Polyak update. 17 / 6 is
 //     HalfCheetah's size, 3 / 1 Pendulum's;
-//   BM_SacTrainingLoop: SAC on Pendulum-v1 with the defaults, env steps per
-//     second (each one: act, step, store, one update).
+//   BM_SacTrainingLoop/<env>: SAC with the defaults on Pendulum-v1 and the
+//     four ODE robots, 1,100 steps (100 random ones first), env steps and
+//     updates per second (each step: act, step, store, one update).
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -51,14 +52,21 @@ void BM_SacUpdate(benchmark::State& state) {
 // Real time: the comparison script times PyTorch by the wall clock.
 BENCHMARK(BM_SacUpdate)->Args({17, 6})->Args({3, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_SacTrainingLoop(benchmark::State& state) {
-    const std::unique_ptr<pidail::Env> env = pidail::make_env("Pendulum-v1", nullptr);
+void BM_SacTrainingLoop(benchmark::State& state, const char* id) {
+    const std::unique_ptr<pidail::Env> env = pidail::make_env(id, nullptr);
     pidail::SacOptions o;
-    o.total_steps = 600;
-    for (auto _ : state) benchmark::DoNotOptimize(pidail::train_sac(*env, o).updates);
+    o.total_steps = 1100;  // 100 random steps, then 1,000 steps with one update each
+    int64_t updates = 0;
+    for (auto _ : state) updates += pidail::train_sac(*env, o).updates;
     state.SetItemsProcessed(state.iterations() * o.total_steps);
+    state.counters["updates_per_second"] =
+        benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SacTrainingLoop)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SacTrainingLoop, pendulum, "Pendulum-v1")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SacTrainingLoop, hopper, "HopperODE-v0")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SacTrainingLoop, walker2d, "Walker2dODE-v0")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SacTrainingLoop, halfcheetah, "HalfCheetahODE-v0")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SacTrainingLoop, ant, "AntODE-v0")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
