@@ -47,10 +47,9 @@ public:
 
     SacResult run() {
         int64_t t = 0;  // transitions stored, the environment steps counted
-        int64_t fresh = 0;
         while (t < o_.total_steps) {
             act(t < o_.learning_starts);
-            fresh = 0;
+            int64_t fresh = 0;
             interaction_.step([&](const Transition& s) {
                 const float* unit = &unit_[static_cast<size_t>(s.copy) * static_cast<size_t>(dim_)];
                 replay_.add(s.obs, unit, static_cast<float>(s.reward), s.next_obs, s.terminated);
