@@ -66,7 +66,9 @@ add_library(pidail_internal STATIC
   learn/fitted_q.cpp
   learn/gail.cpp
   learn/gail_presets.cpp
+  learn/interaction.cpp
   learn/mlp_policy.cpp
+  learn/off_policy.cpp
   learn/policy_file.cpp
   learn/ppo.cpp
   learn/ppo_model.cpp
@@ -78,9 +80,17 @@ add_library(pidail_internal STATIC
   learn/replay_buffer.cpp
   learn/reward_net.cpp
   learn/running_norm.cpp
+  learn/sac/continuous_replay.cpp
+  learn/sac/sac.cpp
+  learn/sac/sac_agent.cpp
+  learn/sac/sac_losses.cpp
+  learn/sac/sac_options.cpp
+  learn/sac/squashed_gaussian.cpp
+  learn/sac/twin_critic.cpp
   learn/sqil.cpp
   learn/sum_tree.cpp
   learn/tabular.cpp
+  learn/training_monitor.cpp
   nn/adam.cpp
   nn/fast_math.cpp
   nn/gemm.cpp

@@ -40,3 +40,7 @@ add_test(NAME bench.value_learning_smoke
 add_executable(bench_ppo ppo_bench.cpp)
 target_link_libraries(bench_ppo PRIVATE pidail_internal pidail_warnings benchmark::benchmark)
 add_test(NAME bench.ppo_smoke COMMAND bench_ppo --benchmark_filter=BM_PpoUpdate_discrete_64 --benchmark_min_time=0.01)
+# SAC: one gradient step (SB3's networks, batch 256) and the training loop.
+add_executable(bench_sac sac_bench.cpp)
+target_link_libraries(bench_sac PRIVATE pidail_internal pidail_warnings benchmark::benchmark)
+add_test(NAME bench.sac_smoke COMMAND bench_sac --benchmark_filter=BM_SacUpdate/3/1 --benchmark_min_time=0.01)

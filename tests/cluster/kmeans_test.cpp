@@ -16,8 +16,8 @@
 
 #include "../data/expect_pidail_error.hpp"
 #include "cluster/clustering.hpp"
-#include "core/random.hpp"
 #include "cluster_fixtures.hpp"
+#include "core/random.hpp"
 #include "synthetic_points.hpp"
 
 namespace pidail {

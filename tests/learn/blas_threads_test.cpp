@@ -3,12 +3,13 @@
 // set to 1 and to 2 threads, give the same weights bit for bit (they
 // differed by up to 0.11 before pidail held BLAS to one thread), and the
 // host's setting is back afterwards.
+#include "core/blas_threads.hpp"
+
 #include <cblas.h>
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "core/blas_threads.hpp"
 #include "demo/collect.hpp"
 #include "demo/experts.hpp"
 #include "env/registry.hpp"

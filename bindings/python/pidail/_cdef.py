@@ -41,6 +41,7 @@ typedef struct pidail_sqil_def pidail_sqil_def;
 typedef struct pidail_ppo_def pidail_ppo_def;
 typedef struct pidail_reward_net_def pidail_reward_net_def;
 typedef struct pidail_gail_def pidail_gail_def;
+typedef struct pidail_sac_def pidail_sac_def;
 typedef struct pidail_prune_def pidail_prune_def;
 typedef struct pidail_prune_group pidail_prune_group;
 typedef struct pidail_prune_quality pidail_prune_quality;
@@ -389,6 +390,16 @@ struct pidail_gail_def {
     int32_t n_disc_updates_per_round;
     int64_t gen_replay_buffer_capacity;
 };
+struct pidail_sac_def {
+    uint32_t struct_size;
+    pidail_off_policy_def off_policy;
+    int64_t learning_starts;
+    int32_t gradient_steps;
+    bool learn_ent_coef;
+    double ent_coef;
+    bool auto_target_entropy;
+    double target_entropy;
+};
 struct pidail_prune_def {
     uint32_t struct_size;
     pidail_prune_method method;
@@ -512,6 +523,9 @@ pidail_status pidail_gail_def_init(pidail_gail_def *def, size_t size);
 pidail_status pidail_gail_def_preset(pidail_gail_def *def, size_t size, const char *name);
 pidail_status pidail_gail_train(pidail_env *env, const pidail_dataset *demos, const pidail_gail_def *def, pidail_policy **out);
 pidail_status pidail_gail_train_vec(pidail_vec_env *env, const pidail_dataset *demos, const pidail_gail_def *def, pidail_policy **out);
+pidail_status pidail_sac_def_init(pidail_sac_def *def, size_t size);
+pidail_status pidail_sac_train(pidail_env *env, const pidail_sac_def *def, pidail_policy **out);
+pidail_status pidail_sac_train_vec(pidail_vec_env *env, const pidail_sac_def *def, pidail_policy **out);
 /* prune.h */
 pidail_status pidail_prune_def_init(pidail_prune_def *def, size_t size);
 pidail_status pidail_prune(const pidail_dataset *ds, const int32_t *labels, size_t n, const pidail_prune_def *def, pidail_prune_report **out);
@@ -630,6 +644,9 @@ FUNCTIONS = (
     "pidail_gail_def_preset",
     "pidail_gail_train",
     "pidail_gail_train_vec",
+    "pidail_sac_def_init",
+    "pidail_sac_train",
+    "pidail_sac_train_vec",
     "pidail_prune_def_init",
     "pidail_prune",
     "pidail_prune_report_keep",

@@ -157,6 +157,16 @@ rust_layouts![
         n_disc_updates_per_round,
         gen_replay_buffer_capacity,
     },
+    pidail_sac_def {
+        struct_size,
+        off_policy,
+        learning_starts,
+        gradient_steps,
+        learn_ent_coef,
+        ent_coef,
+        auto_target_entropy,
+        target_entropy,
+    },
     pidail_prune_def {
         struct_size,
         method,

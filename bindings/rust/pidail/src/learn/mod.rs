@@ -1,4 +1,4 @@
-//! Learners (behavior cloning, tabular, DQfD, SQIL, PPO, GAIL) and evaluation.
+//! Learners (behavior cloning, tabular, DQfD, SQIL, SAC, PPO, GAIL) and evaluation.
 
 mod bc;
 mod dqfd;
@@ -8,6 +8,7 @@ mod network;
 mod off_policy;
 mod optimizer;
 mod ppo;
+mod sac;
 mod sqil;
 mod tabular;
 
@@ -19,6 +20,7 @@ pub use network::{Activation, Network};
 pub use off_policy::{OffPolicy, Replay, Schedule, TargetNetwork};
 pub use optimizer::Optimizer;
 pub use ppo::{ppo_train, ppo_train_vec, Ppo, ScheduleShape};
+pub use sac::{sac_train, sac_train_vec, Sac};
 pub use sqil::{sqil_train, sqil_train_vec, Sqil};
 pub use tabular::{tabular_train, Tabular};
 
