@@ -144,6 +144,7 @@ add_library(pidail SHARED
   capi/gail_api.cpp
   capi/env_api.cpp
   capi/learn_api.cpp
+  capi/network_def.cpp
   capi/policy_api.cpp
   capi/ppo_api.cpp
 )

@@ -5,6 +5,7 @@
 #include "capi/barrier.hpp"
 #include "capi/defs.hpp"
 #include "capi/handles.hpp"
+#include "capi/network_def.hpp"
 #include "capi/outputs.hpp"
 #include "capi/progress_adapter.hpp"
 #include "learn/bc.hpp"
@@ -18,9 +19,7 @@ namespace pidail::capi {
 // (BC's at its top level, the off-policy learners' in off_policy).
 template <class Part, class Options>
 void fill_network_and_eval(Part& d, const Options& o) {
-    d.network.n_hidden = static_cast<int32_t>(o.hidden.size());
-    for (size_t i = 0; i < o.hidden.size(); ++i) d.network.hidden[i] = o.hidden[i];
-    d.network.activation = o.activation == Activation::tanh ? PIDAIL_ACTIVATION_TANH : PIDAIL_ACTIVATION_RELU;
+    write_network(d.network, o.hidden, o.activation);
     d.optimizer.learning_rate = o.learning_rate;
     d.optimizer.max_grad_norm = o.max_grad_norm;
     d.eval.env = nullptr;
@@ -142,31 +141,9 @@ struct DefTraits<pidail_sac_def> {
 
 namespace {
 
-// The network fields of a def, checked; `path` names the network field
-// ("def->network", "def->off_policy.network").
-void read_network(const pidail_network_def& n, const char* path, std::vector<int32_t>* hidden, Activation* activation) {
-    if (n.n_hidden < 1 || n.n_hidden > 8) {
-        fail(ErrorKind::invalid_argument, path, ".n_hidden is ", n.n_hidden, "; expected 1 .. 8");
-    }
-    hidden->assign(n.hidden, n.hidden + n.n_hidden);
-    for (int32_t i = 0; i < n.n_hidden; ++i) {
-        if (n.hidden[i] < 1 || n.hidden[i] > (1 << 16)) {
-            fail(ErrorKind::invalid_argument, path, ".hidden[", i, "] is ", n.hidden[i], "; expected 1 .. 65536");
-        }
-    }
-    const int32_t a = enum_value(n.activation);
-    switch (a) {
-        case PIDAIL_ACTIVATION_TANH: *activation = Activation::tanh; break;
-        case PIDAIL_ACTIVATION_RELU: *activation = Activation::relu; break;
-        default:
-            fail(ErrorKind::invalid_argument, path, ".activation is ", a,
-                 "; expected PIDAIL_ACTIVATION_TANH or _RELU (0..1)");
-    }
-}
-
 BcOptions bc_options(const pidail_bc_def& d) {
     BcOptions o;
-    read_network(d.network, "def->network", &o.hidden, &o.activation);
+    read_network(d.network, "def->network", o.hidden, o.activation);
     o.epochs = d.epochs;
     o.batch_size = d.batch_size;
     o.learning_rate = d.optimizer.learning_rate;
@@ -190,7 +167,7 @@ BcOptions bc_options(const pidail_bc_def& d) {
 
 // The off-policy part of a def, into the options every such learner shares.
 void read_off_policy(const pidail_off_policy_def& d, OffPolicyOptions& o) {
-    read_network(d.network, "def->off_policy.network", &o.hidden, &o.activation);
+    read_network(d.network, "def->off_policy.network", o.hidden, o.activation);
     o.learning_rate = d.optimizer.learning_rate;
     o.max_grad_norm = d.optimizer.max_grad_norm;
     o.buffer_size = d.replay.buffer_size;

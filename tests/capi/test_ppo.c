@@ -214,7 +214,7 @@ static void test_bad_options(void) {
     def.value_network.n_hidden = 2;
     def.policy_network.hidden[1] = 0;
     CHECK_STATUS(pidail_ppo_train(env, &def, &p), PIDAIL_EINVAL);
-    CHECK_MESSAGE_HAS("def.policy_network.hidden[1] is 0");
+    CHECK_MESSAGE_HAS("def->policy_network.hidden[1] is 0");
     def.policy_network.hidden[1] = 64;
     def.eval.env = env;
     CHECK_STATUS(pidail_ppo_train(env, &def, &p), PIDAIL_EINVAL);

@@ -604,7 +604,7 @@ end
     expect_pidail_error(() -> train_ppo(env; total_steps = 10, eval_env = env), Pidail.EINVAL,
                         "def.eval.env is the training env")
     expect_pidail_error(() -> train_ppo(env; policy_network_hidden = (16, 0)), Pidail.EINVAL,
-                        "def.policy_network.hidden[1] is 0")
+                        "def->policy_network.hidden[1] is 0")
     @test caught(() -> train_ppo(env; hidden = (16,))) isa ArgumentError
     @test caught(() -> train_ppo(env; activation = ACTIVATION_RELU)) isa ArgumentError
 end
