@@ -8,6 +8,7 @@
 #include "capi/handles.hpp"
 #include "capi/ppo_def.hpp"
 #include "capi/progress_adapter.hpp"
+#include "capi/train_shim.hpp"
 #include "learn/gail.hpp"
 
 namespace pidail::capi {
@@ -81,11 +82,7 @@ GailOptions gail_options(const pidail_gail_def& d) {
 template <class Train>
 void train(const pidail_dataset* demos, const pidail_gail_def* def, pidail_policy** out, const Train& run) {
     require_non_null(demos, "demos");
-    require_non_null(out, "out");
-    const pidail_gail_def d = read_def(def);
-    const GailOptions o = gail_options(d);
-    GailResult r = run(o, def == nullptr ? "def (NULL, so the default)" : "def");
-    *out = std::make_unique<pidail_policy>(std::move(r.policy)).release();
+    train_into(def, out, gail_options, run);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "capi/network_def.hpp"
 #include "capi/outputs.hpp"
 #include "capi/progress_adapter.hpp"
+#include "capi/train_shim.hpp"
 #include "learn/bc.hpp"
 #include "learn/sac/sac.hpp"
 #include "learn/tabular.hpp"
@@ -226,27 +227,6 @@ SacOptions sac_options(const pidail_sac_def& d) {
     return o;
 }
 
-// What the two SAC shims share (the value learners' below, without demonstrations).
-template <class Train>
-void train_sac_learner(const pidail_sac_def* def, pidail_policy** out, const Train& train) {
-    require_non_null(out, "out");
-    const pidail_sac_def d = read_def(def);
-    const SacOptions o = sac_options(d);
-    SacResult r = train(o, def == nullptr ? "def (NULL, so the default)" : "def");
-    *out = std::make_unique<pidail_policy>(std::move(r.policy)).release();
-}
-
-// What the four value-learner shims share: out checked, the def read and
-// turned into options, the training run, the policy handed out.
-template <class Def, class Options, class Train>
-void train_value_learner(const Def* def, pidail_policy** out, Options (*to_options)(const Def&), const Train& train) {
-    require_non_null(out, "out");
-    const Def d = read_def(def);
-    const Options o = to_options(d);
-    QTrainingResult r = train(o, def == nullptr ? "def (NULL, so the default)" : "def");
-    *out = std::make_unique<pidail_policy>(std::move(r.policy)).release();
-}
-
 }  // namespace
 }  // namespace pidail::capi
 
@@ -277,7 +257,7 @@ PIDAIL_API pidail_status pidail_dqfd_train(pidail_env* env, const pidail_dataset
                                            pidail_policy** out) {
     return guarded(__func__, [&] {
         require_non_null(env, "env");
-        pidail::capi::train_value_learner(def, out, pidail::capi::dqfd_options, [&](const auto& o, const char* name) {
+        pidail::capi::train_into(def, out, pidail::capi::dqfd_options, [&](const auto& o, const char* name) {
             return pidail::train_dqfd(*env->value, demos != nullptr ? &demos->value : nullptr, o, name);
         });
     });
@@ -287,7 +267,7 @@ PIDAIL_API pidail_status pidail_dqfd_train_vec(pidail_vec_env* env, const pidail
                                                const pidail_dqfd_def* def, pidail_policy** out) {
     return guarded(__func__, [&] {
         require_non_null(env, "env");
-        pidail::capi::train_value_learner(def, out, pidail::capi::dqfd_options, [&](const auto& o, const char* name) {
+        pidail::capi::train_into(def, out, pidail::capi::dqfd_options, [&](const auto& o, const char* name) {
             return pidail::train_dqfd(*env->value, demos != nullptr ? &demos->value : nullptr, o, name);
         });
     });
@@ -298,7 +278,7 @@ PIDAIL_API pidail_status pidail_sqil_train(pidail_env* env, const pidail_dataset
     return guarded(__func__, [&] {
         require_non_null(env, "env");
         require_non_null(demos, "demos");
-        pidail::capi::train_value_learner(def, out, pidail::capi::sqil_options, [&](const auto& o, const char* name) {
+        pidail::capi::train_into(def, out, pidail::capi::sqil_options, [&](const auto& o, const char* name) {
             return pidail::train_sqil(*env->value, demos->value, o, name);
         });
     });
@@ -309,7 +289,7 @@ PIDAIL_API pidail_status pidail_sqil_train_vec(pidail_vec_env* env, const pidail
     return guarded(__func__, [&] {
         require_non_null(env, "env");
         require_non_null(demos, "demos");
-        pidail::capi::train_value_learner(def, out, pidail::capi::sqil_options, [&](const auto& o, const char* name) {
+        pidail::capi::train_into(def, out, pidail::capi::sqil_options, [&](const auto& o, const char* name) {
             return pidail::train_sqil(*env->value, demos->value, o, name);
         });
     });
@@ -318,18 +298,18 @@ PIDAIL_API pidail_status pidail_sqil_train_vec(pidail_vec_env* env, const pidail
 PIDAIL_API pidail_status pidail_sac_train(pidail_env* env, const pidail_sac_def* def, pidail_policy** out) {
     return guarded(__func__, [&] {
         require_non_null(env, "env");
-        pidail::capi::train_sac_learner(def, out, [&](const pidail::SacOptions& o, const char* name) {
-            return pidail::train_sac(*env->value, o, name);
-        });
+        pidail::capi::train_into(
+            def, out, pidail::capi::sac_options,
+            [&](const pidail::SacOptions& o, const char* name) { return pidail::train_sac(*env->value, o, name); });
     });
 }
 
 PIDAIL_API pidail_status pidail_sac_train_vec(pidail_vec_env* env, const pidail_sac_def* def, pidail_policy** out) {
     return guarded(__func__, [&] {
         require_non_null(env, "env");
-        pidail::capi::train_sac_learner(def, out, [&](const pidail::SacOptions& o, const char* name) {
-            return pidail::train_sac(*env->value, o, name);
-        });
+        pidail::capi::train_into(
+            def, out, pidail::capi::sac_options,
+            [&](const pidail::SacOptions& o, const char* name) { return pidail::train_sac(*env->value, o, name); });
     });
 }
 

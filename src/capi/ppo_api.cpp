@@ -7,6 +7,7 @@
 #include "capi/handles.hpp"
 #include "capi/ppo_def.hpp"
 #include "capi/progress_adapter.hpp"
+#include "capi/train_shim.hpp"
 #include "learn/ppo.hpp"
 
 namespace pidail::capi {
@@ -101,14 +102,9 @@ PpoOptions ppo_options(const pidail_ppo_def& d, const std::string& path) {
 
 namespace {
 
-// What both shims share: out checked, the def read, the run, the policy handed out.
-template <class Train>
-void train(const pidail_ppo_def* def, pidail_policy** out, const Train& run) {
-    require_non_null(out, "out");
-    const pidail_ppo_def d = read_def(def);
-    const PpoOptions o = ppo_options(d, "def->");
-    PpoResult r = run(o, def == nullptr ? "def (NULL, so the default)" : "def");
-    *out = std::make_unique<pidail_policy>(std::move(r.policy)).release();
+// The def's options, its fields named from "def->".
+PpoOptions top_level_ppo_options(const pidail_ppo_def& d) {
+    return ppo_options(d, "def->");
 }
 
 }  // namespace
@@ -124,18 +120,18 @@ extern "C" {
 PIDAIL_API pidail_status pidail_ppo_train(pidail_env* env, const pidail_ppo_def* def, pidail_policy** out) {
     return guarded(__func__, [&] {
         require_non_null(env, "env");
-        pidail::capi::train(def, out, [&](const pidail::PpoOptions& o, const char* name) {
-            return pidail::train_ppo(*env->value, o, name);
-        });
+        pidail::capi::train_into(
+            def, out, pidail::capi::top_level_ppo_options,
+            [&](const pidail::PpoOptions& o, const char* name) { return pidail::train_ppo(*env->value, o, name); });
     });
 }
 
 PIDAIL_API pidail_status pidail_ppo_train_vec(pidail_vec_env* env, const pidail_ppo_def* def, pidail_policy** out) {
     return guarded(__func__, [&] {
         require_non_null(env, "env");
-        pidail::capi::train(def, out, [&](const pidail::PpoOptions& o, const char* name) {
-            return pidail::train_ppo(*env->value, o, name);
-        });
+        pidail::capi::train_into(
+            def, out, pidail::capi::top_level_ppo_options,
+            [&](const pidail::PpoOptions& o, const char* name) { return pidail::train_ppo(*env->value, o, name); });
     });
 }
 
