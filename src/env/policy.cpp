@@ -30,8 +30,12 @@ void check_policy_fits(const Policy& p, const Env& env) {
         fail(ErrorKind::shape, "the policy acts in ", b.describe(), " but the environment's actions are ",
              a.describe());
     }
+    check_time_limit(env, "the environment");
+}
+
+void check_time_limit(const Env& env, const std::string& what) {
     if (env.max_episode_steps() <= 0) {
-        fail(ErrorKind::invalid_argument, "the environment has no time limit (max_episode_steps 0), so an episode ",
+        fail(ErrorKind::invalid_argument, what, " has no time limit (max_episode_steps 0), so an episode ",
              "might never end; give it one");
     }
 }

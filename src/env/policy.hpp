@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <utility>
 
 #include "env/space.hpp"
@@ -40,5 +41,10 @@ class Env;
 // space (Error(shape) otherwise), and a time limit so that an episode ends
 // (Error(invalid_argument)). Rolling out and evaluating check this first.
 void check_policy_fits(const Policy& policy, const Env& env);
+
+// Error(invalid_argument) naming `what` when `env` has no time limit:
+// evaluating in it might never end. Learners check their evaluation env
+// with it before training, not when the first evaluation comes.
+void check_time_limit(const Env& env, const std::string& what);
 
 }  // namespace pidail

@@ -78,6 +78,7 @@ void check_eval_env(const Dataset& demos, const BcOptions& o, const char* name) 
         fail(ErrorKind::shape, name, ".eval env (", a.describe(), " actions, ", o.eval_env->obs_dim(),
              " observation values) does not match the demonstrations");
     }
+    check_time_limit(*o.eval_env, std::string(name) + ".eval.env");
 }
 
 // One behavior-cloning run, in the stages train() calls: per epoch a

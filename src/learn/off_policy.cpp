@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "env/policy.hpp"
 
 namespace pidail {
 
@@ -67,6 +68,7 @@ void check_eval_env(const Env& env, const OffPolicyOptions& o, const char* name)
         fail(ErrorKind::shape, name, ".off_policy.eval.env (", o.eval_env->obs_dim(), " observation values, ",
              o.eval_env->action_space().describe(), ") does not match the training env");
     }
+    check_time_limit(*o.eval_env, std::string(name) + ".off_policy.eval.env");
     check_seed_range(o.eval_seed, static_cast<uint64_t>(o.eval_episodes), "episodes");
 }
 

@@ -54,6 +54,7 @@ void check_eval(const PpoOptions& o, const Env& env, const char* name) {
              o.eval_env->action_space().describe(), ") does not match the training env (", env.obs_dim(), ", ",
              env.action_space().describe(), ")");
     }
+    check_time_limit(*o.eval_env, std::string(name) + ".eval.env");
     check_seed_range(o.eval_seed, static_cast<uint64_t>(o.eval_episodes), "episodes");
 }
 

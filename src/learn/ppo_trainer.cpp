@@ -78,7 +78,15 @@ void PpoTrainer::sample(const float* out, float* action, float* env_action, doub
     const int32_t k = model_.outputs();
     sample_scratch_.resize(static_cast<size_t>(k));
     double* v = sample_scratch_.data();
-    for (int32_t j = 0; j < k; ++j) v[j] = static_cast<double>(out[j]);
+    for (int32_t j = 0; j < k; ++j) {
+        v[j] = static_cast<double>(out[j]);
+        // A NaN here would reach the env as an action and be refused there as
+        // the caller's bad input; it is the policy that diverged.
+        if (!std::isfinite(v[j])) {
+            fail(ErrorKind::numeric, "PPO: the policy's output ", j, " became ", v[j], " after ", steps_,
+                 " steps (training diverged; a smaller optimizer.learning_rate or max_grad_norm usually helps)");
+        }
+    }
     if (model_.discrete()) {
         const double top = *std::max_element(v, v + k);
         double sum = 0.0;
@@ -103,6 +111,10 @@ void PpoTrainer::sample(const float* out, float* action, float* env_action, doub
         const double log_std = static_cast<double>(model_.log_std()(j));
         const double eps = standard_normal(rng_);
         const auto a = static_cast<float>(v[j] + std::exp(log_std) * eps);
+        if (!std::isfinite(a)) {
+            fail(ErrorKind::numeric, "PPO: a sampled action became ", a, " after ", steps_, " steps (log-std ", log_std,
+                 "; training diverged)");
+        }
         action[j] = a;
         env_action[j] = std::clamp(a, space.low[static_cast<size_t>(j)], space.high[static_cast<size_t>(j)]);
         // The log-probability of the stored float action, as the update will recompute it.

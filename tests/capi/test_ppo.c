@@ -219,6 +219,15 @@ static void test_bad_options(void) {
     def.eval.env = env;
     CHECK_STATUS(pidail_ppo_train(env, &def, &p), PIDAIL_EINVAL);
     CHECK_MESSAGE_HAS("def.eval.env is the training env");
+    {
+        /* An eval env without a time limit is refused before any step. */
+        pidail_env* endless = NULL;
+        REQUIRE_STATUS(pidail_env_make("CartPole-v1", "max_episode_steps=0", &endless), PIDAIL_OK);
+        def.eval.env = endless;
+        CHECK_STATUS(pidail_ppo_train(env, &def, &p), PIDAIL_EINVAL);
+        CHECK_MESSAGE_HAS("def.eval.env has no time limit");
+        pidail_env_free(endless);
+    }
     def.eval.env = NULL;
     def.struct_size = 0;
     CHECK_STATUS(pidail_ppo_train(env, &def, &p), PIDAIL_EDEF);
@@ -230,8 +239,33 @@ static void test_bad_options(void) {
     pidail_env_free(env);
 }
 
+/* A policy that diverges on a single env with box actions: its NaN output
+ * is PIDAIL_ENUMERIC, not the env refusing a NaN action as bad input. */
+static void test_divergence_is_numeric(void) {
+    pidail_env* env = NULL;
+    pidail_policy* p = SENTINEL(pidail_policy);
+    pidail_ppo_def def;
+    REQUIRE_STATUS(pidail_env_make("Pendulum-v1", NULL, &env), PIDAIL_OK);
+    REQUIRE_STATUS(PIDAIL_PPO_DEF_INIT(&def), PIDAIL_OK);
+    def.policy_network.n_hidden = 1;
+    def.policy_network.hidden[0] = 8;
+    def.value_network.n_hidden = 1;
+    def.value_network.hidden[0] = 8;
+    def.n_steps = 64;
+    def.batch_size = 32;
+    def.n_epochs = 1;
+    def.total_steps = 1024;
+    def.optimizer.learning_rate = 100.0;
+    def.optimizer.max_grad_norm = 0.0;
+    CHECK_STATUS(pidail_ppo_train(env, &def, &p), PIDAIL_ENUMERIC);
+    CHECK_MESSAGE_HAS("diverged");
+    CHECK(p == SENTINEL(pidail_policy));
+    pidail_env_free(env);
+}
+
 int main(void) {
     RUN(test_defaults);
+    RUN(test_divergence_is_numeric);
     RUN(test_cartpole_vec);
     RUN(test_host_continuous);
     RUN(test_bad_options);

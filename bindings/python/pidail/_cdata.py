@@ -21,9 +21,22 @@ def out_handle(handle):
     return ffi.new(f"{handle} **")
 
 
-def text(value):
-    """A Python string as a C string argument, None as NULL."""
-    return ffi.NULL if value is None else value.encode()
+def text(value, name="a string argument"):
+    """A Python string as a C string argument, None as NULL.
+
+    A NUL inside `value` would end the C string early, so that C saw another
+    value than the one given ("default\\0x" read as "default"): refused,
+    naming `name`.
+    """
+    if value is None:
+        return ffi.NULL
+    if not isinstance(value, str):
+        raise TypeError(f"{name} must be a str, not {type(value).__name__}")
+    if "\0" in value:
+        from .errors import InvalidArgumentError
+
+        raise InvalidArgumentError.here(f"{name} is {value!r}, which holds a NUL character")
+    return value.encode()
 
 
 def record(cls, value):

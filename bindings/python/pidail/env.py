@@ -156,7 +156,7 @@ class Env:
 
     def __init__(self, id, render_width=600, render_height=400, **options):
         out = out_handle("pidail_env")
-        call(lib.pidail_env_make, id.encode(), text(format_options(options)), out)
+        call(lib.pidail_env_make, text(id, "id"), text(format_options(options)), out)
         self._setup(out[0], id, None)
         self.render_width = render_width
         self.render_height = render_height
@@ -382,7 +382,7 @@ class VecEnv:
         out = out_handle("pidail_vec_env")
         call(
             lib.pidail_vec_env_make,
-            id.encode(),
+            text(id, "id"),
             text(format_options(options)),
             integer(num_envs, "num_envs", "int32_t"),
             integer(threads, "threads", "int32_t"),

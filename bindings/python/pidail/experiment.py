@@ -11,6 +11,7 @@ import os
 import pathlib
 
 from ._call import call
+from ._cdata import text
 from ._lib import ffi, lib
 from .progress import function_of, guard_of, hook
 
@@ -18,16 +19,20 @@ from .progress import function_of, guard_of, hook
 def _config_text(config):
     """A config dict (serialised to JSON) or JSON text, as bytes for C."""
     if isinstance(config, (bytes, bytearray)):
+        if b"\0" in config:
+            from .errors import InvalidArgumentError
+
+            raise InvalidArgumentError.here("config holds a NUL byte, which would end the C string early")
         return bytes(config)
     if isinstance(config, str):
-        return config.encode()
+        return text(config, "config")
     if isinstance(config, dict):
         return json.dumps(config).encode()
     raise TypeError(f"config must be a dict or JSON text, not {type(config).__name__}")
 
 
 def _source(source):
-    return ffi.NULL if source is None else str(source).encode()
+    return ffi.NULL if source is None else text(str(source), "source")
 
 
 def check_experiment(config, source=None):

@@ -21,7 +21,7 @@ GAIL's keywords are PPO's (the generator's, from its embedded
 ``gen_replay_buffer_capacity``.
 """
 from ._call import call, ptr_of
-from ._cdata import out_handle
+from ._cdata import out_handle, text
 from ._lib import lib
 from .env import Env, VecEnv
 from .dataset import Dataset
@@ -75,7 +75,7 @@ def gail(env, demos, preset=None, **options):
     if preset is not None:
         if not isinstance(preset, str):
             raise TypeError(f"preset must be a str or None, not {type(preset).__name__}")
-        name = preset.encode()
+        name = text(preset, "preset")
 
         def init(value, size):
             call(lib.pidail_gail_def_preset, value, size, name)

@@ -157,5 +157,5 @@ class Policy:
 def expert(env_id, **options):
     """The built-in expert of an environment ("CartPole-v1", "LunarLander-v3", continuous=True)."""
     out = out_handle("pidail_policy")
-    call(lib.pidail_expert_make, env_id.encode(), text(format_options(options)), out)
+    call(lib.pidail_expert_make, text(env_id, "env_id"), text(format_options(options)), out)
     return Policy(out[0])

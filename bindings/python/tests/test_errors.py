@@ -21,6 +21,18 @@ class ErrorMappingTest(unittest.TestCase):
         self.assertIn("obs_dim", str(error))
         self.assertIn("EINVAL", str(error))
 
+    def test_a_nul_inside_a_string_argument_is_refused_by_name(self):
+        # C would see the string cut at the NUL: "default\0x" read as "default".
+        with self.assertRaises(pidail.InvalidArgumentError) as caught:
+            pidail.make("CartPole-v1\0x")
+        self.assertIn("id is 'CartPole-v1\\x00x'", caught.exception.message)
+        self.assertIs(caught.exception.status, pidail.Status.EINVAL)
+        with self.assertRaises(pidail.InvalidArgumentError) as caught:
+            pidail.expert("CartPole-v1\0")
+        self.assertIn("env_id", caught.exception.message)
+        with self.assertRaises(pidail.InvalidArgumentError):
+            pidail.check_experiment('{"name": "a"}\0{"seeds": 0}')
+
     def test_a_bad_value_inside_an_array_is_named_by_row_and_column(self):
         ds = pidail.Dataset(2, actions=3)
         obs = np.zeros((3, 2), dtype=np.float32)
