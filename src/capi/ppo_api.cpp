@@ -18,7 +18,9 @@ pidail_schedule_shape write_schedule(ScheduleShape s) {
     return s == ScheduleShape::linear ? PIDAIL_SCHEDULE_LINEAR : PIDAIL_SCHEDULE_CONSTANT;
 }
 
-ScheduleShape read_schedule(pidail_schedule_shape s, const char* path) {
+// By reference: loading a C caller's out-of-range value as the enum type
+// would itself be undefined (enum_value reads its bytes).
+ScheduleShape read_schedule(const pidail_schedule_shape& s, const char* path) {
     const int32_t v = enum_value(s);
     if (v == PIDAIL_SCHEDULE_CONSTANT) return ScheduleShape::constant;
     if (v == PIDAIL_SCHEDULE_LINEAR) return ScheduleShape::linear;
