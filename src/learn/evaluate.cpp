@@ -36,4 +36,22 @@ EvalResult evaluate(const Policy& policy, Env& env, int32_t episodes, uint64_t s
     return r;
 }
 
+void check_eval_schedule(const Env& train, const Env* eval, int32_t episodes, int64_t every, uint64_t seed,
+                         const std::string& field) {
+    if (eval == nullptr) return;
+    if (eval == &train) {
+        fail(ErrorKind::invalid_argument, field,
+             ".env is the training env; evaluation needs an env of its own (it resets it)");
+    }
+    if (episodes < 1) fail(ErrorKind::invalid_argument, field, ".episodes is ", episodes, "; expected >= 1");
+    if (every < 1) fail(ErrorKind::invalid_argument, field, ".every is ", every, "; expected >= 1");
+    if (eval->obs_dim() != train.obs_dim() || eval->action_space().describe() != train.action_space().describe()) {
+        fail(ErrorKind::shape, field, ".env (", eval->obs_dim(), " observation values, ",
+             eval->action_space().describe(), ") does not match the training env (", train.obs_dim(), ", ",
+             train.action_space().describe(), ")");
+    }
+    check_time_limit(*eval, field + ".env");
+    check_seed_range(seed, static_cast<uint64_t>(episodes), "episodes");
+}
+
 }  // namespace pidail

@@ -1,9 +1,10 @@
 #include "learn/off_policy.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "core/error.hpp"
-#include "env/policy.hpp"
+#include "learn/evaluate.hpp"
 
 namespace pidail {
 
@@ -54,22 +55,8 @@ void check_off_policy_options(const OffPolicyOptions& o, const char* name) {
 }
 
 void check_eval_env(const Env& env, const OffPolicyOptions& o, const char* name) {
-    if (o.eval_env == nullptr) return;
-    if (o.eval_env == &env) {
-        fail(ErrorKind::invalid_argument, name,
-             ".off_policy.eval.env is the training env; evaluation needs an env of its own (it resets it)");
-    }
-    if (o.eval_episodes < 1 || o.eval_every < 1) {
-        fail(ErrorKind::invalid_argument, name, ".off_policy.eval episodes and every are ", o.eval_episodes, " and ",
-             o.eval_every, "; expected >= 1");
-    }
-    if (o.eval_env->obs_dim() != env.obs_dim() ||
-        o.eval_env->action_space().describe() != env.action_space().describe()) {
-        fail(ErrorKind::shape, name, ".off_policy.eval.env (", o.eval_env->obs_dim(), " observation values, ",
-             o.eval_env->action_space().describe(), ") does not match the training env");
-    }
-    check_time_limit(*o.eval_env, std::string(name) + ".off_policy.eval.env");
-    check_seed_range(o.eval_seed, static_cast<uint64_t>(o.eval_episodes), "episodes");
+    check_eval_schedule(env, o.eval_env, o.eval_episodes, o.eval_every, o.eval_seed,
+                        std::string(name) + ".off_policy.eval");
 }
 
 void check_vector_env(const VectorEnv& vec, const OffPolicyOptions& o, const char* name) {

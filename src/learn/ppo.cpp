@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/blas_threads.hpp"
 #include "core/error.hpp"
+#include "learn/evaluate.hpp"
 #include "learn/ppo_trainer.hpp"
 
 namespace pidail {
@@ -39,23 +41,7 @@ bool finite_at_least(double v, double low) {
 }
 
 void check_eval(const PpoOptions& o, const Env& env, const char* name) {
-    if (o.eval_env == nullptr) return;
-    if (o.eval_env == &env) {
-        fail(ErrorKind::invalid_argument, name,
-             ".eval.env is the training env; evaluation needs an env of its own (it resets it)");
-    }
-    if (o.eval_episodes < 1) {
-        fail(ErrorKind::invalid_argument, name, ".eval.episodes is ", o.eval_episodes, "; expected >= 1");
-    }
-    if (o.eval_every < 1) fail(ErrorKind::invalid_argument, name, ".eval.every is ", o.eval_every, "; expected >= 1");
-    if (o.eval_env->obs_dim() != env.obs_dim() ||
-        o.eval_env->action_space().describe() != env.action_space().describe()) {
-        fail(ErrorKind::shape, name, ".eval.env (", o.eval_env->obs_dim(), " observation values, ",
-             o.eval_env->action_space().describe(), ") does not match the training env (", env.obs_dim(), ", ",
-             env.action_space().describe(), ")");
-    }
-    check_time_limit(*o.eval_env, std::string(name) + ".eval.env");
-    check_seed_range(o.eval_seed, static_cast<uint64_t>(o.eval_episodes), "episodes");
+    check_eval_schedule(env, o.eval_env, o.eval_episodes, o.eval_every, o.eval_seed, std::string(name) + ".eval");
 }
 
 }  // namespace
