@@ -144,3 +144,15 @@ if(PIDAIL_BUILD_TESTS)
   set_tests_properties(examples.train_sac PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
     PASS_REGULAR_EXPRESSION "final policy over 100 episodes: -([1-3][0-9][0-9]|[0-9][0-9]?)[.][0-9]")
 endif()
+
+add_executable(train_expert c/train_expert.c)
+target_link_libraries(train_expert PRIVATE pidail)
+target_compile_options(train_expert PRIVATE -Wall -Wextra -pedantic -Werror)
+if(PIDAIL_BUILD_TESTS)
+  # A short run with three evaluations: each one's lent policy is saved as a
+  # checkpoint, and the saved files load back (the CTest script checks them).
+  add_test(NAME examples.train_expert
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:train_expert> -DDIR=${CMAKE_CURRENT_BINARY_DIR}/train_expert_test
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_train_expert.cmake)
+  set_tests_properties(examples.train_expert PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+endif()

@@ -85,6 +85,7 @@ add_library(pidail_internal STATIC
   learn/sac/sac_agent.cpp
   learn/sac/sac_losses.cpp
   learn/sac/sac_options.cpp
+  learn/sac/sqil_sac.cpp
   learn/sac/squashed_gaussian.cpp
   learn/sac/twin_critic.cpp
   learn/sqil.cpp

@@ -59,10 +59,14 @@ PIDAIL_EXTERN_C_BEGIN
 /** Result of every fallible call: ::PIDAIL_OK (0) or a negative error code from errors.h. */
 typedef int32_t pidail_status;
 
+struct pidail_policy;
+
 /**
  * What a long-running call reports to its progress callback.
  *
  * The struct and the arrays it points to are valid only during the callback.
+ * Fields after `metric_values` arrived in later versions: read one only when
+ * `struct_size` covers it.
  */
 typedef struct pidail_progress {
     uint32_t struct_size;            /**< sizeof(pidail_progress) as the library was built */
@@ -72,6 +76,12 @@ typedef struct pidail_progress {
     int32_t n_metrics;               /**< number of entries in the two arrays below */
     const char* const* metric_names; /**< e.g. "loss", "eval_return" */
     const double* metric_values;     /**< one value per name */
+    /** In a learner's report that carries "eval_return": the policy it just
+        evaluated, lent for the callback (act with it, evaluate it, save it
+        with pidail_policy_save() as a checkpoint of the run, or keep it
+        with pidail_policy_clone(); pidail_policy_free() on the lent handle
+        does nothing); NULL in every other report. Added after 0.2. */
+    const struct pidail_policy* policy;
 } pidail_progress;
 
 /**

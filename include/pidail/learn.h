@@ -524,6 +524,50 @@ PIDAIL_API pidail_status pidail_sac_train(pidail_env* env, const pidail_sac_def*
  */
 PIDAIL_API pidail_status pidail_sac_train_vec(pidail_vec_env* env, const pidail_sac_def* def, pidail_policy** out);
 
+/**
+ * Options of pidail_sqil_sac_train(), SQIL for box actions; fill with
+ * pidail_sqil_sac_def_init().
+ */
+typedef struct pidail_sqil_sac_def {
+    uint32_t struct_size; /**< set by pidail_sqil_sac_def_init() */
+    pidail_sac_def sac;   /**< the SAC underneath, with SAC's defaults (pidail_sac_def_init()); its progress
+                               callback hears stage "sqil_sac". Filled by this def's _init: leave its
+                               struct_size alone */
+    double demo_fraction; /**< the share of every batch drawn from the demonstrations, strictly between 0 and 1
+                               (at least one sample from each side); default 0.5, imitation's */
+} pidail_sqil_sac_def;
+
+/** Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`. */
+PIDAIL_API pidail_status pidail_sqil_sac_def_init(pidail_sqil_sac_def* def, size_t size);
+/** pidail_sqil_sac_def_init() with the size of the struct `def` points to. */
+#define PIDAIL_SQIL_SAC_DEF_INIT(def) pidail_sqil_sac_def_init((def), sizeof *(def))
+
+/**
+ * SQIL (Reddy et al. 2020) for box actions, as the `imitation` library runs
+ * it with SAC: pidail_sac_train() except that every batch is
+ * demo_fraction demonstrated transitions, rewarded 1, and the rest the
+ * agent's own, rewarded 0 whatever the env paid (the env's reward is never
+ * learned from). Demonstrated actions are mapped from the env's bounds onto
+ * the squashed range as the agent's are; a demonstrated terminal step
+ * bootstraps nothing. The policy handed back acts deterministically.
+ *
+ * @param env   the training environment (built-in or a host's), box actions with finite bounds
+ * @param demos demonstrations with the env's spaces, continuous actions inside its bounds (not empty)
+ * @param def   options, or NULL for defaults
+ * @param out   receives the policy
+ * @return ::PIDAIL_EINVAL for a bad option (named), no demonstrations, or a
+ *         demonstrated action outside the bounds (its row and value named);
+ *         ::PIDAIL_ESHAPE for demonstrations or an eval.env of other spaces,
+ *         or discrete actions; ::PIDAIL_ENUMERIC if a loss diverges;
+ *         ::PIDAIL_ECANCELLED on request
+ */
+PIDAIL_API pidail_status pidail_sqil_sac_train(pidail_env* env, const pidail_dataset* demos,
+                                               const pidail_sqil_sac_def* def, pidail_policy** out);
+
+/** pidail_sqil_sac_train() acting in every copy of a vector environment; see pidail_sac_train_vec(). */
+PIDAIL_API pidail_status pidail_sqil_sac_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
+                                                   const pidail_sqil_sac_def* def, pidail_policy** out);
+
 PIDAIL_EXTERN_C_END
 
 #endif /* PIDAIL_LEARN_H */

@@ -90,7 +90,18 @@ PIDAIL_API pidail_status pidail_policy_save(const pidail_policy* p, const char* 
  */
 PIDAIL_API pidail_status pidail_policy_load(const char* path, pidail_policy** out);
 
-/** Release a policy; NULL is a no-op. */
+/**
+ * A second handle on the same policy, to free on its own. Policies never
+ * change once made, so the two share one copy of the weights (a host
+ * policy's destroy callback runs when the last handle is freed). The way to
+ * keep a policy a progress report lends (pidail_progress.policy) past the
+ * callback.
+ *
+ * @return ::PIDAIL_EINVAL for a NULL p or out
+ */
+PIDAIL_API pidail_status pidail_policy_clone(const pidail_policy* p, pidail_policy** out);
+
+/** Release a policy; NULL is a no-op, and so is a handle a progress report lends. */
 PIDAIL_API void pidail_policy_free(pidail_policy* p);
 
 /** A host's policy: what pidail_policy_create_custom() needs. */

@@ -81,7 +81,7 @@ PIDAIL_API pidail_status pidail_collect(pidail_env* env, const pidail_policy* de
         const pidail_noise_def d = pidail::capi::read_def(noise);
         const pidail::NoiseOptions o = pidail::capi::noise_options(d);
         auto ds = std::make_unique<pidail_dataset>(
-            pidail::collect(*env->value, *demonstrator->value, o, episodes, seed, demonstrator_id, pidail::Progress(),
+            pidail::collect(*env->value, demonstrator->get(), o, episodes, seed, demonstrator_id, pidail::Progress(),
                             noise == nullptr ? "noise (NULL, so none)" : "noise"));
         *out = ds.release();
     });

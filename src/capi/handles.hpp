@@ -44,7 +44,15 @@ struct pidail_vec_env {
 #include "env/policy.hpp"
 #include "pidail/learn.h"
 
+// Policies are immutable, so handles may share one (pidail_policy_clone).
+// The handle a progress report lends is `lent`: the library frees it after
+// the callback, and pidail_policy_free leaves it alone, so a host freeing
+// one frees nothing.
 struct pidail_policy {
-    explicit pidail_policy(std::unique_ptr<pidail::Policy> p) : value(std::move(p)) {}
-    std::unique_ptr<pidail::Policy> value;
+    explicit pidail_policy(std::shared_ptr<const pidail::Policy> p, bool lent_for_a_callback = false)
+        : value(std::move(p)), lent(lent_for_a_callback) {}
+    std::shared_ptr<const pidail::Policy> value;
+    bool lent = false;
+
+    const pidail::Policy& get() const { return *value; }
 };

@@ -11,6 +11,7 @@
 #include "capi/train_shim.hpp"
 #include "learn/bc.hpp"
 #include "learn/sac/sac.hpp"
+#include "learn/sac/sqil_sac.hpp"
 #include "learn/tabular.hpp"
 #include "learn/value_learners.hpp"
 
@@ -140,6 +141,19 @@ struct DefTraits<pidail_sac_def> {
     }
 };
 
+template <>
+struct DefTraits<pidail_sqil_sac_def> {
+    static constexpr const char* name = "pidail_sqil_sac_def";
+    static pidail_sqil_sac_def defaults() {
+        const SqilSacOptions o;
+        pidail_sqil_sac_def d{};
+        d.struct_size = sizeof d;
+        d.sac = DefTraits<pidail_sac_def>::defaults();
+        d.demo_fraction = o.demo_fraction;
+        return d;
+    }
+};
+
 namespace {
 
 BcOptions bc_options(const pidail_bc_def& d) {
@@ -227,6 +241,18 @@ SacOptions sac_options(const pidail_sac_def& d) {
     return o;
 }
 
+SqilSacOptions sqil_sac_options(const pidail_sqil_sac_def& d) {
+    // The embedded SAC def is filled by our own _init; one of another size was not.
+    if (d.sac.struct_size != sizeof(pidail_sac_def)) {
+        fail(ErrorKind::bad_def, "def->sac.struct_size is ", d.sac.struct_size, "; expected ", sizeof(pidail_sac_def),
+             " (initialise the pidail_sqil_sac_def with pidail_sqil_sac_def_init())");
+    }
+    SqilSacOptions o;
+    static_cast<SacOptions&>(o) = sac_options(d.sac);
+    o.demo_fraction = d.demo_fraction;
+    return o;
+}
+
 }  // namespace
 }  // namespace pidail::capi
 
@@ -238,6 +264,7 @@ PIDAIL_DEFINE_DEF_INIT(tabular);
 PIDAIL_DEFINE_DEF_INIT(dqfd);
 PIDAIL_DEFINE_DEF_INIT(sqil);
 PIDAIL_DEFINE_DEF_INIT(sac);
+PIDAIL_DEFINE_DEF_INIT(sqil_sac);
 
 extern "C" {
 
@@ -310,6 +337,28 @@ PIDAIL_API pidail_status pidail_sac_train_vec(pidail_vec_env* env, const pidail_
         pidail::capi::train_into(
             def, out, pidail::capi::sac_options,
             [&](const pidail::SacOptions& o, const char* name) { return pidail::train_sac(*env->value, o, name); });
+    });
+}
+
+PIDAIL_API pidail_status pidail_sqil_sac_train(pidail_env* env, const pidail_dataset* demos,
+                                               const pidail_sqil_sac_def* def, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        require_non_null(demos, "demos");
+        pidail::capi::train_into(def, out, pidail::capi::sqil_sac_options, [&](const auto& o, const char* name) {
+            return pidail::train_sqil_sac(*env->value, demos->value, o, name);
+        });
+    });
+}
+
+PIDAIL_API pidail_status pidail_sqil_sac_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
+                                                   const pidail_sqil_sac_def* def, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(env, "env");
+        require_non_null(demos, "demos");
+        pidail::capi::train_into(def, out, pidail::capi::sqil_sac_options, [&](const auto& o, const char* name) {
+            return pidail::train_sqil_sac(*env->value, demos->value, o, name);
+        });
     });
 }
 

@@ -18,7 +18,7 @@ namespace {
 
 const Policy& policy_of(const pidail_policy* p) {
     require_non_null(p, "p");
-    return *p->value;
+    return p->get();
 }
 
 void check_observation(const Policy& p, const float* obs, size_t obs_len) {
@@ -43,7 +43,7 @@ using pidail::capi::require_non_null;
 extern "C" {
 
 PIDAIL_API int32_t pidail_policy_observation_dim(const pidail_policy* p) {
-    return p == nullptr ? 0 : p->value->obs_dim();
+    return p == nullptr ? 0 : p->get().obs_dim();
 }
 
 PIDAIL_API pidail_status pidail_policy_action_space(const pidail_policy* p, pidail_space* out) {
@@ -112,7 +112,16 @@ PIDAIL_API pidail_status pidail_policy_load(const char* path, pidail_policy** ou
     });
 }
 
+PIDAIL_API pidail_status pidail_policy_clone(const pidail_policy* p, pidail_policy** out) {
+    return guarded(__func__, [&] {
+        require_non_null(p, "p");
+        require_non_null(out, "out");
+        *out = new pidail_policy(p->value);
+    });
+}
+
 PIDAIL_API void pidail_policy_free(pidail_policy* p) {
+    if (p != nullptr && p->lent) return;  // a progress report's snapshot: not the host's to free
     delete p;
 }
 
@@ -137,7 +146,7 @@ PIDAIL_API pidail_status pidail_evaluate(const pidail_policy* p, pidail_env* env
         require_non_null(env, "env");
         require_non_null(out, "out");
         pidail::capi::check_out_size(out, "pidail_eval_result");
-        const pidail::EvalResult r = pidail::evaluate(*p->value, *env->value, episodes, seed);
+        const pidail::EvalResult r = pidail::evaluate(p->get(), *env->value, episodes, seed);
         pidail_eval_result v{};
         v.episodes = r.episodes;
         v.mean_return = r.mean_return;

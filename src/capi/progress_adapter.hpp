@@ -3,6 +3,9 @@
 // non-zero return cancels the work.
 #pragma once
 
+#include <memory>
+
+#include "capi/handles.hpp"
 #include "core/progress.hpp"
 #include "pidail/base.h"
 
@@ -19,6 +22,10 @@ inline Progress progress_from(pidail_progress_fn fn, void* user_data) {
         p.n_metrics = r.n_metrics;
         p.metric_names = r.metric_names;
         p.metric_values = r.metric_values;
+        // A snapshot handle lent for the call: freed here whatever the host does.
+        std::unique_ptr<pidail_policy> lent;
+        if (r.policy != nullptr) lent = std::make_unique<pidail_policy>(r.policy, true);
+        p.policy = lent.get();
         return fn(&p, user_data) == 0;
     });
 }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <utility>
 
 #include "core/error.hpp"
@@ -18,6 +19,9 @@ struct ProgressReport {
     int32_t n_metrics = 0;
     const char* const* metric_names = nullptr;
     const double* metric_values = nullptr;
+    // The policy just evaluated, in a report that carries its evaluation
+    // (learners set it; hosts may keep or save it as a checkpoint); else null.
+    std::shared_ptr<const class Policy> policy;
 };
 
 class Progress {

@@ -58,6 +58,11 @@ void check_length(const std::vector<T>& v, uint64_t expected, const char* name, 
 
 }  // namespace
 
+std::string describe_actions(const DatasetShape& s) {
+    return s.kind == ActionKind::discrete ? "Discrete(" + std::to_string(s.action_count) + ")"
+                                          : "Box(" + std::to_string(s.action_dim) + ")";
+}
+
 uint64_t DatasetShape::bytes_per_transition() const {
     const uint64_t obs_bytes = 2 * sizeof(float) * static_cast<uint64_t>(obs_dim);
     const uint64_t action_bytes =

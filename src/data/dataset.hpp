@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/error.hpp"
@@ -29,6 +30,9 @@ struct DatasetShape {
     // Bytes one transition takes across all columns (with ground truth).
     uint64_t bytes_per_transition() const;
 };
+
+// The actions as a space would print them: "Discrete(n)" or "Box(dim)".
+std::string describe_actions(const DatasetShape& s);
 
 // The columns of a dataset, one entry (or one row) per transition.
 // Invariants, checked by validate_columns():

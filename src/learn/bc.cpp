@@ -249,13 +249,16 @@ private:
         static const char* const names[2] = {"loss", "eval_return"};
         double metrics[2] = {mean_loss, std::nan("")};
         int32_t n_metrics = 1;
+        std::shared_ptr<const MlpPolicy> now;
         if (o_.eval_env != nullptr && (epoch + 1) % o_.eval_every == 0) {
-            const MlpPolicy now(net_, discrete_ ? Space::discrete(outputs_) : o_.eval_env->action_space(), mean_, sd_,
-                                log_std_values());
-            metrics[1] = evaluate(now, *o_.eval_env, o_.eval_episodes, o_.eval_seed).mean_return;
+            now = std::make_shared<const MlpPolicy>(net_,
+                                                    discrete_ ? Space::discrete(outputs_) : o_.eval_env->action_space(),
+                                                    mean_, sd_, log_std_values());
+            metrics[1] = evaluate(*now, *o_.eval_env, o_.eval_episodes, o_.eval_seed).mean_return;
             n_metrics = 2;
         }
-        o_.progress.report(ProgressReport{"bc", epoch + 1, o_.epochs, n_metrics, names, metrics}, "behavior cloning");
+        o_.progress.report(ProgressReport{"bc", epoch + 1, o_.epochs, n_metrics, names, metrics, now},
+                           "behavior cloning");
     }
 
     // Discrete: the action count; continuous: the eval env's box, else an unbounded one.

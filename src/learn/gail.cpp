@@ -17,10 +17,6 @@ namespace {
 // The generator replay's bound, as a rollout's (ppo.cpp): far beyond any tuned setting.
 constexpr int64_t kMaxGenReplay = int64_t{1} << 26;
 
-std::string describe(const DatasetShape& s) {
-    return s.kind == ActionKind::discrete ? "Discrete(" + std::to_string(s.action_count) + ")"
-                                          : "Box(" + std::to_string(s.action_dim) + ")";
-}
 
 void check_demos(const Env& env, const Dataset& demos) {
     if (demos.size() == 0) fail(ErrorKind::invalid_argument, "demos is empty; GAIL needs demonstrated transitions");
@@ -29,7 +25,7 @@ void check_demos(const Env& env, const Dataset& demos) {
     const bool same_actions = a.kind == SpaceKind::discrete ? s.kind == ActionKind::discrete && s.action_count == a.n
                                                             : s.kind == ActionKind::continuous && s.action_dim == a.dim;
     if (s.obs_dim != env.obs_dim() || !same_actions) {
-        fail(ErrorKind::shape, "the demonstrations (", s.obs_dim, " observation values, ", describe(s),
+        fail(ErrorKind::shape, "the demonstrations (", s.obs_dim, " observation values, ", describe_actions(s),
              " actions) do not match the env's (", env.obs_dim(), ", ", a.describe(), ")");
     }
 }
@@ -282,7 +278,8 @@ private:
                                     trainer_.train_return(),
                                     evaluated ? trainer_.curve().mean_returns.back() : std::nan("")};
         const int64_t done = std::min(trainer_.env_steps(), o_.ppo.total_steps);
-        o_.ppo.progress.report(ProgressReport{"gail", done, o_.ppo.total_steps, evaluated ? 11 : 10, names, metrics},
+        o_.ppo.progress.report(ProgressReport{"gail", done, o_.ppo.total_steps, evaluated ? 11 : 10, names, metrics,
+                                              trainer_.evaluated_policy()},
                                "GAIL");
     }
 

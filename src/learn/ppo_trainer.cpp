@@ -350,8 +350,8 @@ void PpoTrainer::evaluate_and_report(int64_t previous_steps) {
     if (o_.eval_env != nullptr) {
         const bool due = steps_ / o_.eval_every > previous_steps / o_.eval_every || finished();
         if (due) {
-            const std::unique_ptr<MlpPolicy> now = policy();
-            last_eval_ = evaluate(*now, *o_.eval_env, o_.eval_episodes, o_.eval_seed).mean_return;
+            evaluated_ = policy();
+            last_eval_ = evaluate(*evaluated_, *o_.eval_env, o_.eval_episodes, o_.eval_seed).mean_return;
             curve_.steps.push_back(steps_);
             curve_.mean_returns.push_back(last_eval_);
             evaluated_now_ = true;
@@ -364,7 +364,8 @@ void PpoTrainer::evaluate_and_report(int64_t previous_steps) {
     const double metrics[8] = {last_loss_.total,     last_loss_.policy,        last_loss_.value, last_loss_.entropy,
                                last_loss_.approx_kl, last_loss_.clip_fraction, train_return,     last_eval_};
     const int64_t done = std::min(steps_, o_.total_steps);
-    o_.progress.report(ProgressReport{"ppo", done, o_.total_steps, evaluated_now_ ? 8 : 7, names, metrics}, "PPO");
+    o_.progress.report(ProgressReport{"ppo", done, o_.total_steps, evaluated_now_ ? 8 : 7, names, metrics,
+                                      evaluated_policy()}, "PPO");
 }
 
 std::unique_ptr<MlpPolicy> PpoTrainer::policy() const {

@@ -59,6 +59,8 @@ public:
     // (its mean return is then curve().mean_returns.back()).
     const LearningCurve& curve() const { return curve_; }
     bool evaluated_now() const { return evaluated_now_; }
+    // The policy that evaluation scored, while evaluated_now(); else null.
+    std::shared_ptr<const MlpPolicy> evaluated_policy() const { return evaluated_now_ ? evaluated_ : nullptr; }
     // Mean env return of the last 100 finished training episodes; NaN before one ends.
     double train_return() const;
     PpoResult finish();
@@ -104,6 +106,7 @@ private:
     LearningCurve curve_;
     double last_eval_ = 0.0;
     bool evaluated_now_ = false;
+    std::shared_ptr<const MlpPolicy> evaluated_;
 };
 
 }  // namespace pidail

@@ -38,11 +38,12 @@ bool TrainingMonitor::report_due(int64_t done, int64_t total, bool last, bool ev
     return o_.progress.enabled() && (done % every == 0 || last || evaluated);
 }
 
-void TrainingMonitor::report(int64_t done, int64_t total, bool evaluated) {
+void TrainingMonitor::report(int64_t done, int64_t total, std::shared_ptr<const Policy> evaluated) {
     // The last evaluation's return, carried only in the report right after it.
     values_.back() = curve_.mean_returns.empty() ? 0.0 : curve_.mean_returns.back();
-    const auto n = static_cast<int32_t>(names_.size()) - (evaluated ? 0 : 1);
-    o_.progress.report(ProgressReport{stage_, done, total, n, names_.data(), values_.data()}, stage_);
+    const auto n = static_cast<int32_t>(names_.size()) - (evaluated != nullptr ? 0 : 1);
+    o_.progress.report(ProgressReport{stage_, done, total, n, names_.data(), values_.data(), std::move(evaluated)},
+                       stage_);
 }
 
 }  // namespace pidail

@@ -48,10 +48,15 @@ public:
                     const Metrics& metrics) {
         const bool eval_due = o_.eval_env != nullptr && env_steps > 0 && (env_steps % o_.eval_every == 0 || last);
         const bool evaluate_now = eval_due && (curve_.steps.empty() || curve_.steps.back() != env_steps);
-        if (evaluate_now) record_evaluation(*make_policy(), env_steps);
+        // Kept for the report, which hands it to the host as a checkpoint.
+        std::shared_ptr<const Policy> evaluated;
+        if (evaluate_now) {
+            evaluated = make_policy();
+            record_evaluation(*evaluated, env_steps);
+        }
         if (!report_due(done, total, last, evaluate_now)) return;
         metrics(values_.data());
-        report(done, total, evaluate_now);
+        report(done, total, std::move(evaluated));
     }
 
     const LearningCurve& curve() const { return curve_; }
@@ -59,7 +64,8 @@ public:
 private:
     void record_evaluation(const Policy& policy, int64_t env_steps);
     bool report_due(int64_t done, int64_t total, bool last, bool evaluated) const;
-    void report(int64_t done, int64_t total, bool evaluated);
+    // `evaluated`: the policy evaluated at this step, if one was.
+    void report(int64_t done, int64_t total, std::shared_ptr<const Policy> evaluated);
 
     const OffPolicyOptions& o_;
     const char* stage_;

@@ -26,6 +26,12 @@ WHERE = [
     r"in unqualified underlying type '.*'( at \S+)?:",
     r"underlying type '.*'( at \S+)? changed:",
     r"\d+ data member insertions?:",
+    # A struct reached through a member (a callback's argument): its own
+    # change is classified on the lines that follow.
+    r"type size hasn't changed",
+    r"\d+ data member changes?:",
+    r"type of '.*' changed:",
+    r"in pointed to type 'function type .*':",
 ]
 
 

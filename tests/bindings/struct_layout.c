@@ -35,6 +35,7 @@ int main(void) {
     FIELD(pidail_progress, n_metrics);
     FIELD(pidail_progress, metric_names);
     FIELD(pidail_progress, metric_values);
+    FIELD(pidail_progress, policy);
 
     STRUCT(pidail_matrix_view);
     FIELD(pidail_matrix_view, data);
@@ -287,6 +288,11 @@ int main(void) {
     FIELD(pidail_sac_def, ent_coef);
     FIELD(pidail_sac_def, auto_target_entropy);
     FIELD(pidail_sac_def, target_entropy);
+
+    STRUCT(pidail_sqil_sac_def);
+    FIELD(pidail_sqil_sac_def, struct_size);
+    FIELD(pidail_sqil_sac_def, sac);
+    FIELD(pidail_sqil_sac_def, demo_fraction);
 
     STRUCT(pidail_prune_def);
     FIELD(pidail_prune_def, struct_size);

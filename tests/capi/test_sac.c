@@ -19,7 +19,10 @@ typedef struct progress_seen {
     int names_ok;
     double last_eval;
     double last_ent_coef;
-    int stop_after; /* 0: never */
+    int stop_after;         /* 0: never */
+    int lent_ok;            /* reports whose policy is lent exactly when they carry an evaluation */
+    const char* checkpoint; /* where each evaluated policy is saved, or NULL */
+    pidail_policy* first;   /* a clone of the first evaluated policy, kept past its callback */
 } progress_seen;
 
 static int32_t watch(const pidail_progress* p, void* user_data) {
@@ -33,6 +36,16 @@ static int32_t watch(const pidail_progress* p, void* user_data) {
     if (p->n_metrics == 4 && strcmp(p->metric_names[3], "eval_return") == 0) {
         ++s->evaluations;
         s->last_eval = p->metric_values[3];
+    }
+    if (p->struct_size >= sizeof *p && (p->policy != NULL) == (p->n_metrics == 4)) ++s->lent_ok;
+    if (p->policy != NULL && s->checkpoint != NULL) {
+        /* The lent snapshot acts, saves as a checkpoint, and is not the host's to free. */
+        float obs[3] = {1.0f, 0.0f, 0.0f};
+        float a[1] = {0.0f};
+        CHECK_STATUS(pidail_policy_act(p->policy, obs, 3, a, 1), PIDAIL_OK);
+        CHECK_STATUS(pidail_policy_save(p->policy, s->checkpoint), PIDAIL_OK);
+        pidail_policy_free((pidail_policy*)p->policy);
+        if (s->first == NULL) CHECK_STATUS(pidail_policy_clone(p->policy, &s->first), PIDAIL_OK);
     }
     return s->stop_after > 0 && s->reports >= s->stop_after;
 }
@@ -63,12 +76,16 @@ static void test_pendulum(void) {
     pidail_eval_result r;
     pidail_space space;
     progress_seen seen;
+    pidail_policy* checkpoint = NULL;
+    char checkpoint_path[256];
     float obs[3] = {1.0f, 0.0f, 0.0f};
     float a[2] = {0.0f, 0.0f};
     float b[2] = {0.0f, 0.0f};
+    float c[2] = {0.0f, 0.0f};
     int i;
     REQUIRE(mkdtemp(dir) != NULL);
     snprintf(path, sizeof path, "%s/sac.npz", dir);
+    snprintf(checkpoint_path, sizeof checkpoint_path, "%s/checkpoint.pidail", dir);
     REQUIRE_STATUS(pidail_env_make("Pendulum-v1", NULL, &env), PIDAIL_OK);
     REQUIRE_STATUS(pidail_env_make("Pendulum-v1", NULL, &eval_env), PIDAIL_OK);
     REQUIRE_STATUS(PIDAIL_SAC_DEF_INIT(&def), PIDAIL_OK);
@@ -82,9 +99,13 @@ static void test_pendulum(void) {
     def.off_policy.eval.every = 2000;
     def.off_policy.progress = watch;
     memset(&seen, 0, sizeof seen);
+    seen.checkpoint = checkpoint_path;
     def.off_policy.user_data = &seen;
     REQUIRE_STATUS(pidail_sac_train(env, &def, &policy), PIDAIL_OK);
     CHECK(seen.reports >= 100 && seen.names_ok == seen.reports && seen.evaluations == 3);
+    CHECK(seen.lent_ok == seen.reports);
+    /* The last evaluation was of the final policy: its checkpoint acts as the policy handed back. */
+    REQUIRE_STATUS(pidail_policy_load(checkpoint_path, &checkpoint), PIDAIL_OK);
     CHECK(seen.last_ent_coef > 0.0 && seen.last_ent_coef < 1.0);
     memset(&r, 0, sizeof r);
     r.struct_size = sizeof r;
@@ -106,8 +127,18 @@ static void test_pendulum(void) {
         obs[2] = (float)(i - 10) * 0.8f;
         REQUIRE_STATUS(pidail_policy_act(policy, obs, 3, a, 2), PIDAIL_OK);
         REQUIRE_STATUS(pidail_policy_act(loaded, obs, 3, b, 2), PIDAIL_OK);
-        CHECK(a[0] == b[0] && a[0] >= -2.0f && a[0] <= 2.0f);
+        REQUIRE_STATUS(pidail_policy_act(checkpoint, obs, 3, c, 2), PIDAIL_OK);
+        CHECK(a[0] == b[0] && a[0] == c[0] && a[0] >= -2.0f && a[0] <= 2.0f);
     }
+    /* The clone outlived its callback and the run: it still acts, in the bounds. */
+    REQUIRE(seen.first != NULL);
+    REQUIRE_STATUS(pidail_policy_act(seen.first, obs, 3, c, 2), PIDAIL_OK);
+    CHECK(c[0] >= -2.0f && c[0] <= 2.0f);
+    CHECK_STATUS(pidail_policy_clone(NULL, &checkpoint), PIDAIL_EINVAL);
+    CHECK_STATUS(pidail_policy_clone(seen.first, NULL), PIDAIL_EINVAL);
+    pidail_policy_free(seen.first);
+    pidail_policy_free(checkpoint);
+    remove(checkpoint_path);
     pidail_policy_free(loaded);
     pidail_policy_free(policy);
     remove(path);

@@ -42,6 +42,7 @@ typedef struct pidail_ppo_def pidail_ppo_def;
 typedef struct pidail_reward_net_def pidail_reward_net_def;
 typedef struct pidail_gail_def pidail_gail_def;
 typedef struct pidail_sac_def pidail_sac_def;
+typedef struct pidail_sqil_sac_def pidail_sqil_sac_def;
 typedef struct pidail_prune_def pidail_prune_def;
 typedef struct pidail_prune_group pidail_prune_group;
 typedef struct pidail_prune_quality pidail_prune_quality;
@@ -147,6 +148,7 @@ struct pidail_progress {
     int32_t n_metrics;
     const char * const *metric_names;
     const double *metric_values;
+    const pidail_policy *policy;
 };
 struct pidail_matrix_view {
     const float *data;
@@ -400,6 +402,11 @@ struct pidail_sac_def {
     bool auto_target_entropy;
     double target_entropy;
 };
+struct pidail_sqil_sac_def {
+    uint32_t struct_size;
+    pidail_sac_def sac;
+    double demo_fraction;
+};
 struct pidail_prune_def {
     uint32_t struct_size;
     pidail_prune_method method;
@@ -494,6 +501,7 @@ pidail_status pidail_policy_act_discrete(const pidail_policy *p, const float *ob
 pidail_status pidail_policy_act_batch(const pidail_policy *p, const pidail_matrix_view *obs, float *actions_out, size_t capacity);
 pidail_status pidail_policy_save(const pidail_policy *p, const char *path);
 pidail_status pidail_policy_load(const char *path, pidail_policy **out);
+pidail_status pidail_policy_clone(const pidail_policy *p, pidail_policy **out);
 void pidail_policy_free(pidail_policy *p);
 pidail_status pidail_policy_create_custom(const pidail_policy_callbacks *callbacks, pidail_policy **out);
 pidail_status pidail_evaluate(const pidail_policy *p, pidail_env *env, int32_t episodes, uint64_t seed, pidail_eval_result *out);
@@ -526,6 +534,9 @@ pidail_status pidail_gail_train_vec(pidail_vec_env *env, const pidail_dataset *d
 pidail_status pidail_sac_def_init(pidail_sac_def *def, size_t size);
 pidail_status pidail_sac_train(pidail_env *env, const pidail_sac_def *def, pidail_policy **out);
 pidail_status pidail_sac_train_vec(pidail_vec_env *env, const pidail_sac_def *def, pidail_policy **out);
+pidail_status pidail_sqil_sac_def_init(pidail_sqil_sac_def *def, size_t size);
+pidail_status pidail_sqil_sac_train(pidail_env *env, const pidail_dataset *demos, const pidail_sqil_sac_def *def, pidail_policy **out);
+pidail_status pidail_sqil_sac_train_vec(pidail_vec_env *env, const pidail_dataset *demos, const pidail_sqil_sac_def *def, pidail_policy **out);
 /* prune.h */
 pidail_status pidail_prune_def_init(pidail_prune_def *def, size_t size);
 pidail_status pidail_prune(const pidail_dataset *ds, const int32_t *labels, size_t n, const pidail_prune_def *def, pidail_prune_report **out);
@@ -618,6 +629,7 @@ FUNCTIONS = (
     "pidail_policy_act_batch",
     "pidail_policy_save",
     "pidail_policy_load",
+    "pidail_policy_clone",
     "pidail_policy_free",
     "pidail_policy_create_custom",
     "pidail_evaluate",
@@ -647,6 +659,9 @@ FUNCTIONS = (
     "pidail_sac_def_init",
     "pidail_sac_train",
     "pidail_sac_train_vec",
+    "pidail_sqil_sac_def_init",
+    "pidail_sqil_sac_train",
+    "pidail_sqil_sac_train_vec",
     "pidail_prune_def_init",
     "pidail_prune",
     "pidail_prune_report_keep",

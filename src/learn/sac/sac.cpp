@@ -116,13 +116,11 @@ private:
     RunningMean critic_, actor_, temperature_;
 };
 
-// The agent's replay: no larger than the run can fill (SB3 allocates all
-// 10^6 slots up front; a 20,000-step run needs 20,000 and a few).
-int64_t replay_capacity(const SacOptions& o, int32_t copies) {
+}  // namespace
+
+int64_t sac_replay_capacity(const SacOptions& o, int32_t copies) {
     return std::max<int64_t>(1, std::min(o.buffer_size, o.total_steps + copies));
 }
-
-}  // namespace
 
 double sac_target_entropy(const SacOptions& options, int32_t action_dim) {
     return options.auto_target_entropy ? -static_cast<double>(action_dim) : options.target_entropy;
@@ -145,7 +143,7 @@ SacResult train_sac_with(Env* env, VectorEnv* vec, const SacOptions& options, Co
 
 SacResult train_sac(Env& env, const SacOptions& options, const char* name) {
     check_sac_env(env, options, name);
-    ContinuousReplay replay(env.obs_dim(), env.action_space().dim, replay_capacity(options, 1));
+    ContinuousReplay replay(env.obs_dim(), env.action_space().dim, sac_replay_capacity(options, 1));
     UniformReplaySource batches(replay);
     return train_sac_with(&env, nullptr, options, replay, batches, "sac", name);
 }
@@ -154,7 +152,7 @@ SacResult train_sac(VectorEnv& vec, const SacOptions& options, const char* name)
     const Env& first = vec.env(0);
     check_sac_env(first, options, name);
     check_vector_env(vec, options, name);
-    ContinuousReplay replay(first.obs_dim(), first.action_space().dim, replay_capacity(options, vec.size()));
+    ContinuousReplay replay(first.obs_dim(), first.action_space().dim, sac_replay_capacity(options, vec.size()));
     UniformReplaySource batches(replay);
     return train_sac_with(nullptr, &vec, options, replay, batches, "sac", name);
 }

@@ -49,6 +49,11 @@ SacResult train_sac(VectorEnv& vec, const SacOptions& options, const char* name 
 SacResult train_sac_with(Env* env, VectorEnv* vec, const SacOptions& options, ContinuousReplay& agent,
                          BatchSource& batches, const char* stage, const char* name);
 
+// The agent's replay for `copies` env copies: no larger than the run can
+// fill (SB3 allocates all 10^6 slots up front; a 20,000-step run needs
+// 20,000 and a few).
+int64_t sac_replay_capacity(const SacOptions& options, int32_t copies);
+
 // The target entropy `options` ask for with `action_dim` actions.
 double sac_target_entropy(const SacOptions& options, int32_t action_dim);
 

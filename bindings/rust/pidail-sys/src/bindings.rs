@@ -14,9 +14,17 @@ pub const PIDAIL_VERSION_STRING: &[u8; 6usize] = b"0.2.0\0";
 pub const PIDAIL_VERSION_NUMBER: u32 = 200;
 /// Result of every fallible call: ::PIDAIL_OK (0) or a negative error code from errors.h.
 pub type pidail_status = i32;
+/// Opaque policy; release with pidail_policy_free().
+#[repr(C)]
+pub struct pidail_policy {
+    _private: [u8; 0],
+    _marker: ::std::marker::PhantomData<(*mut u8, ::std::marker::PhantomPinned)>,
+}
 /// What a long-running call reports to its progress callback.
 ///
 /// The struct and the arrays it points to are valid only during the callback.
+/// Fields after `metric_values` arrived in later versions: read one only when
+/// `struct_size` covers it.
 #[repr(C)]
 #[derive(Debug, Copy, Clone)]
 pub struct pidail_progress {
@@ -34,6 +42,12 @@ pub struct pidail_progress {
     pub metric_names: *const *const ::std::os::raw::c_char,
     /// one value per name
     pub metric_values: *const f64,
+    /// In a learner's report that carries "eval_return": the policy it just
+    /// evaluated, lent for the callback (act with it, evaluate it, save it
+    /// with pidail_policy_save() as a checkpoint of the run, or keep it
+    /// with pidail_policy_clone(); pidail_policy_free() on the lent handle
+    /// does nothing); NULL in every other report. Added after 0.2.
+    pub policy: *const pidail_policy,
 }
 impl Default for pidail_progress {
     fn default() -> Self {
@@ -903,12 +917,6 @@ extern "C" {
     /// Release a vector environment; NULL is a no-op.
     pub fn pidail_vec_env_free(v: *mut pidail_vec_env);
 }
-/// Opaque policy; release with pidail_policy_free().
-#[repr(C)]
-pub struct pidail_policy {
-    _private: [u8; 0],
-    _marker: ::std::marker::PhantomData<(*mut u8, ::std::marker::PhantomPinned)>,
-}
 extern "C" {
     /// Values per observation the policy takes; 0 for NULL.
     pub fn pidail_policy_observation_dim(p: *const pidail_policy) -> i32;
@@ -988,7 +996,17 @@ extern "C" {
     pub fn pidail_policy_load(path: *const ::std::os::raw::c_char, out: *mut *mut pidail_policy) -> pidail_status;
 }
 extern "C" {
-    /// Release a policy; NULL is a no-op.
+    /// A second handle on the same policy, to free on its own. Policies never
+    /// change once made, so the two share one copy of the weights (a host
+    /// policy's destroy callback runs when the last handle is freed). The way to
+    /// keep a policy a progress report lends (pidail_progress.policy) past the
+    /// callback.
+    ///
+    /// @return ::PIDAIL_EINVAL for a NULL p or out
+    pub fn pidail_policy_clone(p: *const pidail_policy, out: *mut *mut pidail_policy) -> pidail_status;
+}
+extern "C" {
+    /// Release a policy; NULL is a no-op, and so is a handle a progress report lends.
     pub fn pidail_policy_free(p: *mut pidail_policy);
 }
 /// A host's policy: what pidail_policy_create_custom() needs.
@@ -1955,6 +1973,68 @@ extern "C" {
     pub fn pidail_sac_train_vec(
         env: *mut pidail_vec_env,
         def: *const pidail_sac_def,
+        out: *mut *mut pidail_policy,
+    ) -> pidail_status;
+}
+/// Options of pidail_sqil_sac_train(), SQIL for box actions; fill with
+/// pidail_sqil_sac_def_init().
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct pidail_sqil_sac_def {
+    /// set by pidail_sqil_sac_def_init()
+    pub struct_size: u32,
+    /// the SAC underneath, with SAC's defaults (pidail_sac_def_init()); its progress
+    /// callback hears stage "sqil_sac". Filled by this def's _init: leave its
+    /// struct_size alone
+    pub sac: pidail_sac_def,
+    /// the share of every batch drawn from the demonstrations, strictly between 0 and 1
+    /// (at least one sample from each side); default 0.5, imitation's
+    pub demo_fraction: f64,
+}
+impl Default for pidail_sqil_sac_def {
+    fn default() -> Self {
+        let mut s = ::std::mem::MaybeUninit::<Self>::uninit();
+        unsafe {
+            ::std::ptr::write_bytes(s.as_mut_ptr(), 0, 1);
+            s.assume_init()
+        }
+    }
+}
+extern "C" {
+    /// Fill `def` with the defaults; see pidail_kmeans_def_init() for `size`.
+    pub fn pidail_sqil_sac_def_init(def: *mut pidail_sqil_sac_def, size: usize) -> pidail_status;
+}
+extern "C" {
+    /// SQIL (Reddy et al. 2020) for box actions, as the `imitation` library runs
+    /// it with SAC: pidail_sac_train() except that every batch is
+    /// demo_fraction demonstrated transitions, rewarded 1, and the rest the
+    /// agent's own, rewarded 0 whatever the env paid (the env's reward is never
+    /// learned from). Demonstrated actions are mapped from the env's bounds onto
+    /// the squashed range as the agent's are; a demonstrated terminal step
+    /// bootstraps nothing. The policy handed back acts deterministically.
+    ///
+    /// @param env   the training environment (built-in or a host's), box actions with finite bounds
+    /// @param demos demonstrations with the env's spaces, continuous actions inside its bounds (not empty)
+    /// @param def   options, or NULL for defaults
+    /// @param out   receives the policy
+    /// @return ::PIDAIL_EINVAL for a bad option (named), no demonstrations, or a
+    ///         demonstrated action outside the bounds (its row and value named);
+    ///         ::PIDAIL_ESHAPE for demonstrations or an eval.env of other spaces,
+    ///         or discrete actions; ::PIDAIL_ENUMERIC if a loss diverges;
+    ///         ::PIDAIL_ECANCELLED on request
+    pub fn pidail_sqil_sac_train(
+        env: *mut pidail_env,
+        demos: *const pidail_dataset,
+        def: *const pidail_sqil_sac_def,
+        out: *mut *mut pidail_policy,
+    ) -> pidail_status;
+}
+extern "C" {
+    /// pidail_sqil_sac_train() acting in every copy of a vector environment; see pidail_sac_train_vec().
+    pub fn pidail_sqil_sac_train_vec(
+        env: *mut pidail_vec_env,
+        demos: *const pidail_dataset,
+        def: *const pidail_sqil_sac_def,
         out: *mut *mut pidail_policy,
     ) -> pidail_status;
 }

@@ -292,6 +292,10 @@ pidail_policy_save(p, path) =
 pidail_policy_load(path, out) =
     ccall(cfn(:pidail_policy_load), pidail_status, (Cstring, Ptr{Ptr{pidail_policy}}), path, out)
 
+# pidail_status pidail_policy_clone(const pidail_policy* p, pidail_policy** out)  [policy.h]
+pidail_policy_clone(p, out) =
+    ccall(cfn(:pidail_policy_clone), pidail_status, (Ptr{pidail_policy}, Ptr{Ptr{pidail_policy}}), p, out)
+
 # void pidail_policy_free(pidail_policy* p)  [policy.h]
 pidail_policy_free(p) = ccall(cfn(:pidail_policy_free), Cvoid, (Ptr{pidail_policy},), p)
 
@@ -461,6 +465,24 @@ pidail_sac_train_vec(env, def, out) =
           (Ptr{pidail_vec_env}, Ptr{pidail_sac_def}, Ptr{Ptr{pidail_policy}}),
           env, def, out)
 
+# pidail_status pidail_sqil_sac_def_init(pidail_sqil_sac_def* def, size_t size)  [learn.h]
+pidail_sqil_sac_def_init(def, size) =
+    ccall(cfn(:pidail_sqil_sac_def_init), pidail_status, (Ptr{pidail_sqil_sac_def}, Csize_t), def, size)
+
+# pidail_status pidail_sqil_sac_train(pidail_env* env, const pidail_dataset* demos,
+#                                     const pidail_sqil_sac_def* def, pidail_policy** out)  [learn.h]
+pidail_sqil_sac_train(env, demos, def, out) =
+    ccall(cfn(:pidail_sqil_sac_train), pidail_status,
+          (Ptr{pidail_env}, Ptr{pidail_dataset}, Ptr{pidail_sqil_sac_def}, Ptr{Ptr{pidail_policy}}),
+          env, demos, def, out)
+
+# pidail_status pidail_sqil_sac_train_vec(pidail_vec_env* env, const pidail_dataset* demos,
+#                                         const pidail_sqil_sac_def* def, pidail_policy** out)  [learn.h]
+pidail_sqil_sac_train_vec(env, demos, def, out) =
+    ccall(cfn(:pidail_sqil_sac_train_vec), pidail_status,
+          (Ptr{pidail_vec_env}, Ptr{pidail_dataset}, Ptr{pidail_sqil_sac_def}, Ptr{Ptr{pidail_policy}}),
+          env, demos, def, out)
+
 # ---- prune.h ---------------------------------------------------------------------------------------------
 
 # pidail_status pidail_prune_def_init(pidail_prune_def* def, size_t size)  [prune.h]
@@ -568,17 +590,19 @@ const C_FUNCTIONS = (:pidail_kmeans_def_init, :pidail_agglomerative_def_init, :p
                      :pidail_vec_env_observation_space, :pidail_vec_env_action_space, :pidail_vec_env_reset,
                      :pidail_vec_env_step, :pidail_vec_env_free, :pidail_policy_observation_dim,
                      :pidail_policy_action_space, :pidail_policy_act, :pidail_policy_act_discrete,
-                     :pidail_policy_act_batch, :pidail_policy_save, :pidail_policy_load, :pidail_policy_free,
-                     :pidail_policy_create_custom, :pidail_evaluate, :pidail_expert_make,
+                     :pidail_policy_act_batch, :pidail_policy_save, :pidail_policy_load, :pidail_policy_clone,
+                     :pidail_policy_free, :pidail_policy_create_custom, :pidail_evaluate, :pidail_expert_make,
                      :pidail_noise_def_init, :pidail_collect, :pidail_last_error_message, :pidail_clear_error,
                      :pidail_status_string, :pidail_bc_def_init, :pidail_bc_train, :pidail_tabular_def_init,
                      :pidail_tabular_train, :pidail_dqfd_def_init, :pidail_dqfd_train, :pidail_sqil_def_init,
                      :pidail_sqil_train, :pidail_dqfd_train_vec, :pidail_sqil_train_vec, :pidail_ppo_def_init,
                      :pidail_ppo_train, :pidail_ppo_train_vec, :pidail_gail_def_init, :pidail_gail_def_preset,
                      :pidail_gail_train, :pidail_gail_train_vec, :pidail_sac_def_init, :pidail_sac_train,
-                     :pidail_sac_train_vec, :pidail_prune_def_init, :pidail_prune, :pidail_prune_report_keep,
-                     :pidail_prune_report_size, :pidail_prune_report_kept, :pidail_prune_report_group_count,
-                     :pidail_prune_report_threshold, :pidail_prune_report_group, :pidail_prune_report_quality,
-                     :pidail_prune_report_free, :pidail_prune_with_kmeans, :pidail_prune_with_agglomerative,
-                     :pidail_version_number, :pidail_version_string, :pidail_abi_version,
-                     :pidail_experiment_check, :pidail_experiment_run,)
+                     :pidail_sac_train_vec, :pidail_sqil_sac_def_init, :pidail_sqil_sac_train,
+                     :pidail_sqil_sac_train_vec, :pidail_prune_def_init, :pidail_prune,
+                     :pidail_prune_report_keep, :pidail_prune_report_size, :pidail_prune_report_kept,
+                     :pidail_prune_report_group_count, :pidail_prune_report_threshold,
+                     :pidail_prune_report_group, :pidail_prune_report_quality, :pidail_prune_report_free,
+                     :pidail_prune_with_kmeans, :pidail_prune_with_agglomerative, :pidail_version_number,
+                     :pidail_version_string, :pidail_abi_version, :pidail_experiment_check,
+                     :pidail_experiment_run,)

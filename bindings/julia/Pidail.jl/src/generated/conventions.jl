@@ -19,6 +19,7 @@ def_init_function(::Type{pidail_sqil_def}) = pidail_sqil_def_init
 def_init_function(::Type{pidail_ppo_def}) = pidail_ppo_def_init
 def_init_function(::Type{pidail_gail_def}) = pidail_gail_def_init
 def_init_function(::Type{pidail_sac_def}) = pidail_sac_def_init
+def_init_function(::Type{pidail_sqil_sac_def}) = pidail_sqil_sac_def_init
 def_init_function(::Type{pidail_prune_def}) = pidail_prune_def_init
 
 """The C function that releases a handle of the opaque C type `T`."""

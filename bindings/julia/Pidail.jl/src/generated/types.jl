@@ -48,6 +48,7 @@ struct pidail_progress
     n_metrics::Int32
     metric_names::Ptr{Cstring}
     metric_values::Ptr{Float64}
+    policy::Ptr{pidail_policy}
 end
 
 """C `typedef int32_t (*pidail_progress_fn)(const pidail_progress* progress, void* user_data)` (base.h)."""
@@ -224,10 +225,12 @@ end
 """Opaque C handle `pidail_vec_env` (env.h); only ever reached through a `Ptr{pidail_vec_env}`."""
 mutable struct pidail_vec_env end
 
-# ---- policy.h --------------------------------------------------------------------------------------------
+# ---- base.h ----------------------------------------------------------------------------------------------
 
-"""Opaque C handle `pidail_policy` (policy.h); only ever reached through a `Ptr{pidail_policy}`."""
+"""Opaque C handle `pidail_policy` (base.h); only ever reached through a `Ptr{pidail_policy}`."""
 mutable struct pidail_policy end
+
+# ---- policy.h --------------------------------------------------------------------------------------------
 
 """Mirror of C `pidail_policy_callbacks` (policy.h)."""
 struct pidail_policy_callbacks
@@ -486,6 +489,13 @@ struct pidail_sac_def
     ent_coef::Float64
     auto_target_entropy::Bool
     target_entropy::Float64
+end
+
+"""Mirror of C `pidail_sqil_sac_def` (learn.h)."""
+struct pidail_sqil_sac_def
+    struct_size::UInt32
+    sac::pidail_sac_def
+    demo_fraction::Float64
 end
 
 # ---- prune.h ---------------------------------------------------------------------------------------------

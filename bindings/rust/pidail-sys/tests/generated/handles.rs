@@ -2,10 +2,10 @@
 // from include/pidail/*.h (-DPIDAIL_EXPERIMENTAL); do not edit.
 // Every opaque handle of src/bindings.rs, for tests/layout.rs to check.
 opaque_handles![
+    pidail_policy,
     pidail_clustering,
     pidail_dataset,
     pidail_env,
     pidail_vec_env,
-    pidail_policy,
     pidail_prune_report,
 ]

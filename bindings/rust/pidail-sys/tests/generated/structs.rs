@@ -2,7 +2,7 @@
 // from include/pidail/*.h (-DPIDAIL_EXPERIMENTAL); do not edit.
 // Every struct of src/bindings.rs with every field, for tests/layout.rs to measure.
 rust_layouts![
-    pidail_progress { struct_size, stage, done, total, n_metrics, metric_names, metric_values },
+    pidail_progress { struct_size, stage, done, total, n_metrics, metric_names, metric_values, policy },
     pidail_matrix_view { data, rows, cols, row_stride, col_stride },
     pidail_kmeans_def {
         struct_size,
@@ -167,6 +167,7 @@ rust_layouts![
         auto_target_entropy,
         target_entropy,
     },
+    pidail_sqil_sac_def { struct_size, sac, demo_fraction },
     pidail_prune_def {
         struct_size,
         method,

@@ -1,0 +1,194 @@
+/* Train a SAC expert and keep checkpoints along the way: the program that
+ * made the built-in experts of the robots and of LunarLander's continuous
+ * variant (docs/experts.md has each one's command, seed and wall time).
+ *
+ *   train_expert ENV_ID OUT_PREFIX [--key=value ...]
+ *
+ * Keys: steps (default 1,000,000), seed (0), options (the env's, e.g.
+ * "continuous=true"), learning_starts (10,000, rl-zoo's MuJoCo setting),
+ * learning_rate (3e-4), tau (0.005), batch (256), width (256: 2 x width ReLU),
+ * eval_every (steps between evaluations, 25,000), eval_episodes (10),
+ * final_episodes (100), minutes (0: no limit; else stop after the first
+ * evaluation past that wall time and keep it as the final policy).
+ *
+ * Every evaluation's policy is saved as OUT_PREFIX-STEPS.pidail (the
+ * progress report lends it: pidail_progress.policy) and its return is
+ * logged; the final policy goes to OUT_PREFIX.pidail with its return over
+ * final_episodes episodes seeded apart from the evaluations'. Every other
+ * setting is stable-baselines3's SAC default (pidail_sac_def_init). */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <pidail/pidail.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+typedef struct run {
+    const char* prefix;
+    double start;
+    double minutes;
+    int64_t last_saved_steps;
+    int stop_requested;
+    int save_failed;
+} run;
+
+static double now(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static const char* metric(const pidail_progress* p, const char* name, double* value) {
+    int32_t i;
+    for (i = 0; i < p->n_metrics; ++i) {
+        if (strcmp(p->metric_names[i], name) == 0) {
+            *value = p->metric_values[i];
+            return name;
+        }
+    }
+    return NULL;
+}
+
+static int32_t on_progress(const pidail_progress* p, void* user_data) {
+    run* r = (run*)user_data;
+    double eval_return;
+    char path[4096];
+    const int has_policy = p->struct_size >= sizeof *p && p->policy != NULL;
+    if (!has_policy || metric(p, "eval_return", &eval_return) == NULL) return 0;
+    snprintf(path, sizeof path, "%s-%lld.pidail", r->prefix, (long long)p->done);
+    if (pidail_policy_save(p->policy, path) != PIDAIL_OK) {
+        fprintf(stderr, "saving %s: %s\n", path, pidail_last_error_message());
+        r->save_failed = 1;
+        return 1;
+    }
+    r->last_saved_steps = p->done;
+    printf("checkpoint\t%lld\t%.2f\t%.1f\t%s\n", (long long)p->done, eval_return, now() - r->start, path);
+    fflush(stdout);
+    if (r->minutes > 0 && now() - r->start > 60.0 * r->minutes) {
+        r->stop_requested = 1;
+        return 1;
+    }
+    return 0;
+}
+
+static int parse_value(const char* arg, const char* key, const char** value) {
+    const size_t n = strlen(key);
+    if (strncmp(arg, "--", 2) != 0 || strncmp(arg + 2, key, n) != 0 || arg[2 + n] != '=') return 0;
+    *value = arg + 3 + n;
+    return 1;
+}
+
+static int parse_number(const char* text, const char* key, double* out) {
+    char* end = NULL;
+    errno = 0;
+    *out = strtod(text, &end);
+    if (errno != 0 || end == text || *end != '\0') {
+        fprintf(stderr, "--%s=%s: not a number\n", key, text);
+        return 0;
+    }
+    return 1;
+}
+
+int main(int argc, char** argv) {
+    static const char* const keys[] = {"steps",      "seed",       "learning_starts", "learning_rate",
+                                       "tau",        "batch",      "width",           "eval_every",
+                                       "eval_episodes", "final_episodes", "minutes"};
+    double values[] = {1e6, 0, 1e4, 3e-4, 0.005, 256, 256, 25000, 10, 100, 0};
+    const char* options = NULL;
+    pidail_env* env = NULL;
+    pidail_env* eval_env = NULL;
+    pidail_env* final_env = NULL;
+    pidail_policy* policy = NULL;
+    pidail_sac_def def;
+    pidail_eval_result result;
+    run r;
+    char path[4096];
+    pidail_status status;
+    int i, k, rc = 1;
+
+    if (argc < 3) {
+        fprintf(stderr, "usage: train_expert ENV_ID OUT_PREFIX [--key=value ...]\n");
+        return 2;
+    }
+    for (i = 3; i < argc; ++i) {
+        const char* v = NULL;
+        int known = parse_value(argv[i], "options", &options);
+        for (k = 0; !known && k < (int)(sizeof keys / sizeof keys[0]); ++k) {
+            if (parse_value(argv[i], keys[k], &v)) {
+                if (!parse_number(v, keys[k], &values[k])) return 2;
+                known = 1;
+            }
+        }
+        if (!known) {
+            fprintf(stderr, "%s: unknown argument (keys: options", argv[i]);
+            for (k = 0; k < (int)(sizeof keys / sizeof keys[0]); ++k) fprintf(stderr, ", %s", keys[k]);
+            fprintf(stderr, ")\n");
+            return 2;
+        }
+    }
+    if (pidail_env_make(argv[1], options, &env) != PIDAIL_OK || pidail_env_make(argv[1], options, &eval_env) != PIDAIL_OK ||
+        pidail_env_make(argv[1], options, &final_env) != PIDAIL_OK) {
+        fprintf(stderr, "pidail_env_make: %s\n", pidail_last_error_message());
+        goto done;
+    }
+    PIDAIL_SAC_DEF_INIT(&def);
+    def.off_policy.schedule.total_steps = (int64_t)values[0];
+    def.off_policy.seed = (uint64_t)values[1];
+    def.learning_starts = (int64_t)values[2];
+    def.off_policy.optimizer.learning_rate = values[3];
+    def.off_policy.target.tau = values[4];
+    def.off_policy.replay.batch_size = (int32_t)values[5];
+    def.off_policy.network.hidden[0] = def.off_policy.network.hidden[1] = (int32_t)values[6];
+    def.off_policy.eval.env = eval_env;
+    def.off_policy.eval.every = (int64_t)values[7];
+    def.off_policy.eval.episodes = (int32_t)values[8];
+    def.off_policy.eval.seed = 100000;
+    def.off_policy.progress = on_progress;
+    memset(&r, 0, sizeof r);
+    r.prefix = argv[2];
+    r.minutes = values[10];
+    r.start = now();
+    def.off_policy.user_data = &r;
+    printf("# SAC on %s (options %s): %lld steps, seed %llu, learning_starts %lld, lr %g, tau %g, batch %d, 2 x %d\n",
+           argv[1], options != NULL ? options : "none", (long long)def.off_policy.schedule.total_steps,
+           (unsigned long long)def.off_policy.seed, (long long)def.learning_starts,
+           def.off_policy.optimizer.learning_rate, def.off_policy.target.tau, def.off_policy.replay.batch_size,
+           def.off_policy.network.hidden[0]);
+    printf("# kind\tsteps\teval_return\twall_s\tpath\n");
+    status = pidail_sac_train(env, &def, &policy);
+    if (status == PIDAIL_ECANCELLED && r.stop_requested && !r.save_failed) {
+        /* Out of time: the last checkpoint is the final policy. */
+        snprintf(path, sizeof path, "%s-%lld.pidail", r.prefix, (long long)r.last_saved_steps);
+        if (pidail_policy_load(path, &policy) != PIDAIL_OK) {
+            fprintf(stderr, "pidail_policy_load %s: %s\n", path, pidail_last_error_message());
+            goto done;
+        }
+        printf("# stopped after %.1f minutes at %lld steps\n", (now() - r.start) / 60.0, (long long)r.last_saved_steps);
+    } else if (status != PIDAIL_OK) {
+        fprintf(stderr, "pidail_sac_train: %s\n", pidail_last_error_message());
+        goto done;
+    }
+    printf("# trained in %.1f s\n", now() - r.start);
+    memset(&result, 0, sizeof result);
+    result.struct_size = sizeof result;
+    if (pidail_evaluate(policy, final_env, (int32_t)values[9], 1000000, &result) != PIDAIL_OK) {
+        fprintf(stderr, "pidail_evaluate: %s\n", pidail_last_error_message());
+        goto done;
+    }
+    snprintf(path, sizeof path, "%s.pidail", r.prefix);
+    if (pidail_policy_save(policy, path) != PIDAIL_OK) {
+        fprintf(stderr, "pidail_policy_save %s: %s\n", path, pidail_last_error_message());
+        goto done;
+    }
+    printf("final\t%d episodes\t%.2f +- %.2f (std %.2f, mean length %.1f)\t%s\n", result.episodes,
+           result.mean_return, result.stderr_return, result.std_return, result.mean_length, path);
+    rc = 0;
+done:
+    pidail_policy_free(policy);
+    pidail_env_free(final_env);
+    pidail_env_free(eval_env);
+    pidail_env_free(env);
+    return rc;
+}
