@@ -92,9 +92,8 @@ static int parse_number(const char* text, const char* key, double* out) {
 }
 
 int main(int argc, char** argv) {
-    static const char* const keys[] = {"steps",      "seed",       "learning_starts", "learning_rate",
-                                       "tau",        "batch",      "width",           "eval_every",
-                                       "eval_episodes", "final_episodes", "minutes"};
+    static const char* const keys[] = {"steps", "seed",       "learning_starts", "learning_rate",  "tau",    "batch",
+                                       "width", "eval_every", "eval_episodes",   "final_episodes", "minutes"};
     double values[] = {1e6, 0, 1e4, 3e-4, 0.005, 256, 256, 25000, 10, 100, 0};
     const char* options = NULL;
     pidail_env* env = NULL;
@@ -128,7 +127,8 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    if (pidail_env_make(argv[1], options, &env) != PIDAIL_OK || pidail_env_make(argv[1], options, &eval_env) != PIDAIL_OK ||
+    if (pidail_env_make(argv[1], options, &env) != PIDAIL_OK ||
+        pidail_env_make(argv[1], options, &eval_env) != PIDAIL_OK ||
         pidail_env_make(argv[1], options, &final_env) != PIDAIL_OK) {
         fprintf(stderr, "pidail_env_make: %s\n", pidail_last_error_message());
         goto done;
@@ -182,8 +182,8 @@ int main(int argc, char** argv) {
         fprintf(stderr, "pidail_policy_save %s: %s\n", path, pidail_last_error_message());
         goto done;
     }
-    printf("final\t%d episodes\t%.2f +- %.2f (std %.2f, mean length %.1f)\t%s\n", result.episodes,
-           result.mean_return, result.stderr_return, result.std_return, result.mean_length, path);
+    printf("final\t%d episodes\t%.2f +- %.2f (std %.2f, mean length %.1f)\t%s\n", result.episodes, result.mean_return,
+           result.stderr_return, result.std_return, result.mean_length, path);
     rc = 0;
 done:
     pidail_policy_free(policy);

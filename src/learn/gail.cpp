@@ -17,7 +17,6 @@ namespace {
 // The generator replay's bound, as a rollout's (ppo.cpp): far beyond any tuned setting.
 constexpr int64_t kMaxGenReplay = int64_t{1} << 26;
 
-
 void check_demos(const Env& env, const Dataset& demos) {
     if (demos.size() == 0) fail(ErrorKind::invalid_argument, "demos is empty; GAIL needs demonstrated transitions");
     const DatasetShape& s = demos.shape();

@@ -364,8 +364,8 @@ void PpoTrainer::evaluate_and_report(int64_t previous_steps) {
     const double metrics[8] = {last_loss_.total,     last_loss_.policy,        last_loss_.value, last_loss_.entropy,
                                last_loss_.approx_kl, last_loss_.clip_fraction, train_return,     last_eval_};
     const int64_t done = std::min(steps_, o_.total_steps);
-    o_.progress.report(ProgressReport{"ppo", done, o_.total_steps, evaluated_now_ ? 8 : 7, names, metrics,
-                                      evaluated_policy()}, "PPO");
+    o_.progress.report(
+        ProgressReport{"ppo", done, o_.total_steps, evaluated_now_ ? 8 : 7, names, metrics, evaluated_policy()}, "PPO");
 }
 
 std::unique_ptr<MlpPolicy> PpoTrainer::policy() const {

@@ -169,7 +169,8 @@ TEST(SqilSac, BadDemonstrationsAndOptionsAreRefusedByName) {
     SqilSacOptions o = small_options();
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "demos action [0][0] is 2.5, outside the env's bounds [-2, 2]",
                         train_sqil_sac(*env, outside, o));
-    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "demos is empty", train_sqil_sac(*env, one_episode(obs, {}, false), o));
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "demos is empty",
+                        train_sqil_sac(*env, one_episode(obs, {}, false), o));
     const Dataset fine = one_episode(obs, {0.5f}, false);
     const std::unique_ptr<Env> cartpole = make_env("CartPole-v1", nullptr);
     EXPECT_PIDAIL_ERROR(ErrorKind::shape, "do not match the env's", train_sqil_sac(*cartpole, fine, o));

@@ -44,10 +44,12 @@ ContinuousReplay sqil_demo_replay(const Env& env, const Dataset& demos) {
             const float low = a.low[j];
             const float high = a.high[j];
             if (!(v >= low && v <= high)) {
-                fail(ErrorKind::invalid_argument, "demos action [", i, "][", j, "] is ", v, ", outside the env's bounds [",
-                     low, ", ", high, "]; clip the demonstrations to the action space first");
+                fail(ErrorKind::invalid_argument, "demos action [", i, "][", j, "] is ", v,
+                     ", outside the env's bounds [", low, ", ", high,
+                     "]; clip the demonstrations to the action space first");
             }
-            unit[j] = static_cast<float>(2.0 * (static_cast<double>(v) - low) / (static_cast<double>(high) - low) - 1.0);
+            unit[j] =
+                static_cast<float>(2.0 * (static_cast<double>(v) - low) / (static_cast<double>(high) - low) - 1.0);
         }
         replay.add(&c.obs[k * d], unit.data(), 1.0f, &c.next_obs[k * d], c.terminated[k] != 0);
     }
