@@ -119,6 +119,38 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/nn/adam.cpp PROPERTIES C
 # operation: no fused multiply-add contraction (and never fast-math).
 file(GLOB _pidail_env_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/env/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/env/legged/*.cpp)
 set_source_files_properties(${_pidail_env_sources} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The trained experts: every demo/experts/ENV_ID.pidail (a final policy) and
+# ENV_ID.stepN.pidail (a checkpoint after N environment steps), their bytes
+# compiled into the library as they are (demo/embedded_policies.hpp).
+file(GLOB _pidail_expert_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/demo/experts/*.pidail)
+list(SORT _pidail_expert_files)
+set(PIDAIL_EMBED_LINES "")
+set(PIDAIL_EMBED_ENTRIES "")
+set(_pidail_embed_index 0)
+foreach(_file IN LISTS _pidail_expert_files)
+  get_filename_component(_name ${_file} NAME)
+  if(_name MATCHES "^(.+)\\.step([1-9][0-9]*)\\.pidail$")
+    set(_env ${CMAKE_MATCH_1})
+    set(_steps ${CMAKE_MATCH_2})
+  elseif(_name MATCHES "^(.+)\\.pidail$")
+    set(_env ${CMAKE_MATCH_1})
+    set(_steps 0)
+  endif()
+  if(_file MATCHES "[\"\\]" OR NOT _env MATCHES "^[A-Za-z0-9_.-]+$")
+    message(FATAL_ERROR "cannot embed ${_file}: its path or name has characters the build does not quote")
+  endif()
+  string(APPEND PIDAIL_EMBED_LINES "PIDAIL_EMBED(pidail_embedded_${_pidail_embed_index}, \"${_file}\")\n")
+  string(APPEND PIDAIL_EMBED_ENTRIES
+    "        {\"${_env}\", ${_steps}, pidail_embedded_${_pidail_embed_index}_begin,\n"
+    "         static_cast<size_t>(pidail_embedded_${_pidail_embed_index}_end - pidail_embedded_${_pidail_embed_index}_begin)},\n")
+  math(EXPR _pidail_embed_index "${_pidail_embed_index} + 1")
+endforeach()
+configure_file(demo/embedded_policies.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_policies.cpp @ONLY)
+target_sources(pidail_internal PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_policies.cpp)
+# The assembler reads the files; the compiler's dependency scan does not see them.
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_policies.cpp PROPERTIES
+  OBJECT_DEPENDS "${_pidail_expert_files}")
+
 target_include_directories(pidail_internal PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/include)
@@ -179,6 +211,7 @@ add_executable(pidail_cli
   cli/demo_command.cpp
   cli/experiment_command.cpp
   cli/progress_bar.cpp
+  cli/evaluate_command.cpp
   cli/render_command.cpp
 )
 set_target_properties(pidail_cli PROPERTIES

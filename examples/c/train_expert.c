@@ -1,24 +1,32 @@
-/* Train a SAC expert and keep checkpoints along the way: the program that
- * made the built-in experts of the robots and of LunarLander's continuous
- * variant (docs/experts.md has each one's command, seed and wall time).
+/* Train an expert with SAC or PPO and keep checkpoints along the way: the
+ * program that made the built-in experts of the robots (docs/experts.md has
+ * each one's command, seed and wall time).
  *
  *   train_expert ENV_ID OUT_PREFIX [--key=value ...]
  *
- * Keys: steps (default 1,000,000), seed (0), options (the env's, e.g.
- * "continuous=true"), learning_starts (10,000, rl-zoo's MuJoCo setting),
- * learning_rate (3e-4), tau (0.005), batch (256), width (256: 2 x width ReLU),
- * eval_every (steps between evaluations, 25,000), eval_episodes (10),
- * final_episodes (100), minutes (0: no limit; else stop after the first
- * evaluation past that wall time and keep it as the final policy).
+ * Keys for both: algo (sac, the default, or ppo), steps (default
+ * 1,000,000), seed (0), options (the env's, e.g. "continuous=1"),
+ * learning_rate (3e-4), batch (SAC 256, PPO 64), width (2 x width hidden
+ * units: SAC 256 ReLU, PPO 64 tanh), gamma (0.99), eval_every (steps
+ * between evaluations, 25,000), eval_episodes (10), final_episodes (100),
+ * minutes (0: no limit; else stop after the first evaluation past that wall
+ * time and keep it as the final policy).
+ * SAC: learning_starts (10,000, rl-zoo's MuJoCo setting), tau (0.005).
+ * PPO (stable-baselines3's defaults): n_steps (2048), n_epochs (10),
+ * gae_lambda (0.95), clip_range (0.2), ent_coef (0), vf_coef (0.5),
+ * max_grad_norm (0.5), normalize (0; 1: running observation and reward
+ * normalisation, rl-zoo's `normalize: true`).
  *
  * Every evaluation's policy is saved as OUT_PREFIX-STEPS.pidail (the
  * progress report lends it: pidail_progress.policy) and its return is
  * logged; the final policy goes to OUT_PREFIX.pidail with its return over
  * final_episodes episodes seeded apart from the evaluations'. Every other
- * setting is stable-baselines3's SAC default (pidail_sac_def_init). */
+ * setting is stable-baselines3's default (pidail_sac_def_init,
+ * pidail_ppo_def_init). */
 #define _POSIX_C_SOURCE 200809L
 
 #include <errno.h>
+#include <math.h>
 #include <pidail/pidail.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -91,73 +99,158 @@ static int parse_number(const char* text, const char* key, double* out) {
     return 1;
 }
 
+enum {
+    STEPS,
+    SEED,
+    LEARNING_STARTS,
+    LEARNING_RATE,
+    TAU,
+    BATCH,
+    WIDTH,
+    EVAL_EVERY,
+    EVAL_EPISODES,
+    FINAL_EPISODES,
+    MINUTES,
+    GAMMA,
+    N_STEPS,
+    N_EPOCHS,
+    GAE_LAMBDA,
+    CLIP_RANGE,
+    ENT_COEF,
+    VF_COEF,
+    MAX_GRAD_NORM,
+    NORMALIZE,
+    N_KEYS
+};
+
+static const char* const keys[N_KEYS] = {"steps",      "seed",     "learning_starts", "learning_rate", "tau",
+                                         "batch",      "width",    "eval_every",      "eval_episodes", "final_episodes",
+                                         "minutes",    "gamma",    "n_steps",         "n_epochs",      "gae_lambda",
+                                         "clip_range", "ent_coef", "vf_coef",         "max_grad_norm", "normalize"};
+
+/* Reads --key=value arguments over the defaults; 0 on a bad one (said on stderr). */
+static int parse_args(int argc, char** argv, double* values, const char** options, const char** algo) {
+    int i, k;
+    for (i = 3; i < argc; ++i) {
+        const char* v = NULL;
+        int known = parse_value(argv[i], "options", options) || parse_value(argv[i], "algo", algo);
+        for (k = 0; !known && k < N_KEYS; ++k) {
+            if (parse_value(argv[i], keys[k], &v)) {
+                if (!parse_number(v, keys[k], &values[k])) return 0;
+                known = 1;
+            }
+        }
+        if (!known) {
+            fprintf(stderr, "%s: unknown argument (keys: algo, options", argv[i]);
+            for (k = 0; k < N_KEYS; ++k) fprintf(stderr, ", %s", keys[k]);
+            fprintf(stderr, ")\n");
+            return 0;
+        }
+    }
+    if (strcmp(*algo, "sac") != 0 && strcmp(*algo, "ppo") != 0) {
+        fprintf(stderr, "--algo=%s: expected sac or ppo\n", *algo);
+        return 0;
+    }
+    /* NAN: the algorithm's own default. */
+    if (isnan(values[BATCH])) values[BATCH] = strcmp(*algo, "sac") == 0 ? 256 : 64;
+    if (isnan(values[WIDTH])) values[WIDTH] = strcmp(*algo, "sac") == 0 ? 256 : 64;
+    return 1;
+}
+
+static void sac_def(const double* v, pidail_env* eval_env, run* r, pidail_sac_def* def) {
+    PIDAIL_SAC_DEF_INIT(def);
+    def->off_policy.schedule.total_steps = (int64_t)v[STEPS];
+    def->off_policy.seed = (uint64_t)v[SEED];
+    def->learning_starts = (int64_t)v[LEARNING_STARTS];
+    def->off_policy.optimizer.learning_rate = v[LEARNING_RATE];
+    def->off_policy.target.tau = v[TAU];
+    def->off_policy.replay.batch_size = (int32_t)v[BATCH];
+    def->off_policy.network.hidden[0] = def->off_policy.network.hidden[1] = (int32_t)v[WIDTH];
+    def->off_policy.gamma = v[GAMMA];
+    def->off_policy.eval.env = eval_env;
+    def->off_policy.eval.every = (int64_t)v[EVAL_EVERY];
+    def->off_policy.eval.episodes = (int32_t)v[EVAL_EPISODES];
+    def->off_policy.eval.seed = 100000;
+    def->off_policy.progress = on_progress;
+    def->off_policy.user_data = r;
+    printf("# SAC: %lld steps, seed %llu, learning_starts %lld, lr %g, tau %g, batch %d, 2 x %d, gamma %g\n",
+           (long long)def->off_policy.schedule.total_steps, (unsigned long long)def->off_policy.seed,
+           (long long)def->learning_starts, def->off_policy.optimizer.learning_rate, def->off_policy.target.tau,
+           def->off_policy.replay.batch_size, def->off_policy.network.hidden[0], def->off_policy.gamma);
+}
+
+static void ppo_def(const double* v, pidail_env* eval_env, run* r, pidail_ppo_def* def) {
+    PIDAIL_PPO_DEF_INIT(def);
+    def->total_steps = (int64_t)v[STEPS];
+    def->seed = (uint64_t)v[SEED];
+    def->optimizer.learning_rate = v[LEARNING_RATE];
+    def->optimizer.max_grad_norm = v[MAX_GRAD_NORM];
+    def->batch_size = (int32_t)v[BATCH];
+    def->policy_network.hidden[0] = def->policy_network.hidden[1] = (int32_t)v[WIDTH];
+    def->value_network.hidden[0] = def->value_network.hidden[1] = (int32_t)v[WIDTH];
+    def->gamma = v[GAMMA];
+    def->n_steps = (int32_t)v[N_STEPS];
+    def->n_epochs = (int32_t)v[N_EPOCHS];
+    def->gae_lambda = v[GAE_LAMBDA];
+    def->clip_range = v[CLIP_RANGE];
+    def->ent_coef = v[ENT_COEF];
+    def->vf_coef = v[VF_COEF];
+    def->normalize_observations = def->normalize_rewards = v[NORMALIZE] != 0.0;
+    def->eval.env = eval_env;
+    def->eval.every = (int64_t)v[EVAL_EVERY];
+    def->eval.episodes = (int32_t)v[EVAL_EPISODES];
+    def->eval.seed = 100000;
+    def->progress = on_progress;
+    def->user_data = r;
+    printf(
+        "# PPO: %lld steps, seed %llu, lr %g, n_steps %d, batch %d, n_epochs %d, gamma %g, gae_lambda %g, "
+        "clip %g, ent_coef %g, vf_coef %g, max_grad_norm %g, 2 x %d tanh, normalize %d\n",
+        (long long)def->total_steps, (unsigned long long)def->seed, def->optimizer.learning_rate, def->n_steps,
+        def->batch_size, def->n_epochs, def->gamma, def->gae_lambda, def->clip_range, def->ent_coef, def->vf_coef,
+        def->optimizer.max_grad_norm, def->policy_network.hidden[0], (int)def->normalize_observations);
+}
+
 int main(int argc, char** argv) {
-    static const char* const keys[] = {"steps", "seed",       "learning_starts", "learning_rate",  "tau",    "batch",
-                                       "width", "eval_every", "eval_episodes",   "final_episodes", "minutes"};
-    double values[] = {1e6, 0, 1e4, 3e-4, 0.005, 256, 256, 25000, 10, 100, 0};
+    double values[N_KEYS] = {1e6, 0,    1e4,  3e-4, 0.005, NAN, NAN, 25000, 10,  100,
+                             0,   0.99, 2048, 10,   0.95,  0.2, 0.0, 0.5,   0.5, 0};
     const char* options = NULL;
+    const char* algo = "sac";
     pidail_env* env = NULL;
     pidail_env* eval_env = NULL;
     pidail_env* final_env = NULL;
     pidail_policy* policy = NULL;
-    pidail_sac_def def;
+    pidail_sac_def sac;
+    pidail_ppo_def ppo;
     pidail_eval_result result;
     run r;
     char path[4096];
     pidail_status status;
-    int i, k, rc = 1;
+    int rc = 1;
 
     if (argc < 3) {
         fprintf(stderr, "usage: train_expert ENV_ID OUT_PREFIX [--key=value ...]\n");
         return 2;
     }
-    for (i = 3; i < argc; ++i) {
-        const char* v = NULL;
-        int known = parse_value(argv[i], "options", &options);
-        for (k = 0; !known && k < (int)(sizeof keys / sizeof keys[0]); ++k) {
-            if (parse_value(argv[i], keys[k], &v)) {
-                if (!parse_number(v, keys[k], &values[k])) return 2;
-                known = 1;
-            }
-        }
-        if (!known) {
-            fprintf(stderr, "%s: unknown argument (keys: options", argv[i]);
-            for (k = 0; k < (int)(sizeof keys / sizeof keys[0]); ++k) fprintf(stderr, ", %s", keys[k]);
-            fprintf(stderr, ")\n");
-            return 2;
-        }
-    }
+    if (!parse_args(argc, argv, values, &options, &algo)) return 2;
     if (pidail_env_make(argv[1], options, &env) != PIDAIL_OK ||
         pidail_env_make(argv[1], options, &eval_env) != PIDAIL_OK ||
         pidail_env_make(argv[1], options, &final_env) != PIDAIL_OK) {
         fprintf(stderr, "pidail_env_make: %s\n", pidail_last_error_message());
         goto done;
     }
-    PIDAIL_SAC_DEF_INIT(&def);
-    def.off_policy.schedule.total_steps = (int64_t)values[0];
-    def.off_policy.seed = (uint64_t)values[1];
-    def.learning_starts = (int64_t)values[2];
-    def.off_policy.optimizer.learning_rate = values[3];
-    def.off_policy.target.tau = values[4];
-    def.off_policy.replay.batch_size = (int32_t)values[5];
-    def.off_policy.network.hidden[0] = def.off_policy.network.hidden[1] = (int32_t)values[6];
-    def.off_policy.eval.env = eval_env;
-    def.off_policy.eval.every = (int64_t)values[7];
-    def.off_policy.eval.episodes = (int32_t)values[8];
-    def.off_policy.eval.seed = 100000;
-    def.off_policy.progress = on_progress;
     memset(&r, 0, sizeof r);
     r.prefix = argv[2];
-    r.minutes = values[10];
-    r.start = now();
-    def.off_policy.user_data = &r;
-    printf("# SAC on %s (options %s): %lld steps, seed %llu, learning_starts %lld, lr %g, tau %g, batch %d, 2 x %d\n",
-           argv[1], options != NULL ? options : "none", (long long)def.off_policy.schedule.total_steps,
-           (unsigned long long)def.off_policy.seed, (long long)def.learning_starts,
-           def.off_policy.optimizer.learning_rate, def.off_policy.target.tau, def.off_policy.replay.batch_size,
-           def.off_policy.network.hidden[0]);
+    r.minutes = values[MINUTES];
+    printf("# %s (options %s)\n", argv[1], options != NULL ? options : "none");
+    if (strcmp(algo, "sac") == 0) {
+        sac_def(values, eval_env, &r, &sac);
+    } else {
+        ppo_def(values, eval_env, &r, &ppo);
+    }
     printf("# kind\tsteps\teval_return\twall_s\tpath\n");
-    status = pidail_sac_train(env, &def, &policy);
+    fflush(stdout);
+    r.start = now();
+    status = strcmp(algo, "sac") == 0 ? pidail_sac_train(env, &sac, &policy) : pidail_ppo_train(env, &ppo, &policy);
     if (status == PIDAIL_ECANCELLED && r.stop_requested && !r.save_failed) {
         /* Out of time: the last checkpoint is the final policy. */
         snprintf(path, sizeof path, "%s-%lld.pidail", r.prefix, (long long)r.last_saved_steps);
@@ -167,13 +260,13 @@ int main(int argc, char** argv) {
         }
         printf("# stopped after %.1f minutes at %lld steps\n", (now() - r.start) / 60.0, (long long)r.last_saved_steps);
     } else if (status != PIDAIL_OK) {
-        fprintf(stderr, "pidail_sac_train: %s\n", pidail_last_error_message());
+        fprintf(stderr, "pidail_%s_train: %s\n", algo, pidail_last_error_message());
         goto done;
     }
     printf("# trained in %.1f s\n", now() - r.start);
     memset(&result, 0, sizeof result);
     result.struct_size = sizeof result;
-    if (pidail_evaluate(policy, final_env, (int32_t)values[9], 1000000, &result) != PIDAIL_OK) {
+    if (pidail_evaluate(policy, final_env, (int32_t)values[FINAL_EPISODES], 1000000, &result) != PIDAIL_OK) {
         fprintf(stderr, "pidail_evaluate: %s\n", pidail_last_error_message());
         goto done;
     }

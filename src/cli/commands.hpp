@@ -12,6 +12,7 @@ int run_demo(const Args& args);
 int run_dataset(const Args& args);
 int run_render(const Args& args);
 int run_experiment(const Args& args);
+int run_evaluate(const Args& args);
 
 // Runs an experiment from its JSON text into out_dir with a progress bar
 // (Ctrl-C stops cleanly), prints the summary and draws the plots.

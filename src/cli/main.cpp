@@ -23,6 +23,8 @@ void print_usage(std::FILE* to) {
         "        (docs/experiments.md); results, summary and plots in DIR\n"
         "  render ENV_ID [--options S] [--seed S] [--size WxH] [--frames N] [--out DIR]\n"
         "        play an episode of a built-in environment with its expert, one PNG per frame\n"
+        "  evaluate ENV_ID [--policy FILE|expert] [--expert-options S] [--episodes N] [--seed S]\n"
+        "        score a policy file or a built-in expert (a robot's checkpoint=STEPS) over seeded episodes\n"
         "  version                  print the library version\n"
         "  help                     print this text\n",
         to);
@@ -51,6 +53,7 @@ int main(int argc, char** argv) {
     if (command == "dataset") return pidail::cli::run_dataset(rest);
     if (command == "render") return pidail::cli::run_render(rest);
     if (command == "experiment") return pidail::cli::run_experiment(rest);
+    if (command == "evaluate") return pidail::cli::run_evaluate(rest);
     if (command == "version" || command == "--version") {
         std::printf("pidail %s (ABI %u)\n", pidail_version_string(), pidail_abi_version());
         return 0;

@@ -119,6 +119,25 @@ void write_archive(const std::string& tmp, std::vector<PlannedMember>& plan) {
     }
 }
 
+Archive open_npz_buffer(const void* data, size_t size, const std::string& name) {
+    zip_error_t error;
+    zip_error_init(&error);
+    zip_source_t* source = zip_source_buffer_create(data, size, 0, &error);
+    if (source == nullptr) {
+        zip_error_fini(&error);
+        throw std::bad_alloc();
+    }
+    Archive za(zip_open_from_source(source, ZIP_RDONLY | ZIP_CHECKCONS, &error));
+    if (!za) {
+        const std::string why = zip_error_strerror(&error);
+        zip_error_fini(&error);
+        zip_source_free(source);
+        fail(ErrorKind::format, name, " is not a readable .npz (zip) archive: ", why);
+    }
+    zip_error_fini(&error);
+    return za;
+}
+
 Archive open_npz_archive(const std::string& path) {
     // libzip reports a path through a regular file (ENOTDIR) as a read
     // error; check first so every loader names a missing file the same way.

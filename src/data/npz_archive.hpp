@@ -274,6 +274,9 @@ inline void expect_shape(const NpzReader& r, const std::string& key, const NpyHe
 // Opens an .npz file for reading: Error(not_found) for a missing file,
 // Error(format) for a folder or a file that is not a zip archive.
 Archive open_npz_archive(const std::string& path);
+// An archive held in memory (size bytes at data, borrowed while the archive
+// lives), `name` naming it in messages: the built-in experts' policies.
+Archive open_npz_buffer(const void* data, size_t size, const std::string& name);
 
 // The error for a zip_open failure `code` on `path`.
 [[noreturn]] void fail_open(const std::string& path, int code);

@@ -1,12 +1,67 @@
 #include "demo/experts.hpp"
 
+#include <algorithm>
+#include <sstream>
+#include <vector>
+
 #include "core/error.hpp"
 #include "demo/cartpole_expert.hpp"
+#include "demo/embedded_policies.hpp"
 #include "demo/lunar_lander_expert.hpp"
 #include "env/env.hpp"
 #include "env/options.hpp"
+#include "learn/policy_file.hpp"
 
 namespace pidail {
+
+namespace {
+
+// The embedded policies trained on `env_id`, the final one (steps 0) first,
+// then the checkpoints by their steps.
+std::vector<const EmbeddedPolicy*> trained_on(const std::string& env_id) {
+    size_t n = 0;
+    const EmbeddedPolicy* all = embedded_policies(&n);
+    std::vector<const EmbeddedPolicy*> found;
+    for (size_t i = 0; i < n; ++i) {
+        if (env_id == all[i].env_id) found.push_back(&all[i]);
+    }
+    std::sort(found.begin(), found.end(), [](const auto* a, const auto* b) { return a->steps < b->steps; });
+    return found;
+}
+
+// The trained expert for `env_id` (which has one) after `checkpoint`
+// environment steps of its training, or the final one for 0.
+std::unique_ptr<Policy> trained_expert(const std::string& env_id, const std::vector<const EmbeddedPolicy*>& trained,
+                                       int64_t checkpoint) {
+    for (const EmbeddedPolicy* p : trained) {
+        if (p->steps == checkpoint) {
+            const std::string name = "the built-in " + env_id + " expert" +
+                                     (checkpoint > 0 ? " (checkpoint " + std::to_string(checkpoint) + ")" : "");
+            return load_policy_from_memory(p->data, p->size, name);
+        }
+    }
+    std::ostringstream have;
+    for (const EmbeddedPolicy* p : trained) {
+        if (p->steps > 0) have << (have.tellp() > 0 ? ", " : "") << p->steps;
+    }
+    fail(ErrorKind::not_found, "checkpoint is ", checkpoint, "; the ", env_id, " expert has checkpoints after ",
+         have.str().empty() ? std::string("no") : have.str(), " environment steps (0: the final policy)");
+}
+
+std::string trained_ids() {
+    size_t n = 0;
+    const EmbeddedPolicy* all = embedded_policies(&n);
+    std::vector<std::string> ids;
+    for (size_t i = 0; i < n; ++i) {
+        if (std::find(ids.begin(), ids.end(), all[i].env_id) == ids.end()) ids.emplace_back(all[i].env_id);
+    }
+    std::sort(ids.begin(), ids.end());
+    std::string text;
+    for (const std::string& id : ids) text += ", " + id;
+    return text;
+}
+
+}  // namespace
 
 std::unique_ptr<Policy> make_expert(const std::string& env_id, const char* options) {
     if (env_id == "CartPole-v1") {
@@ -18,7 +73,13 @@ std::unique_ptr<Policy> make_expert(const std::string& env_id, const char* optio
         const EnvOptions o(options, "the LunarLander-v3 expert", {"continuous"});
         return std::make_unique<LunarLanderExpert>(o.flag("continuous", false));
     }
-    fail(ErrorKind::not_found, "env_id is '", env_id, "'; built-in experts exist for CartPole-v1 and LunarLander-v3");
+    const std::vector<const EmbeddedPolicy*> trained = trained_on(env_id);
+    if (!trained.empty()) {
+        const EnvOptions o(options, "the " + env_id + " expert", {"checkpoint"});
+        return trained_expert(env_id, trained, o.integer("checkpoint", 0, 0, int64_t{1} << 40));
+    }
+    fail(ErrorKind::not_found, "env_id is '", env_id, "'; built-in experts exist for CartPole-v1, LunarLander-v3",
+         trained_ids());
 }
 
 std::unique_ptr<Policy> make_expert_for(const std::string& env_id, const Env& env, const char* options) {

@@ -286,11 +286,58 @@ void read_eval(Fields& f, EvaluationConfig& e, bool per_epoch) {
 LearnerConfig read_learner(const json& j, const std::string& path) {
     LearnerConfig l;
     Fields f(j, path);
-    f.choice<LearnerConfig::Kind>(
-        "kind", l.kind,
-        {{"bc", LearnerConfig::Kind::bc}, {"dqfd", LearnerConfig::Kind::dqfd}, {"sqil", LearnerConfig::Kind::sqil}});
+    f.choice<LearnerConfig::Kind>("kind", l.kind,
+                                  {{"bc", LearnerConfig::Kind::bc},
+                                   {"dqfd", LearnerConfig::Kind::dqfd},
+                                   {"sqil", LearnerConfig::Kind::sqil},
+                                   {"sqil_sac", LearnerConfig::Kind::sqil_sac},
+                                   {"gail", LearnerConfig::Kind::gail}});
     const std::map<std::string, Activation> activations{{"tanh", Activation::tanh}, {"relu", Activation::relu}};
-    if (l.kind == LearnerConfig::Kind::bc) {
+    if (l.kind == LearnerConfig::Kind::sqil_sac) {
+        SqilSacOptions& s = l.sqil_sac;
+        f.hidden("hidden", s.hidden);
+        f.choice<Activation>("activation", s.activation, activations);
+        f.integer("total_steps", s.total_steps, 0, int64_t{1} << 40);
+        f.integer("batch_size", s.batch_size, 2, 1 << 16);
+        f.number("learning_rate", s.learning_rate, 1e-12, 10.0);
+        f.number("gamma", s.gamma, 0.0, 1.0);
+        f.integer("buffer_size", s.buffer_size, 1, int64_t{1} << 32);
+        f.number("tau", s.target_tau, 1e-12, 1.0);
+        f.integer("train_every", s.train_every, 1, 1 << 20);
+        f.integer("learning_starts", s.learning_starts, 0, int64_t{1} << 40);
+        f.integer("gradient_steps", s.gradient_steps, 1, 10000);
+        f.number("demo_fraction", s.demo_fraction, 1e-9, 1.0 - 1e-9);
+    } else if (l.kind == LearnerConfig::Kind::gail) {
+        // The preset first: the other fields change it.
+        f.text("preset", l.gail_preset);
+        try {
+            l.gail = gail_preset(l.gail_preset);
+        } catch (const Error& e) {
+            fail(ErrorKind::invalid_argument, f.where("preset"), ": ", e.what());
+        }
+        GailOptions& g = l.gail;
+        PpoOptions& p = g.ppo;
+        f.integer("copies", l.copies, 1, 256);
+        if (f.has("hidden")) {
+            f.hidden("hidden", p.policy_hidden);
+            p.value_hidden = p.policy_hidden;  // the actor's and the critic's, as one field
+        }
+        f.integer("total_steps", p.total_steps, 1, int64_t{1} << 40);
+        f.integer("n_steps", p.n_steps, 1, 1 << 20);
+        f.integer("batch_size", p.batch_size, 1, 1 << 20);
+        f.integer("n_epochs", p.n_epochs, 1, 10000);
+        f.number("learning_rate", p.learning_rate, 1e-12, 10.0);
+        f.number("gamma", p.gamma, 0.0, 1.0);
+        f.number("gae_lambda", p.gae_lambda, 0.0, 1.0);
+        f.number("ent_coef", p.ent_coef, 0.0, 1e6);
+        f.number("clip_range", p.clip_range, 1e-9, 1e6);
+        f.boolean("normalize_observations", p.normalize_observations);
+        f.hidden("reward_hidden", g.reward_net.hidden);
+        f.integer("demo_batch_size", g.demo_batch_size, 1, 1 << 24);
+        f.integer("n_disc_updates_per_round", g.n_disc_updates_per_round, 1, 1000000);
+        f.number("disc_learning_rate", g.disc_learning_rate, 1e-12, 10.0);
+        f.integer("gen_replay_buffer_capacity", g.gen_replay_buffer_capacity, 0, int64_t{1} << 26);
+    } else if (l.kind == LearnerConfig::Kind::bc) {
         BcOptions& b = l.bc;
         f.hidden("hidden", b.hidden);
         f.choice<Activation>("activation", b.activation, activations);
@@ -345,6 +392,8 @@ const char* learner_name(LearnerConfig::Kind k) {
         case LearnerConfig::Kind::bc: return "bc";
         case LearnerConfig::Kind::dqfd: return "dqfd";
         case LearnerConfig::Kind::sqil: return "sqil";
+        case LearnerConfig::Kind::sqil_sac: return "sqil_sac";
+        case LearnerConfig::Kind::gail: return "gail";
     }
     return "bc";
 }
@@ -441,9 +490,44 @@ std::string experiment_config_json(const ExperimentConfig& c) {
                             {"epsilon_start", l.dqfd.epsilon_start},
                             {"epsilon_end", l.dqfd.epsilon_end},
                             {"epsilon_decay_steps", l.dqfd.epsilon_decay_steps}});
-    } else {
+    } else if (l.kind == LearnerConfig::Kind::sqil) {
         learner.update(q_learner_json(l.sqil));
         learner["temperature"] = l.sqil.temperature;
+    } else if (l.kind == LearnerConfig::Kind::sqil_sac) {
+        const SqilSacOptions& s = l.sqil_sac;
+        learner.update(json{{"hidden", s.hidden},
+                            {"activation", s.activation == Activation::tanh ? "tanh" : "relu"},
+                            {"total_steps", s.total_steps},
+                            {"batch_size", s.batch_size},
+                            {"learning_rate", s.learning_rate},
+                            {"gamma", s.gamma},
+                            {"buffer_size", s.buffer_size},
+                            {"tau", s.target_tau},
+                            {"train_every", s.train_every},
+                            {"learning_starts", s.learning_starts},
+                            {"gradient_steps", s.gradient_steps},
+                            {"demo_fraction", s.demo_fraction}});
+    } else {
+        const GailOptions& g = l.gail;
+        const PpoOptions& p = g.ppo;
+        if (p.policy_hidden == p.value_hidden) learner["hidden"] = p.policy_hidden;
+        learner.update(json{{"preset", l.gail_preset},
+                            {"copies", l.copies},
+                            {"total_steps", p.total_steps},
+                            {"n_steps", p.n_steps},
+                            {"batch_size", p.batch_size},
+                            {"n_epochs", p.n_epochs},
+                            {"learning_rate", p.learning_rate},
+                            {"gamma", p.gamma},
+                            {"gae_lambda", p.gae_lambda},
+                            {"ent_coef", p.ent_coef},
+                            {"clip_range", p.clip_range},
+                            {"normalize_observations", p.normalize_observations},
+                            {"reward_hidden", g.reward_net.hidden},
+                            {"demo_batch_size", g.demo_batch_size},
+                            {"n_disc_updates_per_round", g.n_disc_updates_per_round},
+                            {"disc_learning_rate", g.disc_learning_rate},
+                            {"gen_replay_buffer_capacity", g.gen_replay_buffer_capacity}});
     }
     j["learner"] = learner;
     j["seeds"] = c.seeds;

@@ -14,6 +14,8 @@
 #include "cluster/kmeans.hpp"
 #include "demo/collect.hpp"
 #include "learn/bc.hpp"
+#include "learn/gail.hpp"
+#include "learn/sac/sqil_sac.hpp"
 #include "learn/value_learners.hpp"
 #include "prune/prune.hpp"
 
@@ -43,10 +45,17 @@ struct PrunerConfig {
 };
 
 struct LearnerConfig {
-    enum class Kind { bc, dqfd, sqil } kind = Kind::bc;
+    enum class Kind { bc, dqfd, sqil, sqil_sac, gail } kind = Kind::bc;
     BcOptions bc;
     DqfdOptions dqfd;
     SqilOptions sqil;
+    SqilSacOptions sqil_sac;  // SQIL for box actions
+    // GAIL: a named preset of imitation's (gail_preset), with the config's
+    // fields over it, trained on `copies` copies of the env (the tuned
+    // presets are for 8).
+    std::string gail_preset = "default";
+    GailOptions gail;
+    int32_t copies = 1;
 };
 
 struct EvaluationConfig {

@@ -23,6 +23,17 @@ namespace pidail {
 
 namespace {
 
+const char* learner_title(LearnerConfig::Kind k) {
+    switch (k) {
+        case LearnerConfig::Kind::bc: return "BC";
+        case LearnerConfig::Kind::dqfd: return "DQfD";
+        case LearnerConfig::Kind::sqil: return "SQIL";
+        case LearnerConfig::Kind::sqil_sac: return "SQIL (SAC)";
+        case LearnerConfig::Kind::gail: return "GAIL";
+    }
+    return "BC";
+}
+
 using nlohmann::json;
 
 std::string fixed(double v, int digits = 1) {
@@ -209,10 +220,7 @@ std::string summary_markdown(const ExperimentResults& results) {
     const ExperimentConfig& c = results.config;
     std::ostringstream md;
     md << "# " << c.name << "\n\n";
-    md << c.env_id << (c.env_options.empty() ? "" : " (" + c.env_options + ")") << ", "
-       << (c.learner.kind == LearnerConfig::Kind::bc     ? "BC"
-           : c.learner.kind == LearnerConfig::Kind::dqfd ? "DQfD"
-                                                         : "SQIL")
+    md << c.env_id << (c.env_options.empty() ? "" : " (" + c.env_options + ")") << ", " << learner_title(c.learner.kind)
        << ", " << c.seeds.size() << " seeds; " << results.runs.size() << " of " << results.planned << " runs finished"
        << (results.complete ? "" : " (stopped early)") << " in " << fixed(results.seconds, 0) << " s.\n\n";
     md << "Final return: " << c.evaluation.final_episodes

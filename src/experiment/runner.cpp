@@ -13,6 +13,7 @@
 #include "learn/bc.hpp"
 #include "learn/evaluate.hpp"
 #include "learn/fitted_q.hpp"
+#include "learn/gail.hpp"
 #include "learn/policy_file.hpp"
 #include "learn/q_learner.hpp"
 #include "nn/mlp.hpp"
@@ -56,6 +57,11 @@ class Experiment {
 public:
     Experiment(const ExperimentConfig& c, const Progress& progress)
         : c_(c), outer_(progress), env_(env_of(c)), eval_env_(env_of(c)) {
+        if (c.learner.kind == LearnerConfig::Kind::gail && c.learner.copies > 1) {
+            std::vector<std::unique_ptr<Env>> copies;
+            for (int32_t i = 0; i < c.learner.copies; ++i) copies.push_back(env_of(c));
+            copies_ = std::make_unique<VectorEnv>(std::move(copies), 1);
+        }
         for (size_t i = 0; i < c.demonstrators.size(); ++i) {
             const std::string field = "config.demonstrators[" + std::to_string(i) + "]";
             const DemonstratorConfig& d = c.demonstrators[i];
@@ -102,14 +108,33 @@ private:
     // learner on an env it cannot act in, and a network too large to
     // allocate.
     void check_learner_fits_env() const {
-        if (c_.learner.kind == LearnerConfig::Kind::dqfd) check_q_learner(*env_, nullptr, c_.learner.dqfd, "learner");
-        if (c_.learner.kind == LearnerConfig::Kind::sqil) check_q_learner(*env_, nullptr, c_.learner.sqil, "learner");
+        const LearnerConfig& l = c_.learner;
+        if (l.kind == LearnerConfig::Kind::dqfd) check_q_learner(*env_, nullptr, l.dqfd, "learner");
+        if (l.kind == LearnerConfig::Kind::sqil) {
+            if (env_->action_space().kind == SpaceKind::box) {
+                fail(ErrorKind::invalid_argument, "kind is \"sqil\" (discrete actions) but the env's actions are ",
+                     env_->action_space().describe(), "; use \"sqil_sac\" for box actions");
+            }
+            check_q_learner(*env_, nullptr, l.sqil, "learner");
+        }
+        if (l.kind == LearnerConfig::Kind::sqil_sac) {
+            check_sqil_sac_options(l.sqil_sac, "learner");
+            check_sac_options(l.sqil_sac, "learner");
+            check_off_policy_options(l.sqil_sac, "learner");
+            if (env_->action_space().kind != SpaceKind::box) {
+                fail(ErrorKind::invalid_argument, "kind is \"sqil_sac\" (box actions) but the env's actions are ",
+                     env_->action_space().describe(), "; use \"sqil\" for discrete actions");
+            }
+        }
+        if (l.kind == LearnerConfig::Kind::gail) check_ppo_options(l.gail.ppo, *env_, l.copies, "learner");
     }
     std::vector<int32_t> network_sizes() const {
         const LearnerConfig& l = c_.learner;
-        const std::vector<int32_t>& hidden = l.kind == LearnerConfig::Kind::bc     ? l.bc.hidden
-                                             : l.kind == LearnerConfig::Kind::dqfd ? l.dqfd.hidden
-                                                                                   : l.sqil.hidden;
+        const std::vector<int32_t>& hidden = l.kind == LearnerConfig::Kind::bc         ? l.bc.hidden
+                                             : l.kind == LearnerConfig::Kind::dqfd     ? l.dqfd.hidden
+                                             : l.kind == LearnerConfig::Kind::sqil     ? l.sqil.hidden
+                                             : l.kind == LearnerConfig::Kind::sqil_sac ? l.sqil_sac.hidden
+                                                                                       : l.gail.ppo.policy_hidden;
         const Space& actions = env_->action_space();
         std::vector<int32_t> sizes{env_->obs_dim()};
         sizes.insert(sizes.end(), hidden.begin(), hidden.end());
@@ -216,6 +241,31 @@ private:
                 return true;
             });
             policy = train_bc(data, o, "learner");
+        } else if (c_.learner.kind == LearnerConfig::Kind::sqil_sac) {
+            SqilSacOptions o = c_.learner.sqil_sac;
+            o.seed = seed;
+            o.eval_env = eval_env_.get();
+            o.eval_episodes = e.episodes;
+            o.eval_every = e.every;
+            o.eval_seed = e.seed;
+            o.progress = inner;
+            SacResult t = train_sqil_sac(*env_, data, o, "learner");
+            r.curve = t.curve;
+            policy = std::move(t.policy);
+        } else if (c_.learner.kind == LearnerConfig::Kind::gail) {
+            GailOptions o = c_.learner.gail;
+            o.ppo.seed = seed;
+            o.ppo.eval_env = eval_env_.get();
+            o.ppo.eval_episodes = e.episodes;
+            o.ppo.eval_every = e.every;
+            o.ppo.eval_seed = e.seed;
+            o.ppo.progress = inner;
+            // demo_batch_size is at most the demonstrations: pruning may leave fewer.
+            o.demo_batch_size = static_cast<int32_t>(std::min<int64_t>(o.demo_batch_size, data.size()));
+            GailResult t =
+                copies_ != nullptr ? train_gail(*copies_, data, o, "learner") : train_gail(*env_, data, o, "learner");
+            r.curve = t.curve;
+            policy = std::move(t.policy);
         } else {
             QLearnerOptions* q = nullptr;
             DqfdOptions dq = c_.learner.dqfd;
@@ -246,6 +296,7 @@ private:
     Progress outer_;  // a copy: validate_experiment passes a temporary
     std::unique_ptr<Env> env_;
     std::unique_ptr<Env> eval_env_;
+    std::unique_ptr<VectorEnv> copies_;  // GAIL's env copies, when more than one
     std::vector<std::unique_ptr<Policy>> policies_;
     ExperimentResults r_;
 };

@@ -343,8 +343,9 @@ void save_policy(const Policy& policy, const std::string& path) {
          "pidail_expert_make, and a host's policy lives in the host");
 }
 
-std::unique_ptr<Policy> load_policy(const std::string& path, const LoadOptions& options) {
-    const NpzReader r(open_npz_archive(path), path, options);
+namespace {
+
+std::unique_ptr<Policy> read_policy(const NpzReader& r, const std::string& path) {
     const int64_t version = read_scalar(r, "policy_format_version");
     if (version < 1 || version > kPolicyFormatVersion) {
         fail(ErrorKind::format, "'", path, "' has policy_format_version ", version, "; this pidail reads 1 .. ",
@@ -354,6 +355,16 @@ std::unique_ptr<Policy> load_policy(const std::string& path, const LoadOptions& 
     if (kind == kMlpPolicy) return load_mlp(r, path, version);
     if (kind == kTabularPolicy) return load_tabular(r, path);
     fail(ErrorKind::format, "'", path, "': policy kind ", kind, " is unknown; expected 0 (network) or 1 (tabular)");
+}
+
+}  // namespace
+
+std::unique_ptr<Policy> load_policy(const std::string& path, const LoadOptions& options) {
+    return read_policy(NpzReader(open_npz_archive(path), path, options), path);
+}
+
+std::unique_ptr<Policy> load_policy_from_memory(const void* data, size_t size, const std::string& name) {
+    return read_policy(NpzReader(open_npz_buffer(data, size, name), name, LoadOptions()), name);
 }
 
 }  // namespace pidail

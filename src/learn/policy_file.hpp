@@ -24,5 +24,8 @@ constexpr int kPolicyFormatVersion = 2;
 void save_policy(const Policy& policy, const std::string& path);
 
 std::unique_ptr<Policy> load_policy(const std::string& path, const LoadOptions& options = LoadOptions());
+// A policy file's bytes held in memory (the built-in experts), checked as a
+// file's; `name` stands for the path in messages.
+std::unique_ptr<Policy> load_policy_from_memory(const void* data, size_t size, const std::string& name);
 
 }  // namespace pidail

@@ -78,9 +78,11 @@ def _split_params(text):
 def structs():
     """{name: [(type, field), ...]} for every typedef'd struct with a body, fields in order."""
     out = {}
+    tags = _struct_tags()
     for m in re.finditer(r"typedef\s+struct\s+(\w+)\s*\{(.*?)\}\s*(\w+)\s*;", _header_text(), flags=re.S):
         body = m.group(2)
-        out[m.group(3)] = [_parse_param(f) for f in body.split(";") if f.strip()]
+        # A field may name a forward-declared struct by its tag too (base.h's progress policy).
+        out[m.group(3)] = [(_untag(t, tags), n) for t, n in (_parse_param(f) for f in body.split(";") if f.strip())]
     return out
 
 

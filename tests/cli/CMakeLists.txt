@@ -61,13 +61,24 @@ add_test(NAME cli.render_unknown_env COMMAND ${_pidail} render Pong-v5 --out ${_
 set_tests_properties(cli.render_unknown_env PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.render_bad_size COMMAND ${_pidail} render CartPole-v1 --size 10by10)
 set_tests_properties(cli.render_bad_size PROPERTIES WILL_FAIL TRUE)
-# The legged robots have no expert: random actions by default, --policy expert refused.
+# The legged robots' trained experts act by default; Pendulum-v1 has none:
+# random actions by default, --policy expert refused.
 foreach(_robot HopperODE-v0 Walker2dODE-v0 HalfCheetahODE-v0 AntODE-v0)
   add_test(NAME cli.render_${_robot} COMMAND ${_pidail} render ${_robot} --frames 3 --size 90x60 --out ${_out}/${_robot})
   set_tests_properties(cli.render_${_robot} PROPERTIES
-    PASS_REGULAR_EXPRESSION "wrote 3 frames \\(90 x 60\\) of ${_robot}, seed 0, random actions")
+    PASS_REGULAR_EXPRESSION "wrote 3 frames \\(90 x 60\\) of ${_robot}, seed 0, expert actions")
 endforeach()
-add_test(NAME cli.render_no_expert COMMAND ${_pidail} render AntODE-v0 --policy expert --out ${_out}/ant_expert)
+add_test(NAME cli.render_no_expert COMMAND ${_pidail} render Pendulum-v1 --policy expert --out ${_out}/pendulum_expert)
 set_tests_properties(cli.render_no_expert PROPERTIES WILL_FAIL TRUE)
+# pidail evaluate: a robot's checkpoint scored; bad arguments refused by name.
+add_test(NAME cli.evaluate_checkpoint
+  COMMAND ${_pidail} evaluate HopperODE-v0 --expert-options checkpoint=50000 --episodes 2 --seed 7)
+set_tests_properties(cli.evaluate_checkpoint PROPERTIES
+  PASS_REGULAR_EXPRESSION "HopperODE-v0, expert checkpoint=50000: mean return [0-9.]+ [+]- [0-9.]+ \\(std [0-9.]+\\) over 2 episodes from seed 7")
+add_test(NAME cli.evaluate_missing_checkpoint COMMAND ${_pidail} evaluate HopperODE-v0 --expert-options checkpoint=3)
+set_tests_properties(cli.evaluate_missing_checkpoint PROPERTIES
+  PASS_REGULAR_EXPRESSION "checkpoint is 3; the HopperODE-v0 expert has checkpoints after")
+add_test(NAME cli.evaluate_bad_episodes COMMAND ${_pidail} evaluate CartPole-v1 --episodes -4)
+set_tests_properties(cli.evaluate_bad_episodes PROPERTIES PASS_REGULAR_EXPRESSION "--episodes is '-4'; expected 1 .. 1000000")
 add_test(NAME cli.render_bad_policy COMMAND ${_pidail} render CartPole-v1 --policy clever --out ${_out}/frames)
 set_tests_properties(cli.render_bad_policy PROPERTIES WILL_FAIL TRUE)

@@ -117,6 +117,45 @@ TEST(ExperimentRunner, WhatCannotRunIsFoundBeforeRunningWithItsField) {
     validate_experiment(small());
 }
 
+// The continuous imitation learners on a robot, with its built-in expert
+// and a checkpoint of it as two demonstrators: every run trains, evaluates
+// on schedule and scores; GAIL on two env copies.
+TEST(ExperimentRunner, ContinuousSqilAndGailRunOnARobot) {
+    for (const char* learner :
+         {R"("learner": {"kind": "sqil_sac", "hidden": [32, 32], "total_steps": 1200, "learning_starts": 400})",
+          R"("learner": {"kind": "gail", "copies": 2, "total_steps": 2048, "n_steps": 256, "demo_batch_size": 256})"}) {
+        const std::string text = std::string(R"({"env": {"id": "HopperODE-v0", "options": "max_episode_steps=200"},
+            "demonstrators": [{"episodes": 2}, {"options": "checkpoint=50000", "episodes": 2}],
+            "clusterers": [{"kind": "kmeans", "k": 8}],
+            "pruners": [{"method": "group_dispersion"}],
+            )") + learner + R"(, "seeds": [0], "evaluation": {"episodes": 1, "every": 600, "final_episodes": 2}})";
+        const ExperimentResults r = run_experiment(parse_experiment_config(text, "robot"), Progress());
+        ASSERT_TRUE(r.complete) << learner;
+        ASSERT_EQ(r.runs.size(), 2u);
+        for (const RunRecord& run : r.runs) {
+            EXPECT_GE(run.curve.steps.size(), 2u) << learner;
+            EXPECT_TRUE(std::isfinite(run.final_return)) << learner;
+        }
+        const ExperimentConfig again = parse_experiment_config(experiment_config_json(r.config), "recorded");
+        EXPECT_EQ(experiment_config_json(again), experiment_config_json(r.config)) << learner;
+    }
+}
+
+TEST(ExperimentRunner, AContinuousLearnerOnTheWrongActionsIsNamed) {
+    auto rejects = [](const char* text, const char* message) {
+        EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, message,
+                            validate_experiment(parse_experiment_config(text, "bad")));
+    };
+    rejects(R"({"learner": {"kind": "sqil_sac"}})",
+            "config.learner: kind is \"sqil_sac\" (box actions) but the env's actions are Discrete(2)");
+    rejects(R"({"env": {"id": "HopperODE-v0"}, "learner": {"kind": "sqil"}})",
+            "config.learner: kind is \"sqil\" (discrete actions) but the env's actions are Box(3)");
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "config.learner.preset: no GAIL preset 'hoper'",
+                        parse_experiment_config(R"({"learner": {"kind": "gail", "preset": "hoper"}})", "bad"));
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "config.learner.temperature is not a field here",
+                        parse_experiment_config(R"({"learner": {"kind": "sqil_sac", "temperature": 1}})", "bad"));
+}
+
 std::string read_all(const std::string& path) {
     std::stringstream s;
     s << std::ifstream(path).rdbuf();

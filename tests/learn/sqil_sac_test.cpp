@@ -173,7 +173,10 @@ TEST(SqilSac, BadDemonstrationsAndOptionsAreRefusedByName) {
                         train_sqil_sac(*env, one_episode(obs, {}, false), o));
     const Dataset fine = one_episode(obs, {0.5f}, false);
     const std::unique_ptr<Env> cartpole = make_env("CartPole-v1", nullptr);
-    EXPECT_PIDAIL_ERROR(ErrorKind::shape, "do not match the env's", train_sqil_sac(*cartpole, fine, o));
+    EXPECT_PIDAIL_ERROR(ErrorKind::shape, "the env's actions are Discrete(2); SQIL with SAC needs box actions",
+                        train_sqil_sac(*cartpole, fine, o));
+    const std::unique_ptr<Env> lander = make_env("LunarLander-v3", "continuous=1");
+    EXPECT_PIDAIL_ERROR(ErrorKind::shape, "do not match the env's (8, Box(2))", train_sqil_sac(*lander, fine, o));
     o.demo_fraction = 1.0;
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "def.demo_fraction is 1; expected strictly between 0 and 1",
                         train_sqil_sac(*env, fine, o, "def"));

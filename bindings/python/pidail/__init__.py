@@ -41,7 +41,7 @@ from .errors import (
     UnsupportedError,
 )
 from .experiment import check_experiment, run_experiment  # the experimental tier: see pidail.experiment
-from .learn import EvalResult, bc, dqfd, evaluate, sac, sqil, tabular
+from .learn import EvalResult, bc, dqfd, evaluate, sac, sqil, sqil_sac, tabular
 from .on_policy import GAIL_PRESETS, gail, ppo
 from .policy import Policy, expert
 from .progress import Progress
@@ -134,6 +134,7 @@ __all__ = [
     "run_experiment",
     "sac",
     "sqil",
+    "sqil_sac",
     "status_string",
     "tabular",
     "version",

@@ -1,4 +1,4 @@
-"""Learners (behavior cloning, tabular, DQfD, SQIL, SAC) and evaluation.
+"""Learners (behavior cloning, tabular, DQfD, SQIL, SAC, continuous SQIL) and evaluation.
 
 Options are keywords over the library's own defaults (docs/learning.md), so
 ``bc(demos)`` trains exactly what ``pidail_bc_train(demos, NULL, ...)`` does.
@@ -16,7 +16,9 @@ shared options in one part, ``off_policy`` (network, optimizer, replay
 ``buffer_size``/``batch_size``, target network, schedule
 ``total_steps``/``train_every``, ``gamma``, ``seed``, eval), whose fields are
 keywords like the def's own; the target network's are ``target_update`` and
-``target_tau``. Unknown keywords are a TypeError naming them; the library's
+``target_tau``. Continuous SQIL's def holds a whole SAC def as its ``sac``
+part, whose fields (its off_policy part's among them) are keywords the same
+way. Unknown keywords are a TypeError naming them; the library's
 messages name the C field's path (``def.off_policy.replay.batch_size is 1``).
 """
 import dataclasses
@@ -170,6 +172,39 @@ def sac(env, **options):
     train = lib.pidail_sac_train_vec if isinstance(env, VecEnv) else lib.pidail_sac_train
     out = out_handle("pidail_policy")
     call(train, ptr_of(env, (Env, VecEnv), "env"), sac_def, out, guards=guards + env._guards())
+    del keep
+    return Policy(out[0])
+
+
+def sqil_sac(env, demos, **options):
+    """SQIL for box actions: SAC on batches of demonstrations rewarded 1 and the agent's own transitions rewarded 0.
+
+    The `imitation` library's SQIL with SAC: :func:`sac` except that every
+    batch is `demo_fraction` demonstrated transitions, rewarded 1, and the
+    rest the agent's own, rewarded 0 whatever the env paid (the env's reward
+    is never learned from). `env` is an Env (built-in or host-defined) or a
+    VecEnv with box actions of finite bounds; `demos` a Dataset with the
+    env's spaces and continuous actions inside its bounds (not empty). The
+    policy acts deterministically. Options (library defaults): the fields of
+    the def's ``sac`` part, SAC's with SAC's defaults, as for :func:`sac`
+    (hidden (256, 256), learning_rate 3e-4, buffer_size 1000000, batch_size
+    256, target_tau 0.005, total_steps 100000, learning_starts 100, ent_coef
+    1, the eval_* keywords, ...); demo_fraction 0.5 (the share of every batch
+    drawn from the demonstrations, strictly between 0 and 1); and progress
+    (stage "sqil_sac", SAC's metrics). The library's messages name the
+    ``sac`` part's fields by their path: ``def.sac.off_policy.replay.batch_size``.
+    """
+    sq_def, keep, guards = _learner_def("pidail_sqil_sac_def", options, "sqil_sac")
+    train = lib.pidail_sqil_sac_train_vec if isinstance(env, VecEnv) else lib.pidail_sqil_sac_train
+    out = out_handle("pidail_policy")
+    call(
+        train,
+        ptr_of(env, (Env, VecEnv), "env"),
+        ptr_of(demos, Dataset, "demos"),
+        sq_def,
+        out,
+        guards=guards + env._guards(),
+    )
     del keep
     return Policy(out[0])
 

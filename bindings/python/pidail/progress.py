@@ -11,13 +11,20 @@ experiments) takes ``progress=callable``. The callable receives a
   exception (so Ctrl-C during a long call, which Python delivers inside the
   callback as KeyboardInterrupt, stops it cleanly).
 
-The record is a copy: keep it as long as you like.
+The record is a copy: keep it as long as you like. A learner's report right
+after an evaluation (the one carrying "eval_return") also holds the policy just
+evaluated, as :attr:`Progress.policy`: a :class:`pidail.Policy` of its own
+(pidail_policy_clone of the handle the library lends for the callback), so it
+stays valid after the callback and the call: act with it, evaluate it, or save
+it as a checkpoint of the run.
 """
 import dataclasses
+import typing
 
-from ._call import Guard
-from ._cdata import string
-from ._lib import ffi
+from ._call import Guard, call
+from ._cdata import out_handle, string
+from ._lib import ffi, lib
+from .policy import Policy
 
 
 @dataclasses.dataclass(frozen=True)
@@ -25,17 +32,20 @@ class Progress:
     """What a long call reported.
 
     Attributes:
-        stage: "kmeans", "kmeans_seeding", "agglomerative", "prune", "bc", "dqfd", "sqil", "sac", "ppo", "gail",
-            "tabular", "experiment", ...
+        stage: "kmeans", "kmeans_seeding", "agglomerative", "prune", "bc", "dqfd", "sqil", "sac", "sqil_sac",
+            "ppo", "gail", "tabular", "experiment", ...
         done: units finished (iterations, epochs, steps, runs).
         total: units planned; 0 when unknown.
         metrics: named values, e.g. {"loss": 0.12, "eval_return": 500.0}.
+        policy: in a learner's report that carries "eval_return", the policy just evaluated (a
+            :class:`pidail.Policy` of its own, valid after the callback); None in every other report.
     """
 
     stage: str
     done: int
     total: int
     metrics: dict
+    policy: typing.Optional[Policy] = None
 
     @property
     def fraction(self):
@@ -43,11 +53,25 @@ class Progress:
         return self.done / self.total if self.total > 0 else None
 
 
+#: The bytes of a pidail_progress up to and including its `policy` (a library reporting a smaller
+#: struct_size predates the field, and its reports have none).
+_POLICY_END = ffi.offsetof("pidail_progress", "policy") + ffi.sizeof("pidail_policy *")
+
+
+def _lent_policy(p):
+    """A Policy of our own on the handle the report lends, or None when it lends none."""
+    if p.struct_size < _POLICY_END or p.policy == ffi.NULL:
+        return None
+    out = out_handle("pidail_policy")
+    call(lib.pidail_policy_clone, p.policy, out)
+    return Policy(out[0])
+
+
 def _record(p):
     metrics = {}
     for i in range(p.n_metrics):
         metrics[string(p.metric_names[i]) or f"metric{i}"] = p.metric_values[i]
-    return Progress(string(p.stage), int(p.done), int(p.total), metrics)
+    return Progress(string(p.stage), int(p.done), int(p.total), metrics, _lent_policy(p))
 
 
 class ProgressHook:

@@ -344,5 +344,107 @@ class SacTest(unittest.TestCase):
                 pidail.sac(env, total_steps=500, progress=lambda p: True)
 
 
+class SqilSacTest(unittest.TestCase):
+    """Continuous SQIL from a quickly trained SAC policy's Pendulum demonstrations, with small budgets."""
+
+    @classmethod
+    def setUpClass(cls):
+        with pidail.make("Pendulum-v1") as env:
+            demonstrator = pidail.sac(env, total_steps=1000, hidden=(32,), seed=0)
+            cls.demos = pidail.collect(env, demonstrator, 2, seed=0)
+
+    @staticmethod
+    def small(**options):
+        return dict(dict(total_steps=800, learning_starts=200, hidden=(32, 32), batch_size=64, seed=3), **options)
+
+    def test_the_sac_part_takes_sac_s_keywords_beside_demo_fraction(self):
+        from pidail._options import make_def, read_def
+
+        defaults = read_def(make_def("pidail_sqil_sac_def", {}, "sqil_sac")[0])
+        sac_defaults = read_def(make_def("pidail_sac_def", {}, "sac")[0])
+        self.assertEqual(defaults.pop("demo_fraction"), 0.5)  # imitation's
+        self.assertEqual(defaults, sac_defaults)  # the sac part's fields, by SAC's keywords and defaults
+        value, _ = make_def("pidail_sqil_sac_def", dict(hidden=(16,), target_tau=0.01, ent_coef=0.2, seed=5,
+                                                        demo_fraction=0.25), "sqil_sac")
+        self.assertEqual((value.sac.off_policy.network.n_hidden, value.sac.off_policy.network.hidden[0]), (1, 16))
+        self.assertEqual((value.sac.off_policy.target.tau, value.sac.ent_coef), (0.01, 0.2))
+        self.assertEqual((value.sac.off_policy.seed, value.demo_fraction), (5, 0.25))
+        self.assertEqual(value.sac.struct_size, pidail._lib.ffi.sizeof("pidail_sac_def"))  # filled by _init
+        value, _ = make_def("pidail_sqil_sac_def", dict(sac=dict(learning_starts=7)), "sqil_sac")
+        self.assertEqual(value.sac.learning_starts, 7)
+
+    def test_same_seed_same_actions_within_the_bounds(self):
+        with pidail.make("Pendulum-v1") as env:
+            seen = []
+            policy = pidail.sqil_sac(env, self.demos, progress=seen.append, **self.small())
+            again = pidail.sqil_sac(env, self.demos, **self.small())
+            other = pidail.sqil_sac(env, self.demos, **self.small(demo_fraction=0.25))
+        self.assertEqual({p.stage for p in seen}, {"sqil_sac"})
+        self.assertEqual(list(seen[0].metrics)[:3], ["loss", "actor_loss", "ent_coef"])
+        obs = np.random.default_rng(0).uniform(-1, 1, size=(50, 3)).astype(np.float32)
+        actions = policy.act_batch(obs)
+        self.assertEqual(actions.shape, (50, 1))
+        self.assertTrue(np.all((actions >= -2.0) & (actions <= 2.0)))
+        np.testing.assert_array_equal(again.act_batch(obs), actions)
+        self.assertFalse(np.array_equal(other.act_batch(obs), actions))
+        self.assertEqual(policy.action_space, pidail.Box([-2.0], [2.0]))
+
+    def test_vector_envs(self):
+        with pidail.VecEnv("Pendulum-v1", 2) as vec:
+            policy = pidail.sqil_sac(vec, self.demos, total_steps=200, batch_size=32, hidden=(8,))
+        self.assertEqual(policy.observation_dim, 3)
+
+    def test_bad_options_and_inputs_are_named(self):
+        with pidail.make("Pendulum-v1") as env, pidail.make("CartPole-v1") as cartpole:
+            for options, message in ((dict(demo_fraction=0.0), "def.demo_fraction is 0"),
+                                     (dict(demo_fraction=1.0), "def.demo_fraction is 1"),
+                                     (dict(demo_fraction=float("nan")), "def.demo_fraction is nan"),
+                                     (dict(learning_starts=-1), "def.sac.learning_starts is -1"),
+                                     (dict(batch_size=1), "def.sac.off_policy.replay.batch_size is 1")):
+                with self.subTest(options=options), self.assertRaises(pidail.InvalidArgumentError) as caught:
+                    pidail.sqil_sac(env, self.demos, **options)
+                self.assertIn(message, caught.exception.message)
+            with self.assertRaises(TypeError) as caught:
+                pidail.sqil_sac(env, self.demos, temperature=1.0)  # discrete SQIL's option
+            self.assertIn("'temperature'", str(caught.exception))
+            with self.assertRaises(TypeError):
+                pidail.sqil_sac(env, None)
+            with self.assertRaises(pidail.ShapeError):
+                pidail.sqil_sac(cartpole, self.demos)
+            with self.assertRaises(pidail.CancelledError):
+                pidail.sqil_sac(env, self.demos, progress=lambda p: True, **self.small())
+
+    def test_progress_lends_the_evaluated_policy_which_outlives_the_call(self):
+        kept, others = [], []
+
+        def keep(p):
+            if "eval_return" in p.metrics:
+                self.assertIsInstance(p.policy, pidail.Policy)
+                kept.append((p.done, p.policy))
+            else:
+                others.append(p.policy)
+
+        with pidail.make("Pendulum-v1") as env, pidail.make("Pendulum-v1") as eval_env:
+            policy = pidail.sqil_sac(env, self.demos, eval_env=eval_env, eval_every=400, eval_episodes=1,
+                                     progress=keep, **self.small())
+            gc.collect()
+            self.assertEqual([done for done, _ in kept], [400, 800])
+            self.assertTrue(others and all(p is None for p in others))
+            obs = np.random.default_rng(1).uniform(-1, 1, size=(20, 3)).astype(np.float32)
+            first, last = kept[0][1], kept[-1][1]
+            # Each kept policy still acts after training, as the policy evaluated then did.
+            self.assertTrue(np.all(np.abs(first.act_batch(obs)) <= 2.0))
+            self.assertEqual(pidail.evaluate(first, eval_env, 1).episodes, 1)
+            np.testing.assert_array_equal(last.act_batch(obs), policy.act_batch(obs))
+            del policy
+            gc.collect()
+            with tempfile.TemporaryDirectory() as d:
+                path = os.path.join(d, "checkpoint.npz")
+                first.save(path)
+                np.testing.assert_array_equal(pidail.Policy.load(path).act_batch(obs), first.act_batch(obs))
+        # Records made by hand need no policy.
+        self.assertIsNone(pidail.Progress("sqil_sac", 1, 2, {}).policy)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -13,6 +13,11 @@ namespace {
 SacResult run(Env* env, VectorEnv* vec, const Dataset& demos, const SqilSacOptions& o, const char* name) {
     check_sqil_sac_options(o, name);
     const Env& first = env != nullptr ? *env : vec->env(0);
+    // Before the demonstrations: their mismatch with a discrete env says less.
+    if (first.action_space().kind != SpaceKind::box) {
+        fail(ErrorKind::shape, "the env's actions are ", first.action_space().describe(),
+             "; SQIL with SAC needs box actions (pidail_sqil_train learns discrete ones)");
+    }
     const ContinuousReplay from_demos = sqil_demo_replay(first, demos);
     ContinuousReplay agent(first.obs_dim(), first.action_space().dim,
                            sac_replay_capacity(o, vec != nullptr ? vec->size() : 1));
@@ -40,16 +45,15 @@ ContinuousReplay sqil_demo_replay(const Env& env, const Dataset& demos) {
     for (int64_t i = 0; i < demos.size(); ++i) {
         const auto k = static_cast<size_t>(i);
         for (size_t j = 0; j < na; ++j) {
-            const float v = c.continuous_actions[k * na + j];
-            const float low = a.low[j];
-            const float high = a.high[j];
+            const double v = c.continuous_actions[k * na + j];
+            const double low = a.low[j];
+            const double high = a.high[j];
             if (!(v >= low && v <= high)) {
                 fail(ErrorKind::invalid_argument, "demos action [", i, "][", j, "] is ", v,
                      ", outside the env's bounds [", low, ", ", high,
                      "]; clip the demonstrations to the action space first");
             }
-            unit[j] =
-                static_cast<float>(2.0 * (static_cast<double>(v) - low) / (static_cast<double>(high) - low) - 1.0);
+            unit[j] = static_cast<float>(2.0 * (v - low) / (high - low) - 1.0);
         }
         replay.add(&c.obs[k * d], unit.data(), 1.0f, &c.next_obs[k * d], c.terminated[k] != 0);
     }

@@ -4,7 +4,8 @@
 Julia bindings of pidail, the library that prunes inconsistent demonstrations before imitation
 learning: demonstration datasets, k-means and agglomerative clustering, the four pruners,
 environments with Gymnasium's semantics (built-in, host-defined, vectorised), built-in experts and
-noisy demonstrators, behavior cloning, tabular learners, DQfD, SQIL, evaluation and experiments.
+noisy demonstrators, behavior cloning, tabular learners, DQfD, SQIL, SAC, continuous SQIL, PPO,
+GAIL, evaluation and experiments.
 
 Conventions at the Julia surface:
 
@@ -106,6 +107,7 @@ export info, info_names
 export act, save_policy, load_policy, host_policy
 # demonstrators, learners, experiments
 export expert, collect_demonstrations, train_bc, train_tabular, train_dqfd, train_sqil, train_sac, evaluate
+export train_sqil_sac
 export train_ppo
 export train_gail, GAIL_PRESETS
 export check_experiment, run_experiment

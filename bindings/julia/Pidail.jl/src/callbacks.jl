@@ -27,16 +27,23 @@ end
     Progress
 
 What a long call reports to a `progress` callback: `stage` ("kmeans", "kmeans_seeding", "bc", "dqfd", "prune",
-"experiment", ...), `done` and `total` units (`total` 0 when unknown) and `metrics`, name => value
-pairs such as `"loss" => 0.31`. Return `false` from the callback to stop the work (the call then
-throws a `PidailError` with status `ECANCELLED`); any other value continues.
+"sac", "sqil_sac", "experiment", ...), `done` and `total` units (`total` 0 when unknown), `metrics`,
+name => value pairs such as `"loss" => 0.31`, and `policy`: in a learner's report that carries
+"eval_return", the policy just evaluated, as a [`Policy`](@ref) of its own (a second handle on it,
+`pidail_policy_clone`), so it stays valid after the callback and the call (act with it, evaluate it,
+save it as a checkpoint of the run); `nothing` in every other report. Return `false` from the
+callback to stop the work (the call then throws a `PidailError` with status `ECANCELLED`); any other
+value continues. The record is a copy: keep it as long as you like.
 """
 struct Progress
     stage::String
     done::Int64
     total::Int64
     metrics::Vector{Pair{String,Float64}}
+    policy::Union{Nothing,Handle{pidail_policy}}   # a Policy (policies.jl comes after this file)
 end
+
+Progress(stage, done, total, metrics) = Progress(stage, done, total, metrics, nothing)
 
 progress_box(::Nothing) = nothing
 progress_box(f) = ProgressBox(f, nothing)
@@ -49,17 +56,30 @@ progress_c_function(::ProgressBox) = @cfunction(progress_trampoline, Int32, (Ptr
 box_pointer(::Nothing) = C_NULL
 box_pointer(box::CallbackState) = pointer_from_objref(box)
 
+"""The report C passes, its fields past `struct_size` zero: a library older than a field (the
+policy, added after 0.2) reports a shorter struct, and the bytes after it are not the report's."""
+function read_progress(progress::Ptr{pidail_progress})
+    size = Int(unsafe_load(Ptr{UInt32}(progress)))
+    size >= sizeof(pidail_progress) && return unsafe_load(progress)
+    buffer = zeros(UInt8, sizeof(pidail_progress))
+    p = GC.@preserve buffer begin
+        unsafe_copyto!(pointer(buffer), Ptr{UInt8}(progress), size)
+        unsafe_load(Ptr{pidail_progress}(pointer(buffer)))
+    end
+    return p
+end
+
 function progress_trampoline(progress::Ptr{pidail_progress}, user_data::Ptr{Cvoid})::Int32
     box = unsafe_pointer_to_objref(user_data)::ProgressBox
     try
-        p = unsafe_load(progress)
+        p = read_progress(progress)
         metrics = Vector{Pair{String,Float64}}(undef, Int(p.n_metrics))
         for i in 1:Int(p.n_metrics)
             name = unsafe_string(unsafe_load(p.metric_names, i))
             metrics[i] = name => unsafe_load(p.metric_values, i)
         end
         stage = p.stage == C_NULL ? "" : unsafe_string(p.stage)
-        answer = box.f(Progress(stage, p.done, p.total, metrics))
+        answer = box.f(Progress(stage, p.done, p.total, metrics, kept_policy(p.policy)))
         return answer === false ? Int32(1) : Int32(0)
     catch err
         remember!(box, err)

@@ -1,4 +1,4 @@
-# Learners (behavior cloning, tabular BC and Q-learning, DQfD, SQIL, SAC) and evaluation. Options are
+# Learners (behavior cloning, tabular BC and Q-learning, DQfD, SQIL, SAC, continuous SQIL) and evaluation. Options are
 # keywords over pidail's defaults; three groups are spelled out rather than given as C structs:
 # the network (`hidden`, `activation`), evaluation during training (`eval_env`, `eval_episodes`,
 # `eval_every`, `eval_seed`) and the `progress` callback.
@@ -208,6 +208,51 @@ function train_sac(env::VecEnv; hidden = nothing, activation = nothing, eval_env
     rethrow_pending(box, eval_env)
     check(status, :pidail_sac_train_vec)
     return Policy(take_pointer(out, :pidail_sac_train_vec), nothing)
+end
+
+"""
+    train_sqil_sac(env, demos; demo_fraction = 0.5, total_steps = 100_000, learning_starts = 100,
+                   batch_size = 256, learning_rate = 3e-4, ..., hidden = (256, 256), eval_env = nothing,
+                   progress = nothing) -> Policy
+
+SQIL for box actions, as the `imitation` library runs it with SAC, in `env`, an `Env` (built-in or
+host-defined) or a `VecEnv` (acting in every copy each step): [`train_sac`](@ref) except that
+every batch is `demo_fraction` demonstrated transitions from `demos`, rewarded 1, and the rest the
+agent's own, rewarded 0 whatever the env paid. `demos` (not empty) has the env's spaces, with
+continuous actions inside its bounds. Every field of `pidail_sqil_sac_def` is a keyword:
+`demo_fraction` (strictly between 0 and 1) and those of its nested `sac` part, SAC's with SAC's
+defaults, by their own names as for [`train_sac`](@ref); `hidden` and `activation` shape the
+actor and each critic. The library's messages name them by their path
+(`def.sac.off_policy.replay.batch_size`). `progress` sees stage "sqil_sac" and SAC's metrics.
+"""
+function train_sqil_sac(env::Env, demos::Dataset; hidden = nothing, activation = nothing, eval_env = nothing,
+                        eval_episodes = nothing, eval_every = nothing, eval_seed = nothing, progress = nothing,
+                        options...)
+    box = progress_box(progress)
+    def = with_options(defaults(pidail_sqil_sac_def), options, "train_sqil_sac")
+    def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
+    out = out_ref(Policy)
+    status = GC.@preserve box eval_env begin
+        pidail_sqil_sac_train(env, demos, def_ref, out)
+    end
+    rethrow_pending(box, env, eval_env)
+    check(status, :pidail_sqil_sac_train)
+    return Policy(take_pointer(out, :pidail_sqil_sac_train), nothing)
+end
+
+function train_sqil_sac(env::VecEnv, demos::Dataset; hidden = nothing, activation = nothing, eval_env = nothing,
+                        eval_episodes = nothing, eval_every = nothing, eval_seed = nothing, progress = nothing,
+                        options...)
+    box = progress_box(progress)
+    def = with_options(defaults(pidail_sqil_sac_def), options, "train_sqil_sac")
+    def_ref = Ref(learner_def(def, hidden, activation, eval_env, eval_episodes, eval_every, eval_seed, box))
+    out = out_ref(Policy)
+    status = GC.@preserve box eval_env begin
+        pidail_sqil_sac_train_vec(env, demos, def_ref, out)
+    end
+    rethrow_pending(box, eval_env)
+    check(status, :pidail_sqil_sac_train_vec)
+    return Policy(take_pointer(out, :pidail_sqil_sac_train_vec), nothing)
 end
 
 """

@@ -5,8 +5,9 @@
     Policy
 
 Maps observations to actions: from [`expert`](@ref), a learner ([`train_bc`](@ref),
-[`train_tabular`](@ref), [`train_dqfd`](@ref), [`train_sqil`](@ref)), [`load_policy`](@ref) or
-[`host_policy`](@ref). Use it with [`act`](@ref), [`evaluate`](@ref) and
+[`train_tabular`](@ref), [`train_dqfd`](@ref), [`train_sqil`](@ref), [`train_sac`](@ref),
+[`train_sqil_sac`](@ref), ...), a learner's progress report (`Progress`'s `policy`),
+[`load_policy`](@ref) or [`host_policy`](@ref). Use it with [`act`](@ref), [`evaluate`](@ref) and
 [`collect_demonstrations`](@ref).
 """
 mutable struct Policy <: Handle{pidail_policy}
@@ -23,6 +24,21 @@ mutable struct Policy <: Handle{pidail_policy}
 end
 
 callback_state(p::Policy) = p.host
+
+"""
+    kept_policy(lent::Ptr{pidail_policy}) -> Union{Nothing,Policy}
+
+A [`Policy`](@ref) of its own on the policy a progress report lends for the callback (a second
+handle on the same immutable policy, `pidail_policy_clone`), valid after the callback; `nothing`
+for a report that lends none (NULL).
+"""
+function kept_policy(lent::Ptr{pidail_policy})
+    lent == C_NULL && return nothing
+    out = out_ref(Policy)
+    status = pidail_policy_clone(lent, out)
+    check(status, :pidail_policy_clone)
+    return Policy(take_pointer(out, :pidail_policy_clone), nothing)
+end
 
 function read_policy_action_space(p::Policy)
     out = output_ref(pidail_space)

@@ -703,6 +703,72 @@ end
     @test caught(() -> train_sac(env; temperature = 1.0)) isa ArgumentError   # SQIL's option, not SAC's
 end
 
+@testset "continuous SQIL (tiny budgets) and the policy a progress report lends" begin
+    env = Env("Pendulum-v1")
+    eval_env = Env("Pendulum-v1")
+    demonstrator = train_sac(env; total_steps = 1000, hidden = (32,), seed = 0)
+    demos = collect_demonstrations(env, demonstrator; episodes = 2)
+    small = (total_steps = 800, learning_starts = 200, batch_size = 64, hidden = (32, 32), seed = 3)
+    stages = String[]
+    policy = train_sqil_sac(env, demos; small..., progress = p -> (push!(stages, p.stage); nothing))
+    @test !isempty(stages) && all(==("sqil_sac"), stages)
+    @test observation_dim(policy) == 3
+    space = action_space(policy)
+    @test space isa Box && space.low == Float32[-2] && space.high == Float32[2]
+    # The same seed trains the same policy; another demo_fraction another.
+    again = train_sqil_sac(env, demos; small...)
+    other = train_sqil_sac(env, demos; small..., demo_fraction = 0.25)
+    states = Float32[0.3 0.9 -1; 1 0 0; -0.5 0.5 2]
+    @test act(again, states) == act(policy, states)
+    @test act(other, states) != act(policy, states)
+    @test all(a -> -2 <= a <= 2, act(policy, states))
+    v = VecEnv("Pendulum-v1"; n = 2)
+    @test train_sqil_sac(v, demos; total_steps = 200, batch_size = 32, hidden = (8,)) isa Policy
+    for fraction in (0.0, 1.0, NaN)
+        expect_pidail_error(() -> train_sqil_sac(env, demos; demo_fraction = fraction), Pidail.EINVAL,
+                            "def.demo_fraction is")
+    end
+    # The sac part's fields are keywords by their own names; the library names them by their path.
+    expect_pidail_error(() -> train_sqil_sac(env, demos; learning_starts = -1), Pidail.EINVAL,
+                        "def.sac.learning_starts is -1")
+    expect_pidail_error(() -> train_sqil_sac(env, demos; batch_size = 1), Pidail.EINVAL,
+                        "def.sac.off_policy.replay.batch_size is 1")
+    expect_pidail_error(() -> train_sqil_sac(env, demos; target_tau = 0.0), Pidail.EINVAL,
+                        "def.sac.off_policy.target.tau is 0")
+    expect_pidail_error(() -> train_sqil_sac(Env("CartPole-v1"), demos), Pidail.ESHAPE)
+    expect_pidail_error(() -> train_sqil_sac(env, demos; small..., progress = p -> false), Pidail.ECANCELLED)
+    @test caught(() -> train_sqil_sac(env, demos; temperature = 1.0)) isa ArgumentError   # discrete SQIL's
+
+    # A learner's report with "eval_return" lends the policy just evaluated; kept, it outlives the call.
+    kept = Tuple{Int,Policy}[]
+    lent_elsewhere = Ref(0)
+    last_policy = train_sqil_sac(env, demos; small..., eval_env = eval_env, eval_episodes = 1, eval_every = 400,
+                                 progress = function (p)
+                                     if any(m -> first(m) == "eval_return", p.metrics)
+                                         p.policy isa Policy && push!(kept, (Int(p.done), p.policy))
+                                     elseif p.policy !== nothing
+                                         lent_elsewhere[] += 1
+                                     end
+                                     return nothing
+                                 end)
+    GC.gc()
+    @test first.(kept) == [400, 800]
+    @test lent_elsewhere[] == 0
+    for (_, p) in kept
+        @test all(a -> -2 <= a <= 2, act(p, states))
+    end
+    @test act(kept[end][2], states) == act(last_policy, states)
+    close(last_policy)   # the kept handle is a second one on the same policy
+    @test size(act(kept[end][2], states)) == (3, 1)
+    @test evaluate(kept[1][2], eval_env; episodes = 1).episodes == 1
+    mktempdir() do dir
+        path = joinpath(dir, "checkpoint.npz")
+        save_policy(kept[1][2], path)
+        @test act(load_policy(path), states) == act(kept[1][2], states)
+    end
+    @test Progress("sqil_sac", 1, 2, Pair{String,Float64}[]).policy === nothing
+end
+
 @testset "experiments" begin
     expect_pidail_error(() -> check_experiment("{\"pruners\": [{\"horizon\": 0}]}"; source = "bad.json"),
                         Pidail.EINVAL, "config.pruners[0].horizon is 0")

@@ -1093,14 +1093,24 @@ extern "C" {
 }
 extern "C" {
     /// A built-in expert for an environment: "CartPole-v1" (a state-feedback
-    /// controller that balances to the 500-step limit) or "LunarLander-v3"
+    /// controller that balances to the 500-step limit), "LunarLander-v3"
     /// (Gymnasium's heuristic lander; option `continuous=1` for the continuous
-    /// action space, which must match the environment's).
+    /// action space, which must match the environment's), or one of the robots
+    /// ("HopperODE-v0", "Walker2dODE-v0", "HalfCheetahODE-v0", "AntODE-v0"): a
+    /// SAC policy trained by pidail and compiled into the library. A robot's
+    /// option `checkpoint=N` gives instead the policy saved after N environment
+    /// steps of that training, a demonstrator "not trained to convergence" of
+    /// known quality (docs/experts.md lists the checkpoints, their returns and
+    /// the commands that made them); the default 0 is the final policy. The
+    /// policies are ordinary network policies: save, evaluate and act with them
+    /// like a trained one.
     ///
     /// @param env_id  the environment's id
     /// @param options expert options ("key=value" as for pidail_env_make()), or NULL
     /// @param out     receives the policy
-    /// @return ::PIDAIL_ENOTFOUND for an id without an expert (the message lists those with one)
+    /// @return ::PIDAIL_ENOTFOUND for an id without an expert (the message lists
+    ///         those with one), an unknown option, or a checkpoint that was not
+    ///         kept (the message lists those that were)
     pub fn pidail_expert_make(
         env_id: *const ::std::os::raw::c_char,
         options: *const ::std::os::raw::c_char,

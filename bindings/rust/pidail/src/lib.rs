@@ -12,12 +12,13 @@
 //!   views ([`DatasetView`]) and matrices ([`Matrix`], row-major, column-major
 //!   or strided) whose lifetimes the compiler checks;
 //! - option structs ([`KMeans`], [`Agglomerative`], [`Prune`], [`Noise`],
-//!   [`Bc`], [`Tabular`], [`Dqfd`], [`Sqil`], [`Sac`], [`DatasetLoad`]) whose
-//!   `Default` comes from the library's own `pidail_<x>_def_init`, so the
-//!   defaults live in one place; the off-policy learners (DQfD, SQIL, SAC) share
-//!   one [`OffPolicy`] part (network, [`Optimizer`], [`Replay`],
-//!   [`TargetNetwork`], [`Schedule`], evaluation, progress), as their C defs
-//!   share `pidail_off_policy_def`;
+//!   [`Bc`], [`Tabular`], [`Dqfd`], [`Sqil`], [`Sac`], [`SqilSac`],
+//!   [`DatasetLoad`]) whose `Default` comes from the library's own
+//!   `pidail_<x>_def_init`, so the defaults live in one place; the off-policy
+//!   learners (DQfD, SQIL, SAC) share one [`OffPolicy`] part (network,
+//!   [`Optimizer`], [`Replay`], [`TargetNetwork`], [`Schedule`], evaluation,
+//!   progress), as their C defs share `pidail_off_policy_def`, and continuous
+//!   SQIL ([`SqilSac`]) holds a whole [`Sac`] as its `sac` part;
 //! - progress callbacks as closures ([`ProgressFn`]), host environments as a
 //!   trait ([`HostEnv`]) and host policies as closures or a trait
 //!   ([`HostPolicy`]); a panic in any of them never unwinds through C: it is
@@ -77,9 +78,9 @@ pub use env::{Env, Info, Step, StepResult, VecEnv, VecStep, MAX_RENDER_SIZE};
 pub use error::{clear_error, last_error_message, Error, Result, Status};
 pub use host_env::HostEnv;
 pub use learn::{
-    bc_train, dqfd_train, dqfd_train_vec, evaluate, sac_train, sac_train_vec, sqil_train, sqil_train_vec,
-    tabular_train, Activation, Bc, Dqfd, EvalResult, Evaluation, Network, OffPolicy, Optimizer, Replay, Sac, Schedule,
-    Sqil, Tabular, TargetNetwork,
+    bc_train, dqfd_train, dqfd_train_vec, evaluate, sac_train, sac_train_vec, sqil_sac_train, sqil_sac_train_vec,
+    sqil_train, sqil_train_vec, tabular_train, Activation, Bc, Dqfd, EvalResult, Evaluation, Network, OffPolicy,
+    Optimizer, Replay, Sac, Schedule, Sqil, SqilSac, Tabular, TargetNetwork,
 };
 pub use learn::{gail_train, gail_train_vec, Gail, RewardNet};
 pub use learn::{ppo_train, ppo_train_vec, Ppo, ScheduleShape};

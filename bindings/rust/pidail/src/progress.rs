@@ -2,10 +2,13 @@
 
 use crate::callback;
 use crate::error::{Error, Result, Status};
+use crate::handle::out_handle;
+use crate::policy::Policy;
 use pidail_sys as sys;
 use std::cell::RefCell;
 use std::ffi::CStr;
 use std::fmt;
+use std::mem::size_of;
 use std::os::raw::{c_char, c_void};
 use std::panic::{self, AssertUnwindSafe};
 
@@ -16,7 +19,8 @@ pub struct Progress<'a> {
 }
 
 impl<'a> Progress<'a> {
-    /// The stage reporting: "kmeans", "kmeans_seeding", "agglomerative", "prune", "bc", "tabular", "dqfd", "sqil", "experiment".
+    /// The stage reporting: "kmeans", "kmeans_seeding", "agglomerative", "prune", "bc", "tabular", "dqfd", "sqil",
+    /// "sac", "sqil_sac", "ppo", "gail", "experiment".
     pub fn stage(&self) -> &'a str {
         c_text(self.raw.stage)
     }
@@ -50,6 +54,47 @@ impl<'a> Progress<'a> {
     pub fn metric(&self, name: &str) -> Option<f64> {
         self.metrics().find(|(n, _)| *n == name).map(|(_, v)| v)
     }
+
+    /// Whether this report lends a policy: a learner's report that carries
+    /// "eval_return" does (see [`policy`](Progress::policy)).
+    pub fn has_policy(&self) -> bool {
+        !self.lent_policy().is_null()
+    }
+
+    /// In a learner's report that carries "eval_return": the policy it just
+    /// evaluated, as a [`Policy`] of its own (a second handle on the same
+    /// immutable policy, `pidail_policy_clone`), so it stays valid after the
+    /// callback and the call: act with it, evaluate it, or save it as a
+    /// checkpoint of the run. `Ok(None)` in every other report, and from a
+    /// library whose reports predate the field. Each call makes a new handle.
+    pub fn policy(&self) -> Result<Option<Policy>> {
+        let lent = self.lent_policy();
+        if lent.is_null() {
+            return Ok(None);
+        }
+        // SAFETY: the library lends a valid handle for the callback, which
+        // 'a does not outlive; the clone is ours.
+        let raw = out_handle(|out| unsafe { sys::pidail_policy_clone(lent, out) })?;
+        Policy::from_raw(raw).map(Some)
+    }
+
+    /// The report's `policy`, or NULL when its `struct_size` does not reach
+    /// the field (a library older than the field).
+    fn lent_policy(&self) -> *const sys::pidail_policy {
+        if (self.raw.struct_size as usize) < policy_end() {
+            return std::ptr::null();
+        }
+        self.raw.policy
+    }
+}
+
+/// The bytes of a `pidail_progress` up to the end of its `policy` field.
+fn policy_end() -> usize {
+    // Measured on a local value (offset_of! needs a newer Rust than this crate's minimum).
+    let probe = sys::pidail_progress::default();
+    let start = &probe as *const sys::pidail_progress as usize;
+    let field = &probe.policy as *const *const sys::pidail_policy as usize;
+    field - start + size_of::<*const sys::pidail_policy>()
 }
 
 impl fmt::Debug for Progress<'_> {
@@ -59,6 +104,7 @@ impl fmt::Debug for Progress<'_> {
             .field("done", &self.done())
             .field("total", &self.total())
             .field("metrics", &self.metrics().collect::<Vec<_>>())
+            .field("has_policy", &self.has_policy())
             .finish()
     }
 }

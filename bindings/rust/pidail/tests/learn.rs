@@ -1,11 +1,11 @@
-//! Learners: behavior cloning, tabular, DQfD, SQIL and SAC (with their
-//! vector forms), evaluation, and what a trained policy can do.
+//! Learners: behavior cloning, tabular, DQfD, SQIL, SAC and continuous SQIL
+//! (with their vector forms), evaluation, and what a trained policy can do.
 
 mod common;
 
 use pidail::{
     Activation, Bc, Dqfd, Env, Evaluation, HostEnv, KMeans, Matrix, Network, Noise, Optimizer, Policy, Replay, Sac,
-    Schedule, Space, Sqil, Status, StepResult, Tabular, TargetNetwork, VecEnv,
+    Schedule, Space, Sqil, SqilSac, Status, StepResult, Tabular, TargetNetwork, VecEnv,
 };
 
 fn expert_demos(episodes: i32) -> pidail::Dataset {
@@ -378,4 +378,126 @@ fn bad_sac_options_are_named() {
     assert!(e.message.contains("SAC needs box actions"), "{}", e.message);
     let cancel = small_sac(500, 8).with_progress(|_| false);
     assert_eq!(pidail::sac_train(&mut env, &cancel).unwrap_err().status, Status::Cancelled);
+}
+
+/// Two Pendulum episodes of a quickly trained SAC policy (1000 steps, 32 wide).
+fn pendulum_demos() -> pidail::Dataset {
+    let mut env = Env::make("Pendulum-v1", None).unwrap();
+    let mut sac = small_sac(1000, 32);
+    sac.off_policy.network.hidden = vec![32];
+    let demonstrator = pidail::sac_train(&mut env, &sac).unwrap();
+    pidail::collect(&mut env, &demonstrator, &Noise::default(), 2, 0, 0).unwrap()
+}
+
+fn small_sqil_sac<'a>() -> SqilSac<'a> {
+    let mut sqil = SqilSac::default();
+    sqil.sac.off_policy.network = Network { hidden: vec![32, 32], activation: Activation::Relu };
+    sqil.sac.off_policy.schedule.total_steps = 800;
+    sqil.sac.off_policy.replay.batch_size = 64;
+    sqil.sac.off_policy.seed = 3;
+    sqil.sac.learning_starts = 200;
+    sqil
+}
+
+#[test]
+fn sqil_sac_defaults_are_sac_s_and_imitation_s() {
+    let sqil = SqilSac::default();
+    let sac = Sac::default();
+    assert_eq!(sqil.demo_fraction, 0.5);
+    assert_eq!(sqil.sac.off_policy.network, sac.off_policy.network);
+    assert_eq!(sqil.sac.off_policy.replay, sac.off_policy.replay);
+    assert_eq!(sqil.sac.off_policy.target, sac.off_policy.target);
+    assert_eq!(sqil.sac.off_policy.schedule, sac.off_policy.schedule);
+    assert_eq!((sqil.sac.learning_starts, sqil.sac.gradient_steps, sqil.sac.ent_coef), (100, 1, 1.0));
+    assert!(sqil.sac.off_policy.eval.is_none() && !sqil.sac.off_policy.progress.is_set());
+}
+
+#[test]
+fn sqil_sac_same_seed_same_actions_and_every_copy_of_a_vector_env() {
+    let demos = pendulum_demos();
+    let mut env = Env::make("Pendulum-v1", None).unwrap();
+    let mut stages = Vec::new();
+    let sqil = small_sqil_sac().with_progress(|p| {
+        stages.push(p.stage().to_string());
+        true
+    });
+    let policy = pidail::sqil_sac_train(&mut env, &demos, &sqil).unwrap();
+    drop(sqil);
+    assert!(!stages.is_empty() && stages.iter().all(|s| s == "sqil_sac"), "{:?}", stages);
+    let again = pidail::sqil_sac_train(&mut env, &demos, &small_sqil_sac()).unwrap();
+    let other = pidail::sqil_sac_train(&mut env, &demos, &SqilSac { demo_fraction: 0.25, ..small_sqil_sac() }).unwrap();
+    let obs: Vec<f32> = (0..30).map(|i| ((i * 7) % 13) as f32 / 6.5 - 1.0).collect();
+    let m = Matrix::row_major(&obs, 10, 3).unwrap();
+    let actions = policy.act_batch(&m).unwrap();
+    assert!(actions.iter().all(|a| (-2.0..=2.0).contains(a)), "{:?}", actions);
+    assert_eq!(again.act_batch(&m).unwrap(), actions, "the same seed, the same policy");
+    assert_ne!(other.act_batch(&m).unwrap(), actions);
+    assert_eq!(policy.action_space().unwrap(), Space::bounded(vec![-2.0], vec![2.0]));
+    let mut v = VecEnv::make("Pendulum-v1", None, 2, 1).unwrap();
+    let mut tiny = small_sqil_sac();
+    tiny.sac.off_policy.schedule.total_steps = 200;
+    tiny.sac.learning_starts = 50;
+    assert_eq!(pidail::sqil_sac_train_vec(&mut v, &demos, &tiny).unwrap().observation_dim(), 3);
+}
+
+#[test]
+fn bad_sqil_sac_options_are_named() {
+    let demos = pendulum_demos();
+    let mut env = Env::make("Pendulum-v1", None).unwrap();
+    for fraction in [0.0, 1.0, f64::NAN] {
+        let e = pidail::sqil_sac_train(&mut env, &demos, &SqilSac { demo_fraction: fraction, ..small_sqil_sac() })
+            .unwrap_err();
+        assert_eq!(e.status, Status::InvalidArgument);
+        assert!(e.message.contains("def.demo_fraction is"), "{}", e.message);
+    }
+    let mut sqil = small_sqil_sac();
+    sqil.sac.learning_starts = -1;
+    let e = pidail::sqil_sac_train(&mut env, &demos, &sqil).unwrap_err();
+    assert!(e.message.contains("def.sac.learning_starts is -1"), "{}", e.message);
+    let mut sqil = small_sqil_sac();
+    sqil.sac.off_policy.replay.batch_size = 1;
+    let e = pidail::sqil_sac_train(&mut env, &demos, &sqil).unwrap_err();
+    assert!(e.message.contains("def.sac.off_policy.replay.batch_size is 1"), "{}", e.message);
+    let mut cartpole = Env::make("CartPole-v1", None).unwrap();
+    let e = pidail::sqil_sac_train(&mut cartpole, &demos, &small_sqil_sac()).unwrap_err();
+    assert_eq!(e.status, Status::Shape);
+    let cancel = small_sqil_sac().with_progress(|_| false);
+    assert_eq!(pidail::sqil_sac_train(&mut env, &demos, &cancel).unwrap_err().status, Status::Cancelled);
+}
+
+#[test]
+fn progress_lends_the_evaluated_policy_and_a_kept_one_outlives_the_call() {
+    let demos = pendulum_demos();
+    let mut env = Env::make("Pendulum-v1", None).unwrap();
+    let mut eval_env = Env::make("Pendulum-v1", None).unwrap();
+    let mut kept: Vec<(i64, Policy)> = Vec::new();
+    let mut lent_without_eval = 0;
+    let mut sqil = small_sqil_sac().with_progress(|p| {
+        match (p.metric("eval_return"), p.policy().unwrap()) {
+            (Some(_), Some(policy)) => kept.push((p.done(), policy)),
+            (None, Some(_)) => lent_without_eval += 1,
+            (Some(_), None) => panic!("a report with eval_return lent no policy"),
+            (None, None) => {}
+        }
+        true
+    });
+    sqil.sac.off_policy.eval = Some(Evaluation { env: &mut eval_env, episodes: 1, every: 400, seed: 0 });
+    let policy = pidail::sqil_sac_train(&mut env, &demos, &sqil).unwrap();
+    drop(sqil);
+    assert_eq!(lent_without_eval, 0);
+    assert_eq!(kept.iter().map(|(done, _)| *done).collect::<Vec<_>>(), [400, 800]);
+    let obs = [0.5f32, -0.5, 1.0];
+    // Every kept policy still acts after training; the last is the policy returned.
+    for (_, p) in &kept {
+        let a = p.act(&obs).unwrap();
+        assert!(a.len() == 1 && (-2.0..=2.0).contains(&a[0]));
+    }
+    assert_eq!(kept[1].1.act(&obs).unwrap(), policy.act(&obs).unwrap());
+    drop(policy);
+    let (_, first) = kept.remove(0);
+    drop(kept);
+    assert_eq!(pidail::evaluate(&first, &mut eval_env, 1, 0).unwrap().episodes, 1);
+    let path = common::scratch_dir("sqil_sac_checkpoint").join("first.npz");
+    first.save(&path).unwrap();
+    assert_eq!(Policy::load(&path).unwrap().act(&obs).unwrap(), first.act(&obs).unwrap());
 }

@@ -1,4 +1,4 @@
-//! Learners (behavior cloning, tabular, DQfD, SQIL, SAC, PPO, GAIL) and evaluation.
+//! Learners (behavior cloning, tabular, DQfD, SQIL, SAC, continuous SQIL, PPO, GAIL) and evaluation.
 
 mod bc;
 mod dqfd;
@@ -10,6 +10,7 @@ mod optimizer;
 mod ppo;
 mod sac;
 mod sqil;
+mod sqil_sac;
 mod tabular;
 
 pub use bc::{bc_train, Bc};
@@ -22,6 +23,7 @@ pub use optimizer::Optimizer;
 pub use ppo::{ppo_train, ppo_train_vec, Ppo, ScheduleShape};
 pub use sac::{sac_train, sac_train_vec, Sac};
 pub use sqil::{sqil_train, sqil_train_vec, Sqil};
+pub use sqil_sac::{sqil_sac_train, sqil_sac_train_vec, SqilSac};
 pub use tabular::{tabular_train, Tabular};
 
 use crate::error::Result;

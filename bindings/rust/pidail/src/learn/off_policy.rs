@@ -77,10 +77,11 @@ pub struct OffPolicy<'a> {
     /// Evaluation of the deterministic (greedy) policy every `every` environment steps and at the
     /// end (not in the training env); `None`: none.
     pub eval: Option<Evaluation<'a>>,
-    /// Called as training goes (stage "dqfd", "sqil" or "sac"; done counts
-    /// environment steps, DQfD's pretraining updates first; metrics "loss"
-    /// (SAC: then "actor_loss" and "ent_coef") and, after an evaluation,
-    /// "eval_return").
+    /// Called as training goes (stage "dqfd", "sqil", "sac" or "sqil_sac";
+    /// done counts environment steps, DQfD's pretraining updates first;
+    /// metrics "loss" (SAC: then "actor_loss" and "ent_coef") and, after an
+    /// evaluation, "eval_return", with the policy evaluated
+    /// ([`Progress::policy`](crate::Progress::policy))).
     pub progress: ProgressFn<'a>,
 }
 
@@ -134,7 +135,8 @@ impl<'a> OffPolicy<'a> {
     }
 }
 
-/// A learner def that embeds `pidail_off_policy_def` as `off_policy`.
+/// A learner def that embeds `pidail_off_policy_def` as `off_policy` (continuous
+/// SQIL's in its `sac` part).
 pub(super) trait OffPolicyDef {
     fn off_policy_mut(&mut self) -> &mut sys::pidail_off_policy_def;
 }
@@ -154,5 +156,11 @@ impl OffPolicyDef for sys::pidail_sqil_def {
 impl OffPolicyDef for sys::pidail_sac_def {
     fn off_policy_mut(&mut self) -> &mut sys::pidail_off_policy_def {
         &mut self.off_policy
+    }
+}
+
+impl OffPolicyDef for sys::pidail_sqil_sac_def {
+    fn off_policy_mut(&mut self) -> &mut sys::pidail_off_policy_def {
+        &mut self.sac.off_policy
     }
 }

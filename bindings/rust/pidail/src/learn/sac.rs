@@ -46,7 +46,7 @@ pub struct Sac<'a> {
     pub target_entropy: f64,
 }
 
-shared_fields!(Sac<'a>, sys::pidail_sac_def,
+shared_fields!(pub(super) Sac<'a>, sys::pidail_sac_def,
     |d| { off_policy: OffPolicy::from_def(&d.off_policy) },
     [learning_starts, gradient_steps, learn_ent_coef, ent_coef, auto_target_entropy, target_entropy]
 );
@@ -66,7 +66,14 @@ impl<'a> Sac<'a> {
 
     fn to_def(&self) -> Result<sys::pidail_sac_def> {
         // SAFETY: the def and its own def_init.
-        let mut d = unsafe { library_defaults(sys::pidail_sac_def_init) }?;
+        self.to_raw(unsafe { library_defaults(sys::pidail_sac_def_init) }?)
+    }
+
+    /// These options written over `defaults` (a def_init's: SAC's own, or
+    /// the `sac` part continuous SQIL's fills), all but the progress
+    /// callback, which [`OffPolicy::train`] sets for the call.
+    pub(super) fn to_raw(&self, defaults: sys::pidail_sac_def) -> Result<sys::pidail_sac_def> {
+        let mut d = defaults;
         self.copy_shared(&mut d);
         d.off_policy = self.off_policy.to_raw(d.off_policy)?;
         Ok(d)
