@@ -145,6 +145,18 @@ if(PIDAIL_BUILD_TESTS)
     PASS_REGULAR_EXPRESSION "final policy over 100 episodes: -([1-3][0-9][0-9]|[0-9][0-9]?)[.][0-9]")
 endif()
 
+add_executable(imitate_expert c/imitate_expert.c)
+target_link_libraries(imitate_expert PRIVATE pidail)
+target_compile_options(imitate_expert PRIVATE -Wall -Wextra -pedantic -Werror)
+if(PIDAIL_BUILD_TESTS)
+  # A brief BC run on the Hopper's expert: the program runs end to end and
+  # scores the expert and the imitation on the same episodes.
+  add_test(NAME examples.imitate_expert
+    COMMAND imitate_expert HopperODE-v0 bc --episodes=2 --steps=2 --final_episodes=2)
+  set_tests_properties(examples.imitate_expert PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
+    PASS_REGULAR_EXPRESSION "HopperODE-v0 expert: [0-9.]+ [+]- [0-9.]+ over 2 episodes; 2 demonstrated episodes.*bc seed 0: [-0-9.]+ [+]- [0-9.]+ over 2 episodes .* % of the expert")
+endif()
+
 add_executable(train_expert c/train_expert.c)
 target_link_libraries(train_expert PRIVATE pidail)
 target_compile_options(train_expert PRIVATE -Wall -Wextra -pedantic -Werror)

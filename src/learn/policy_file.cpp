@@ -188,6 +188,16 @@ ActionSquash read_squash(const NpzReader& r, const std::string& path, int64_t ve
     fail(ErrorKind::format, "'", path, "': action_squash is ", squash, "; expected 0 (none) or 1 (tanh)");
 }
 
+// Policy files hold at most kMaxNetworkParameters values in any one array
+// (512 MB of floats), checked on the declared shape before anything is
+// allocated: a small file of deflated zeros may declare gigabytes.
+void check_declared_values(const std::string& path, const char* member, uint64_t values) {
+    if (values > static_cast<uint64_t>(kMaxNetworkParameters)) {
+        fail(ErrorKind::format, "'", path, "': '", member, "' declares ", values, " values; a policy file holds at most ",
+             kMaxNetworkParameters, " (2^27) in one array");
+    }
+}
+
 std::unique_ptr<Policy> load_mlp(const NpzReader& r, const std::string& path, int64_t version) {
     const ActionSquash squash = read_squash(r, path, version);
     const int64_t activation = read_scalar(r, "activation");
@@ -211,6 +221,7 @@ std::unique_ptr<Policy> load_mlp(const NpzReader& r, const std::string& path, in
         }
         count += static_cast<uint64_t>(sizes[i + 1]) * (static_cast<uint64_t>(sizes[i]) + 1);
     }
+    check_declared_values(path, "params", count);
     expect_shape(r, "params", r.header_of("params"), {count});
     Mlp net = [&] {
         try {
@@ -281,6 +292,7 @@ std::shared_ptr<const Discretizer> load_states(const NpzReader& r, const std::st
         fail(ErrorKind::format, "'", path, "': 'centres' has shape ", describe_shape(ch.shape), "; expected (k, ", d,
              ") with 1 <= k <= 2^24");
     }
+    check_declared_values(path, "centres", ch.shape[0] * d);
     std::vector<float> centres = read_floats(r, "centres", {ch.shape[0], d});
     FeatureScaling scaling;
     if (r.has("scaling_offset") || r.has("scaling_scale")) {
@@ -317,6 +329,7 @@ std::unique_ptr<Policy> load_tabular(const NpzReader& r, const std::string& path
         fail(ErrorKind::format, "'", path, "': action_count is ", count, "; expected 1 .. 2^24");
     }
     Space space = read_action_space(r, path, count);
+    check_declared_values(path, "table", th.shape[0] * th.shape[1]);
     std::vector<float> table = read_floats(r, "table", {th.shape[0], th.shape[1]});
     if (space.kind == SpaceKind::discrete) {
         for (size_t i = 0; i < table.size(); ++i) {

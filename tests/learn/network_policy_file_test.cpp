@@ -234,11 +234,17 @@ TEST(NetworkPolicyFile, HostileFilesAreFormatErrorsNamingTheMember) {
              h.log_std = {0.0f};
          },
          "'log_std' has shape (1,)"},
-        // Four billion parameters declared: refused against the params member before anything is allocated.
+        // Four billion parameters declared: refused before anything is allocated, whatever the params
+        // member says (a small file of deflated zeros can declare a params member of gigabytes).
         {[](HandWritten& h) {
              h.sizes = {65536, 65536, 2};
          },
-         "'params' has shape (50,); expected (4295163906,)"},
+         "'params' declares 4295163906 values; a policy file holds at most 134217728 (2^27) in one array"},
+        // Within the bound, the params member must hold what the sizes declare.
+        {[](HandWritten& h) {
+             h.sizes = {3, 4096, 2};
+         },
+         "'params' has shape (50,); expected (24578,)"},
         {[](HandWritten& h) {
              h.sizes = {3, 65537, 2};
          },
