@@ -14,8 +14,8 @@ import weakref
 
 from ._cdata import string
 from ._enums import Status
-from ._lib import function_name, lib
-from .errors import error_for
+from ._lib import ffi, function_name, lib
+from .errors import StateError, error_for
 
 
 class Guard:
@@ -49,17 +49,27 @@ def last_error_message():
     return string(lib.pidail_last_error_message())
 
 
-def call(fn, *args, guards=(), opens_file=False):
+def call(fn, *args, guards=(), opens_file=False, uses=()):
     """Run a fallible C function and raise on failure.
 
     `guards` are the Guards of every callback the call may run; an exception one
     of them stored is re-raised in preference to the library's error. With
-    `opens_file`, ENOTFOUND becomes a FileNotFoundError subclass.
+    `opens_file`, ENOTFOUND becomes a FileNotFoundError subclass. The handles
+    among the arguments, and those of the objects in `uses` (a def's eval_env,
+    say), are in use until the call returns: closing one meanwhile (from a
+    callback, or another thread) raises instead of freeing what C is using.
     """
     guards = [g for g in guards if g is not None]
     for guard in guards:
         guard.clear()
-    status = fn(*args)
+    busy = _handles_in(args, uses)
+    for handle in busy:
+        handle.busy += 1
+    try:
+        status = fn(*args)
+    finally:
+        for handle in busy:
+            handle.busy -= 1
     pending = None
     for guard in guards:
         exc = guard.take()
@@ -73,25 +83,57 @@ def call(fn, *args, guards=(), opens_file=False):
         raise error_for(status, last_error_message(), opens_file)
 
 
+#: The live handles by the address of their C object, so that call() can tell which handles
+#: its arguments are.
+_LIVE = weakref.WeakValueDictionary()
+
+
+def _address(ptr):
+    return int(ffi.cast("uintptr_t", ptr))
+
+
+def _handles_in(args, uses):
+    """The live Handles among `args` (C pointers) and of the objects in `uses`."""
+    found = []
+    for arg in args:
+        if isinstance(arg, ffi.CData) and ffi.typeof(arg) in _HANDLE_TYPES:
+            handle = _LIVE.get(_address(arg))
+            if handle is not None:
+                found.append(handle)
+    for obj in uses:
+        handle = getattr(obj, "_handle", None)
+        if isinstance(handle, Handle) and not handle.closed:
+            found.append(handle)
+    return found
+
+
 class Handle:
     """Owns one C handle and frees it exactly once: at close(), or when garbage collected.
 
     `keep` holds Python objects the C side needs while the handle lives (callback
     contexts). weakref.finalize also runs at interpreter exit, while cffi is
-    still usable.
+    still usable. `busy` counts the running calls that use it (see call()).
     """
 
-    __slots__ = ("ptr", "keep", "_finalizer", "__weakref__")
+    __slots__ = ("ptr", "keep", "busy", "_finalizer", "__weakref__")
 
     def __init__(self, ptr, free, keep=None):
         if not ptr:
             raise ValueError("pidail: a NULL handle cannot be owned")
         self.ptr = ptr
         self.keep = keep
+        self.busy = 0
         self._finalizer = weakref.finalize(self, free, ptr)
+        _LIVE[_address(ptr)] = self
 
     def close(self):
-        """Free now; later calls do nothing."""
+        """Free now; later calls do nothing. StateError while a running call uses the handle."""
+        if self.busy > 0:
+            raise StateError.here(
+                "this object is in use by a running pidail call (a callback or another thread tried to close it); "
+                "close it after the call returns")
+        if self.ptr is not None:
+            _LIVE.pop(_address(self.ptr), None)
         self._finalizer()
         self.ptr = None
 
@@ -104,12 +146,16 @@ class Handle:
 #: field pointing at a handle can take the Python object (see _options).
 HANDLE_CLASSES = {}
 
+#: The C pointer types of the handles (const or not), which call() looks up in _LIVE.
+_HANDLE_TYPES = set()
+
 
 def wraps_handle(c_name):
     """Class decorator: the class wraps C handles of type `c_name` and has _ptr()."""
 
     def register(cls):
         HANDLE_CLASSES[c_name] = cls
+        _HANDLE_TYPES.update({ffi.typeof(c_name + " *"), ffi.typeof("const " + c_name + " *")})
         return cls
 
     return register

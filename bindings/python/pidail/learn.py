@@ -63,7 +63,7 @@ def bc(dataset, **options):
     """
     bc_def, keep, guards = _learner_def("pidail_bc_def", options, "bc")
     out = out_handle("pidail_policy")
-    call(lib.pidail_bc_train, ptr_of(dataset, Dataset, "dataset"), bc_def, out, guards=guards)
+    call(lib.pidail_bc_train, ptr_of(dataset, Dataset, "dataset"), bc_def, out, guards=guards, uses=keep[1])
     del keep
     return Policy(out[0])
 
@@ -92,6 +92,7 @@ def tabular(dataset, states=None, env=None, **options):
         ffi.NULL if env is None else ptr_of(env, Env, "env"),
         out,
         guards=guards,
+        uses=keep[1],
     )
     del keep
     return Policy(out[0])
@@ -121,6 +122,7 @@ def dqfd(env, demos=None, **options):
         dq_def,
         out,
         guards=guards + env._guards(),
+        uses=keep[1],
     )
     del keep
     return Policy(out[0])
@@ -146,6 +148,7 @@ def sqil(env, demos, **options):
         sq_def,
         out,
         guards=guards + env._guards(),
+        uses=keep[1],
     )
     del keep
     return Policy(out[0])
@@ -171,7 +174,7 @@ def sac(env, **options):
     sac_def, keep, guards = _learner_def("pidail_sac_def", options, "sac")
     train = lib.pidail_sac_train_vec if isinstance(env, VecEnv) else lib.pidail_sac_train
     out = out_handle("pidail_policy")
-    call(train, ptr_of(env, (Env, VecEnv), "env"), sac_def, out, guards=guards + env._guards())
+    call(train, ptr_of(env, (Env, VecEnv), "env"), sac_def, out, guards=guards + env._guards(), uses=keep[1])
     del keep
     return Policy(out[0])
 
@@ -204,6 +207,7 @@ def sqil_sac(env, demos, **options):
         sq_def,
         out,
         guards=guards + env._guards(),
+        uses=keep[1],
     )
     del keep
     return Policy(out[0])

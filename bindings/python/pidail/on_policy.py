@@ -49,7 +49,7 @@ def ppo(env, **options):
     ppo_def, keep, guards = _learner_def("pidail_ppo_def", options, "ppo")
     train = lib.pidail_ppo_train_vec if isinstance(env, VecEnv) else lib.pidail_ppo_train
     out = out_handle("pidail_policy")
-    call(train, ptr_of(env, (Env, VecEnv), "env"), ppo_def, out, guards=guards + env._guards())
+    call(train, ptr_of(env, (Env, VecEnv), "env"), ppo_def, out, guards=guards + env._guards(), uses=keep[1])
     del keep
     return Policy(out[0])
 
@@ -90,6 +90,7 @@ def gail(env, demos, preset=None, **options):
         gail_def,
         out,
         guards=guards + env._guards(),
+        uses=keep[1],
     )
     del keep
     return Policy(out[0])

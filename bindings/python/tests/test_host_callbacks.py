@@ -187,6 +187,27 @@ class HostEnvironmentTest(unittest.TestCase):
         with pidail.Env.from_python(Corridor(), max_episode_steps=100) as again:
             self.assertEqual(pidail.evaluate(policy, again, 2).episodes, 2)
 
+    def test_closing_an_object_a_running_call_uses_raises_instead_of_freeing_it(self):
+        # A progress callback closes the training env, then the evaluation env (held only by the
+        # def): each close raises StateError, which stops the training, and both envs stay usable.
+        for which in ("env", "eval_env"):
+            with pidail.make("Pendulum-v1") as env, pidail.make("Pendulum-v1") as eval_env:
+                target = env if which == "env" else eval_env
+
+                def close_it(progress):
+                    target.close()
+
+                with self.assertRaises(pidail.StateError) as caught:
+                    pidail.sac(env, total_steps=300, learning_starts=100, hidden=(8,), eval_env=eval_env,
+                               eval_every=100, eval_episodes=1, progress=close_it)
+                self.assertIn("in use by a running pidail call", str(caught.exception))
+                self.assertFalse(target.closed)
+                self.assertEqual(pidail.evaluate(pidail.expert("CartPole-v1"), pidail.make("CartPole-v1"), 1).episodes,
+                                 1)
+                obs, _ = target.reset(seed=3)
+                self.assertEqual(obs.shape, (3,))
+            self.assertTrue(target.closed)  # after the call, closing works
+
 
 if __name__ == "__main__":
     unittest.main()
