@@ -62,6 +62,7 @@ add_library(pidail_internal STATIC
   env/vector_env.cpp
   learn/bc.cpp
   learn/dqfd.cpp
+  learn/demo_checks.cpp
   learn/evaluate.cpp
   learn/fitted_q.cpp
   learn/gail.cpp

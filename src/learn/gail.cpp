@@ -7,6 +7,7 @@
 #include "core/denormals.hpp"
 #include "core/error.hpp"
 #include "core/system_memory.hpp"
+#include "learn/demo_checks.hpp"
 #include "learn/ppo_trainer.hpp"
 #include "nn/adam.hpp"
 
@@ -16,18 +17,6 @@ namespace {
 
 // The generator replay's bound, as a rollout's (ppo.cpp): far beyond any tuned setting.
 constexpr int64_t kMaxGenReplay = int64_t{1} << 26;
-
-void check_demos(const Env& env, const Dataset& demos) {
-    if (demos.size() == 0) fail(ErrorKind::invalid_argument, "demos is empty; GAIL needs demonstrated transitions");
-    const DatasetShape& s = demos.shape();
-    const Space& a = env.action_space();
-    const bool same_actions = a.kind == SpaceKind::discrete ? s.kind == ActionKind::discrete && s.action_count == a.n
-                                                            : s.kind == ActionKind::continuous && s.action_dim == a.dim;
-    if (s.obs_dim != env.obs_dim() || !same_actions) {
-        fail(ErrorKind::shape, "the demonstrations (", s.obs_dim, " observation values, ", describe_actions(s),
-             " actions) do not match the env's (", env.obs_dim(), ", ", a.describe(), ")");
-    }
-}
 
 void check_reward_net(const RewardNetOptions& r, const char* name) {
     if (r.hidden.empty() || r.hidden.size() > 8) {
@@ -310,7 +299,7 @@ std::string ppo_name(const char* name) {
 void check_gail(const Env& env, int32_t copies, const Dataset& demos, const GailOptions& o, const char* name) {
     check_ppo_options(o.ppo, env, copies, ppo_name(name).c_str());
     check_reward_net(o.reward_net, name);
-    check_demos(env, demos);
+    check_demos_fit(env, demos, "GAIL");
     const int64_t n = demos.size();
     const int64_t most = std::min<int64_t>(n, int64_t{1} << 24);
     if (o.demo_batch_size < 1 || o.demo_batch_size > most) {

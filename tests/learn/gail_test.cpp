@@ -324,6 +324,24 @@ TEST(GailOptions, DemonstrationsMustMatchTheEnvsSpaces) {
     const Dataset empty(cartpole.shape());
     const std::unique_ptr<Env> env = make_env("CartPole-v1", nullptr);
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "demos is empty", train_gail(*env, empty, tiny_options()));
+    // A demonstrated action outside the bounds: the generator can never take it, so the
+    // discriminator would tell the two apart by it alone.
+    DatasetShape box;
+    box.obs_dim = 3;
+    box.kind = ActionKind::continuous;
+    box.action_dim = 1;
+    Dataset outside(box);
+    const std::vector<float> obs = {1, 0, 0, 0.9f, 0.1f, 0.5f, 0.8f, 0.2f, 1.0f};
+    const std::vector<float> actions = {1.5f, -2.25f};
+    const std::vector<float> rewards = {-1.0f, -1.0f};
+    EpisodeInput e;
+    e.steps = 2;
+    e.obs = obs.data();
+    e.continuous_actions = actions.data();
+    e.rewards = rewards.data();
+    outside.add_episode(e);
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "demos action [1][0] is -2.25, outside the env's bounds [-2, 2]",
+                        train_gail(*pendulum, outside, tiny_options()));
 }
 
 TEST(GailPresets, CarryImitationsNumbers) {

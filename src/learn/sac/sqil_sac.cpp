@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "learn/demo_checks.hpp"
 
 namespace pidail {
 
@@ -30,13 +31,9 @@ SacResult run(Env* env, VectorEnv* vec, const Dataset& demos, const SqilSacOptio
 }  // namespace
 
 ContinuousReplay sqil_demo_replay(const Env& env, const Dataset& demos) {
+    check_demos_fit(env, demos, "SQIL");
     const DatasetShape& s = demos.shape();
     const Space& a = env.action_space();
-    if (demos.size() == 0) fail(ErrorKind::invalid_argument, "demos is empty; SQIL needs demonstrated transitions");
-    if (s.kind != ActionKind::continuous || s.action_dim != a.dim || s.obs_dim != env.obs_dim()) {
-        fail(ErrorKind::shape, "the demonstrations (", s.obs_dim, " observation values, ", describe_actions(s),
-             " actions) do not match the env's (", env.obs_dim(), ", ", a.describe(), ")");
-    }
     const DatasetColumns& c = demos.columns();
     const auto d = static_cast<size_t>(s.obs_dim);
     const auto na = static_cast<size_t>(a.dim);
@@ -48,11 +45,6 @@ ContinuousReplay sqil_demo_replay(const Env& env, const Dataset& demos) {
             const double v = c.continuous_actions[k * na + j];
             const double low = a.low[j];
             const double high = a.high[j];
-            if (!(v >= low && v <= high)) {
-                fail(ErrorKind::invalid_argument, "demos action [", i, "][", j, "] is ", v,
-                     ", outside the env's bounds [", low, ", ", high,
-                     "]; clip the demonstrations to the action space first");
-            }
             unit[j] = static_cast<float>(2.0 * (v - low) / (high - low) - 1.0);
         }
         replay.add(&c.obs[k * d], unit.data(), 1.0f, &c.next_obs[k * d], c.terminated[k] != 0);
