@@ -94,7 +94,8 @@ void check_noise(const NoiseOptions& noise, const Space& a, const char* name) {
             fail(ErrorKind::invalid_argument, name, ".region_episodes is ", noise.region_episodes,
                  "; expected 1 .. 100000");
         }
-        check_seed_range(noise.seed, static_cast<uint64_t>(noise.region_episodes), "region episodes");
+        check_seed_range(noise.seed, static_cast<uint64_t>(noise.region_episodes), "region episodes",
+                         std::string(name) + ".seed");
     }
 }
 

@@ -7,10 +7,10 @@
 
 namespace pidail {
 
-void check_seed_range(uint64_t seed, uint64_t count, const char* what) {
+void check_seed_range(uint64_t seed, uint64_t count, const char* what, const std::string& field) {
     if (count > 0 && seed > kSeedNone - count) {
-        fail(ErrorKind::invalid_argument, "seed is ", seed, "; the ", what, "' seeds seed + 0 .. seed + ", count - 1,
-             " must stay below PIDAIL_SEED_NONE");
+        fail(ErrorKind::invalid_argument, field, " is ", seed, "; the ", count, " ", what, "' seeds ", field, " + 0 .. ",
+             field, " + ", count - 1, " must stay below PIDAIL_SEED_NONE");
     }
 }
 

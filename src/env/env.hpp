@@ -24,7 +24,7 @@ constexpr uint64_t kSeedNone = std::numeric_limits<uint64_t>::max();
 // Runs that reset from seed + 0 .. seed + count - 1 (vector copies, collected
 // or evaluated episodes): Error(invalid_argument) when those seeds would wrap
 // into kSeedNone. `what` names the runs ("copies", "episodes").
-void check_seed_range(uint64_t seed, uint64_t count, const char* what);
+void check_seed_range(uint64_t seed, uint64_t count, const char* what, const std::string& field = "seed");
 
 struct StepResult {
     double reward = 0.0;

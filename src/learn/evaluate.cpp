@@ -51,7 +51,7 @@ void check_eval_schedule(const Env& train, const Env* eval, int32_t episodes, in
              train.action_space().describe(), ")");
     }
     check_time_limit(*eval, field + ".env");
-    check_seed_range(seed, static_cast<uint64_t>(episodes), "episodes");
+    check_seed_range(seed, static_cast<uint64_t>(episodes), "episodes", field + ".seed");
 }
 
 }  // namespace pidail

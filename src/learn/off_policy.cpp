@@ -64,7 +64,7 @@ void check_vector_env(const VectorEnv& vec, const OffPolicyOptions& o, const cha
         fail(ErrorKind::invalid_argument, name, ".off_policy.replay.buffer_size is ", o.buffer_size, " for ",
              vec.size(), " copies; expected more than the copies");
     }
-    check_seed_range(o.seed, static_cast<uint64_t>(vec.size()), "copies");
+    check_seed_range(o.seed, static_cast<uint64_t>(vec.size()), "copies", std::string(name) + ".off_policy.seed");
 }
 
 void polyak_update(std::vector<float>& target, const std::vector<float>& online, double tau) {

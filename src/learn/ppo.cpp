@@ -86,7 +86,7 @@ void check_ppo_options(const PpoOptions& o, const Env& env, int32_t copies, cons
     require(o.log_std_init >= -20.0 && o.log_std_init <= 20.0, o.log_std_init, name, "log_std_init", "-20 .. 20");
     require(o.clip_observations > 0.0, o.clip_observations, name, "clip_observations", "> 0");
     require(o.clip_rewards > 0.0, o.clip_rewards, name, "clip_rewards", "> 0");
-    check_seed_range(o.seed, static_cast<uint64_t>(copies), "copies");
+    check_seed_range(o.seed, static_cast<uint64_t>(copies), "copies", std::string(name) + ".seed");
     check_eval(o, env, name);
 }
 

@@ -114,6 +114,12 @@ static void test_cartpole_vec(void) {
     CHECK_STATUS(pidail_ppo_train_vec(vec, &def, &p), PIDAIL_ECANCELLED);
     CHECK(s.calls == 2 && p == SENTINEL(pidail_policy));
 
+    /* The copies' seeds seed + 0 .. seed + 7 must not reach PIDAIL_SEED_NONE: refused naming the field. */
+    def.seed = PIDAIL_SEED_NONE - 3;
+    CHECK_STATUS(pidail_ppo_train_vec(vec, &def, &p), PIDAIL_EINVAL);
+    CHECK_MESSAGE_HAS("def.seed is 18446744073709551612; the 8 copies' seeds def.seed + 0 .. def.seed + 7");
+    CHECK(p == SENTINEL(pidail_policy));
+
     pidail_policy_free(loaded);
     pidail_vec_env_free(vec);
     pidail_env_free(eval_env);
