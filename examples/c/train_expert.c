@@ -15,7 +15,8 @@
  * PPO (stable-baselines3's defaults): n_steps (2048), n_epochs (10),
  * gae_lambda (0.95), clip_range (0.2), ent_coef (0), vf_coef (0.5),
  * max_grad_norm (0.5), normalize (0; 1: running observation and reward
- * normalisation, rl-zoo's `normalize: true`).
+ * normalisation, rl-zoo's `normalize: true`), linear_lr (0; 1: the learning
+ * rate decays linearly to 0 at `steps`, rl-zoo's lin_).
  *
  * Every evaluation's policy is saved as OUT_PREFIX-STEPS.pidail (the
  * progress report lends it: pidail_progress.policy) and its return is
@@ -120,13 +121,14 @@ enum {
     VF_COEF,
     MAX_GRAD_NORM,
     NORMALIZE,
+    LINEAR_LR,
     N_KEYS
 };
 
-static const char* const keys[N_KEYS] = {"steps",      "seed",     "learning_starts", "learning_rate", "tau",
-                                         "batch",      "width",    "eval_every",      "eval_episodes", "final_episodes",
-                                         "minutes",    "gamma",    "n_steps",         "n_epochs",      "gae_lambda",
-                                         "clip_range", "ent_coef", "vf_coef",         "max_grad_norm", "normalize"};
+static const char* const keys[N_KEYS] = {
+    "steps",      "seed",          "learning_starts", "learning_rate", "tau",           "batch",     "width",
+    "eval_every", "eval_episodes", "final_episodes",  "minutes",       "gamma",         "n_steps",   "n_epochs",
+    "gae_lambda", "clip_range",    "ent_coef",        "vf_coef",       "max_grad_norm", "normalize", "linear_lr"};
 
 /* Reads --key=value arguments over the defaults; 0 on a bad one (said on stderr). */
 static int parse_args(int argc, char** argv, double* values, const char** options, const char** algo) {
@@ -196,6 +198,7 @@ static void ppo_def(const double* v, pidail_env* eval_env, run* r, pidail_ppo_de
     def->ent_coef = v[ENT_COEF];
     def->vf_coef = v[VF_COEF];
     def->normalize_observations = def->normalize_rewards = v[NORMALIZE] != 0.0;
+    def->learning_rate_schedule = v[LINEAR_LR] != 0.0 ? PIDAIL_SCHEDULE_LINEAR : PIDAIL_SCHEDULE_CONSTANT;
     def->eval.env = eval_env;
     def->eval.every = (int64_t)v[EVAL_EVERY];
     def->eval.episodes = (int32_t)v[EVAL_EPISODES];
@@ -204,15 +207,16 @@ static void ppo_def(const double* v, pidail_env* eval_env, run* r, pidail_ppo_de
     def->user_data = r;
     printf(
         "# PPO: %lld steps, seed %llu, lr %g, n_steps %d, batch %d, n_epochs %d, gamma %g, gae_lambda %g, "
-        "clip %g, ent_coef %g, vf_coef %g, max_grad_norm %g, 2 x %d tanh, normalize %d\n",
+        "clip %g, ent_coef %g, vf_coef %g, max_grad_norm %g, 2 x %d tanh, normalize %d, linear_lr %d\n",
         (long long)def->total_steps, (unsigned long long)def->seed, def->optimizer.learning_rate, def->n_steps,
         def->batch_size, def->n_epochs, def->gamma, def->gae_lambda, def->clip_range, def->ent_coef, def->vf_coef,
-        def->optimizer.max_grad_norm, def->policy_network.hidden[0], (int)def->normalize_observations);
+        def->optimizer.max_grad_norm, def->policy_network.hidden[0], (int)def->normalize_observations,
+        (int)(def->learning_rate_schedule == PIDAIL_SCHEDULE_LINEAR));
 }
 
 int main(int argc, char** argv) {
-    double values[N_KEYS] = {1e6, 0,    1e4,  3e-4, 0.005, NAN, NAN, 25000, 10,  100,
-                             0,   0.99, 2048, 10,   0.95,  0.2, 0.0, 0.5,   0.5, 0};
+    double values[N_KEYS] = {1e6,  0,    1e4, 3e-4, 0.005, NAN, NAN, 25000, 10, 100, 0,
+                             0.99, 2048, 10,  0.95, 0.2,   0.0, 0.5, 0.5,   0,  0};
     const char* options = NULL;
     const char* algo = "sac";
     pidail_env* env = NULL;
