@@ -78,7 +78,15 @@ void MlpPolicy::act(const float* obs, float* action) const {
         return;
     }
     if (squash_ == ActionSquash::none) {
-        output(obs, action);  // the Gaussian's mean: the deterministic action
+        // The Gaussian's mean, clipped to the bounds (where they are finite) as
+        // stable-baselines3's predict() clips it: the action a policy gives is
+        // one the env takes as it is, so demonstrations record what was done.
+        output(obs, action);
+        const Space& box = action_space();
+        for (int32_t i = 0; i < box.dim; ++i) {
+            const auto k = static_cast<size_t>(i);
+            action[i] = std::min(std::max(action[i], box.low[k]), box.high[k]);
+        }
         return;
     }
     // The squashed Gaussian's deterministic action: tanh of its mean, onto the bounds.

@@ -47,6 +47,27 @@ std::unique_ptr<MlpPolicy> squashed(uint64_t seed) {
                                        std::vector<float>{}, ActionSquash::tanh);
 }
 
+// An unsquashed Gaussian policy acts its mean clipped to the bounds where
+// they are finite (stable-baselines3's predict()), the raw mean where not.
+TEST(GaussianPolicy, ActsTheMeanClippedToFiniteBounds) {
+    const Space tight =
+        Space::box({-0.05f, -std::numeric_limits<float>::infinity()}, {0.05f, std::numeric_limits<float>::infinity()});
+    const MlpPolicy clipped(small_network(3), tight, {}, {}, {0.0f, 0.0f});
+    const MlpPolicy open(small_network(3), Space::box({-1e30f, -1e30f}, {1e30f, 1e30f}), {}, {}, {0.0f, 0.0f});
+    int outside = 0;
+    for (int i = 0; i < 50; ++i) {
+        const float obs[3] = {0.4f * static_cast<float>(i % 7) - 1.2f, 0.3f * static_cast<float>(i % 5), -0.5f};
+        float a[2];
+        float raw[2];
+        clipped.act(obs, a);
+        open.act(obs, raw);
+        EXPECT_EQ(a[0], std::min(std::max(raw[0], -0.05f), 0.05f));
+        EXPECT_EQ(a[1], raw[1]);  // unbounded: the mean itself
+        outside += raw[0] < -0.05f || raw[0] > 0.05f;
+    }
+    EXPECT_GT(outside, 10);  // the clip is exercised
+}
+
 TEST(SquashedPolicy, ActsTanhOfTheOutputOnTheBounds) {
     const std::unique_ptr<MlpPolicy> p = squashed(1);
     Rng rng(2, 0);
@@ -183,8 +204,9 @@ TEST(NetworkPolicyFile, VersionOneFilesLoadAndActAsBefore) {
     net.forward_one(obs, expected, scratch.data());
     float action[2];
     p->act(obs, action);
-    EXPECT_EQ(action[0], expected[0]);
-    EXPECT_EQ(action[1], expected[1]);
+    // The mean, clipped to the bounds [-2, 2] x [0, 10].
+    EXPECT_EQ(action[0], std::min(std::max(expected[0], -2.0f), 2.0f));
+    EXPECT_EQ(action[1], std::min(std::max(expected[1], 0.0f), 10.0f));
     EXPECT_EQ(dynamic_cast<const MlpPolicy&>(*p).log_std(), h.log_std);
     // Version 2 with the squash written by hand: tanh onto the bounds.
     h.version = 2;
@@ -198,7 +220,7 @@ TEST(NetworkPolicyFile, VersionOneFilesLoadAndActAsBefore) {
     h.with_log_std = true;
     h.write(path);
     load_policy(path)->act(obs, action);
-    EXPECT_EQ(action[0], expected[0]);
+    EXPECT_EQ(action[0], std::min(std::max(expected[0], -2.0f), 2.0f));
     std::remove(path.c_str());
 }
 
