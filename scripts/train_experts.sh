@@ -16,7 +16,7 @@ set -eu
 build=$1
 out=$2
 shift 2
-[ $# -gt 0 ] || set -- hopper walker2d halfcheetah ant
+[ $# -gt 0 ] || set -- hopper walker2d halfcheetah ant lander
 export OPENBLAS_NUM_THREADS=1
 train=$build/examples/train_expert
 run() {
@@ -30,7 +30,7 @@ run() {
         ant) set -- "$1" AntODE-v0 --algo=ppo --steps=2000896 --normalize=1 --eval_every=250000 ;;
         # SAC on LunarLanderContinuous with rl-zoo's settings where pidail has them (tau 0.01, the
         # learning rate 7.3e-4 held constant rather than decayed); docs/results.md.
-        lander) set -- "$1" LunarLander-v3 --options=continuous=1 --steps=160000 --tau=0.01 \
+        lander) set -- "$1" LunarLander-v3 --options=continuous=1 --steps=190000 --tau=0.01 \
             --learning_rate=7.3e-4 --eval_every=10000 ;;
         *) echo "unknown expert $1 (hopper walker2d halfcheetah ant lander)" >&2; exit 2 ;;
     esac

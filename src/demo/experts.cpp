@@ -53,7 +53,9 @@ std::string trained_ids() {
     const EmbeddedPolicy* all = embedded_policies(&n);
     std::vector<std::string> ids;
     for (size_t i = 0; i < n; ++i) {
-        if (std::find(ids.begin(), ids.end(), all[i].env_id) == ids.end()) ids.emplace_back(all[i].env_id);
+        const std::string id = all[i].env_id;
+        // The lander's trained expert is an option of its heuristic one, listed already.
+        if (id != "LunarLander-v3" && std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
     }
     std::sort(ids.begin(), ids.end());
     std::string text;
@@ -70,8 +72,23 @@ std::unique_ptr<Policy> make_expert(const std::string& env_id, const char* optio
         return std::make_unique<CartPoleExpert>();
     }
     if (env_id == "LunarLander-v3") {
-        const EnvOptions o(options, "the LunarLander-v3 expert", {"continuous"});
-        return std::make_unique<LunarLanderExpert>(o.flag("continuous", false));
+        const EnvOptions o(options, "the LunarLander-v3 expert", {"continuous", "trained", "checkpoint"});
+        const bool continuous = o.flag("continuous", false);
+        const int64_t checkpoint = o.integer("checkpoint", 0, 0, int64_t{1} << 40);
+        if (!o.flag("trained", false)) {
+            if (checkpoint != 0) {
+                fail(ErrorKind::invalid_argument, "options: checkpoint is ", checkpoint,
+                     "; checkpoints belong to the trained expert (trained=1), not to the heuristic");
+            }
+            return std::make_unique<LunarLanderExpert>(continuous);
+        }
+        // The SAC policy trained on the continuous lander (docs/experts.md).
+        if (!continuous) {
+            fail(ErrorKind::invalid_argument,
+                 "options: trained=1 is the SAC expert of the continuous lander; add continuous=1 (the env's "
+                 "actions must be a box)");
+        }
+        return trained_expert(env_id, trained_on(env_id), checkpoint);
     }
     const std::vector<const EmbeddedPolicy*> trained = trained_on(env_id);
     if (!trained.empty()) {

@@ -164,5 +164,28 @@ TEST(TrainedExperts, CheckpointsAreReachedByTheirStepsAndScoreBelowTheFinal) {
                         make_expert("Pendulum-v1", nullptr));
 }
 
+// The continuous lander's trained expert is an option of its heuristic one,
+// and lands: its return on the manifest's first 20 evaluation seeds.
+TEST(TrainedExperts, TheLandersSacExpertIsAnOptionOfTheHeuristicOne) {
+    const std::unique_ptr<Policy> sac = make_expert("LunarLander-v3", "continuous=1 trained=1");
+    const std::unique_ptr<Env> env = make_env("LunarLander-v3", "continuous=1");
+    const EvalResult r = evaluate(*sac, *env, 20, 1000000);
+    std::printf("LunarLander-v3 trained expert, 20 episodes: %.1f\n", r.mean_return);
+    EXPECT_GT(r.mean_return, 200.0);
+    for (const ManifestRow& row : manifest()) {
+        if (row.env_id == "LunarLander-v3" && row.steps == 0) {
+            EXPECT_NEAR(r.mean_return, row.mean_return, 4.0 * row.std_return / std::sqrt(20.0) + 1.0);
+        }
+    }
+    const std::unique_ptr<Policy> early = make_expert("LunarLander-v3", "continuous=1 trained=1 checkpoint=30000");
+    EXPECT_LT(evaluate(*early, *env, 20, 1000000).mean_return, r.mean_return);
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "trained=1 is the SAC expert of the continuous lander",
+                        make_expert("LunarLander-v3", "trained=1"));
+    EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "checkpoints belong to the trained expert",
+                        make_expert("LunarLander-v3", "continuous=1 checkpoint=30000"));
+    // The heuristic stays the default.
+    EXPECT_EQ(make_expert("LunarLander-v3", "continuous=1")->obs_dim(), 8);
+}
+
 }  // namespace
 }  // namespace pidail

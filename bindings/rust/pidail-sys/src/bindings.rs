@@ -1095,7 +1095,9 @@ extern "C" {
     /// A built-in expert for an environment: "CartPole-v1" (a state-feedback
     /// controller that balances to the 500-step limit), "LunarLander-v3"
     /// (Gymnasium's heuristic lander; option `continuous=1` for the continuous
-    /// action space, which must match the environment's), or one of the robots
+    /// action space, which must match the environment's; with `trained=1` as
+    /// well, a SAC policy trained by pidail instead, and `checkpoint=N` its
+    /// checkpoints), or one of the robots
     /// ("HopperODE-v0", "Walker2dODE-v0", "HalfCheetahODE-v0", "AntODE-v0"): a
     /// SAC policy trained by pidail and compiled into the library. A robot's
     /// option `checkpoint=N` gives instead the policy saved after N environment
