@@ -9,8 +9,8 @@ namespace pidail {
 
 void check_seed_range(uint64_t seed, uint64_t count, const char* what, const std::string& field) {
     if (count > 0 && seed > kSeedNone - count) {
-        fail(ErrorKind::invalid_argument, field, " is ", seed, "; the ", count, " ", what, "' seeds ", field, " + 0 .. ",
-             field, " + ", count - 1, " must stay below PIDAIL_SEED_NONE");
+        fail(ErrorKind::invalid_argument, field, " is ", seed, "; the ", count, " ", what, "' seeds ", field,
+             " + 0 .. ", field, " + ", count - 1, " must stay below PIDAIL_SEED_NONE");
     }
 }
 

@@ -193,8 +193,8 @@ ActionSquash read_squash(const NpzReader& r, const std::string& path, int64_t ve
 // allocated: a small file of deflated zeros may declare gigabytes.
 void check_declared_values(const std::string& path, const char* member, uint64_t values) {
     if (values > static_cast<uint64_t>(kMaxNetworkParameters)) {
-        fail(ErrorKind::format, "'", path, "': '", member, "' declares ", values, " values; a policy file holds at most ",
-             kMaxNetworkParameters, " (2^27) in one array");
+        fail(ErrorKind::format, "'", path, "': '", member, "' declares ", values,
+             " values; a policy file holds at most ", kMaxNetworkParameters, " (2^27) in one array");
     }
 }
 
