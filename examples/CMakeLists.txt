@@ -155,6 +155,12 @@ if(PIDAIL_BUILD_TESTS)
     COMMAND imitate_expert HopperODE-v0 bc --episodes=2 --steps=2 --final_episodes=2)
   set_tests_properties(examples.imitate_expert PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
     PASS_REGULAR_EXPRESSION "HopperODE-v0 expert: [0-9.]+ [+]- [0-9.]+ over 2 episodes; 2 demonstrated episodes.*bc seed 0: [-0-9.]+ [+]- [0-9.]+ over 2 episodes .* % of the expert")
+  # The short version of docs/results.md's BC target on AntODE-v0 (25 episodes, 50 epochs: 103-111 %
+  # of the expert): 5 episodes, 20 epochs, 10 scored episodes must reach half the expert's return
+  # (71 % on the development VM).
+  add_test(NAME examples.imitate_expert_bc_ant_short
+    COMMAND imitate_expert AntODE-v0 bc --episodes=5 --steps=20 --final_episodes=10 --require_percent=50)
+  set_tests_properties(examples.imitate_expert_bc_ant_short PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 endif()
 
 add_executable(train_expert c/train_expert.c)

@@ -10,7 +10,9 @@
  * 500000 + ..., the same for every learner seed), steps (environment steps
  * of GAIL and SQIL; BC: epochs), preset (GAIL's, "default"; the tuned ones
  * are for 8 copies), copies (GAIL's env copies, 8), expert_options (e.g.
- * checkpoint=100000), final_episodes (100). The expert and the imitation
+ * checkpoint=100000), final_episodes (100), require_percent (0: none; else
+ * exit with status 3 when the imitation scores below that share of the
+ * expert's return, for the short target tests). The expert and the imitation
  * are scored on the same 100 seeded episodes (reset seeds 1000000 + i).
  * Every other option is the learner's default (docs/learning.md). */
 #define _POSIX_C_SOURCE 200809L
@@ -66,7 +68,7 @@ static int fail(const char* what) {
 
 int main(int argc, char** argv) {
     const char *id, *learner, *preset = "default", *expert_options = NULL, *v = NULL;
-    long long episodes = 25, seed = 0, steps = -1, copies = 8, final_episodes = 100;
+    long long episodes = 25, seed = 0, steps = -1, copies = 8, final_episodes = 100, require_percent = 0;
     pidail_env *env = NULL, *eval_env = NULL;
     pidail_vec_env* vec = NULL;
     pidail_policy *expert = NULL, *policy = NULL;
@@ -99,6 +101,8 @@ int main(int argc, char** argv) {
             ok = count_of(v, "copies", 1, 256, &copies);
         } else if (value_of(argv[i], "final_episodes", &v)) {
             ok = count_of(v, "final_episodes", 1, 100000, &final_episodes);
+        } else if (value_of(argv[i], "require_percent", &v)) {
+            ok = count_of(v, "require_percent", 0, 1000, &require_percent);
         } else if (value_of(argv[i], "preset", &v)) {
             preset = v;
         } else if (value_of(argv[i], "expert_options", &v)) {
@@ -106,7 +110,7 @@ int main(int argc, char** argv) {
         } else {
             fprintf(stderr,
                     "%s: unknown argument (keys: episodes, seed, steps, preset, copies, expert_options, "
-                    "final_episodes)\n",
+                    "final_episodes, require_percent)\n",
                     argv[i]);
             return 2;
         }
@@ -212,6 +216,10 @@ int main(int argc, char** argv) {
         learner, seed, r.mean_return, r.stderr_return, final_episodes, r.mean_length,
         100.0 * r.mean_return / e.mean_return, now() - start);
     rc = 0;
+    if (require_percent > 0 && !(100.0 * r.mean_return >= (double)require_percent * e.mean_return)) {
+        fprintf(stderr, "below the required %lld %% of the expert's return\n", require_percent);
+        rc = 3;
+    }
 done:
     pidail_policy_free(policy);
     pidail_dataset_free(demos);
