@@ -190,7 +190,7 @@ Dataset collect(Env& env, const Policy& demonstrator, const NoiseOptions& noise,
         in.demonstrator = demonstrator_id;
         in.deviated = deviated.data();
         out.add_episode(in);
-        progress.report(ProgressReport{"collect", e + 1, episodes, 0, nullptr, nullptr}, "collecting");
+        progress.report(ProgressReport{"collect", e + 1, episodes, 0, nullptr, nullptr, nullptr}, "collecting");
     }
     return out;
 }

@@ -144,7 +144,7 @@ private:
 
     void report() const {
         outer_.report(
-            ProgressReport{"experiment", static_cast<int64_t>(r_.runs.size()), r_.planned, 0, nullptr, nullptr},
+            ProgressReport{"experiment", static_cast<int64_t>(r_.runs.size()), r_.planned, 0, nullptr, nullptr, nullptr},
             "the experiment");
     }
 

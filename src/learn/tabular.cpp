@@ -214,7 +214,7 @@ std::unique_ptr<TabularPolicy> train_tabular(const Dataset& demos, std::shared_p
             s = s2;
         }
         if ((t + 1) % 10000 == 0 || t + 1 == o.q_steps) {
-            o.progress.report(ProgressReport{"tabular", t + 1, o.q_steps, 0, nullptr, nullptr}, "Q-learning");
+            o.progress.report(ProgressReport{"tabular", t + 1, o.q_steps, 0, nullptr, nullptr, nullptr}, "Q-learning");
         }
     }
     for (size_t st = 0; st < S; ++st) {

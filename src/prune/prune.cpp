@@ -80,7 +80,7 @@ void for_groups(ThreadPool& pool, const std::vector<int32_t>& groups, const Prog
             for (int64_t i = first; i < last; ++i) body(groups[static_cast<size_t>(i)]);
         });
         done += end - begin;
-        progress.report(ProgressReport{"prune", done, total, 0, nullptr, nullptr}, what);
+        progress.report(ProgressReport{"prune", done, total, 0, nullptr, nullptr, nullptr}, what);
     }
 }
 
@@ -172,7 +172,7 @@ private:
             }
         }
         total_ = static_cast<int64_t>(scored_.size()) * (whole_ ? 1 : 2);
-        o_.progress.report(ProgressReport{"prune", 0, total_, 0, nullptr, nullptr}, kWhat);
+        o_.progress.report(ProgressReport{"prune", 0, total_, 0, nullptr, nullptr, nullptr}, kWhat);
     }
 
     // What the scores and decisions read: the action values, the discrete
