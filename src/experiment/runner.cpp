@@ -143,9 +143,9 @@ private:
     }
 
     void report() const {
-        outer_.report(
-            ProgressReport{"experiment", static_cast<int64_t>(r_.runs.size()), r_.planned, 0, nullptr, nullptr, nullptr},
-            "the experiment");
+        outer_.report(ProgressReport{"experiment", static_cast<int64_t>(r_.runs.size()), r_.planned, 0, nullptr,
+                                     nullptr, nullptr},
+                      "the experiment");
     }
 
     Dataset demonstrations(uint64_t seed) {
