@@ -264,7 +264,7 @@ int main(int argc, char** argv) {
         }
         printf("# stopped after %.1f minutes at %lld steps\n", (now() - r.start) / 60.0, (long long)r.last_saved_steps);
     } else if (status != PIDAIL_OK) {
-        fprintf(stderr, "pidail_%s_train: %s\n", algo, pidail_last_error_message());
+        fprintf(stderr, "%s\n", pidail_last_error_message());
         goto done;
     }
     printf("# trained in %.1f s\n", now() - r.start);

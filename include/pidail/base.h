@@ -80,7 +80,11 @@ typedef struct pidail_progress {
         evaluated, lent for the callback (act with it, evaluate it, save it
         with pidail_policy_save() as a checkpoint of the run, or keep it
         with pidail_policy_clone(); pidail_policy_free() on the lent handle
-        does nothing); NULL in every other report. Added after 0.2. */
+        does nothing); NULL in every other report. The handle is spent once
+        the callback returns: in a later callback of the same call every use
+        is ::PIDAIL_ESTATE, and after the call it is freed. Added after 0.2. The callback must not step or
+        reset the training environment itself (evaluate in an env of its
+        own). */
     const struct pidail_policy* policy;
 } pidail_progress;
 

@@ -25,7 +25,8 @@ PIDAIL_EXTERN_C_BEGIN
  * well, a SAC policy trained by pidail instead, and `checkpoint=N` its
  * checkpoints), or one of the robots
  * ("HopperODE-v0", "Walker2dODE-v0", "HalfCheetahODE-v0", "AntODE-v0"): a
- * SAC policy trained by pidail and compiled into the library. A robot's
+ * network policy trained by pidail (SAC for the Hopper and the HalfCheetah,
+ * PPO for the Walker2d and the Ant) and compiled into the library. A robot's
  * option `checkpoint=N` gives instead the policy saved after N environment
  * steps of that training, a demonstrator "not trained to convergence" of
  * known quality (docs/experts.md lists the checkpoints, their returns and

@@ -74,8 +74,10 @@ PIDAIL_API pidail_status pidail_policy_act_batch(const pidail_policy* p, const p
  *
  * @param p    a trained policy: a network (pidail_bc_train()) or a table
  *             (pidail_tabular_train(), saved with its discretisation: the
- *             grid, or the cluster centres, scaling and metric); a built-in
- *             expert is ::PIDAIL_EUNSUPPORTED (make it again by name)
+ *             grid, or the cluster centres, scaling and metric), the robots'
+ *             and the trained lander's built-in experts (networks too); the
+ *             CartPole and heuristic lander experts are ::PIDAIL_EUNSUPPORTED
+ *             (make them again by name)
  * @param path where to write
  */
 PIDAIL_API pidail_status pidail_policy_save(const pidail_policy* p, const char* path);

@@ -45,14 +45,22 @@ struct pidail_vec_env {
 #include "pidail/learn.h"
 
 // Policies are immutable, so handles may share one (pidail_policy_clone).
-// The handle a progress report lends is `lent`: the library frees it after
-// the callback, and pidail_policy_free leaves it alone, so a host freeing
-// one frees nothing.
+// The handle a progress report lends is `lent`: pidail_policy_free leaves it
+// alone, so a host freeing one frees nothing; once its callback returns, its
+// policy is let go (`value` empty) and the handle itself lives until the
+// learner's call ends, so a host that kept it gets Error(state), not a crash.
 struct pidail_policy {
     explicit pidail_policy(std::shared_ptr<const pidail::Policy> p, bool lent_for_a_callback = false)
         : value(std::move(p)), lent(lent_for_a_callback) {}
     std::shared_ptr<const pidail::Policy> value;
     bool lent = false;
 
-    const pidail::Policy& get() const { return *value; }
+    const pidail::Policy& get() const {
+        if (!value) {
+            pidail::fail(pidail::ErrorKind::state,
+                         "this policy was lent to a progress report whose callback has returned; keep one with "
+                         "pidail_policy_clone during the callback");
+        }
+        return *value;
+    }
 };

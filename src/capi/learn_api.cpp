@@ -1,6 +1,7 @@
 // C shims for the learners of pidail/learn.h: behavior cloning, tabular
 // learners, DQfD, SQIL and SAC.
 #include <memory>
+#include <string>
 
 #include "capi/barrier.hpp"
 #include "capi/defs.hpp"
@@ -181,8 +182,10 @@ BcOptions bc_options(const pidail_bc_def& d) {
 }
 
 // The off-policy part of a def, into the options every such learner shares.
-void read_off_policy(const pidail_off_policy_def& d, OffPolicyOptions& o) {
-    read_network(d.network, "def->off_policy.network", o.hidden, o.activation);
+// `field` names the part in messages.
+void read_off_policy(const pidail_off_policy_def& d, OffPolicyOptions& o,
+                     const std::string& field = "def->off_policy") {
+    read_network(d.network, (field + ".network").c_str(), o.hidden, o.activation);
     o.learning_rate = d.optimizer.learning_rate;
     o.max_grad_norm = d.optimizer.max_grad_norm;
     o.buffer_size = d.replay.buffer_size;
@@ -229,9 +232,10 @@ SqilOptions sqil_options(const pidail_sqil_def& d) {
     return o;
 }
 
-SacOptions sac_options(const pidail_sac_def& d) {
+// SAC's def into options, its off_policy part named `field` in messages.
+SacOptions sac_options_at(const pidail_sac_def& d, const std::string& field) {
     SacOptions o;
-    read_off_policy(d.off_policy, o);
+    read_off_policy(d.off_policy, o, field);
     o.learning_starts = d.learning_starts;
     o.gradient_steps = d.gradient_steps;
     o.learn_ent_coef = d.learn_ent_coef;
@@ -241,6 +245,10 @@ SacOptions sac_options(const pidail_sac_def& d) {
     return o;
 }
 
+SacOptions sac_options(const pidail_sac_def& d) {
+    return sac_options_at(d, "def->off_policy");
+}
+
 SqilSacOptions sqil_sac_options(const pidail_sqil_sac_def& d) {
     // The embedded SAC def is filled by our own _init; one of another size was not.
     if (d.sac.struct_size != sizeof(pidail_sac_def)) {
@@ -248,7 +256,7 @@ SqilSacOptions sqil_sac_options(const pidail_sqil_sac_def& d) {
              " (initialise the pidail_sqil_sac_def with pidail_sqil_sac_def_init())");
     }
     SqilSacOptions o;
-    static_cast<SacOptions&>(o) = sac_options(d.sac);
+    static_cast<SacOptions&>(o) = sac_options_at(d.sac, "def.sac.off_policy");
     o.demo_fraction = d.demo_fraction;
     return o;
 }

@@ -43,7 +43,7 @@ using pidail::capi::require_non_null;
 extern "C" {
 
 PIDAIL_API int32_t pidail_policy_observation_dim(const pidail_policy* p) {
-    return p == nullptr ? 0 : p->get().obs_dim();
+    return p == nullptr || !p->value ? 0 : p->value->obs_dim();
 }
 
 PIDAIL_API pidail_status pidail_policy_action_space(const pidail_policy* p, pidail_space* out) {
@@ -116,6 +116,7 @@ PIDAIL_API pidail_status pidail_policy_clone(const pidail_policy* p, pidail_poli
     return guarded(__func__, [&] {
         require_non_null(p, "p");
         require_non_null(out, "out");
+        static_cast<void>(p->get());  // a spent lent handle is Error(state)
         *out = new pidail_policy(p->value);
     });
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "capi/handles.hpp"
 #include "core/progress.hpp"
@@ -13,7 +14,10 @@ namespace pidail::capi {
 
 inline Progress progress_from(pidail_progress_fn fn, void* user_data) {
     if (fn == nullptr) return Progress();
-    return Progress([fn, user_data](const ProgressReport& r) {
+    // The handles lent so far, emptied after their callbacks: they live as
+    // long as the Progress, that is until the learner's call returns.
+    auto spent = std::make_shared<std::vector<std::unique_ptr<pidail_policy>>>();
+    return Progress([fn, user_data, spent](const ProgressReport& r) {
         pidail_progress p{};
         p.struct_size = sizeof p;
         p.stage = r.stage;
@@ -22,11 +26,16 @@ inline Progress progress_from(pidail_progress_fn fn, void* user_data) {
         p.n_metrics = r.n_metrics;
         p.metric_names = r.metric_names;
         p.metric_values = r.metric_values;
-        // A snapshot handle lent for the call: freed here whatever the host does.
+        // A snapshot handle lent for the callback, whatever the host does with it.
         std::unique_ptr<pidail_policy> lent;
         if (r.policy != nullptr) lent = std::make_unique<pidail_policy>(r.policy, true);
         p.policy = lent.get();
-        return fn(&p, user_data) == 0;
+        const bool go_on = fn(&p, user_data) == 0;
+        if (lent != nullptr) {
+            lent->value.reset();
+            spent->push_back(std::move(lent));
+        }
+        return go_on;
     });
 }
 

@@ -75,6 +75,12 @@ int run_evaluate(const Args& args) {
     pidail_policy* policy = nullptr;
     pidail_status s = pidail_env_make(id.c_str(), env_options.empty() ? nullptr : env_options.c_str(), &env);
     if (s != PIDAIL_OK) return report_failure("evaluate", s);
+    // The lander's expert acts in the action space the env's options chose, as
+    // in experiments and pidail render.
+    if (policy_path == "expert" && env_options.find("continuous=1") != std::string::npos &&
+        expert_options.find("continuous") == std::string::npos) {
+        expert_options = "continuous=1" + (expert_options.empty() ? "" : " " + expert_options);
+    }
     s = policy_path == "expert"
             ? pidail_expert_make(id.c_str(), expert_options.empty() ? nullptr : expert_options.c_str(), &policy)
             : pidail_policy_load(policy_path.c_str(), &policy);
@@ -88,9 +94,12 @@ int run_evaluate(const Args& args) {
     pidail_policy_free(policy);
     pidail_env_free(env);
     if (s != PIDAIL_OK) return report_failure("evaluate", s);
-    std::printf("%s, %s: mean return %.2f +- %.2f (std %.2f) over %d episodes from seed %llu, mean length %.1f\n",
-                id.c_str(), policy_path == "expert" ? ("expert " + expert_options).c_str() : policy_path.c_str(),
-                r.mean_return, r.stderr_return, r.std_return, r.episodes, seed, r.mean_length);
+    const std::string who = policy_path != "expert"  ? policy_path
+                            : expert_options.empty() ? std::string("expert")
+                                                     : "expert " + expert_options;
+    std::printf("%s, %s: mean return %.2f +- %.2f (std %.2f) over %d episode%s from seed %llu, mean length %.1f\n",
+                id.c_str(), who.c_str(), r.mean_return, r.stderr_return, r.std_return, r.episodes,
+                r.episodes == 1 ? "" : "s", seed, r.mean_length);
     return 0;
 }
 

@@ -23,7 +23,7 @@ void print_usage(std::FILE* to) {
         "        (docs/experiments.md); results, summary and plots in DIR\n"
         "  render ENV_ID [--options S] [--seed S] [--size WxH] [--frames N] [--out DIR]\n"
         "        play an episode of a built-in environment with its expert, one PNG per frame\n"
-        "  evaluate ENV_ID [--policy FILE|expert] [--expert-options S] [--episodes N] [--seed S]\n"
+        "  evaluate ENV_ID [--policy FILE|expert] [--expert-options S] [--options S] [--episodes N] [--seed S]\n"
         "        score a policy file or a built-in expert (a robot's checkpoint=STEPS) over seeded episodes\n"
         "  version                  print the library version\n"
         "  help                     print this text\n",

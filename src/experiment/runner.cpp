@@ -84,7 +84,7 @@ public:
             return 0;
         });
         with_field("config.learner.hidden", [&] {
-            check_network_size(network_sizes());
+            for (const std::vector<int32_t>& sizes : network_sizes()) check_network_size(sizes);
             return 0;
         });
         r_.config = c;
@@ -126,9 +126,13 @@ private:
                      env_->action_space().describe(), "; use \"sqil\" for discrete actions");
             }
         }
-        if (l.kind == LearnerConfig::Kind::gail) check_ppo_options(l.gail.ppo, *env_, l.copies, "learner");
+        if (l.kind == LearnerConfig::Kind::gail) check_gail_options(*env_, l.copies, l.gail, "learner");
     }
-    std::vector<int32_t> network_sizes() const {
+    // The learner's networks as layer sizes: the policy's, and for SAC's
+    // kind the critic's too (the actor outputs a mean and a log-std per
+    // action; a critic reads the observation and the action). GAIL's
+    // discriminator is check_gail_options'.
+    std::vector<std::vector<int32_t>> network_sizes() const {
         const LearnerConfig& l = c_.learner;
         const std::vector<int32_t>& hidden = l.kind == LearnerConfig::Kind::bc         ? l.bc.hidden
                                              : l.kind == LearnerConfig::Kind::dqfd     ? l.dqfd.hidden
@@ -136,10 +140,17 @@ private:
                                              : l.kind == LearnerConfig::Kind::sqil_sac ? l.sqil_sac.hidden
                                                                                        : l.gail.ppo.policy_hidden;
         const Space& actions = env_->action_space();
-        std::vector<int32_t> sizes{env_->obs_dim()};
-        sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-        sizes.push_back(actions.kind == SpaceKind::discrete ? static_cast<int32_t>(actions.n) : actions.dim);
-        return sizes;
+        const int32_t outputs = actions.kind == SpaceKind::discrete ? static_cast<int32_t>(actions.n) : actions.dim;
+        auto network = [&](int32_t inputs, int32_t out) {
+            std::vector<int32_t> sizes{inputs};
+            sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+            sizes.push_back(out);
+            return sizes;
+        };
+        if (l.kind == LearnerConfig::Kind::sqil_sac) {
+            return {network(env_->obs_dim(), 2 * outputs), network(env_->obs_dim() + outputs, 1)};
+        }
+        return {network(env_->obs_dim(), outputs)};
     }
 
     void report() const {

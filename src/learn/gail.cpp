@@ -296,15 +296,11 @@ std::string ppo_name(const char* name) {
 
 }  // namespace
 
-void check_gail(const Env& env, int32_t copies, const Dataset& demos, const GailOptions& o, const char* name) {
+void check_gail_options(const Env& env, int32_t copies, const GailOptions& o, const char* name) {
     check_ppo_options(o.ppo, env, copies, ppo_name(name).c_str());
     check_reward_net(o.reward_net, name);
-    check_demos_fit(env, demos, "GAIL");
-    const int64_t n = demos.size();
-    const int64_t most = std::min<int64_t>(n, int64_t{1} << 24);
-    if (o.demo_batch_size < 1 || o.demo_batch_size > most) {
-        fail(ErrorKind::invalid_argument, name, ".demo_batch_size is ", o.demo_batch_size, "; expected 1 .. ", most,
-             " (the demonstrations hold ", n, " transitions)");
+    if (o.demo_batch_size < 1 || o.demo_batch_size > (1 << 24)) {
+        fail(ErrorKind::invalid_argument, name, ".demo_batch_size is ", o.demo_batch_size, "; expected 1 .. 2^24");
     }
     if (o.n_disc_updates_per_round < 1 || o.n_disc_updates_per_round > 1000000) {
         fail(ErrorKind::invalid_argument, name, ".n_disc_updates_per_round is ", o.n_disc_updates_per_round,
@@ -334,6 +330,17 @@ void check_gail(const Env& env, int32_t copies, const Dataset& demos, const Gail
         sizes.push_back(1);
         return sizes;
     }());
+}
+
+void check_gail(const Env& env, int32_t copies, const Dataset& demos, const GailOptions& o, const char* name) {
+    check_gail_options(env, copies, o, name);
+    check_demos_fit(env, demos, "GAIL");
+    const int64_t n = demos.size();
+    const int64_t most = std::min<int64_t>(n, int64_t{1} << 24);
+    if (o.demo_batch_size > most) {
+        fail(ErrorKind::invalid_argument, name, ".demo_batch_size is ", o.demo_batch_size, "; expected 1 .. ", most,
+             " (the demonstrations hold ", n, " transitions)");
+    }
 }
 
 GailResult train_gail(Env& env, const Dataset& demos, const GailOptions& options, const char* name) {

@@ -62,6 +62,11 @@ struct GailResult {
 // Error(shape) for demonstrations (or an evaluation env) whose spaces do not
 // match the env's.
 void check_gail(const Env& env, int32_t copies, const Dataset& demos, const GailOptions& o, const char* name);
+// What check_gail checks without the demonstrations: every option (the
+// discriminator's network size and replay memory included), the
+// demo_batch_size only up to 2^24. For checking a configuration before
+// there are demonstrations (experiments).
+void check_gail_options(const Env& env, int32_t copies, const GailOptions& o, const char* name);
 
 GailResult train_gail(Env& env, const Dataset& demos, const GailOptions& options, const char* name = "options");
 // Every copy acts each step (PPO's vector-env semantics).

@@ -19,10 +19,12 @@ typedef struct progress_seen {
     int names_ok;
     double last_eval;
     double last_ent_coef;
-    int stop_after;         /* 0: never */
-    int lent_ok;            /* reports whose policy is lent exactly when they carry an evaluation */
-    const char* checkpoint; /* where each evaluated policy is saved, or NULL */
-    pidail_policy* first;   /* a clone of the first evaluated policy, kept past its callback */
+    int stop_after;                /* 0: never */
+    int lent_ok;                   /* reports whose policy is lent exactly when they carry an evaluation */
+    const char* checkpoint;        /* where each evaluated policy is saved, or NULL */
+    pidail_policy* first;          /* a clone of the first evaluated policy, kept past its callback */
+    const pidail_policy* previous; /* the last report's lent handle, spent by now */
+    int spent_refused;             /* later callbacks in which using `previous` was PIDAIL_ESTATE */
 } progress_seen;
 
 static int32_t watch(const pidail_progress* p, void* user_data) {
@@ -46,6 +48,12 @@ static int32_t watch(const pidail_progress* p, void* user_data) {
         CHECK_STATUS(pidail_policy_save(p->policy, s->checkpoint), PIDAIL_OK);
         pidail_policy_free((pidail_policy*)p->policy);
         if (s->first == NULL) CHECK_STATUS(pidail_policy_clone(p->policy, &s->first), PIDAIL_OK);
+        if (s->previous != NULL && pidail_policy_act(s->previous, obs, 3, a, 1) == PIDAIL_ESTATE &&
+            strstr(pidail_last_error_message(), "whose callback has returned") != NULL) {
+            pidail_policy* copy = NULL;
+            if (pidail_policy_clone(s->previous, &copy) == PIDAIL_ESTATE && copy == NULL) ++s->spent_refused;
+        }
+        s->previous = p->policy;
     }
     return s->stop_after > 0 && s->reports >= s->stop_after;
 }
@@ -104,6 +112,7 @@ static void test_pendulum(void) {
     REQUIRE_STATUS(pidail_sac_train(env, &def, &policy), PIDAIL_OK);
     CHECK(seen.reports >= 100 && seen.names_ok == seen.reports && seen.evaluations == 3);
     CHECK(seen.lent_ok == seen.reports);
+    CHECK(seen.spent_refused == 2); /* evaluations 2 and 3 found the previous one's handle spent */
     /* The last evaluation was of the final policy: its checkpoint acts as the policy handed back. */
     REQUIRE_STATUS(pidail_policy_load(checkpoint_path, &checkpoint), PIDAIL_OK);
     CHECK(seen.last_ent_coef > 0.0 && seen.last_ent_coef < 1.0);

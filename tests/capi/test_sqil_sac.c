@@ -71,6 +71,10 @@ static void test_refusals(pidail_env* env, const pidail_dataset* demos) {
     CHECK_STATUS(pidail_sqil_sac_train(env, demos, &def, &out), PIDAIL_EINVAL);
     CHECK(strstr(pidail_last_error_message(), "def.sac.off_policy.replay.batch_size is 1") != NULL);
     small(&def);
+    def.sac.off_policy.network.n_hidden = 0;
+    CHECK_STATUS(pidail_sqil_sac_train(env, demos, &def, &out), PIDAIL_EINVAL);
+    CHECK(strstr(pidail_last_error_message(), "def.sac.off_policy.network.n_hidden is 0") != NULL);
+    small(&def);
     def.sac.struct_size = 8;
     CHECK_STATUS(pidail_sqil_sac_train(env, demos, &def, &out), PIDAIL_EDEF);
     CHECK(strstr(pidail_last_error_message(), "def->sac.struct_size is 8") != NULL);

@@ -75,6 +75,11 @@ add_test(NAME cli.evaluate_checkpoint
   COMMAND ${_pidail} evaluate HopperODE-v0 --expert-options checkpoint=50000 --episodes 2 --seed 7)
 set_tests_properties(cli.evaluate_checkpoint PROPERTIES
   PASS_REGULAR_EXPRESSION "HopperODE-v0, expert checkpoint=50000: mean return [0-9.]+ [+]- [0-9.]+ \\(std [0-9.]+\\) over 2 episodes from seed 7")
+# The continuous lander's env options choose its expert's action space, as in pidail render.
+add_test(NAME cli.evaluate_continuous_lander
+  COMMAND ${_pidail} evaluate LunarLander-v3 --options continuous=1 --episodes 1 --seed 3)
+set_tests_properties(cli.evaluate_continuous_lander PROPERTIES
+  PASS_REGULAR_EXPRESSION "LunarLander-v3, expert continuous=1: mean return [-0-9.]+ [+]- [0-9.]+ \\(std [0-9.]+\\) over 1 episode from seed 3")
 add_test(NAME cli.evaluate_missing_checkpoint COMMAND ${_pidail} evaluate HopperODE-v0 --expert-options checkpoint=3)
 set_tests_properties(cli.evaluate_missing_checkpoint PROPERTIES
   PASS_REGULAR_EXPRESSION "checkpoint is 3; the HopperODE-v0 expert has checkpoints after")

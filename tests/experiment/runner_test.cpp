@@ -152,6 +152,17 @@ TEST(ExperimentRunner, AContinuousLearnerOnTheWrongActionsIsNamed) {
             "config.learner: kind is \"sqil\" (discrete actions) but the env's actions are Box(3)");
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "config.learner.preset: no GAIL preset 'hoper'",
                         parse_experiment_config(R"({"learner": {"kind": "gail", "preset": "hoper"}})", "bad"));
+    // Networks too large for SAC's actor (two outputs per action) or GAIL's discriminator are
+    // found by the check, not by the run.
+    EXPECT_PIDAIL_ERROR(
+        ErrorKind::out_of_memory, "config.learner.hidden: a network of 11 x 11577 x 11577 x 6",
+        validate_experiment(parse_experiment_config(
+            R"({"env": {"id": "HopperODE-v0"}, "learner": {"kind": "sqil_sac", "hidden": [11577, 11577]}})", "bad")));
+    EXPECT_PIDAIL_ERROR(
+        ErrorKind::out_of_memory, "config.learner: a network of 14 x 65536 x 65536 x 1",
+        validate_experiment(parse_experiment_config(
+            R"({"env": {"id": "HopperODE-v0"}, "learner": {"kind": "gail", "reward_hidden": [65536, 65536]}})",
+            "bad")));
     EXPECT_PIDAIL_ERROR(ErrorKind::invalid_argument, "config.learner.temperature is not a field here",
                         parse_experiment_config(R"({"learner": {"kind": "sqil_sac", "temperature": 1}})", "bad"));
 }

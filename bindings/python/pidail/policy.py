@@ -155,7 +155,13 @@ class Policy:
 
 
 def expert(env_id, **options):
-    """The built-in expert of an environment ("CartPole-v1", "LunarLander-v3", continuous=True)."""
+    """The built-in expert of an environment, its options as keywords.
+
+    "CartPole-v1"; "LunarLander-v3" (continuous=True for the continuous lander, trained=True as
+    well for its SAC policy); the robots "HopperODE-v0", "Walker2dODE-v0", "HalfCheetahODE-v0",
+    "AntODE-v0", with checkpoint=STEPS for a policy saved partway through their training
+    (docs/experts.md): ``pidail.expert("HopperODE-v0", checkpoint=50000)``.
+    """
     out = out_handle("pidail_policy")
     call(lib.pidail_expert_make, text(env_id, "env_id"), text(format_options(options)), out)
     return Policy(out[0])

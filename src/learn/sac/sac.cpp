@@ -24,7 +24,7 @@ void check_sac_env(const Env& env, const SacOptions& o, const char* name) {
         const float high = a.high[static_cast<size_t>(i)];
         if (!std::isfinite(low) || !std::isfinite(high) || !std::isfinite(high - low)) {
             fail(ErrorKind::invalid_argument, "the env's action bounds [", i, "] are [", low, ", ", high,
-                 "]; SAC squashes its actions into finite bounds");
+                 "]; SAC squashes its actions into bounds whose width (high - low) is a finite float");
         }
     }
     check_eval_env(env, o, name);

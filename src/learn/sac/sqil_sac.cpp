@@ -45,7 +45,8 @@ ContinuousReplay sqil_demo_replay(const Env& env, const Dataset& demos) {
             const double v = c.continuous_actions[k * na + j];
             const double low = a.low[j];
             const double high = a.high[j];
-            unit[j] = static_cast<float>(2.0 * (v - low) / (high - low) - 1.0);
+            // A box of zero width holds one action, the squash's centre.
+            unit[j] = high > low ? static_cast<float>(2.0 * (v - low) / (high - low) - 1.0) : 0.0f;
         }
         replay.add(&c.obs[k * d], unit.data(), 1.0f, &c.next_obs[k * d], c.terminated[k] != 0);
     }

@@ -46,7 +46,11 @@ pub struct pidail_progress {
     /// evaluated, lent for the callback (act with it, evaluate it, save it
     /// with pidail_policy_save() as a checkpoint of the run, or keep it
     /// with pidail_policy_clone(); pidail_policy_free() on the lent handle
-    /// does nothing); NULL in every other report. Added after 0.2.
+    /// does nothing); NULL in every other report. The handle is spent once
+    /// the callback returns: in a later callback of the same call every use
+    /// is ::PIDAIL_ESTATE, and after the call it is freed. Added after 0.2. The callback must not step or
+    /// reset the training environment itself (evaluate in an env of its
+    /// own).
     pub policy: *const pidail_policy,
 }
 impl Default for pidail_progress {
@@ -981,8 +985,10 @@ extern "C" {
     ///
     /// @param p    a trained policy: a network (pidail_bc_train()) or a table
     ///             (pidail_tabular_train(), saved with its discretisation: the
-    ///             grid, or the cluster centres, scaling and metric); a built-in
-    ///             expert is ::PIDAIL_EUNSUPPORTED (make it again by name)
+    ///             grid, or the cluster centres, scaling and metric), the robots'
+    ///             and the trained lander's built-in experts (networks too); the
+    ///             CartPole and heuristic lander experts are ::PIDAIL_EUNSUPPORTED
+    ///             (make them again by name)
     /// @param path where to write
     pub fn pidail_policy_save(p: *const pidail_policy, path: *const ::std::os::raw::c_char) -> pidail_status;
 }
@@ -1099,7 +1105,8 @@ extern "C" {
     /// well, a SAC policy trained by pidail instead, and `checkpoint=N` its
     /// checkpoints), or one of the robots
     /// ("HopperODE-v0", "Walker2dODE-v0", "HalfCheetahODE-v0", "AntODE-v0"): a
-    /// SAC policy trained by pidail and compiled into the library. A robot's
+    /// network policy trained by pidail (SAC for the Hopper and the HalfCheetah,
+    /// PPO for the Walker2d and the Ant) and compiled into the library. A robot's
     /// option `checkpoint=N` gives instead the policy saved after N environment
     /// steps of that training, a demonstrator "not trained to convergence" of
     /// known quality (docs/experts.md lists the checkpoints, their returns and
