@@ -283,6 +283,16 @@ void read_eval(Fields& f, EvaluationConfig& e, bool per_epoch) {
     f.done();
 }
 
+// The fields every off-policy learner (DQfD, SQIL, continuous SQIL) shares.
+void read_off_policy_fields(Fields& f, OffPolicyOptions& o, const std::map<std::string, Activation>& activations) {
+    f.hidden("hidden", o.hidden);
+    f.choice<Activation>("activation", o.activation, activations);
+    f.integer("total_steps", o.total_steps, 0, int64_t{1} << 40);
+    f.integer("batch_size", o.batch_size, 2, 1 << 16);
+    f.number("learning_rate", o.learning_rate, 1e-12, 10.0);
+    f.number("gamma", o.gamma, 0.0, 1.0);
+}
+
 LearnerConfig read_learner(const json& j, const std::string& path) {
     LearnerConfig l;
     Fields f(j, path);
@@ -295,12 +305,7 @@ LearnerConfig read_learner(const json& j, const std::string& path) {
     const std::map<std::string, Activation> activations{{"tanh", Activation::tanh}, {"relu", Activation::relu}};
     if (l.kind == LearnerConfig::Kind::sqil_sac) {
         SqilSacOptions& s = l.sqil_sac;
-        f.hidden("hidden", s.hidden);
-        f.choice<Activation>("activation", s.activation, activations);
-        f.integer("total_steps", s.total_steps, 0, int64_t{1} << 40);
-        f.integer("batch_size", s.batch_size, 2, 1 << 16);
-        f.number("learning_rate", s.learning_rate, 1e-12, 10.0);
-        f.number("gamma", s.gamma, 0.0, 1.0);
+        read_off_policy_fields(f, s, activations);
         f.integer("buffer_size", s.buffer_size, 1, int64_t{1} << 32);
         f.number("tau", s.target_tau, 1e-12, 1.0);
         f.integer("train_every", s.train_every, 1, 1 << 20);
@@ -350,12 +355,7 @@ LearnerConfig read_learner(const json& j, const std::string& path) {
     } else {
         QLearnerOptions& q = l.kind == LearnerConfig::Kind::dqfd ? static_cast<QLearnerOptions&>(l.dqfd)
                                                                  : static_cast<QLearnerOptions&>(l.sqil);
-        f.hidden("hidden", q.hidden);
-        f.choice<Activation>("activation", q.activation, activations);
-        f.integer("total_steps", q.total_steps, 0, int64_t{1} << 40);
-        f.integer("batch_size", q.batch_size, 2, 1 << 16);
-        f.number("learning_rate", q.learning_rate, 1e-12, 10.0);
-        f.number("gamma", q.gamma, 0.0, 1.0);
+        read_off_policy_fields(f, q, activations);
         f.integer("target_update", q.target_update, 1, int64_t{1} << 40);
         f.integer("buffer_size", q.buffer_size, 1, int64_t{1} << 32);
         if (l.kind == LearnerConfig::Kind::dqfd) {
